@@ -1,0 +1,113 @@
+//! `nelab show ROBOT`: the DH table, the inertial parameters and the warnings.
+
+use super::{Failure, state::apply_overrides};
+use crate::dynamics::{Convention, JointKind};
+use crate::report::pad;
+use crate::robot::{RobotModel, resolve};
+use crate::symbolic::Expr;
+use std::io::Write;
+
+/// An expression, with its number when it is not already one: `l1 (= 1)`.
+fn with_value(model: &RobotModel, e: &Expr) -> String {
+    if e.as_num().is_some() {
+        crate::report::fixed(model.evaluate(e)).trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        let v = crate::report::fixed(model.evaluate(e));
+        format!("{e} (= {})", v.trim_end_matches('0').trim_end_matches('.'))
+    }
+}
+
+fn triple(model: &RobotModel, v: &[Expr; 3]) -> String {
+    format!("[{}]", v.iter().map(|e| with_value(model, e)).collect::<Vec<_>>().join(", "))
+}
+
+pub(crate) fn run(name: &str, set: &[String], out: &mut dyn Write) -> Result<(), Failure> {
+    let mut model = resolve(name)?;
+    apply_overrides(&mut model, set)?;
+    writeln!(out, "{} — {}", model.id, model.name)?;
+    if !model.summary.is_empty() {
+        writeln!(out, "{}", model.summary)?;
+    }
+    if !model.source.is_empty() {
+        writeln!(out, "source: {}", model.source)?;
+    }
+    let transform = match model.convention {
+        Convention::Standard => {
+            "standard DH (the notes): ⁱ⁻¹Tᵢ = Rz(θᵢ) Tz(dᵢ) Tx(aᵢ) Rx(αᵢ), frame {i} at the distal end of link i"
+        }
+        Convention::Modified => "modified DH (Craig): ⁱ⁻¹Tᵢ = Rx(αᵢ₋₁) Tx(aᵢ₋₁) Rz(θᵢ) Tz(dᵢ), frame {i} at joint i",
+    };
+    writeln!(out, "convention: {transform}")?;
+    writeln!(out, "gravity (frame {{0}}): {}", triple(&model, &model.gravity))?;
+    writeln!(out, "\nparameters")?;
+    if model.parameters.is_empty() {
+        writeln!(out, "  (none)")?;
+    }
+    for p in &model.parameters {
+        writeln!(out, "  {} = {}", p.name, p.value)?;
+    }
+    let (a_head, alpha_head) = match model.convention {
+        Convention::Standard => ("a_i", "α_i"),
+        Convention::Modified => ("a_{i-1}", "α_{i-1}"),
+    };
+    writeln!(out, "\nDH table")?;
+    writeln!(
+        out,
+        "  {}{}{}{}{}{}range",
+        pad("i", 4),
+        pad("joint", 11),
+        pad("θ_i", 22),
+        pad("d_i", 22),
+        pad(a_head, 22),
+        pad(alpha_head, 22)
+    )?;
+    for (k, l) in model.links.iter().enumerate() {
+        let i = k + 1;
+        let variable = |constant: &Expr| {
+            if constant.is_zero() { format!("q{i}") } else { format!("q{i} + {}", with_value(&model, constant)) }
+        };
+        let (theta, d) = match l.joint {
+            JointKind::Revolute => (variable(&l.theta), with_value(&model, &l.d)),
+            JointKind::Prismatic => (with_value(&model, &l.theta), variable(&l.d)),
+        };
+        let range = l.qlim.map_or_else(|| "—".to_string(), |(lo, hi)| format!("[{lo:.4}, {hi:.4}]"));
+        writeln!(
+            out,
+            "  {}{}{}{}{}{}{range}",
+            pad(&i.to_string(), 4),
+            pad(l.joint.word(), 11),
+            pad(&theta, 22),
+            pad(&d, 22),
+            pad(&with_value(&model, &l.a), 22),
+            pad(&with_value(&model, &l.alpha), 22)
+        )?;
+    }
+    writeln!(out, "\ninertial data (in frame {{i}}; inertia about the centre of mass)")?;
+    for (k, l) in model.links.iter().enumerate() {
+        let name = l.name.as_deref().map(|n| format!(" ({n})")).unwrap_or_default();
+        writeln!(out, "  link {}{name}: m = {}", k + 1, with_value(&model, &l.mass))?;
+        writeln!(out, "    ^iP_ci = {}", triple(&model, &l.p_c))?;
+        let rows: Vec<String> = l.inertia.iter().map(|row| triple(&model, row)).collect();
+        writeln!(out, "    ^ciI_i = [{}]", rows.join(", "))?;
+    }
+    if let Some(s) = &model.state {
+        let list = |v: &[Expr]| format!("[{}]", v.iter().map(|e| e.to_string()).collect::<Vec<_>>().join(", "));
+        writeln!(out, "\ndefault state: q = {}, q̇ = {}, q̈ = {}", list(&s.q), list(&s.qd), list(&s.qdd))?;
+    }
+    writeln!(
+        out,
+        "tip load (frame {{n}}): force {}, moment {}, at {}",
+        triple(&model, &model.tip.force),
+        triple(&model, &model.tip.moment),
+        triple(&model, &model.tip.position)
+    )?;
+    let warnings = model.warnings();
+    writeln!(out, "\nwarnings")?;
+    if warnings.is_empty() {
+        writeln!(out, "  (none)")?;
+    }
+    for w in warnings {
+        writeln!(out, "  warning: {w}")?;
+    }
+    Ok(())
+}

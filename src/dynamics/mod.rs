@@ -1,0 +1,19 @@
+//! The numeric core: the robot model, DH transforms, the Newton–Euler recursion and its trace.
+//!
+//! Everything here is generic over [`Scalar`]: `f64` for numbers, the symbolic `Expr`
+//! for closed forms. Nothing here knows about files, terminals or the command line.
+
+mod dh;
+mod equation;
+pub mod kinematics;
+mod model;
+mod newton_euler;
+mod scalar;
+mod trace;
+
+pub use dh::link_transform;
+pub use equation::{Craig, Equation, Init, latex_to_unicode};
+pub use model::{Convention, JointKind, JointState, Link, Robot, Tip};
+pub use newton_euler::{Workspace, inverse_dynamics, tau, trace};
+pub use scalar::Scalar;
+pub use trace::{Phase, Quantity, Recorder, Step, Trace, Value};

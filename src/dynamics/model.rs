@@ -1,0 +1,133 @@
+//! The robot model the recursion reads: DH parameters, inertial data, gravity, tip load.
+
+use super::Scalar;
+use nalgebra::{Matrix3, Vector3};
+
+/// How joint i moves.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+pub enum JointKind {
+    /// About z: q_i is the angle θ_i.
+    Revolute,
+    /// Along z: q_i is the offset d_i.
+    Prismatic,
+}
+
+impl JointKind {
+    pub fn word(self) -> &'static str {
+        match self {
+            JointKind::Revolute => "revolute",
+            JointKind::Prismatic => "prismatic",
+        }
+    }
+
+    /// `R` or `P`, as in a joint string like `RRP`.
+    pub fn letter(self) -> char {
+        match self {
+            JointKind::Revolute => 'R',
+            JointKind::Prismatic => 'P',
+        }
+    }
+}
+
+/// Which Denavit–Hartenberg convention places the frames.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+pub enum Convention {
+    /// ^{i-1}T_i = Rz(θ_i) Tz(d_i) Tx(a_i) Rx(α_i); frame {i} at the distal end of link i (the notes).
+    Standard,
+    /// ^{i-1}T_i = Rx(α_{i-1}) Tx(a_{i-1}) Rz(θ_i) Tz(d_i); frame {i} at joint i (Craig).
+    Modified,
+}
+
+impl Convention {
+    pub fn word(self) -> &'static str {
+        match self {
+            Convention::Standard => "standard",
+            Convention::Modified => "modified",
+        }
+    }
+}
+
+/// One link: its joint, DH constants and inertial data.
+///
+/// For a revolute joint θ = `theta` + q_i, for a prismatic one d = `d` + q_i.
+/// `a` and `alpha` are a_i, α_i (standard) or a_{i-1}, α_{i-1} (modified).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Link<T> {
+    pub joint: JointKind,
+    pub theta: T,
+    pub d: T,
+    pub a: T,
+    pub alpha: T,
+    pub mass: T,
+    /// ^iP_ci: the centre of mass in frame {i}.
+    pub p_c: Vector3<T>,
+    /// ^{ci}I_i: the inertia tensor about the centre of mass, axes of frame {i}.
+    pub inertia: Matrix3<T>,
+    /// (sin α, cos α), and (sin θ, cos θ) of a prismatic joint's constant θ.
+    pub(crate) sin_cos_alpha: (T, T),
+    pub(crate) sin_cos_theta: (T, T),
+}
+
+impl<T: Scalar> Link<T> {
+    pub fn new(joint: JointKind, [theta, d, a, alpha]: [T; 4], mass: T, p_c: Vector3<T>, inertia: Matrix3<T>) -> Self {
+        let sin_cos_alpha = alpha.sin_cos();
+        let sin_cos_theta = theta.sin_cos();
+        Link { joint, theta, d, a, alpha, mass, p_c, inertia, sin_cos_alpha, sin_cos_theta }
+    }
+}
+
+/// The load at the tip: the force and moment the last link exerts on the environment,
+/// in frame {n}, applied at `position` (in {n}; the origin of {n} by default).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Tip<T> {
+    pub force: Vector3<T>,
+    pub moment: Vector3<T>,
+    pub position: Vector3<T>,
+}
+
+impl<T: Scalar> Default for Tip<T> {
+    fn default() -> Self {
+        Tip { force: Vector3::zeros(), moment: Vector3::zeros(), position: Vector3::zeros() }
+    }
+}
+
+/// A serial arm, ready for the recursion.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Robot<T> {
+    pub convention: Convention,
+    /// The gravity acceleration g in the base frame {0}; the recursion starts from v̇_0 = −g.
+    pub gravity: Vector3<T>,
+    pub links: Vec<Link<T>>,
+    pub tip: Tip<T>,
+}
+
+impl<T> Robot<T> {
+    /// The number of joints n.
+    pub fn dof(&self) -> usize {
+        self.links.len()
+    }
+
+    /// The joint string, e.g. `RRP`.
+    pub fn joints(&self) -> String {
+        self.links.iter().map(|l| l.joint.letter()).collect()
+    }
+
+    pub fn joint_kinds(&self) -> Vec<JointKind> {
+        self.links.iter().map(|l| l.joint).collect()
+    }
+}
+
+/// Joint positions q, velocities q̇ and accelerations q̈ (one entry per joint).
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointState<T> {
+    pub q: Vec<T>,
+    pub qd: Vec<T>,
+    pub qdd: Vec<T>,
+}
+
+impl<T: Scalar> JointState<T> {
+    /// All zero: the arm at rest at q = 0.
+    pub fn zeros(n: usize) -> Self {
+        JointState { q: vec![T::zero(); n], qd: vec![T::zero(); n], qdd: vec![T::zero(); n] }
+    }
+}

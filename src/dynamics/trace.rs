@@ -1,0 +1,190 @@
+//! What the recursion reports: every quantity it computes, with the phase, the link,
+//! the frame it is expressed in and the equation it comes from.
+//!
+//! A [`Recorder`] receives the steps. `()` records nothing and costs nothing (the
+//! closures it is handed are never called); a [`Trace`] keeps everything.
+
+use super::Equation;
+use nalgebra::{Matrix3, Vector3};
+
+/// Which part of the procedure of §4.4 a step belongs to.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+pub enum Phase {
+    Init,
+    /// Iterations i = 1 … n (ω, ω̇, v̇, v̇c; and F, N for Craig).
+    Forward,
+    /// Iterations i = n … 1 (F, N, f, n, τ).
+    Backward,
+}
+
+impl Phase {
+    pub fn word(self) -> &'static str {
+        match self {
+            Phase::Init => "initialization",
+            Phase::Forward => "forward",
+            Phase::Backward => "backward",
+        }
+    }
+}
+
+/// The quantities of the notes, by their names there.
+#[allow(non_camel_case_types)]
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
+pub enum Quantity {
+    /// ω: angular velocity of the link.
+    Omega,
+    /// ω̇: angular acceleration.
+    OmegaDot,
+    /// v̇: linear acceleration of the frame origin.
+    VDot,
+    /// v̇c: linear acceleration of the centre of mass.
+    VcDot,
+    /// F = m v̇c: the inertial force (Newton).
+    F,
+    /// N = I ω̇ + ω × I ω: the inertial moment (Euler).
+    N,
+    /// f: force exerted on a link by its predecessor, at the joint.
+    f,
+    /// n: moment exerted on a link by its predecessor, at the joint.
+    n,
+    /// τ: the joint torque (or force, for a prismatic joint).
+    Tau,
+}
+
+impl Quantity {
+    pub const ALL: [Quantity; 9] = [
+        Quantity::Omega,
+        Quantity::OmegaDot,
+        Quantity::VDot,
+        Quantity::VcDot,
+        Quantity::F,
+        Quantity::N,
+        Quantity::f,
+        Quantity::n,
+        Quantity::Tau,
+    ];
+
+    /// The notes' name in code: `omega`, `omega_dot`, `v_dot`, `v_c_dot`, `F`, `N`, `f`, `n`, `tau`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Quantity::Omega => "omega",
+            Quantity::OmegaDot => "omega_dot",
+            Quantity::VDot => "v_dot",
+            Quantity::VcDot => "v_c_dot",
+            Quantity::F => "F",
+            Quantity::N => "N",
+            Quantity::f => "f",
+            Quantity::n => "n",
+            Quantity::Tau => "tau",
+        }
+    }
+
+    /// The field name of `trace --format json` (SPEC §2).
+    pub fn json_key(self) -> &'static str {
+        match self {
+            Quantity::Omega => "w",
+            Quantity::OmegaDot => "wd",
+            Quantity::VDot => "vd",
+            Quantity::VcDot => "vcd",
+            other => other.name(),
+        }
+    }
+
+    /// The symbol on the board: ω, ω̇, v̇, v̇c, F, N, f, n, τ.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Quantity::Omega => "ω",
+            Quantity::OmegaDot => "ω̇",
+            Quantity::VDot => "v̇",
+            Quantity::VcDot => "v̇c",
+            Quantity::F => "F",
+            Quantity::N => "N",
+            Quantity::f => "f",
+            Quantity::n => "n",
+            Quantity::Tau => "τ",
+        }
+    }
+
+    /// `^{frame}ω_{frame}` in Unicode, e.g. `²ω̇₂`, `⁰f₀`.
+    pub fn notation(self, frame: usize) -> String {
+        let sup = super::equation::latex_to_unicode(&format!("^{{{frame}}}"));
+        let sub = super::equation::latex_to_unicode(&format!("_{{{frame}}}"));
+        format!("{sup}{}{sub}", self.symbol())
+    }
+}
+
+/// A step's value: a vector in the step's frame, or a scalar (τ).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value<T> {
+    Vector(Vector3<T>),
+    Scalar(T),
+}
+
+/// One computed quantity.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Step<T> {
+    pub phase: Phase,
+    /// The iteration's link i (0 for the base values of the initialization).
+    pub link: usize,
+    pub quantity: Quantity,
+    /// The frame the value is expressed in (its index is also the quantity's subscript).
+    pub frame: usize,
+    pub equation: Equation,
+    pub value: Value<T>,
+}
+
+impl<T> Step<T> {
+    /// The quantity as on the board: `²ω̇₂`, `⁰f₀`, and `τ₁` (τ has no frame, only its joint).
+    pub fn notation(&self) -> String {
+        match self.quantity {
+            Quantity::Tau => format!("τ{}", super::equation::latex_to_unicode(&format!("_{{{}}}", self.link))),
+            q => q.notation(self.frame),
+        }
+    }
+}
+
+/// Receives what the recursion computes.
+pub trait Recorder<T> {
+    /// Link i's transform: ^{i-1}R_i and ^{i-1}P_{i,org}.
+    fn geometry(&mut self, i: usize, rotation: &Matrix3<T>, position: &Vector3<T>);
+    /// One step; `step` is only called by recorders that keep it.
+    fn record(&mut self, step: impl FnOnce() -> Step<T>);
+}
+
+impl<T> Recorder<T> for () {
+    #[inline(always)]
+    fn geometry(&mut self, _: usize, _: &Matrix3<T>, _: &Vector3<T>) {}
+    #[inline(always)]
+    fn record(&mut self, _: impl FnOnce() -> Step<T>) {}
+}
+
+/// Everything one run of the recursion computed, in the order of the notes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Trace<T> {
+    /// Per link i = 1 … n: (^{i-1}R_i, ^{i-1}P_{i,org}).
+    pub geometry: Vec<(Matrix3<T>, Vector3<T>)>,
+    pub steps: Vec<Step<T>>,
+    pub tau: Vec<T>,
+}
+
+impl<T> Trace<T> {
+    /// An empty trace with room for an `n`-link arm's steps.
+    pub fn with_capacity(n: usize) -> Self {
+        Trace { geometry: Vec::with_capacity(n), steps: Vec::with_capacity(5 + 10 * n), tau: Vec::new() }
+    }
+
+    /// The step that computed `quantity` in iteration `link`, if any.
+    pub fn find(&self, quantity: Quantity, link: usize) -> Option<&Step<T>> {
+        self.steps.iter().find(|s| s.quantity == quantity && s.link == link && s.phase != Phase::Init)
+    }
+}
+
+impl<T: Clone> Recorder<T> for Trace<T> {
+    fn geometry(&mut self, _: usize, rotation: &Matrix3<T>, position: &Vector3<T>) {
+        self.geometry.push((rotation.clone(), position.clone()));
+    }
+
+    fn record(&mut self, step: impl FnOnce() -> Step<T>) {
+        self.steps.push(step());
+    }
+}

@@ -1,0 +1,67 @@
+//! `trace --format table`: the board, one line per step, within 100 columns.
+
+use super::{Run, convention_words, fixed, fixed_list, pad, vector_values};
+use crate::dynamics::{Equation, Phase, Quantity};
+use std::fmt::Write;
+
+/// The short citation for the table's narrow column: `(11)`, `§4.4`, `Craig ω̇`.
+fn short_label(equation: Equation, quantity: Quantity) -> String {
+    match equation {
+        Equation::Craig(_) => format!("Craig {}", quantity.symbol()),
+        other => other.label(),
+    }
+}
+
+/// The whole trace as a table.
+pub fn table(run: &Run) -> String {
+    let Run { model, robot, state, trace } = run;
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "{} — {} ({} joints {}, {})",
+        model.id,
+        model.name,
+        robot.dof(),
+        robot.joints(),
+        convention_words(robot.convention)
+    );
+    let _ = writeln!(out, "q   = {}", fixed_list(&state.q));
+    let _ = writeln!(out, "q̇   = {}", fixed_list(&state.qd));
+    let _ = writeln!(out, "q̈   = {}", fixed_list(&state.qdd));
+    let _ = writeln!(out, "g   = {}   (v̇₀ = −g)", fixed_list(robot.gravity.as_slice()));
+    let _ = writeln!(out);
+    let _ = writeln!(
+        out,
+        "{:>4}  {}{}{}{:>14}{:>14}{:>14}",
+        "step",
+        pad("eq.", 10),
+        pad("quantity", 10),
+        pad("frame", 7),
+        "x",
+        "y",
+        "z"
+    );
+    let _ = writeln!(out, "{}", "─".repeat(73));
+    let mut heading = String::new();
+    for (k, step) in trace.steps.iter().enumerate() {
+        let this = match step.phase {
+            Phase::Init => "initialization".to_string(),
+            phase => format!("{} iteration, i = {}", phase.word(), step.link),
+        };
+        if this != heading {
+            let _ = writeln!(out, "{this}");
+            heading = this;
+        }
+        let frame = if step.quantity == Quantity::Tau { String::new() } else { format!("{{{}}}", step.frame) };
+        let values: String = match vector_values(&step.value).as_slice() {
+            [x] => format!("{:>42}", fixed(*x)),
+            xs => xs.iter().map(|x| format!("{:>14}", fixed(*x))).collect(),
+        };
+        let label = short_label(step.equation, step.quantity);
+        let _ =
+            writeln!(out, "{:>4}  {}{}{}{values}", k + 1, pad(&label, 10), pad(&step.notation(), 10), pad(&frame, 7));
+    }
+    let _ = writeln!(out, "{}", "─".repeat(73));
+    let _ = writeln!(out, "τ = {}", fixed_list(&trace.tau));
+    out
+}

@@ -1,0 +1,91 @@
+//! Errors and warnings about a robot file, each with its place: file, line, column, key.
+
+use std::fmt;
+
+/// Where in a file something is: 1-based line and column (in characters).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Place {
+    pub file: String,
+    pub line: usize,
+    pub column: usize,
+    /// The text of that line, for the caret display.
+    pub text: String,
+}
+
+impl Place {
+    /// The place of byte `offset` in `source`.
+    pub fn of(file: &str, source: &str, offset: usize) -> Place {
+        let offset = offset.min(source.len());
+        let before = &source[..source.floor_char_boundary(offset)];
+        let line_start = before.rfind('\n').map_or(0, |k| k + 1);
+        let line_end = source[line_start..].find('\n').map_or(source.len(), |k| line_start + k);
+        Place {
+            file: file.to_string(),
+            line: before.matches('\n').count() + 1,
+            column: before[line_start..].chars().count() + 1,
+            text: source[line_start..line_end].trim_end_matches('\r').to_string(),
+        }
+    }
+}
+
+/// A robot file that cannot be used, and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RobotError {
+    /// `None` for errors about the whole file (it could not be read).
+    pub place: Option<Place>,
+    /// The key the error is about, as a path: `links[2].mass`.
+    pub key: String,
+    pub message: String,
+    pub hint: Option<String>,
+}
+
+impl std::error::Error for RobotError {}
+
+impl RobotError {
+    pub fn new(place: Place, key: impl Into<String>, message: impl Into<String>) -> Self {
+        RobotError { place: Some(place), key: key.into(), message: message.into(), hint: None }
+    }
+
+    pub fn hint(mut self, hint: impl Into<String>) -> Self {
+        self.hint = Some(hint.into());
+        self
+    }
+}
+
+impl fmt::Display for RobotError {
+    /// `robots/x.toml:12:5: links[2].mass: message`, the line with a caret, then the hint.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let key = if self.key.is_empty() { String::new() } else { format!("{}: ", self.key) };
+        match &self.place {
+            Some(p) => {
+                writeln!(f, "{}:{}:{}: {key}{}", p.file, p.line, p.column, self.message)?;
+                let gutter = " ".repeat(p.line.to_string().len());
+                writeln!(f, "{gutter} |")?;
+                writeln!(f, "{} | {}", p.line, p.text)?;
+                write!(f, "{gutter} | {}^", " ".repeat(p.column - 1))?;
+            }
+            None => write!(f, "{key}{}", self.message)?,
+        }
+        if let Some(hint) = &self.hint {
+            write!(f, "\n  hint: {hint}")?;
+        }
+        Ok(())
+    }
+}
+
+/// Something suspicious that does not stop the robot from loading.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Warning {
+    /// The link it is about (1-based), if any.
+    pub link: Option<usize>,
+    pub message: String,
+}
+
+impl fmt::Display for Warning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.link {
+            Some(i) => write!(f, "link {i}: {}", self.message),
+            None => write!(f, "{}", self.message),
+        }
+    }
+}

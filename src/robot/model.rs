@@ -1,0 +1,256 @@
+//! A loaded robot: every constant an expression over named parameters, so that it becomes
+//! a `Robot<f64>` (parameters substituted) or a `Robot<Expr>` (parameters kept as symbols).
+
+use super::error::Warning;
+use crate::dynamics::{Convention, JointKind, JointState, Link, Robot, Tip, link_transform};
+use crate::symbolic::{Expr, Symbol};
+use nalgebra::{Matrix3, SymmetricEigen, Vector3};
+
+/// A named parameter and its number.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Parameter {
+    pub name: String,
+    pub value: f64,
+    /// Byte offset in the file (keeps the file's order).
+    pub(crate) offset: usize,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct LinkModel {
+    pub name: Option<String>,
+    pub joint: JointKind,
+    pub theta: Expr,
+    pub d: Expr,
+    pub a: Expr,
+    pub alpha: Expr,
+    pub mass: Expr,
+    /// ^iP_ci.
+    pub p_c: [Expr; 3],
+    /// ^{ci}I_i, symmetric.
+    pub inertia: [[Expr; 3]; 3],
+    pub qlim: Option<(f64, f64)>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct StateModel {
+    pub q: Vec<Expr>,
+    pub qd: Vec<Expr>,
+    pub qdd: Vec<Expr>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct TipModel {
+    pub force: [Expr; 3],
+    pub moment: [Expr; 3],
+    pub position: [Expr; 3],
+}
+
+/// A robot as described by its file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RobotModel {
+    /// The bundled id (`planar2r`) or the file's stem.
+    pub id: String,
+    /// Where it came from, for messages.
+    pub file: String,
+    pub name: String,
+    pub summary: String,
+    pub source: String,
+    pub convention: Convention,
+    pub parameters: Vec<Parameter>,
+    pub gravity: [Expr; 3],
+    pub links: Vec<LinkModel>,
+    pub state: Option<StateModel>,
+    pub tip: TipModel,
+}
+
+impl RobotModel {
+    pub fn dof(&self) -> usize {
+        self.links.len()
+    }
+
+    /// `RRP`, …
+    pub fn joints(&self) -> String {
+        self.links.iter().map(|l| l.joint.letter()).collect()
+    }
+
+    pub fn joint_kinds(&self) -> Vec<JointKind> {
+        self.links.iter().map(|l| l.joint).collect()
+    }
+
+    pub fn parameter(&self, name: &str) -> Option<f64> {
+        self.parameters.iter().find(|p| p.name == name).map(|p| p.value)
+    }
+
+    /// The value of a constant of the file, with the parameters' numbers.
+    pub fn evaluate(&self, e: &Expr) -> f64 {
+        // Loading checked that constants name only parameters, so every symbol has a value.
+        e.eval(&|s| match s {
+            Symbol::Param(p) => self.parameter(p),
+            _ => None,
+        })
+        .unwrap_or(f64::NAN)
+    }
+
+    fn vector(&self, v: &[Expr; 3]) -> Vector3<f64> {
+        Vector3::new(self.evaluate(&v[0]), self.evaluate(&v[1]), self.evaluate(&v[2]))
+    }
+
+    /// The robot with every parameter replaced by its number.
+    pub fn numeric(&self) -> Robot<f64> {
+        let links = self
+            .links
+            .iter()
+            .map(|l| {
+                let dh = [&l.theta, &l.d, &l.a, &l.alpha].map(|e| self.evaluate(e));
+                let inertia = Matrix3::from_fn(|r, c| self.evaluate(&l.inertia[r][c]));
+                Link::new(l.joint, dh, self.evaluate(&l.mass), self.vector(&l.p_c), inertia)
+            })
+            .collect();
+        let tip = Tip {
+            force: self.vector(&self.tip.force),
+            moment: self.vector(&self.tip.moment),
+            position: self.vector(&self.tip.position),
+        };
+        Robot { convention: self.convention, gravity: self.vector(&self.gravity), links, tip }
+    }
+
+    /// The file's `[state]`, else the arm at rest at q = 0.
+    pub fn default_state(&self) -> JointState<f64> {
+        match &self.state {
+            Some(s) => {
+                let numbers = |v: &[Expr]| v.iter().map(|e| self.evaluate(e)).collect();
+                JointState { q: numbers(&s.q), qd: numbers(&s.qd), qdd: numbers(&s.qdd) }
+            }
+            None => JointState::zeros(self.dof()),
+        }
+    }
+
+    /// Sets parameter `name` to `value`.
+    ///
+    /// # Errors
+    /// An unknown name, with the known ones and a near one.
+    pub fn set_parameter(&mut self, name: &str, value: f64) -> Result<(), String> {
+        match self.parameters.iter_mut().find(|p| p.name == name) {
+            Some(p) => {
+                p.value = value;
+                Ok(())
+            }
+            None => {
+                let names: Vec<&str> = self.parameters.iter().map(|p| p.name.as_str()).collect();
+                let near = crate::suggest::nearest(name, names.iter().copied())
+                    .map(|n| format!("did you mean `{n}`? "))
+                    .unwrap_or_default();
+                Err(format!(
+                    "`{}` has no parameter `{name}`; {near}its parameters: {}",
+                    self.id,
+                    if names.is_empty() { "none".into() } else { names.join(", ") }
+                ))
+            }
+        }
+    }
+
+    /// Physical errors: a negative mass, an inertia that is not positive semidefinite.
+    ///
+    /// # Errors
+    /// `(link i, message)` for the first such link.
+    pub fn check_physics(&self) -> Result<(), (usize, String)> {
+        let robot = self.numeric();
+        for (k, link) in robot.links.iter().enumerate() {
+            if !link.mass.is_finite() || link.mass < 0.0 {
+                return Err((k + 1, format!("mass {} is negative; a mass must be ≥ 0", link.mass)));
+            }
+            let inertia = link.inertia;
+            if inertia.iter().any(|x| !x.is_finite()) {
+                return Err((k + 1, "the inertia tensor has an entry that is not a finite number".into()));
+            }
+            let eigen = SymmetricEigen::new(inertia).eigenvalues;
+            let scale = inertia.abs().max().max(1e-300);
+            if eigen.iter().any(|&e| e < -1e-12 * scale) {
+                return Err((
+                    k + 1,
+                    format!(
+                        "the inertia tensor is not positive semidefinite (principal moments {:.4}, {:.4}, {:.4}); check the signs of xy, xz, yz",
+                        eigen[0], eigen[1], eigen[2]
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Suspicious but usable data: principal moments that break the triangle inequality,
+    /// a centre of mass far from its link (farther from the joint-to-joint segment than
+    /// the segment's length and a tenth of the arm's reach).
+    pub fn warnings(&self) -> Vec<Warning> {
+        let robot = self.numeric();
+        let segments: Vec<Vec<Vector3<f64>>> = (0..self.dof()).map(|k| self.link_segment(&robot, k)).collect();
+        let length = |points: &[Vector3<f64>]| points.iter().map(|p| p.norm()).fold(0.0, f64::max);
+        let reach: f64 = segments.iter().map(|s| length(s)).sum();
+        let mut warnings = Vec::new();
+        for (k, link) in robot.links.iter().enumerate() {
+            let mut moments: Vec<f64> = SymmetricEigen::new(link.inertia).eigenvalues.iter().copied().collect();
+            moments.sort_by(f64::total_cmp);
+            if moments[2] > (moments[0] + moments[1]) * (1.0 + 1e-9) + 1e-15 {
+                warnings.push(Warning {
+                    link: Some(k + 1),
+                    message: format!(
+                        "principal moments {:.4}, {:.4}, {:.4} break the triangle inequality ({:.4} > {:.4} + {:.4}): no rigid body has them",
+                        moments[0], moments[1], moments[2], moments[2], moments[0], moments[1]
+                    ),
+                });
+            }
+            let segment = &segments[k];
+            let distance = segment.iter().map(|end| distance_to_segment(&link.p_c, end)).fold(f64::INFINITY, f64::min);
+            let allowed = length(segment).max(0.1 * reach);
+            if distance > allowed {
+                warnings.push(Warning {
+                    link: Some(k + 1),
+                    message: format!(
+                        "the centre of mass lies {distance:.3} from the link (its joints are {:.3} apart, the arm reaches {reach:.3}): check units and frames",
+                        length(segment)
+                    ),
+                });
+            }
+        }
+        if robot.gravity.norm() == 0.0 {
+            warnings.push(Warning {
+                link: None,
+                message: "gravity is zero: v̇₀ = 0, exactly as the notes leave it out".into(),
+            });
+        }
+        warnings
+    }
+
+    /// Where link k+1's other joint lies in its own frame, at the ends of its range: the
+    /// link is the segment from the origin to each of these points.
+    fn link_segment(&self, robot: &Robot<f64>, k: usize) -> Vec<Vector3<f64>> {
+        let ends = |j: usize| -> Vec<f64> {
+            match (robot.links[j].joint, self.links[j].qlim) {
+                (JointKind::Prismatic, Some((lo, hi))) => vec![lo, hi],
+                _ => vec![0.0],
+            }
+        };
+        match robot.convention {
+            // Joint i sits at ^iP_{i-1} = −^iR_{i-1} ^{i-1}P_i.
+            Convention::Standard => ends(k)
+                .into_iter()
+                .map(|q| {
+                    let (r, p) = link_transform(robot.convention, &robot.links[k], &q);
+                    -(r.transpose() * p)
+                })
+                .collect(),
+            // Joint i+1 sits at ^iP_{i+1}; the last link reaches to the tip.
+            Convention::Modified if k + 1 < robot.dof() => {
+                ends(k + 1).into_iter().map(|q| link_transform(robot.convention, &robot.links[k + 1], &q).1).collect()
+            }
+            Convention::Modified => vec![robot.tip.position],
+        }
+    }
+}
+
+/// The distance from `point` to the segment from the origin to `end`.
+fn distance_to_segment(point: &Vector3<f64>, end: &Vector3<f64>) -> f64 {
+    let length2 = end.norm_squared();
+    let t = if length2 > 0.0 { (point.dot(end) / length2).clamp(0.0, 1.0) } else { 0.0 };
+    (point - end * t).norm()
+}

@@ -1,0 +1,544 @@
+//! The plain expression syntax of SPEC §4, with the shortcuts students type.
+//!
+//! Grammar (juxtaposition is multiplication, at the level of `*` and `/`):
+//! ```text
+//! sum     = product (("+" | "-") product)*
+//! product = unary (("*" | "/" | <juxtaposition>) unary)*
+//! unary   = ("-" | "+") unary | power
+//! power   = atom (("^" | "**") unary)?
+//! atom    = number | name | name "(" sum ")" | "(" sum ")"
+//! ```
+//! Names resolve in this order: a robot parameter, `pi`, a joint variable
+//! (`q1`, `qd1`, `qdd1` and the aliases `theta1 th1 θ1`, `d3`, `dq1 thd1 θ̇1`,
+//! `ddq1 thdd1 θ̈1`), Craig's abbreviations (`c1`, `s12` = sin(q1+q2)).
+
+use super::{Expr, Rational, Symbol};
+use crate::dynamics::JointKind;
+use crate::suggest;
+use std::fmt;
+
+/// What names mean while parsing: the robot's parameters and joints.
+#[derive(Clone, Debug, Default)]
+pub struct ParseContext {
+    pub parameters: Vec<String>,
+    /// Empty where joint variables may not appear (robot files).
+    pub joints: Vec<JointKind>,
+}
+
+/// A syntax or name error, with the place (a character index into the input).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParseError {
+    pub input: String,
+    /// Index of the offending character (in characters, not bytes).
+    pub at: usize,
+    pub message: String,
+    pub hint: Option<String>,
+}
+
+impl std::error::Error for ParseError {}
+
+impl fmt::Display for ParseError {
+    /// The message, then the input with a caret under the offending character.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(f, "{} (at character {})", self.message, self.at + 1)?;
+        writeln!(f, "  {}", self.input)?;
+        write!(f, "  {}^", " ".repeat(self.at))?;
+        if let Some(hint) = &self.hint {
+            write!(f, "\n  hint: {hint}")?;
+        }
+        Ok(())
+    }
+}
+
+/// Deeper nesting than this is refused rather than risk the stack.
+const MAX_DEPTH: usize = 200;
+/// Larger integer exponents are refused: nothing in robot dynamics needs them.
+pub const MAX_EXPONENT: i64 = 64;
+
+#[derive(Clone, Debug, PartialEq)]
+enum Tok {
+    Num(Rational),
+    Name(String),
+    Op(char),
+    End,
+}
+
+#[derive(Clone, Debug)]
+struct Token {
+    tok: Tok,
+    at: usize,
+}
+
+/// Parses `input` in the plain syntax.
+///
+/// # Errors
+/// A [`ParseError`] pointing at the first character that cannot be read, or at a
+/// name that is not known in `ctx` (with the known names and a near one).
+pub fn parse(input: &str, ctx: &ParseContext) -> Result<Expr, ParseError> {
+    let tokens = lex(input)?;
+    let mut parser = Parser { input, tokens, pos: 0, ctx, depth: 0 };
+    let expr = parser.sum()?;
+    match parser.peek().tok {
+        Tok::End => Ok(expr),
+        Tok::Op(')') => Err(parser.error_here("unmatched `)`", None)),
+        _ => Err(parser.error_here("expected an operator or the end of the expression", None)),
+    }
+}
+
+fn error(input: &str, at: usize, message: impl Into<String>, hint: Option<String>) -> ParseError {
+    ParseError { input: input.to_string(), at, message: message.into(), hint }
+}
+
+fn is_name_char(c: char) -> bool {
+    c.is_alphanumeric() || c == '_' || ('\u{300}'..='\u{36f}').contains(&c)
+}
+
+/// ₀…₉ → 0…9, so that `θ̇₁` reads as `θ̇1`.
+fn normalize_subscript(c: char) -> char {
+    match c {
+        '\u{2080}'..='\u{2089}' => char::from_digit(c as u32 - 0x2080, 10).unwrap_or(c),
+        _ => c,
+    }
+}
+
+fn lex(input: &str) -> Result<Vec<Token>, ParseError> {
+    let chars: Vec<char> = input.chars().map(normalize_subscript).collect();
+    let mut tokens = Vec::new();
+    let mut k = 0;
+    while k < chars.len() {
+        let c = chars[k];
+        let start = k;
+        if c.is_whitespace() {
+            k += 1;
+        } else if c.is_ascii_digit() || (c == '.' && chars.get(k + 1).is_some_and(char::is_ascii_digit)) {
+            k = scan_number(&chars, k);
+            let text: String = chars[start..k].iter().collect();
+            let value = Rational::from_decimal(&text).ok_or_else(|| {
+                error(input, start, format!("the number `{text}` is too large or too precise to hold exactly"), None)
+            })?;
+            tokens.push(Token { tok: Tok::Num(value), at: start });
+        } else if is_name_char(c) {
+            while k < chars.len() && is_name_char(chars[k]) {
+                k += 1;
+            }
+            tokens.push(Token { tok: Tok::Name(chars[start..k].iter().collect()), at: start });
+        } else if c == '*' && chars.get(k + 1) == Some(&'*') {
+            tokens.push(Token { tok: Tok::Op('^'), at: start });
+            k += 2;
+        } else if "+-*/^()".contains(c) {
+            tokens.push(Token { tok: Tok::Op(c), at: start });
+            k += 1;
+        } else if c == '−' {
+            tokens.push(Token { tok: Tok::Op('-'), at: start });
+            k += 1;
+        } else if c == '·' || c == '×' {
+            tokens.push(Token { tok: Tok::Op('*'), at: start });
+            k += 1;
+        } else {
+            return Err(error(input, start, format!("unexpected character `{c}`"), None));
+        }
+    }
+    tokens.push(Token { tok: Tok::End, at: chars.len() });
+    Ok(tokens)
+}
+
+/// The end of a number literal `digits [. digits] [e [+-] digits]` starting at `k`.
+fn scan_number(chars: &[char], mut k: usize) -> usize {
+    let digits = |k: &mut usize| {
+        while *k < chars.len() && chars[*k].is_ascii_digit() {
+            *k += 1;
+        }
+    };
+    digits(&mut k);
+    if chars.get(k) == Some(&'.') {
+        k += 1;
+        digits(&mut k);
+    }
+    if matches!(chars.get(k), Some('e' | 'E')) {
+        let mut e = k + 1;
+        if matches!(chars.get(e), Some('+' | '-')) {
+            e += 1;
+        }
+        if chars.get(e).is_some_and(char::is_ascii_digit) {
+            k = e;
+            digits(&mut k);
+        }
+    }
+    k
+}
+
+struct Parser<'a> {
+    input: &'a str,
+    tokens: Vec<Token>,
+    pos: usize,
+    ctx: &'a ParseContext,
+    depth: usize,
+}
+
+impl Parser<'_> {
+    fn peek(&self) -> &Token {
+        &self.tokens[self.pos.min(self.tokens.len() - 1)]
+    }
+
+    fn advance(&mut self) -> Token {
+        let t = self.peek().clone();
+        self.pos += 1;
+        t
+    }
+
+    fn error_here(&self, message: &str, hint: Option<String>) -> ParseError {
+        error(self.input, self.peek().at, message, hint)
+    }
+
+    fn enter(&mut self) -> Result<(), ParseError> {
+        self.depth += 1;
+        if self.depth > MAX_DEPTH {
+            return Err(self.error_here(&format!("nested more than {MAX_DEPTH} levels deep"), None));
+        }
+        Ok(())
+    }
+
+    fn sum(&mut self) -> Result<Expr, ParseError> {
+        self.enter()?;
+        let mut acc = self.product()?;
+        while let Tok::Op(op @ ('+' | '-')) = self.peek().tok {
+            self.advance();
+            let rhs = self.product()?;
+            acc = if op == '+' { acc + rhs } else { acc - rhs };
+        }
+        self.depth -= 1;
+        Ok(acc)
+    }
+
+    fn starts_atom(&self) -> bool {
+        matches!(self.peek().tok, Tok::Num(_) | Tok::Name(_) | Tok::Op('('))
+    }
+
+    fn product(&mut self) -> Result<Expr, ParseError> {
+        let mut acc = self.unary()?;
+        loop {
+            match self.peek().tok {
+                Tok::Op('*') => {
+                    self.advance();
+                    acc = acc * self.unary()?;
+                }
+                Tok::Op('/') => {
+                    self.advance();
+                    let at = self.peek().at;
+                    let divisor = self.unary()?;
+                    if divisor.is_zero() {
+                        return Err(error(self.input, at, "division by zero", None));
+                    }
+                    acc = acc / divisor;
+                }
+                _ if self.starts_atom() => acc = acc * self.unary()?,
+                _ => return Ok(acc),
+            }
+        }
+    }
+
+    fn unary(&mut self) -> Result<Expr, ParseError> {
+        match self.peek().tok {
+            Tok::Op('-') => {
+                self.advance();
+                self.enter()?;
+                let operand = self.unary()?;
+                self.depth -= 1;
+                Ok(-operand)
+            }
+            Tok::Op('+') => {
+                self.advance();
+                self.unary()
+            }
+            _ => self.power(),
+        }
+    }
+
+    fn power(&mut self) -> Result<Expr, ParseError> {
+        let base = self.atom()?;
+        if self.peek().tok != Tok::Op('^') {
+            return Ok(base);
+        }
+        self.advance();
+        let at = self.peek().at;
+        self.enter()?;
+        let exponent = self.unary()?;
+        self.depth -= 1;
+        let fault = |message: String| error(self.input, at, message, Some("write roots with sqrt(…)".into()));
+        let Some(n) = exponent.as_num() else {
+            return Err(fault(format!("the exponent `{exponent}` must be a number")));
+        };
+        if n.denom() == 2 {
+            let k = i64::try_from(n.numer()).unwrap_or(i64::MAX);
+            return power_of(&base.sqrt(), k).map_err(fault);
+        }
+        if !n.is_integer() {
+            return Err(fault(format!("the exponent {n} must be a whole number or a half")));
+        }
+        power_of(&base, i64::try_from(n.numer()).unwrap_or(i64::MAX)).map_err(fault)
+    }
+
+    fn atom(&mut self) -> Result<Expr, ParseError> {
+        let token = self.advance();
+        match token.tok {
+            Tok::Num(r) => Ok(Expr::num(r)),
+            Tok::Op('(') => {
+                let inner = self.sum()?;
+                self.expect_close(token.at)?;
+                Ok(inner)
+            }
+            Tok::Name(name) => {
+                if let Some(func) = function(&name) {
+                    return self.call(&name, func, token.at);
+                }
+                resolve(&name, self.ctx).map_err(|(message, hint)| error(self.input, token.at, message, hint))
+            }
+            Tok::End => {
+                self.pos -= 1;
+                Err(self.error_here("expected a value, found the end of the expression", None))
+            }
+            Tok::Op(c) => {
+                self.pos -= 1;
+                Err(self.error_here(&format!("expected a value, found `{c}`"), None))
+            }
+        }
+    }
+
+    fn call(&mut self, name: &str, func: fn(&Expr) -> Expr, at: usize) -> Result<Expr, ParseError> {
+        if self.peek().tok != Tok::Op('(') {
+            let hint = Some(format!("write {name}(…) with parentheses"));
+            return Err(self.error_here(&format!("`{name}` needs its argument in parentheses"), hint));
+        }
+        let open = self.advance().at;
+        let arg = self.sum()?;
+        self.expect_close(open)?;
+        let _ = at;
+        Ok(func(&arg))
+    }
+
+    fn expect_close(&mut self, open: usize) -> Result<(), ParseError> {
+        if self.peek().tok == Tok::Op(')') {
+            self.advance();
+            return Ok(());
+        }
+        let hint = Some(format!("the `(` at character {} is never closed", open + 1));
+        Err(self.error_here("expected `)`", hint))
+    }
+}
+
+fn power_of(base: &Expr, n: i64) -> Result<Expr, String> {
+    if n.abs() > MAX_EXPONENT {
+        return Err(format!("the exponent {n} is too large (at most {MAX_EXPONENT})"));
+    }
+    if base.is_zero() && n < 0 {
+        return Err("zero to a negative power".into());
+    }
+    Ok(base.powi(n))
+}
+
+fn function(name: &str) -> Option<fn(&Expr) -> Expr> {
+    Some(match name {
+        "sin" => Expr::sin,
+        "cos" => Expr::cos,
+        "sqrt" => Expr::sqrt,
+        "tan" => |x: &Expr| x.sin() / x.cos(),
+        _ => return None,
+    })
+}
+
+/// What a joint-variable spelling stands for, and which joints it may name.
+#[derive(Clone, Copy)]
+enum Role {
+    Q,
+    Qd,
+    Qdd,
+}
+
+/// Prefixes of joint-variable names: (prefix, role, only for this kind of joint).
+const JOINT_PREFIXES: &[(&str, Role, Option<JointKind>)] = &[
+    ("qdd", Role::Qdd, None),
+    ("qd", Role::Qd, None),
+    ("q", Role::Q, None),
+    ("ddq", Role::Qdd, None),
+    ("dq", Role::Qd, None),
+    ("thetadd", Role::Qdd, Some(JointKind::Revolute)),
+    ("thetad", Role::Qd, Some(JointKind::Revolute)),
+    ("theta", Role::Q, Some(JointKind::Revolute)),
+    ("thdd", Role::Qdd, Some(JointKind::Revolute)),
+    ("thd", Role::Qd, Some(JointKind::Revolute)),
+    ("th", Role::Q, Some(JointKind::Revolute)),
+    ("θ\u{308}", Role::Qdd, Some(JointKind::Revolute)),
+    ("θ\u{307}", Role::Qd, Some(JointKind::Revolute)),
+    ("θ", Role::Q, Some(JointKind::Revolute)),
+    ("d\u{308}", Role::Qdd, Some(JointKind::Prismatic)),
+    ("d\u{307}", Role::Qd, Some(JointKind::Prismatic)),
+    ("d", Role::Q, Some(JointKind::Prismatic)),
+];
+
+type NameError = (String, Option<String>);
+
+fn resolve(name: &str, ctx: &ParseContext) -> Result<Expr, NameError> {
+    if ctx.parameters.iter().any(|p| p == name) {
+        return Ok(Expr::param(name));
+    }
+    if name == "pi" || name == "π" {
+        return Ok(Expr::pi());
+    }
+    if let Some(found) = joint_variable(name, ctx) {
+        return found;
+    }
+    if let Some(abbreviation) = craig_abbreviation(name, ctx) {
+        return Ok(abbreviation);
+    }
+    Err(unknown_name(name, ctx))
+}
+
+/// `q2`, `θ̇1`, `d3` …: `None` when `name` is not shaped like a joint variable at all.
+fn joint_variable(name: &str, ctx: &ParseContext) -> Option<Result<Expr, NameError>> {
+    let n = ctx.joints.len();
+    JOINT_PREFIXES.iter().find_map(|&(prefix, role, kind)| {
+        let digits = name.strip_prefix(prefix)?;
+        let index: usize = digits.parse().ok().filter(|_| !digits.starts_with('0') && !digits.starts_with('+'))?;
+        if n == 0 {
+            return Some(Err((format!("`{name}` is a joint variable, and none may appear here"), None)));
+        }
+        if index > n {
+            return Some(Err((format!("`{name}` names joint {index}, but the robot has {n} joints"), None)));
+        }
+        let actual = ctx.joints[index - 1];
+        if let Some(kind) = kind.filter(|k| *k != actual) {
+            let hint = format!("joint {index} is {}: its variable is q{index}", actual.word());
+            return Some(Err((format!("`{name}` is a {} spelling", kind.word()), Some(hint))));
+        }
+        let symbol = match role {
+            Role::Q => Symbol::Q(index),
+            Role::Qd => Symbol::Qd(index),
+            Role::Qdd => Symbol::Qdd(index),
+        };
+        Some(Ok(Expr::sym(symbol)))
+    })
+}
+
+/// Craig's `c1`, `s23`, `c123`: cos or sin of the sum of the named joint angles.
+fn craig_abbreviation(name: &str, ctx: &ParseContext) -> Option<Expr> {
+    let (func, digits): (fn(&Expr) -> Expr, &str) = match name.split_at_checked(1)? {
+        ("c", rest) => (Expr::cos, rest),
+        ("s", rest) => (Expr::sin, rest),
+        _ => return None,
+    };
+    if digits.is_empty() || ctx.joints.len() > 9 {
+        return None;
+    }
+    let mut angle = Expr::zero();
+    for d in digits.chars() {
+        let index = d.to_digit(10)? as usize;
+        if index == 0 || index > ctx.joints.len() {
+            return None;
+        }
+        angle = angle + Expr::sym(Symbol::Q(index));
+    }
+    Some(func(&angle))
+}
+
+fn unknown_name(name: &str, ctx: &ParseContext) -> NameError {
+    let mut known: Vec<String> = ctx.parameters.clone();
+    known.push("pi".into());
+    for i in 1..=ctx.joints.len() {
+        known.extend([format!("q{i}"), format!("qd{i}"), format!("qdd{i}"), format!("c{i}"), format!("s{i}")]);
+    }
+    known.extend(["sin", "cos", "tan", "sqrt"].map(String::from));
+    let near = suggest::nearest(name, known.iter().map(String::as_str));
+    let mut hint = format!("known names: {}", known.join(", "));
+    if let Some(near) = near {
+        hint = format!("did you mean `{near}`? ({hint})");
+    }
+    (format!("unknown name `{name}`"), Some(hint))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ctx() -> ParseContext {
+        ParseContext {
+            parameters: vec!["l1".into(), "l2".into(), "m2".into(), "g".into()],
+            joints: vec![JointKind::Revolute, JointKind::Revolute, JointKind::Prismatic],
+        }
+    }
+
+    fn value(input: &str) -> f64 {
+        let env = |s: &Symbol| match s {
+            Symbol::Param(p) => Some(match &**p {
+                "l1" => 2.0,
+                "l2" => 3.0,
+                "m2" => 5.0,
+                _ => 7.0,
+            }),
+            Symbol::Q(i) => Some(0.1 * *i as f64),
+            Symbol::Qd(i) => Some(10.0 + *i as f64),
+            Symbol::Qdd(i) => Some(20.0 + *i as f64),
+        };
+        parse(input, &ctx()).unwrap_or_else(|e| panic!("{e}")).eval(&env).unwrap()
+    }
+
+    fn fails(input: &str, at: usize, message: &str) {
+        let e = parse(input, &ctx()).expect_err(input);
+        assert_eq!(e.at, at, "{e}");
+        assert!(e.message.contains(message), "{e}");
+    }
+
+    #[test]
+    fn reads_what_students_type() {
+        let close = |a: f64, b: f64| assert!((a - b).abs() < 1e-12, "{a} vs {b}");
+        close(value("2 m2 l1 l2 c2"), 2.0 * 5.0 * 2.0 * 3.0 * 0.2f64.cos());
+        close(value("s12"), 0.3f64.sin());
+        close(value("theta1 + th2 + θ1 + d3"), 0.1 + 0.2 + 0.1 + 0.3);
+        close(value("θ̇₁ thd2 dq1 ddq2 θ̈1"), 11.0 * 12.0 * 11.0 * 22.0 * 21.0);
+        close(value("l1**2 - l2^-1 + 1/3"), 4.0 - 1.0 / 3.0 + 1.0 / 3.0);
+        close(value("-l1^2"), -4.0);
+        close(value("1/2 m2 l1^2"), 0.5 * 5.0 * 4.0);
+        close(value("c2 (2 qdd1 + qdd2)"), 0.2f64.cos() * (42.0 + 22.0));
+        close(value("tan(pi/4)"), 1.0);
+        close(value("l1^(1/2)"), 2f64.sqrt());
+        close(value("1.5e-1 − 0.4318"), 0.15 - 0.4318);
+    }
+
+    #[test]
+    fn a_parameter_of_the_same_name_wins() {
+        let ctx = ParseContext { parameters: vec!["c1".into()], joints: vec![JointKind::Revolute] };
+        assert_eq!(parse("c1", &ctx).unwrap(), Expr::param("c1"));
+    }
+
+    #[test]
+    fn errors_point_at_the_fault() {
+        fails("l1 + * 2", 5, "expected a value");
+        fails("(l1 + l2", 8, "expected `)`");
+        fails("l1 )", 3, "unmatched");
+        fails("mas + 1", 0, "unknown name `mas`");
+        fails("theta3", 0, "revolute spelling");
+        fails("q4", 0, "the robot has 3 joints");
+        fails("l1 $ 2", 3, "unexpected character");
+        fails("l1 / 0", 5, "division by zero");
+        fails("l1^1000", 3, "too large");
+        fails("l1^l2", 3, "must be a number");
+        fails("sin q1", 4, "parentheses");
+        fails("", 0, "end of the expression");
+        let e = parse("m3", &ctx()).unwrap_err();
+        assert!(e.hint.unwrap().contains("did you mean `m2`"));
+    }
+
+    #[test]
+    fn deep_nesting_is_refused_not_overflowed() {
+        let deep = format!("{}1{}", "(".repeat(10_000), ")".repeat(10_000));
+        assert!(parse(&deep, &ctx()).unwrap_err().message.contains("nested"));
+        let minus = "-".repeat(10_000) + "1";
+        assert!(parse(&minus, &ctx()).is_err());
+    }
+
+    #[test]
+    fn robot_files_allow_no_joint_variables() {
+        let ctx = ParseContext { parameters: vec!["l1".into()], joints: vec![] };
+        let e = parse("l1 q1", &ctx).unwrap_err();
+        assert!(e.message.contains("joint variable"), "{e}");
+    }
+}

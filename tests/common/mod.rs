@@ -1,0 +1,212 @@
+//! Shared helpers for the physics tests: a seeded PRNG, random robots and states,
+//! finite differences and a comparison that explains itself when it fails.
+//!
+//! Nothing here calls the Newton–Euler recursion: these are the tools of the
+//! independent side of the checks.
+
+// Each integration test is its own crate; one that uses only part of this module
+// must not trip `dead_code`.
+#![allow(dead_code)]
+
+use nalgebra::{Matrix3, Vector3};
+use nelab::dynamics::{Convention, JointKind, JointState, Link, Robot, Tip};
+use std::f64::consts::PI;
+use std::fmt::Write as _;
+use std::ops::{Add, Mul, Sub};
+
+/// SplitMix64: small, fast, deterministic; plenty for test inputs.
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Self {
+        Rng(seed)
+    }
+
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in [0, 1).
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// Uniform in [lo, hi).
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+
+    /// Uniform in 0 … n−1.
+    pub fn index(&mut self, n: usize) -> usize {
+        (self.next_u64() % n as u64) as usize
+    }
+
+    pub fn coin(&mut self) -> bool {
+        self.next_u64() & 1 == 1
+    }
+
+    pub fn vector3(&mut self, lo: f64, hi: f64) -> Vector3<f64> {
+        Vector3::new(self.uniform(lo, hi), self.uniform(lo, hi), self.uniform(lo, hi))
+    }
+
+    /// An angle: a third of the time one of the special values 0, ±π/2, π (parallel and
+    /// perpendicular axes are where DH code most often goes wrong), else uniform in [−π, π).
+    pub fn angle(&mut self) -> f64 {
+        if self.index(3) == 0 { [0.0, PI / 2.0, -PI / 2.0, PI][self.index(4)] } else { self.uniform(-PI, PI) }
+    }
+}
+
+/// A robot to test, with the range each joint variable is sampled from.
+pub struct Case {
+    pub name: String,
+    pub robot: Robot<f64>,
+    pub ranges: Vec<(f64, f64)>,
+}
+
+/// Sampling range of a joint without a `qlim`.
+pub fn default_range(kind: JointKind) -> (f64, f64) {
+    match kind {
+        JointKind::Revolute => (-PI, PI),
+        JointKind::Prismatic => (-1.0, 1.0),
+    }
+}
+
+/// Every bundled robot with its own data, sampled inside its joint limits.
+pub fn bundled_cases() -> Vec<Case> {
+    nelab::robot::BUNDLED
+        .iter()
+        .map(|(id, _)| {
+            let model = nelab::robot::resolve(id).unwrap_or_else(|e| panic!("bundled robot {id} does not load: {e:?}"));
+            let ranges = model.links.iter().map(|l| l.qlim.unwrap_or_else(|| default_range(l.joint))).collect();
+            Case { name: (*id).to_string(), robot: model.numeric(), ranges }
+        })
+        .collect()
+}
+
+/// A random positive-definite inertia A·Aᵀ (plus a little of the identity, so that it is
+/// not nearly singular).
+pub fn random_inertia(rng: &mut Rng) -> Matrix3<f64> {
+    let a = Matrix3::from_fn(|_, _| rng.uniform(-0.6, 0.6));
+    a * a.transpose() + Matrix3::identity() * 1e-3
+}
+
+/// A random serial arm: 1–6 links, each revolute or prismatic, random DH constants,
+/// masses in [0.1, 5), centres of mass in a 1.2 m cube, inertias A·Aᵀ, gravity random.
+pub fn random_robot(rng: &mut Rng, convention: Convention) -> Robot<f64> {
+    let n = 1 + rng.index(6);
+    let links = (0..n)
+        .map(|_| {
+            let joint = if rng.coin() { JointKind::Revolute } else { JointKind::Prismatic };
+            let dh = [rng.angle(), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.angle()];
+            let mass = rng.uniform(0.1, 5.0);
+            let p_c = rng.vector3(-0.6, 0.6);
+            let inertia = random_inertia(rng);
+            Link::new(joint, dh, mass, p_c, inertia)
+        })
+        .collect();
+    Robot { convention, gravity: rng.vector3(-10.0, 10.0), links, tip: Tip::default() }
+}
+
+pub fn random_cases(rng: &mut Rng, convention: Convention, count: usize) -> Vec<Case> {
+    (0..count)
+        .map(|k| {
+            let robot = random_robot(rng, convention);
+            let ranges = robot.links.iter().map(|l| default_range(l.joint)).collect();
+            Case { name: format!("random {} #{k} ({})", convention.word(), robot.joints()), robot, ranges }
+        })
+        .collect()
+}
+
+/// Joint positions inside `ranges`.
+pub fn random_q(rng: &mut Rng, ranges: &[(f64, f64)]) -> Vec<f64> {
+    ranges.iter().map(|&(lo, hi)| rng.uniform(lo, hi)).collect()
+}
+
+/// q inside the ranges, q̇ in [−2, 2), q̈ in [−3, 3).
+pub fn random_state(rng: &mut Rng, ranges: &[(f64, f64)]) -> JointState<f64> {
+    let n = ranges.len();
+    JointState {
+        q: random_q(rng, ranges),
+        qd: (0..n).map(|_| rng.uniform(-2.0, 2.0)).collect(),
+        qdd: (0..n).map(|_| rng.uniform(-3.0, 3.0)).collect(),
+    }
+}
+
+/// The five-point central difference (f(x−2h) − 8f(x−h) + 8f(x+h) − f(x+2h)) / 12h:
+/// truncation error h⁴ f⁽⁵⁾/30, rounding error about ε|f|/h.
+pub fn derivative<V>(f: impl Fn(f64) -> V, x: f64, h: f64) -> V
+where
+    V: Add<Output = V> + Sub<Output = V> + Mul<f64, Output = V>,
+{
+    let (p1, m1, p2, m2) = (f(x + h), f(x - h), f(x + 2.0 * h), f(x - 2.0 * h));
+    (p1 - m1) * (8.0 / (12.0 * h)) - (p2 - m2) * (1.0 / (12.0 * h))
+}
+
+/// q + s e_j.
+pub fn nudged(q: &[f64], j: usize, s: f64) -> Vec<f64> {
+    let mut q = q.to_vec();
+    q[j] += s;
+    q
+}
+
+/// The vector of a skew-symmetric matrix S = [w]×, from its antisymmetric part.
+pub fn vee(s: &Matrix3<f64>) -> Vector3<f64> {
+    Vector3::new(s[(2, 1)] - s[(1, 2)], s[(0, 2)] - s[(2, 0)], s[(1, 0)] - s[(0, 1)]) * 0.5
+}
+
+/// The largest error relative to its tolerance seen by [`assert_close`]; tests print it.
+#[derive(Default, Clone, Copy, Debug)]
+pub struct Worst(pub f64);
+
+impl Worst {
+    pub fn update(&mut self, ratio: f64) {
+        self.0 = self.0.max(ratio);
+    }
+}
+
+/// Asserts |aᵢ − eᵢ| ≤ rel · max(|aᵢ|, |eᵢ|, 1) for every i (torques in N·m or N, so the
+/// floor 1 means "relative for large values, absolute rel for values below one").
+/// Returns the worst error/tolerance ratio. `what` describes the case (robot, state).
+pub fn assert_close(actual: &[f64], expected: &[f64], rel: f64, what: impl FnOnce() -> String) -> f64 {
+    assert_close_floor(actual, expected, rel, 1.0, what)
+}
+
+/// [`assert_close`] with tolerance rel · max(|aᵢ|, |eᵢ|, floor).
+pub fn assert_close_floor(
+    actual: &[f64],
+    expected: &[f64],
+    rel: f64,
+    floor: f64,
+    what: impl FnOnce() -> String,
+) -> f64 {
+    assert_eq!(actual.len(), expected.len(), "length mismatch: {}", what());
+    let mut worst = 0.0f64;
+    let mut bad = Vec::new();
+    for (i, (&a, &e)) in actual.iter().zip(expected).enumerate() {
+        let tol = rel * a.abs().max(e.abs()).max(floor);
+        let err = (a - e).abs();
+        // Written so that NaN fails.
+        if !(err <= tol) {
+            bad.push(i);
+        }
+        worst = worst.max(if err.is_nan() { f64::INFINITY } else { err / tol });
+    }
+    if !bad.is_empty() {
+        let mut msg = format!("{}\n  rel tolerance {rel:e} (floor {floor})\n", what());
+        for (i, (&a, &e)) in actual.iter().zip(expected).enumerate() {
+            let mark = if bad.contains(&i) { "  <-- " } else { "" };
+            let _ = writeln!(msg, "  [{i}] actual {a:+.15e}  expected {e:+.15e}  diff {:+.3e}{mark}", a - e);
+        }
+        panic!("{msg}");
+    }
+    worst
+}
+
+/// A state, compactly, for failure messages.
+pub fn show_state(s: &JointState<f64>) -> String {
+    format!("q = {:?}\n  qd = {:?}\n  qdd = {:?}", s.q, s.qd, s.qdd)
+}
