@@ -225,8 +225,13 @@ pub fn latex_to_unicode(latex: &str) -> String {
                 };
                 if let Some(mark) = accent {
                     let (inner, next) = group(&chars, k);
-                    out.push_str(&latex_to_unicode(&inner));
-                    out.push(mark);
+                    let inner = latex_to_unicode(&inner);
+                    if inner == "Z" && mark == '\u{302}' {
+                        out.push('Ẑ');
+                    } else {
+                        out.push_str(&inner);
+                        out.push(mark);
+                    }
                     k = next;
                     continue;
                 }
