@@ -11,7 +11,7 @@ mod newton_euler;
 mod scalar;
 mod trace;
 
-pub use dh::link_transform;
+pub use dh::{LinkFrame, link_transform};
 pub use equation::{Craig, Equation, Init, latex_to_unicode};
 pub use model::{Convention, JointKind, JointState, Link, Robot, Tip};
 pub use newton_euler::{Workspace, inverse_dynamics, tau, trace};

@@ -4,18 +4,18 @@
 //! iterative algorithm (§6.5), with F and N computed outward. Both start from
 //! ω_0 = ω̇_0 = 0 and v̇_0 = −g, and both take the tip load from [`Tip`](super::Tip).
 
-use super::dh::link_transform;
+use super::dh::LinkFrame;
 use super::equation::{Craig, Init};
 use super::{
     Convention, Equation, JointKind, JointState, Phase, Quantity, Recorder, Robot, Scalar, Step, Trace, Value,
 };
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 
 /// What the forward iterations leave for the backward ones, per link.
 #[derive(Clone, Debug)]
 struct LinkKinematics<T> {
-    /// ^{i-1}R_i.
-    rotation: Matrix3<T>,
+    /// ^{i-1}T_i at this state.
+    frame: LinkFrame<T>,
     /// Standard: ^iR_{i-1} ^{i-1}P_i (= −^iP_{i-1}), in {i}. Modified: ^{i-1}P_i, in {i-1}.
     position: Vector3<T>,
     omega: Vector3<T>,
@@ -35,8 +35,17 @@ pub struct Workspace<T> {
 
 impl<T: Scalar> Workspace<T> {
     pub fn new(n: usize) -> Self {
+        let identity = LinkFrame {
+            convention: super::Convention::Standard,
+            cos_theta: T::one(),
+            sin_theta: T::zero(),
+            cos_alpha: T::one(),
+            sin_alpha: T::zero(),
+            a: T::zero(),
+            d: T::zero(),
+        };
         let zero = LinkKinematics {
-            rotation: Matrix3::identity(),
+            frame: identity,
             position: Vector3::zeros(),
             omega: Vector3::zeros(),
             omega_dot: Vector3::zeros(),
@@ -140,19 +149,19 @@ fn notes<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
     let ([mut omega, mut omega_dot, mut v_dot], (mut f, mut moment)) = initialize(robot, load, robot.dof(), rec);
     for (k, link) in robot.links.iter().enumerate() {
         let i = k + 1;
-        let (rotation, p_prev) = link_transform(robot.convention, link, &s.q[k]);
-        rec.geometry(i, &rotation, &p_prev);
+        let frame = LinkFrame::new(robot.convention, link, &s.q[k]);
+        rec.geometry(i, || (frame.rotation(), frame.origin_in_parent()));
         // ^iR_{i-1} ^{i-1}P_i: the origin of {i} seen from {i-1}, in {i}.
-        let p = rotation.tr_mul(&p_prev);
+        let p = frame.origin_in_child();
         let (omega_i, omega_dot_i) = match link.joint {
             JointKind::Revolute => {
                 let spin = z_times(&s.qd[k]);
                 (
-                    rotation.tr_mul(&(&omega + &spin)),
-                    rotation.tr_mul(&(&omega_dot + z_times(&s.qdd[k]) + omega.cross(&spin))),
+                    frame.to_child(&(&omega + &spin)),
+                    frame.to_child(&(&omega_dot + z_times(&s.qdd[k]) + omega.cross(&spin))),
                 )
             }
-            JointKind::Prismatic => (rotation.tr_mul(&omega), rotation.tr_mul(&omega_dot)),
+            JointKind::Prismatic => (frame.to_child(&omega), frame.to_child(&omega_dot)),
         };
         let (eq_w, eq_wd, eq_v) = match link.joint {
             JointKind::Revolute => (11, 12, 13),
@@ -160,16 +169,16 @@ fn notes<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
         };
         rec.record(vector(Forward, i, Quantity::Omega, i, Equation::Notes(eq_w), &omega_i));
         rec.record(vector(Forward, i, Quantity::OmegaDot, i, Equation::Notes(eq_wd), &omega_dot_i));
-        let mut v_dot_i = rotation.tr_mul(&v_dot) + omega_dot_i.cross(&p) + omega_i.cross(&omega_i.cross(&p));
+        let mut v_dot_i = frame.to_child(&v_dot) + omega_dot_i.cross(&p) + omega_i.cross(&omega_i.cross(&p));
         if link.joint == JointKind::Prismatic {
-            let slide = rotation.tr_mul(&z_times(&s.qd[k]));
-            v_dot_i += omega_i.cross(&slide) * T::from_i32(2) + rotation.tr_mul(&z_times(&s.qdd[k]));
+            let slide = frame.to_child(&z_times(&s.qd[k]));
+            v_dot_i += omega_i.cross(&slide) * T::from_i32(2) + frame.to_child(&z_times(&s.qdd[k]));
         }
         rec.record(vector(Forward, i, Quantity::VDot, i, Equation::Notes(eq_v), &v_dot_i));
         let v_c_dot = &v_dot_i + omega_dot_i.cross(&link.p_c) + omega_i.cross(&omega_i.cross(&link.p_c));
         rec.record(vector(Forward, i, Quantity::VcDot, i, Equation::Notes(17), &v_c_dot));
         let slot = &mut ws.links[k];
-        slot.rotation = rotation;
+        slot.frame = frame;
         slot.position = p;
         slot.omega.clone_from(&omega_i);
         slot.omega_dot.clone_from(&omega_dot_i);
@@ -189,8 +198,8 @@ fn notes<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
         let f_prev_in_i = force + &f;
         let lever = &link.p_c + &kin.position;
         let n_prev_in_i = moment_i + &moment + lever.cross(&f_prev_in_i) - link.p_c.cross(&f);
-        f = &kin.rotation * f_prev_in_i;
-        moment = &kin.rotation * n_prev_in_i;
+        f = kin.frame.to_parent(&f_prev_in_i);
+        moment = kin.frame.to_parent(&n_prev_in_i);
         rec.record(vector(Backward, i, Quantity::f, k, Equation::Notes(20), &f));
         rec.record(vector(Backward, i, Quantity::n, k, Equation::Notes(21), &moment));
         let (tau, eq) = match link.joint {
@@ -211,24 +220,25 @@ fn craig<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
     let ([mut omega, mut omega_dot, mut v_dot], (mut f, mut moment)) = initialize(robot, load, robot.dof() + 1, rec);
     for (k, link) in robot.links.iter().enumerate() {
         let i = k + 1;
-        let (rotation, p) = link_transform(robot.convention, link, &s.q[k]);
-        rec.geometry(i, &rotation, &p);
-        let carried = rotation.tr_mul(&omega);
+        let frame = LinkFrame::new(robot.convention, link, &s.q[k]);
+        let p = frame.origin_in_parent();
+        rec.geometry(i, || (frame.rotation(), p.clone()));
+        let carried = frame.to_child(&omega);
         let (omega_i, omega_dot_i, eqs) = match link.joint {
             JointKind::Revolute => {
                 let spin = z_times(&s.qd[k]);
-                let wd = rotation.tr_mul(&omega_dot) + carried.cross(&spin) + z_times(&s.qdd[k]);
+                let wd = frame.to_child(&omega_dot) + carried.cross(&spin) + z_times(&s.qdd[k]);
                 (carried + spin, wd, [Craig::OmegaRevolute, Craig::OmegaDotRevolute, Craig::VDotRevolute])
             }
             JointKind::Prismatic => (
                 carried,
-                rotation.tr_mul(&omega_dot),
+                frame.to_child(&omega_dot),
                 [Craig::OmegaPrismatic, Craig::OmegaDotPrismatic, Craig::VDotPrismatic],
             ),
         };
         rec.record(vector(Forward, i, Quantity::Omega, i, Equation::Craig(eqs[0]), &omega_i));
         rec.record(vector(Forward, i, Quantity::OmegaDot, i, Equation::Craig(eqs[1]), &omega_dot_i));
-        let mut v_dot_i = rotation.tr_mul(&(omega_dot.cross(&p) + omega.cross(&omega.cross(&p)) + &v_dot));
+        let mut v_dot_i = frame.to_child(&(omega_dot.cross(&p) + omega.cross(&omega.cross(&p)) + &v_dot));
         if link.joint == JointKind::Prismatic {
             v_dot_i += omega_i.cross(&z_times(&s.qd[k])) * T::from_i32(2) + z_times(&s.qdd[k]);
         }
@@ -240,20 +250,22 @@ fn craig<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
         rec.record(vector(Forward, i, Quantity::F, i, Equation::Craig(Craig::Force), &force));
         rec.record(vector(Forward, i, Quantity::N, i, Equation::Craig(Craig::Moment), &moment));
         let slot = &mut ws.links[k];
-        slot.rotation = rotation;
+        slot.frame = frame;
         slot.position = p;
         slot.force = force;
         slot.moment = moment;
         (omega, omega_dot, v_dot) = (omega_i, omega_dot_i, v_dot_i);
     }
 
-    let mut next_rotation = Matrix3::identity();
     let mut next_position = tip.position.clone();
     for (k, link) in robot.links.iter().enumerate().rev() {
         let i = k + 1;
+        // ^iR_{i+1} ^{i+1}f_{i+1}; frame {n+1} is parallel to {n}.
+        let (f_next, n_next) = match ws.links.get(k + 1) {
+            Some(next) => (next.frame.to_parent(&f), next.frame.to_parent(&moment)),
+            None => (f.clone(), moment.clone()),
+        };
         let kin = &ws.links[k];
-        let f_next = &next_rotation * &f;
-        let n_next = &next_rotation * &moment;
         f = &f_next + &kin.force;
         moment = &kin.moment + n_next + link.p_c.cross(&kin.force) + next_position.cross(&f_next);
         rec.record(vector(Backward, i, Quantity::f, i, Equation::Craig(Craig::ForceBalance), &f));
@@ -264,7 +276,6 @@ fn craig<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
         };
         rec.record(torque(i, i, Equation::Craig(eq), &tau));
         ws.tau[k] = tau;
-        next_rotation.clone_from(&kin.rotation);
         next_position.clone_from(&kin.position);
     }
 }

@@ -145,15 +145,15 @@ impl<T> Step<T> {
 
 /// Receives what the recursion computes.
 pub trait Recorder<T> {
-    /// Link i's transform: ^{i-1}R_i and ^{i-1}P_{i,org}.
-    fn geometry(&mut self, i: usize, rotation: &Matrix3<T>, position: &Vector3<T>);
+    /// Link i's transform (^{i-1}R_i, ^{i-1}P_{i,org}); `transform` is only called by recorders that keep it.
+    fn geometry(&mut self, i: usize, transform: impl FnOnce() -> (Matrix3<T>, Vector3<T>));
     /// One step; `step` is only called by recorders that keep it.
     fn record(&mut self, step: impl FnOnce() -> Step<T>);
 }
 
 impl<T> Recorder<T> for () {
     #[inline(always)]
-    fn geometry(&mut self, _: usize, _: &Matrix3<T>, _: &Vector3<T>) {}
+    fn geometry(&mut self, _: usize, _: impl FnOnce() -> (Matrix3<T>, Vector3<T>)) {}
     #[inline(always)]
     fn record(&mut self, _: impl FnOnce() -> Step<T>) {}
 }
@@ -180,8 +180,8 @@ impl<T> Trace<T> {
 }
 
 impl<T: Clone> Recorder<T> for Trace<T> {
-    fn geometry(&mut self, _: usize, rotation: &Matrix3<T>, position: &Vector3<T>) {
-        self.geometry.push((rotation.clone(), position.clone()));
+    fn geometry(&mut self, _: usize, transform: impl FnOnce() -> (Matrix3<T>, Vector3<T>)) {
+        self.geometry.push(transform());
     }
 
     fn record(&mut self, step: impl FnOnce() -> Step<T>) {

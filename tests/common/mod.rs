@@ -189,11 +189,11 @@ pub fn assert_close_floor(
     for (i, (&a, &e)) in actual.iter().zip(expected).enumerate() {
         let tol = rel * a.abs().max(e.abs()).max(floor);
         let err = (a - e).abs();
-        // Written so that NaN fails.
-        if !(err <= tol) {
+        // A NaN or an infinity in either value fails too.
+        if !err.is_finite() || err > tol {
             bad.push(i);
         }
-        worst = worst.max(if err.is_nan() { f64::INFINITY } else { err / tol });
+        worst = worst.max(if err.is_finite() { err / tol } else { f64::INFINITY });
     }
     if !bad.is_empty() {
         let mut msg = format!("{}\n  rel tolerance {rel:e} (floor {floor})\n", what());
