@@ -26,6 +26,13 @@ impl Place {
             text: source[line_start..line_end].trim_end_matches('\r').to_string(),
         }
     }
+
+    /// The blanks that put a caret under the column: tabs where the line has tabs, so that
+    /// the caret lines up however the terminal expands them.
+    fn caret_indent(&self) -> String {
+        let mut chars = self.text.chars();
+        (1..self.column).map(|_| if chars.next() == Some('\t') { '\t' } else { ' ' }).collect()
+    }
 }
 
 /// A robot file that cannot be used, and why.
@@ -62,7 +69,7 @@ impl fmt::Display for RobotError {
                 let gutter = " ".repeat(p.line.to_string().len());
                 writeln!(f, "{gutter} |")?;
                 writeln!(f, "{} | {}", p.line, p.text)?;
-                write!(f, "{gutter} | {}^", " ".repeat(p.column - 1))?;
+                write!(f, "{gutter} | {}^", p.caret_indent())?;
             }
             None => write!(f, "{key}{}", self.message)?,
         }

@@ -1,102 +1,248 @@
-//! Robot file text → [`RobotModel`]: parse (serde, keeping spans), then validate every
-//! value, each error naming file:line:column and key, with a hint of what would be right.
+//! Robot file text → [`RobotModel`]: check the TOML syntax, read the file's shape (serde,
+//! keeping spans), then validate every value. Each error names file:line:column and the
+//! key, with a hint of what would be right.
 
 use super::error::{Place, RobotError};
 use super::model::{LinkModel, Parameter, RobotModel, StateModel, TipModel};
 use super::raw::{self, RawLink, RawRobot, RawValue, Value, Vector};
 use crate::dynamics::{Convention, JointKind};
 use crate::suggest;
-use crate::symbolic::{Expr, ParseContext, parse};
+use crate::symbolic::{Expr, ParseContext, ParseError, Symbol, parse};
 
 /// Loads a robot from the text of a TOML file; `file` names it in messages, `id` in lists.
 ///
 /// # Errors
 /// The first problem found, with its place.
 pub fn load(id: &str, file: &str, source: &str) -> Result<RobotModel, RobotError> {
-    let raw: RawRobot = toml::from_str(source).map_err(|e| toml_error(file, source, &e))?;
-    let ctx = Loader { file, source };
-    ctx.model(id, raw)
+    // Syntax first, so that a broken line is reported as such and not as a missing key.
+    toml::from_str::<toml::Table>(source).map_err(|e| syntax_error(file, source, &e))?;
+    let raw: RawRobot = toml::from_str(source).map_err(|e| shape_error(file, source, &e))?;
+    let mut loader = Loader { file, source, parameters: Vec::new() };
+    loader.parameters = loader.parameters(&raw)?;
+    loader.model(id, raw)
 }
 
-/// Turns a TOML or serde error into ours, with the key path and a near-name hint.
-fn toml_error(file: &str, source: &str, e: &toml::de::Error) -> RobotError {
+/// A file that is not TOML: where the parser stopped, and how TOML is written.
+fn syntax_error(file: &str, source: &str, e: &toml::de::Error) -> RobotError {
     let offset = e.span().map_or(0, |s| s.start);
+    let message = format!("TOML syntax error: {}", e.message().trim());
+    RobotError::new(Place::of(file, source, offset), key_path_at(source, offset), message).hint(
+        "TOML is written `key = value`, one per line, with text in double quotes and tables headed [name] or [[links]]",
+    )
+}
+
+/// A TOML file that is not a robot: an unknown or missing key, a value of the wrong type.
+fn shape_error(file: &str, source: &str, e: &toml::de::Error) -> RobotError {
+    let offset = match e.span() {
+        // An error about the whole document: show its first entry rather than a comment.
+        Some(s) if s.start > 0 => s.start,
+        _ => first_entry(source),
+    };
     let place = Place::of(file, source, offset);
     let key = key_path_at(source, offset);
-    let message = e.message().trim().to_string();
-    let mut error = RobotError::new(place, key.clone(), message.clone());
-    if let Some((unknown, _)) = message.strip_prefix("unknown field `").and_then(|m| m.split_once('`')) {
-        let allowed = allowed_keys(&key);
-        error.message = format!("unknown key `{unknown}`");
-        let near = suggest::nearest(unknown, allowed.iter().copied());
-        let list = allowed.join(", ");
-        error = match near {
-            Some(near) => error.hint(format!("did you mean `{near}`? (allowed here: {list})")),
-            None => error.hint(format!("allowed here: {list}")),
-        };
-    } else if let Some(field) = message.strip_prefix("missing field `").and_then(|m| m.split('`').next()) {
-        error = error.hint(format!("add `{field} = …` to this table ({})", field_help(field)));
-    }
-    error
-}
-
-fn allowed_keys(key: &str) -> &'static [&'static str] {
-    let table = key.rsplit('.').nth(1).unwrap_or("");
-    let last = key.rsplit('.').next().unwrap_or("");
-    let in_table = |t: &str| table.starts_with(t) || last.starts_with(t);
-    if key.contains("inertia") {
-        raw::INERTIA_KEYS
-    } else if in_table("links") {
-        raw::LINK_KEYS
-    } else if in_table("state") {
-        raw::STATE_KEYS
-    } else if in_table("tip") {
-        raw::TIP_KEYS
+    let message = e.message().trim();
+    if let Some(unknown) = quoted_after(message, "unknown field ") {
+        unknown_key(place, &key, unknown)
+    } else if let Some(field) = quoted_after(message, "missing field ") {
+        missing_key(place, &key, field)
+    } else if let Some((found, expected)) =
+        message.strip_prefix("invalid type: ").and_then(|m| m.split_once(", expected "))
+    {
+        wrong_type(place, &key, found, expected)
     } else {
-        raw::TOP_KEYS
+        RobotError::new(place, key, message)
     }
 }
 
-fn field_help(field: &str) -> &'static str {
-    match field {
-        "joint" => "\"revolute\" or \"prismatic\"",
-        "theta" | "d" | "a" | "alpha" => "a DH constant: a number or an expression such as \"l1\" or \"-pi/2\"",
-        "mass" => "the link's mass, e.g. 1.5 or \"m1\"",
-        "convention" => "\"standard\" (the notes) or \"modified\" (Craig)",
-        "name" => "a name to show in lists",
-        "links" => "one [[links]] table per joint",
-        _ => "see SPEC §1",
-    }
+/// `name` in a serde message such as ``unknown field `name`, expected …``.
+fn quoted_after<'m>(message: &'m str, prefix: &str) -> Option<&'m str> {
+    message.strip_prefix(prefix)?.strip_prefix('`')?.split('`').next()
 }
 
-/// The key path of the entry at byte `offset`: `links[2].mass`, `state.q`, `gravity`.
-fn key_path_at(source: &str, offset: usize) -> String {
-    let before = &source[..source.floor_char_boundary(offset.min(source.len()))];
-    let mut table = String::new();
-    let mut link_count = 0;
-    for line in before.lines() {
+/// The byte offset of the first line that is neither blank nor a comment.
+fn first_entry(source: &str) -> usize {
+    let mut offset = 0;
+    for line in source.split_inclusive('\n') {
         let t = line.trim();
-        if t.starts_with("[[links]]") {
-            link_count += 1;
-            table = format!("links[{link_count}]");
-        } else if let Some(name) = t.strip_prefix('[').and_then(|r| r.split(']').next()) {
-            table = name.trim().to_string();
+        if !t.is_empty() && !t.starts_with('#') {
+            return offset + (line.len() - line.trim_start().len());
+        }
+        offset += line.len();
+    }
+    0
+}
+
+/// `key` (say `links[1].mas`) is not allowed: the near allowed key, and all of them.
+fn unknown_key(place: Place, key: &str, unknown: &str) -> RobotError {
+    let allowed = allowed_keys(key);
+    let list = allowed.join(", ");
+    let mut hint = match suggest::nearest(unknown, allowed.iter().copied()) {
+        Some(near) => format!("did you mean `{near}`? (allowed here: {list})"),
+        None => format!("allowed here: {list}"),
+    };
+    if let Some(note) = misplaced(key) {
+        hint = format!("{note}; {hint}");
+    }
+    RobotError::new(place, key, format!("unknown key `{unknown}`")).hint(hint)
+}
+
+/// A required key is not in the table whose header (or first entry) `place` shows.
+fn missing_key(place: Place, table: &str, field: &str) -> RobotError {
+    let key = if table.is_empty() { field.to_string() } else { format!("{table}.{field}") };
+    let hint = if table.is_empty() && field == "links" {
+        "add one [[links]] table per joint, each with joint, theta, d, a, alpha and mass".to_string()
+    } else {
+        let help = field_help(field).unwrap_or("see SPEC §1");
+        let table = if table.is_empty() {
+            "the top of the file, above the first [table] header (keys below a header belong to its table)".into()
+        } else {
+            format!("the table that starts here ({table})")
+        };
+        format!("add `{field} = …` to {table}: {help}")
+    };
+    RobotError::new(place, key, "missing key").hint(hint)
+}
+
+/// A value of the wrong kind (`found`, in serde's words): say what goes there.
+fn wrong_type(place: Place, key: &str, found: &str, expected: &str) -> RobotError {
+    let found = match found {
+        "map" => "a table",
+        "sequence" => "an array",
+        other => other,
+    };
+    let (table, field) = key.rsplit_once('.').unwrap_or(("", key));
+    let field = field.split('[').next().unwrap_or(field);
+    // A parameter's value is a value whatever its name; elsewhere the key says what it holds.
+    let help = if table == "parameters" { None } else { field_help(field) };
+    let mut hint = format!("expected {}", help.unwrap_or(expected));
+    if let Some(note) = misplaced(key) {
+        hint = format!("{note}; {hint}");
+    }
+    RobotError::new(place, key, format!("wrong type: found {found}")).hint(hint)
+}
+
+/// The keys allowed in the table that holds `key`, for "did you mean" hints.
+fn allowed_keys(key: &str) -> &'static [&'static str] {
+    let table = key.rsplit_once('.').map_or("", |(table, _)| table);
+    match table {
+        t if t.ends_with("inertia") => raw::INERTIA_KEYS,
+        t if t.starts_with("links") => raw::LINK_KEYS,
+        "state" => raw::STATE_KEYS,
+        "tip" => raw::TIP_KEYS,
+        _ => raw::TOP_KEYS,
+    }
+}
+
+/// For a top-level key written below a table header (`parameters.gravity`), the TOML rule
+/// that put it there.
+fn misplaced(key: &str) -> Option<String> {
+    let (table, field) = key.rsplit_once('.')?;
+    (raw::TOP_KEYS.contains(&field) && !allowed_keys(key).contains(&field)).then(|| {
+        format!("`{field}` is a top-level key, but TOML puts every key below the [{table}] header into that table: move it above the first header")
+    })
+}
+
+/// What goes in `field`, in words, for hints.
+fn field_help(field: &str) -> Option<&'static str> {
+    Some(match field {
+        "name" | "summary" | "source" => "text in double quotes",
+        "convention" => "\"standard\" (the notes' DH) or \"modified\" (Craig's)",
+        "joint" => "\"revolute\" or \"prismatic\"",
+        "theta" | "d" | "a" | "alpha" => "a DH constant: a number or an expression in quotes, such as 0.5, \"l1\" or \"-pi/2\"",
+        "mass" => "the link's mass: a number or an expression in quotes, such as 1.5 or \"m1\"",
+        "gravity" => "[x, y, z]: the gravity acceleration in frame {0}, such as [0, 0, \"-g\"]",
+        "com" => "[x, y, z]: the centre of mass in the link's frame {i}",
+        "force" | "moment" | "position" => "[x, y, z], in frame {n}",
+        "inertia" => "a table { xx = …, yy = …, zz = … } (xy, xz, yz default to 0)",
+        "qlim" => "[lowest, highest]",
+        "q" | "qd" | "qdd" => "one value per joint, such as [0, \"pi/4\"]",
+        "links" => "one [[links]] table per joint (with double brackets)",
+        "parameters" | "state" | "tip" => "a table",
+        _ => return None,
+    })
+}
+
+/// The key path of the entry at byte `offset`: `links[2].mass`, `links[1].inertia.xx`, `state.q`.
+fn key_path_at(source: &str, offset: usize) -> String {
+    let offset = source.floor_char_boundary(offset.min(source.len()));
+    let line_start = source[..offset].rfind('\n').map_or(0, |k| k + 1);
+    let line_end = source[offset..].find('\n').map_or(source.len(), |k| offset + k);
+    let mut path = vec![table_at(&source[..line_end])];
+    path.extend(keys_on_line(&source[line_start..line_end], offset - line_start));
+    path.retain(|k| !k.is_empty());
+    path.join(".")
+}
+
+/// The table that the last line of `text` belongs to: the last `[name]` or `[[name]]`
+/// header, `[[links]]` tables numbered from 1 (`links[2]`).
+fn table_at(text: &str) -> String {
+    let (mut table, mut links) = (String::new(), 0);
+    for line in text.lines().map(str::trim_start) {
+        if let Some(rest) = line.strip_prefix("[[") {
+            let name = rest.split("]]").next().unwrap_or("").trim();
+            links += usize::from(name == "links");
+            table = if name == "links" { format!("links[{links}]") } else { name.to_string() };
+        } else if let Some(rest) = line.strip_prefix('[') {
+            let name = rest.split(']').next().unwrap_or("").trim();
+            table = match name.strip_prefix("links.") {
+                Some(sub) if links > 0 => format!("links[{links}].{sub}"),
+                _ => name.to_string(),
+            };
         }
     }
-    let line = before.rsplit('\n').next().unwrap_or("");
-    let whole_line = source[before.len() - line.len()..].lines().next().unwrap_or("");
-    let key = whole_line.split('=').next().unwrap_or("").trim();
-    let key = if key.starts_with('[') || key.is_empty() || !whole_line.contains('=') { "" } else { key };
-    match (table.is_empty(), key.is_empty()) {
-        (true, _) => key.to_string(),
-        (false, true) => table,
-        (false, false) => format!("{table}.{key}"),
+    table
+}
+
+/// The keys that lead to byte `at` of a `key = value` line, through inline tables: at
+/// `true` in `inertia = { xx = true }`, `inertia` and `xx`; at a key, the keys up to it.
+fn keys_on_line(line: &str, at: usize) -> Vec<String> {
+    // One level per open `{`: the key last assigned in it, and how many `[` are open in it.
+    let mut levels: Vec<(Option<String>, usize)> = vec![(None, 0)];
+    let (mut start, mut quote, mut escaped) = (0, None, false);
+    for (k, c) in line.char_indices().take_while(|&(k, _)| k < at) {
+        if let Some(q) = quote {
+            quote = if c == q && !escaped { None } else { quote };
+            escaped = q == '"' && c == '\\' && !escaped;
+            continue;
+        }
+        let Some(level) = levels.last_mut() else { break };
+        match c {
+            '"' | '\'' => quote = Some(c),
+            '#' => break,
+            '=' => level.0 = Some(unquote(&line[start..k])),
+            '[' => level.1 += 1,
+            ']' => level.1 = level.1.saturating_sub(1),
+            ',' if level.1 == 0 => (level.0, start) = (None, k + 1),
+            '{' => {
+                levels.push((None, 0));
+                start = k + 1;
+            }
+            '}' if levels.len() > 1 => {
+                levels.pop();
+            }
+            _ => {}
+        }
     }
+    let mut keys: Vec<String> = levels.iter().filter_map(|(key, _)| key.clone()).collect();
+    // Not inside a value: `at` is on a key itself (an unknown key).
+    if levels.last().is_some_and(|(key, _)| key.is_none())
+        && let Some((key, _)) = line[at..].split_once('=')
+    {
+        keys.push(unquote(key));
+    }
+    keys
+}
+
+/// A TOML key as written (`mass`, `"mass"`) → the key.
+fn unquote(key: &str) -> String {
+    key.trim().trim_matches(['"', '\'']).to_string()
 }
 
 struct Loader<'a> {
     file: &'a str,
     source: &'a str,
+    /// The file's `[parameters]`, once read: every other value may use them.
+    parameters: Vec<Parameter>,
 }
 
 impl Loader<'_> {
@@ -120,15 +266,14 @@ impl Loader<'_> {
                     .hint(format!("did you mean \"{near}\"? (\"standard\": the notes' DH; \"modified\": Craig's)")));
             }
         };
-        let parameters = self.parameters(&raw)?;
-        let names: Vec<String> = parameters.iter().map(|p| p.name.clone()).collect();
+        let names: Vec<String> = self.parameters.iter().map(|p| p.name.clone()).collect();
         let ctx = ParseContext { parameters: names, joints: vec![] };
         let links_span = raw.links.span();
         let raw_links = raw.links.into_inner();
         if raw_links.is_empty() {
             return Err(self
                 .error(links_span.start, "links", "a robot needs at least one link")
-                .hint("add a [[links]] table per joint"));
+                .hint("add one [[links]] table per joint, each with joint, theta, d, a, alpha and mass"));
         }
         let links =
             raw_links.iter().enumerate().map(|(k, l)| self.link(k + 1, l, &ctx)).collect::<Result<Vec<_>, _>>()?;
@@ -139,16 +284,14 @@ impl Loader<'_> {
             None => zero(),
         };
         let state = raw.state.as_ref().map(|s| self.state(s, n, &ctx)).transpose()?;
+        let tip_vector = |v: &Option<Vector>, key: &str| -> Result<[Expr; 3], RobotError> {
+            v.as_ref().map(|v| self.vector(v, key, &ctx)).transpose().map(|v| v.unwrap_or_else(zero))
+        };
         let tip = match &raw.tip {
             Some(t) => TipModel {
-                force: t.force.as_ref().map(|v| self.vector(v, "tip.force", &ctx)).transpose()?.unwrap_or_else(zero),
-                moment: t.moment.as_ref().map(|v| self.vector(v, "tip.moment", &ctx)).transpose()?.unwrap_or_else(zero),
-                position: t
-                    .position
-                    .as_ref()
-                    .map(|v| self.vector(v, "tip.position", &ctx))
-                    .transpose()?
-                    .unwrap_or_else(zero),
+                force: tip_vector(&t.force, "tip.force")?,
+                moment: tip_vector(&t.moment, "tip.moment")?,
+                position: tip_vector(&t.position, "tip.position")?,
             },
             None => TipModel { force: zero(), moment: zero(), position: zero() },
         };
@@ -159,17 +302,66 @@ impl Loader<'_> {
             summary: raw.summary.unwrap_or_default(),
             source: raw.source.unwrap_or_default(),
             convention,
-            parameters,
+            parameters: self.parameters.clone(),
             gravity,
             links,
             state,
             tip,
         };
-        model.check_physics().map_err(|(link, message)| {
-            let at = raw_links[link - 1].span().start;
-            self.error(at, &format!("links[{link}]"), message)
-        })?;
+        model.check_physics().map_err(|(link, message)| self.physics_error(&model, &raw_links[link - 1], link, message))?;
         Ok(model)
+    }
+
+    /// A physical error of link `i`, placed at the value at fault: its mass if that is
+    /// negative, else its inertia tensor.
+    fn physics_error(&self, model: &RobotModel, raw: &toml::Spanned<RawLink>, i: usize, message: String) -> RobotError {
+        let link = &model.links[i - 1];
+        let mass = self.number_of(&link.mass);
+        match raw.get_ref().inertia.as_ref() {
+            Some(inertia) if mass >= 0.0 => {
+                let mut error = self.error(inertia.span().start, &format!("links[{i}].inertia"), message).hint(
+                    "a body's tensor has xx, yy, zz ≥ 0 and xy² ≤ xx·yy, xz² ≤ xx·zz, yz² ≤ yy·zz (and det ≥ 0); \
+                     inertia is about the centre of mass",
+                );
+                let used: Vec<&Expr> = link.inertia.iter().flatten().collect();
+                if let Some(values) = self.uses(&used) {
+                    error.hint = error.hint.map(|h| format!("{h}; it uses {values}"));
+                }
+                error
+            }
+            _ => {
+                let mut error = self.error(raw.get_ref().mass.span().start, &format!("links[{i}].mass"), message);
+                error.hint = self.uses(&[&link.mass]).map(|values| format!("it uses {values}: change it there"));
+                error
+            }
+        }
+    }
+
+    /// The value of `e` with the file's parameters (NaN if it names another symbol).
+    fn number_of(&self, e: &Expr) -> f64 {
+        let value = e.eval(&|s| match s {
+            Symbol::Param(name) => self.parameters.iter().find(|p| *p.name == **name).map(|p| p.value),
+            _ => None,
+        });
+        value.unwrap_or(f64::NAN)
+    }
+
+    /// `m1 = -2 (from [parameters])`: the parameters that `exprs` use, with their values.
+    fn uses(&self, exprs: &[&Expr]) -> Option<String> {
+        let mut names: Vec<String> = Vec::new();
+        for symbol in exprs.iter().flat_map(|e| e.symbols()) {
+            if let Symbol::Param(name) = symbol
+                && !names.iter().any(|n| **n == *name)
+            {
+                names.push(name.to_string());
+            }
+        }
+        let values: Vec<String> = names
+            .iter()
+            .filter_map(|n| self.parameters.iter().find(|p| p.name == *n))
+            .map(|p| format!("{} = {}", p.name, p.value))
+            .collect();
+        (!values.is_empty()).then(|| format!("{} (from [parameters])", values.join(", ")))
     }
 
     fn parameters(&self, raw: &RawRobot) -> Result<Vec<Parameter>, RobotError> {
@@ -183,14 +375,18 @@ impl Loader<'_> {
                     .error(at, &key, format!("`{}` is not a usable name", name.get_ref()))
                     .hint("start with a letter; use letters, digits and _"));
             }
-            if ["pi", "sin", "cos", "tan", "sqrt"].contains(&name.get_ref().as_str()) {
+            if ["pi", "π", "sin", "cos", "tan", "sqrt"].contains(&name.get_ref().as_str()) {
                 return Err(self
                     .error(at, &key, format!("`{}` is a built-in name", name.get_ref()))
-                    .hint("choose another name"));
+                    .hint("choose another name, such as `pi2` or `my_pi`"));
             }
-            let expr = self.value(value, &key, &pi_only)?;
-            let number = expr.eval(&|_| None).map_err(|e| self.error(value.span().start, &key, e.to_string()))?;
-            parameters.push(Parameter { name: name.get_ref().clone(), value: number, offset: at });
+            let expr = self.value(value, &key, &pi_only).map_err(|mut e| {
+                if let Some(note) = misplaced(&key) {
+                    e.hint = Some(note);
+                }
+                e
+            })?;
+            parameters.push(Parameter { name: name.get_ref().clone(), value: self.number_of(&expr), offset: at });
         }
         // The file's order, not the map's.
         parameters.sort_by_key(|p| p.offset);
@@ -282,35 +478,74 @@ impl Loader<'_> {
         Ok([self.value(&items[0], key, ctx)?, self.value(&items[1], key, ctx)?, self.value(&items[2], key, ctx)?])
     }
 
+    /// `N` values that must be numbers now (a joint range): parameters take their file values.
     fn numbers<const N: usize>(&self, v: &Vector, key: &str, ctx: &ParseContext) -> Result<[f64; N], RobotError> {
         let items = v.get_ref();
         if items.len() != N {
-            return Err(self.error(v.span().start, key, format!("expected {N} values, found {}", items.len())));
+            return Err(self
+                .error(v.span().start, key, format!("expected {N} values, found {}", items.len()))
+                .hint(field_help(key.rsplit('.').next().unwrap_or(key)).unwrap_or("see SPEC §1")));
         }
         let mut out = [0.0; N];
         for (slot, item) in out.iter_mut().zip(items) {
-            let expr = self.value(item, key, ctx)?;
-            *slot = expr.eval(&|_| None).map_err(|_| {
-                self.error(item.span().start, key, format!("`{expr}` must be a number here"))
-                    .hint("write a number, or an expression over numbers and pi")
-            })?;
+            *slot = self.number_of(&self.value(item, key, ctx)?);
         }
         Ok(out)
     }
 
+    /// A value of the file: a number, or an expression over numbers, pi and the parameters,
+    /// which must evaluate to a finite number.
     fn value(&self, v: &Value, key: &str, ctx: &ParseContext) -> Result<Expr, RobotError> {
-        match v.get_ref() {
-            RawValue::Number(x) => {
-                number(*x).ok_or_else(|| self.error(v.span().start, key, format!("{x} is not a finite number")))
-            }
-            RawValue::Text(text) => parse(text, ctx).map_err(|e| {
-                // The caret goes under the character inside the quoted string.
-                let offset = v.span().start + 1 + text.chars().take(e.at).map(char::len_utf8).sum::<usize>();
-                let mut error = self.error(offset, key, e.message.clone());
-                error.hint = e.hint.clone();
-                error
-            }),
+        let at = v.span().start;
+        let expr = match v.get_ref() {
+            RawValue::Number(x) => number(*x).ok_or_else(|| {
+                let (message, hint) = if x.is_finite() {
+                    (format!("{x} is too large or too precise to hold exactly"), "write it with fewer digits")
+                } else {
+                    (format!("{x} is not a finite number"), "write a finite number")
+                };
+                self.error(at, key, message).hint(hint)
+            })?,
+            RawValue::Text(text) => parse(text, ctx).map_err(|e| self.parse_error(v, text, key, ctx, &e))?,
+        };
+        let x = self.number_of(&expr);
+        if !x.is_finite() {
+            let written = match v.get_ref() {
+                RawValue::Text(text) => text.clone(),
+                RawValue::Number(x) => x.to_string(),
+            };
+            let hint = match self.uses(&[&expr]) {
+                Some(values) => format!("it uses {values}; check for a division by zero or a huge power"),
+                None => "check for a division by zero or a huge power".into(),
+            };
+            return Err(self.error(at, key, format!("`{written}` is not a finite number (it is {x})")).hint(hint));
         }
+        Ok(expr)
+    }
+
+    /// An expression that does not parse, with the caret under the character at fault.
+    fn parse_error(&self, v: &Value, text: &str, key: &str, ctx: &ParseContext, e: &ParseError) -> RobotError {
+        let mut error = self.error(self.offset_in_string(v, text, e.at), key, e.message.clone());
+        error.hint = e.hint.clone().or_else(|| {
+            let names = if ctx.parameters.is_empty() { "none".into() } else { ctx.parameters.join(", ") };
+            Some(format!(
+                "a value here is a number or an expression over numbers, pi and the [parameters] (here: {names}); \
+                 joint variables such as q1 never appear in robot files"
+            ))
+        });
+        error
+    }
+
+    /// The byte offset of character `at` of string value `v` (which holds `text`): inside
+    /// the quotes where the file writes the string as is, else the string's start.
+    fn offset_in_string(&self, v: &Value, text: &str, at: usize) -> usize {
+        let span = v.span();
+        let written = self.source.get(span.clone()).unwrap_or("");
+        let quote = if written.starts_with("\"\"\"") || written.starts_with("'''") { 3 } else { 1 };
+        if written.get(quote..written.len().saturating_sub(quote)) != Some(text) {
+            return span.start;
+        }
+        span.start + quote + text.chars().take(at).map(char::len_utf8).sum::<usize>()
     }
 }
 
