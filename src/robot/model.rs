@@ -114,6 +114,42 @@ impl RobotModel {
         Robot { convention: self.convention, gravity: self.vector(&self.gravity), links, tip }
     }
 
+    /// The robot with its parameters kept as symbols (`pi/2` stays exact, so cos α is 0).
+    pub fn symbolic(&self) -> Robot<Expr> {
+        let vector = |v: &[Expr; 3]| Vector3::new(v[0].clone(), v[1].clone(), v[2].clone());
+        let links = self
+            .links
+            .iter()
+            .map(|l| {
+                let dh = [&l.theta, &l.d, &l.a, &l.alpha].map(Clone::clone);
+                let inertia = Matrix3::from_fn(|r, c| l.inertia[r][c].clone());
+                Link::new(l.joint, dh, l.mass.clone(), vector(&l.p_c), inertia)
+            })
+            .collect();
+        let tip = Tip { force: vector(&self.tip.force), moment: vector(&self.tip.moment), position: vector(&self.tip.position) };
+        Robot { convention: self.convention, gravity: vector(&self.gravity), links, tip }
+    }
+
+    /// The joint state as symbols: q_i, q̇_i, q̈_i.
+    pub fn symbolic_state(&self) -> JointState<Expr> {
+        let n = self.dof();
+        JointState {
+            q: (1..=n).map(Expr::q).collect(),
+            qd: (1..=n).map(Expr::qd).collect(),
+            qdd: (1..=n).map(Expr::qdd).collect(),
+        }
+    }
+
+    /// Parameter values and a numeric state as an evaluation environment.
+    pub fn env(&self, state: &JointState<f64>) -> crate::symbolic::Env {
+        crate::symbolic::Env {
+            parameters: self.parameters.iter().map(|p| (p.name.clone(), p.value)).collect(),
+            q: state.q.clone(),
+            qd: state.qd.clone(),
+            qdd: state.qdd.clone(),
+        }
+    }
+
     /// The file's `[state]`, else the arm at rest at q = 0.
     pub fn default_state(&self) -> JointState<f64> {
         match &self.state {

@@ -1,13 +1,27 @@
-//! The expression tree: numbers, π, symbols, sums, products, integer powers, sin, cos, sqrt.
+//! The expression type: exact, canonical and shared.
 //!
-//! `Expr` is a cheap-to-clone handle (`Rc`) on an immutable node. Constructors fold
-//! what is certain (number ∘ number, `0 + x`, `1·x`, `0·x`); the canonical form that
-//! decides equality of polynomials is the symbolic engine's (see ARCHITECTURE.md).
+//! Every `Expr` is hash-consed: equal nodes are one node, so equality and hashing are
+//! O(1) (by id) and a 6-link arm's expressions share their common parts. Every
+//! constructor returns the canonical form of its result:
+//!
+//! - a sum is `c₀ + Σ cₖ·mₖ` with rational cₖ ≠ 0 and distinct monomials mₖ;
+//! - a monomial is `Π bⱼ^eⱼ` with distinct non-numeric bases and integer eⱼ ≠ 0;
+//! - products of sums are expanded, so two spellings of one polynomial are one node;
+//! - sin and cos take a single angle (sums are expanded by the angle-sum formulas,
+//!   multiples of π/2 are exact, parity is applied), and no monomial holds sin²:
+//!   sin²x is rewritten 1 − cos²x, so polynomials in sin and cos are canonical too;
+//! - an overflow of the exact arithmetic, or a division by zero, is `Undefined`,
+//!   never a wrong number.
+//!
+//! Order inside sums and products is by node id (fast, not meaningful); printers sort
+//! for people.
 
 use super::Rational;
+use std::cell::RefCell;
+use std::collections::HashMap;
 use std::fmt;
-use std::ops::{Add, Div, Mul, Neg, Sub};
-use std::rc::Rc;
+use std::hash::{BuildHasherDefault, Hash, Hasher};
+use std::rc::{Rc, Weak};
 
 /// A named quantity an expression may depend on. Joint indices are 1-based, as in the notes.
 #[derive(Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
@@ -56,7 +70,7 @@ impl Func {
         }
     }
 
-    fn apply(self, x: f64) -> f64 {
+    pub(crate) fn apply(self, x: f64) -> f64 {
         match self {
             Func::Sin => x.sin(),
             Func::Cos => x.cos(),
@@ -65,45 +79,155 @@ impl Func {
     }
 }
 
-/// One node of the tree.
-#[derive(Clone, PartialEq, Debug)]
+/// One node, in canonical form (see the module docs).
+#[derive(Clone, PartialEq, Eq, Hash, Debug)]
 pub enum Node {
     Num(Rational),
-    Pi,
     Sym(Symbol),
-    /// Σ terms (at least two).
-    Add(Vec<Expr>),
-    /// Π factors (at least two).
-    Mul(Vec<Expr>),
-    /// baseⁿ with an integer n ∉ {0, 1}.
-    Pow(Expr, i64),
-    Call(Func, Expr),
+    Pi,
+    Func(Func, Expr),
+    /// constant + Σ coefficient·monomial, monomials distinct and sorted by id.
+    Add(Rational, Vec<(Expr, Rational)>),
+    /// Π base^exponent, bases distinct and sorted by id.
+    Mul(Vec<(Expr, i64)>),
+    /// The exact result cannot be had: an overflow, a division by zero, sqrt of a negative.
+    Undefined,
 }
 
-/// A symbolic expression; clones share the node.
-#[derive(Clone, PartialEq)]
-pub struct Expr(Rc<Node>);
+struct Inner {
+    id: u64,
+    node: Node,
+}
+
+/// A canonical, shared expression; clones are cheap (a reference count).
+#[derive(Clone)]
+pub struct Expr(Rc<Inner>);
+
+impl PartialEq for Expr {
+    fn eq(&self, o: &Expr) -> bool {
+        self.0.id == o.0.id
+    }
+}
+
+impl Eq for Expr {}
+
+impl Hash for Expr {
+    fn hash<H: Hasher>(&self, h: &mut H) {
+        h.write_u64(self.0.id);
+    }
+}
+
+/// A small multiplicative hasher (ids and short nodes; no need for SipHash's defences).
+#[derive(Default)]
+pub(crate) struct FxHasher(u64);
+
+impl Hasher for FxHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for b in bytes {
+            self.write_u64(u64::from(*b));
+        }
+    }
+    fn write_u64(&mut self, x: u64) {
+        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+    fn write_u8(&mut self, x: u8) {
+        self.write_u64(u64::from(x));
+    }
+    fn write_usize(&mut self, x: usize) {
+        self.write_u64(x as u64);
+    }
+    fn write_i64(&mut self, x: i64) {
+        self.write_u64(x.cast_unsigned());
+    }
+    fn write_i128(&mut self, x: i128) {
+        self.write_u64(x as u64);
+        self.write_u64((x >> 64) as u64);
+    }
+}
+
+pub(crate) type FxBuild = BuildHasherDefault<FxHasher>;
+pub(crate) type FxMap<K, V> = HashMap<K, V, FxBuild>;
+
+/// The table of live nodes: hash → nodes with that hash (weakly held, swept now and then).
+#[derive(Default)]
+struct Interner {
+    buckets: FxMap<u64, Vec<Weak<Inner>>>,
+    next_id: u64,
+    entries: usize,
+    next_sweep: usize,
+}
+
+thread_local! {
+    static TABLE: RefCell<Interner> = RefCell::new(Interner { next_sweep: 4096, ..Interner::default() });
+}
+
+fn intern(node: Node) -> Expr {
+    let mut hasher = FxHasher::default();
+    node.hash(&mut hasher);
+    let hash = hasher.finish();
+    TABLE.with(|table| {
+        let mut t = table.borrow_mut();
+        if let Some(bucket) = t.buckets.get(&hash) {
+            for weak in bucket {
+                if let Some(rc) = weak.upgrade()
+                    && rc.node == node
+                {
+                    return Expr(rc);
+                }
+            }
+        }
+        let id = t.next_id;
+        t.next_id += 1;
+        let rc = Rc::new(Inner { id, node });
+        t.buckets.entry(hash).or_default().push(Rc::downgrade(&rc));
+        t.entries += 1;
+        if t.entries > t.next_sweep {
+            t.buckets.retain(|_, bucket| {
+                bucket.retain(|w| w.strong_count() > 0);
+                !bucket.is_empty()
+            });
+            t.entries = t.buckets.values().map(Vec::len).sum();
+            t.next_sweep = 2 * t.entries + 4096;
+        }
+        Expr(rc)
+    })
+}
 
 /// A symbol had no value where an expression was evaluated.
 #[derive(Clone, PartialEq, Debug, thiserror::Error)]
-#[error("`{0}` has no value here")]
-pub struct Unbound(pub Symbol);
+pub enum EvalError {
+    #[error("`{0}` has no value here")]
+    Unbound(Symbol),
+    #[error("the expression is undefined (an exact number overflowed, or a division by zero)")]
+    Undefined,
+}
+
+/// Kept for callers that name the unbound-symbol case.
+pub type Unbound = EvalError;
 
 impl Expr {
-    fn from_node(node: Node) -> Expr {
-        Expr(Rc::new(node))
+    pub fn node(&self) -> &Node {
+        &self.0.node
     }
 
-    pub fn node(&self) -> &Node {
-        &self.0
+    /// The node's identity in this thread's table (equal expressions, equal ids).
+    pub fn id(&self) -> u64 {
+        self.0.id
     }
 
     pub fn num(r: Rational) -> Expr {
-        Expr::from_node(Node::Num(r))
+        intern(Node::Num(r))
     }
 
     pub fn int(n: i64) -> Expr {
         Expr::num(Rational::integer(i128::from(n)))
+    }
+
+    pub fn ratio(num: i64, den: i64) -> Expr {
+        Rational::new(i128::from(num), i128::from(den)).map_or_else(Expr::undefined, Expr::num)
     }
 
     pub fn zero() -> Expr {
@@ -115,15 +239,35 @@ impl Expr {
     }
 
     pub fn pi() -> Expr {
-        Expr::from_node(Node::Pi)
+        intern(Node::Pi)
+    }
+
+    pub fn undefined() -> Expr {
+        intern(Node::Undefined)
     }
 
     pub fn sym(s: Symbol) -> Expr {
-        Expr::from_node(Node::Sym(s))
+        intern(Node::Sym(s))
     }
 
     pub fn param(name: &str) -> Expr {
         Expr::sym(Symbol::param(name))
+    }
+
+    pub fn q(i: usize) -> Expr {
+        Expr::sym(Symbol::Q(i))
+    }
+
+    pub fn qd(i: usize) -> Expr {
+        Expr::sym(Symbol::Qd(i))
+    }
+
+    pub fn qdd(i: usize) -> Expr {
+        Expr::sym(Symbol::Qdd(i))
+    }
+
+    pub(crate) fn from_node(node: Node) -> Expr {
+        intern(node)
     }
 
     pub fn as_num(&self) -> Option<Rational> {
@@ -141,146 +285,88 @@ impl Expr {
         self.as_num().is_some_and(Rational::is_one)
     }
 
-    pub fn sin(&self) -> Expr {
-        Expr::call(Func::Sin, self)
-    }
-
-    pub fn cos(&self) -> Expr {
-        Expr::call(Func::Cos, self)
-    }
-
-    pub fn sqrt(&self) -> Expr {
-        Expr::call(Func::Sqrt, self)
-    }
-
-    fn call(func: Func, arg: &Expr) -> Expr {
-        match (func, arg.as_num()) {
-            (Func::Sin, Some(r)) if r.is_zero() => Expr::zero(),
-            (Func::Cos, Some(r)) if r.is_zero() => Expr::one(),
-            (Func::Sqrt, Some(r)) if r.is_zero() || r.is_one() => arg.clone(),
-            _ => Expr::from_node(Node::Call(func, arg.clone())),
-        }
-    }
-
-    /// `selfⁿ` for an integer n.
-    pub fn powi(&self, n: i64) -> Expr {
-        match (n, self.as_num()) {
-            (0, _) => Expr::one(),
-            (1, _) => self.clone(),
-            (_, Some(r)) => match r.checked_pow(n) {
-                Some(v) => Expr::num(v),
-                None => Expr::from_node(Node::Pow(self.clone(), n)),
-            },
-            _ => Expr::from_node(Node::Pow(self.clone(), n)),
-        }
+    pub fn is_undefined(&self) -> bool {
+        matches!(self.node(), Node::Undefined)
     }
 
     /// The value, with `env` giving each symbol's.
     ///
     /// # Errors
-    /// [`Unbound`] names the first symbol `env` has no value for.
-    pub fn eval(&self, env: &dyn Fn(&Symbol) -> Option<f64>) -> Result<f64, Unbound> {
+    /// The first symbol `env` has no value for, or an undefined expression.
+    pub fn eval(&self, env: &dyn Fn(&Symbol) -> Option<f64>) -> Result<f64, EvalError> {
         Ok(match self.node() {
             Node::Num(r) => r.to_f64(),
             Node::Pi => std::f64::consts::PI,
-            Node::Sym(s) => env(s).ok_or_else(|| Unbound(s.clone()))?,
-            Node::Add(terms) => terms.iter().map(|t| t.eval(env)).sum::<Result<f64, _>>()?,
-            Node::Mul(factors) => factors.iter().map(|t| t.eval(env)).product::<Result<f64, _>>()?,
-            Node::Pow(base, n) => base.eval(env)?.powi(i32::try_from(*n).unwrap_or(i32::MAX)),
-            Node::Call(func, arg) => func.apply(arg.eval(env)?),
+            Node::Sym(s) => env(s).ok_or_else(|| EvalError::Unbound(s.clone()))?,
+            Node::Add(c, terms) => {
+                let mut sum = c.to_f64();
+                for (m, k) in terms {
+                    sum += k.to_f64() * m.eval(env)?;
+                }
+                sum
+            }
+            Node::Mul(factors) => {
+                let mut product = 1.0;
+                for (b, e) in factors {
+                    product *= b.eval(env)?.powi(i32::try_from(*e).unwrap_or(i32::MAX));
+                }
+                product
+            }
+            Node::Func(f, arg) => f.apply(arg.eval(env)?),
+            Node::Undefined => return Err(EvalError::Undefined),
         })
     }
 
     /// Every symbol the expression depends on, each once, in order of first appearance.
     pub fn symbols(&self) -> Vec<Symbol> {
         let mut found = Vec::new();
-        self.collect_symbols(&mut found);
+        self.visit(&mut |e| {
+            if let Node::Sym(s) = e.node()
+                && !found.contains(s)
+            {
+                found.push(s.clone());
+            }
+        });
         found
     }
 
-    fn collect_symbols(&self, found: &mut Vec<Symbol>) {
+    /// Calls `f` on every node, children first.
+    pub fn visit(&self, f: &mut dyn FnMut(&Expr)) {
         match self.node() {
-            Node::Sym(s) if !found.contains(s) => found.push(s.clone()),
-            Node::Add(xs) | Node::Mul(xs) => xs.iter().for_each(|x| x.collect_symbols(found)),
-            Node::Pow(x, _) | Node::Call(_, x) => x.collect_symbols(found),
+            Node::Add(_, terms) => terms.iter().for_each(|(m, _)| m.visit(f)),
+            Node::Mul(factors) => factors.iter().for_each(|(b, _)| b.visit(f)),
+            Node::Func(_, arg) => arg.visit(f),
             _ => {}
         }
+        f(self);
     }
 
-    fn terms(&self) -> &[Expr] {
+    /// Whether `s` occurs in the expression.
+    pub fn contains(&self, s: &Symbol) -> bool {
         match self.node() {
-            Node::Add(xs) => xs,
-            _ => std::slice::from_ref(self),
+            Node::Sym(x) => x == s,
+            Node::Add(_, terms) => terms.iter().any(|(m, _)| m.contains(s)),
+            Node::Mul(factors) => factors.iter().any(|(b, _)| b.contains(s)),
+            Node::Func(_, arg) => arg.contains(s),
+            _ => false,
         }
     }
 
-    fn factors(&self) -> &[Expr] {
+    /// The number of operations (+, −, ×, ÷, ^, function calls) as written out flat.
+    pub fn operation_count(&self) -> usize {
         match self.node() {
-            Node::Mul(xs) => xs,
-            _ => std::slice::from_ref(self),
+            Node::Num(_) | Node::Sym(_) | Node::Pi | Node::Undefined => 0,
+            Node::Func(_, arg) => 1 + arg.operation_count(),
+            Node::Add(c, terms) => {
+                let joins = terms.len() - usize::from(c.is_zero());
+                let products: usize =
+                    terms.iter().map(|(m, k)| m.operation_count() + usize::from(!k.is_one() && *k != Rational::MINUS_ONE)).sum();
+                joins + products
+            }
+            Node::Mul(factors) => {
+                factors.len() - 1 + factors.iter().map(|(b, e)| b.operation_count() + usize::from(*e != 1)).sum::<usize>()
+            }
         }
-    }
-}
-
-impl Add for Expr {
-    type Output = Expr;
-    fn add(self, o: Expr) -> Expr {
-        if let (Some(a), Some(b)) = (self.as_num(), o.as_num())
-            && let Some(sum) = a.checked_add(b)
-        {
-            return Expr::num(sum);
-        }
-        if self.is_zero() {
-            return o;
-        }
-        if o.is_zero() {
-            return self;
-        }
-        let terms: Vec<Expr> = self.terms().iter().chain(o.terms()).cloned().collect();
-        Expr::from_node(Node::Add(terms))
-    }
-}
-
-impl Mul for Expr {
-    type Output = Expr;
-    fn mul(self, o: Expr) -> Expr {
-        if let (Some(a), Some(b)) = (self.as_num(), o.as_num())
-            && let Some(product) = a.checked_mul(b)
-        {
-            return Expr::num(product);
-        }
-        if self.is_zero() || o.is_zero() {
-            return Expr::zero();
-        }
-        if self.is_one() {
-            return o;
-        }
-        if o.is_one() {
-            return self;
-        }
-        let factors: Vec<Expr> = self.factors().iter().chain(o.factors()).cloned().collect();
-        Expr::from_node(Node::Mul(factors))
-    }
-}
-
-impl Neg for Expr {
-    type Output = Expr;
-    fn neg(self) -> Expr {
-        Expr::num(Rational::MINUS_ONE) * self
-    }
-}
-
-impl Sub for Expr {
-    type Output = Expr;
-    fn sub(self, o: Expr) -> Expr {
-        self + -o
-    }
-}
-
-impl Div for Expr {
-    type Output = Expr;
-    fn div(self, o: Expr) -> Expr {
-        self * o.powi(-1)
     }
 }
 

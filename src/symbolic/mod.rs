@@ -1,9 +1,20 @@
-//! Symbolic expressions.
+//! Symbolic expressions, our own: exact rationals, canonical sums and products, trig,
+//! the parser of SPEC §4, printers (plain, Unicode, LaTeX, code), evaluation, calculus.
+//!
+//! `Expr` implements the dynamics core's `Scalar`, so the same Newton–Euler recursion
+//! that computes numbers computes closed forms.
+
+mod arith;
+mod calculus;
 mod expr;
 mod parse;
 mod print;
 mod rational;
+mod scalar;
+mod trig;
 
-pub use expr::{Expr, Func, Node, Symbol, Unbound};
+pub use calculus::Env;
+pub use expr::{EvalError, Expr, Func, Node, Symbol, Unbound};
 pub use parse::{MAX_EXPONENT, ParseContext, ParseError, parse};
+pub use print::{Form, Language, code, form};
 pub use rational::Rational;

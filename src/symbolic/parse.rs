@@ -220,7 +220,7 @@ impl Parser<'_> {
             match self.peek().tok {
                 Tok::Op('*') => {
                     self.advance();
-                    acc = acc * self.unary()?;
+                    acc *= self.unary()?;
                 }
                 Tok::Op('/') => {
                     self.advance();
@@ -231,7 +231,7 @@ impl Parser<'_> {
                     }
                     acc = acc / divisor;
                 }
-                _ if self.starts_atom() => acc = acc * self.unary()?,
+                _ if self.starts_atom() => acc *= self.unary()?,
                 _ => return Ok(acc),
             }
         }
@@ -435,7 +435,7 @@ fn craig_abbreviation(name: &str, ctx: &ParseContext) -> Option<Expr> {
         if index == 0 || index > ctx.joints.len() {
             return None;
         }
-        angle = angle + Expr::sym(Symbol::Q(index));
+        angle += Expr::sym(Symbol::Q(index));
     }
     Some(func(&angle))
 }

@@ -1,0 +1,392 @@
+//! Canonical arithmetic: sums merge like terms, products expand, powers of sums expand,
+//! and the reductions sin²x → 1 − cos²x and (√x)² → x keep monomials canonical.
+
+use super::expr::{FxMap, Node};
+use super::{Expr, Func, Rational, trig};
+use std::borrow::Cow;
+use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
+
+/// A sum's parts: constant and (monomial, coefficient) terms sorted by monomial id.
+fn parts(e: &Expr) -> (Rational, Cow<'_, [(Expr, Rational)]>) {
+    match e.node() {
+        Node::Num(r) => (*r, Cow::Borrowed(&[])),
+        Node::Add(c, terms) => (*c, Cow::Borrowed(terms)),
+        _ => (Rational::ZERO, Cow::Owned(vec![(e.clone(), Rational::ONE)])),
+    }
+}
+
+/// Builds a sum from its canonical parts (terms sorted, no zero coefficient).
+fn from_parts(constant: Rational, terms: Vec<(Expr, Rational)>) -> Expr {
+    match terms.len() {
+        0 => Expr::num(constant),
+        1 if constant.is_zero() && terms[0].1.is_one() => terms[0].0.clone(),
+        _ => Expr::from_node(Node::Add(constant, terms)),
+    }
+}
+
+/// Accumulates terms, then emits the canonical sum.
+#[derive(Default)]
+struct SumBuilder {
+    constant: Option<Rational>,
+    terms: FxMap<Expr, Rational>,
+    overflow: bool,
+}
+
+impl SumBuilder {
+    fn add_constant(&mut self, c: Rational) {
+        let current = self.constant.unwrap_or(Rational::ZERO);
+        match current.checked_add(c) {
+            Some(v) => self.constant = Some(v),
+            None => self.overflow = true,
+        }
+    }
+
+    fn add_term(&mut self, monomial: Expr, k: Rational) {
+        let slot = self.terms.entry(monomial).or_insert(Rational::ZERO);
+        match slot.checked_add(k) {
+            Some(v) => *slot = v,
+            None => self.overflow = true,
+        }
+    }
+
+    /// Adds `k · e` for any expression e.
+    fn add_scaled(&mut self, e: &Expr, k: Rational) {
+        if e.is_undefined() {
+            self.overflow = true;
+            return;
+        }
+        let (c, terms) = parts(e);
+        match c.checked_mul(k) {
+            Some(v) => self.add_constant(v),
+            None => self.overflow = true,
+        }
+        for (m, coefficient) in terms.iter() {
+            match coefficient.checked_mul(k) {
+                Some(v) => self.add_term(m.clone(), v),
+                None => self.overflow = true,
+            }
+        }
+    }
+
+    fn build(self) -> Expr {
+        if self.overflow {
+            return Expr::undefined();
+        }
+        let mut terms: Vec<(Expr, Rational)> = self.terms.into_iter().filter(|(_, k)| !k.is_zero()).collect();
+        terms.sort_unstable_by_key(|(m, _)| m.id());
+        from_parts(self.constant.unwrap_or(Rational::ZERO), terms)
+    }
+}
+
+/// a + b.
+pub fn add(a: &Expr, b: &Expr) -> Expr {
+    if a.is_undefined() || b.is_undefined() {
+        return Expr::undefined();
+    }
+    if a.is_zero() {
+        return b.clone();
+    }
+    if b.is_zero() {
+        return a.clone();
+    }
+    let ((ca, ta), (cb, tb)) = (parts(a), parts(b));
+    let Some(constant) = ca.checked_add(cb) else { return Expr::undefined() };
+    let mut terms = Vec::with_capacity(ta.len() + tb.len());
+    let (mut i, mut j) = (0, 0);
+    while i < ta.len() || j < tb.len() {
+        let take_a = j >= tb.len() || (i < ta.len() && ta[i].0.id() < tb[j].0.id());
+        let take_b = i >= ta.len() || (j < tb.len() && tb[j].0.id() < ta[i].0.id());
+        if take_a {
+            terms.push(ta[i].clone());
+            i += 1;
+        } else if take_b {
+            terms.push(tb[j].clone());
+            j += 1;
+        } else {
+            let Some(k) = ta[i].1.checked_add(tb[j].1) else { return Expr::undefined() };
+            if !k.is_zero() {
+                terms.push((ta[i].0.clone(), k));
+            }
+            i += 1;
+            j += 1;
+        }
+    }
+    from_parts(constant, terms)
+}
+
+/// k · e for a rational k.
+pub fn scale(e: &Expr, k: Rational) -> Expr {
+    if k.is_zero() && !e.is_undefined() {
+        return Expr::zero();
+    }
+    if k.is_one() {
+        return e.clone();
+    }
+    match e.node() {
+        Node::Undefined => e.clone(),
+        Node::Num(r) => r.checked_mul(k).map_or_else(Expr::undefined, Expr::num),
+        Node::Add(c, terms) => {
+            let Some(c) = c.checked_mul(k) else { return Expr::undefined() };
+            let mut scaled = Vec::with_capacity(terms.len());
+            for (m, coefficient) in terms {
+                let Some(v) = coefficient.checked_mul(k) else { return Expr::undefined() };
+                scaled.push((m.clone(), v));
+            }
+            from_parts(c, scaled)
+        }
+        _ => from_parts(Rational::ZERO, vec![(e.clone(), k)]),
+    }
+}
+
+/// A monomial's factors: (base, exponent) sorted by base id.
+fn factors(m: &Expr) -> Cow<'_, [(Expr, i64)]> {
+    match m.node() {
+        Node::Mul(fs) => Cow::Borrowed(fs),
+        _ => Cow::Owned(vec![(m.clone(), 1)]),
+    }
+}
+
+/// Builds a monomial from merged factors, applying sin²x → 1 − cos²x, (√x)² → x and
+/// expanding positive powers of sums. The result may be a sum.
+fn monomial(merged: Vec<(Expr, i64)>) -> Expr {
+    let mut kept = Vec::with_capacity(merged.len());
+    let mut extras: Vec<Expr> = Vec::new();
+    for (base, e) in merged {
+        match base.node() {
+            Node::Func(Func::Sin, x) if e >= 2 => {
+                if e % 2 == 1 {
+                    kept.push((base.clone(), 1));
+                }
+                let cos2 = pow(&trig::cos(x), 2);
+                extras.push(pow(&add(&Expr::one(), &scale(&cos2, Rational::MINUS_ONE)), e / 2));
+            }
+            Node::Func(Func::Sqrt, x) if e.abs() >= 2 => {
+                if e % 2 != 0 {
+                    kept.push((base.clone(), e.signum()));
+                }
+                extras.push(pow(x, e / 2));
+            }
+            Node::Add(..) if e > 0 => extras.push(pow(&base, e)),
+            _ => kept.push((base, e)),
+        }
+    }
+    let core = match kept.len() {
+        0 => Expr::one(),
+        1 if kept[0].1 == 1 => kept.pop().map(|(b, _)| b).unwrap_or_else(Expr::one),
+        _ => Expr::from_node(Node::Mul(kept)),
+    };
+    extras.iter().fold(core, |acc, x| mul(&acc, x))
+}
+
+/// The product of two monomials (non-numeric, non-sum expressions).
+fn monomial_mul(a: &Expr, b: &Expr) -> Expr {
+    let (fa, fb) = (factors(a), factors(b));
+    let mut merged = Vec::with_capacity(fa.len() + fb.len());
+    let (mut i, mut j) = (0, 0);
+    while i < fa.len() || j < fb.len() {
+        let take_a = j >= fb.len() || (i < fa.len() && fa[i].0.id() < fb[j].0.id());
+        let take_b = i >= fa.len() || (j < fb.len() && fb[j].0.id() < fa[i].0.id());
+        if take_a {
+            merged.push(fa[i].clone());
+            i += 1;
+        } else if take_b {
+            merged.push(fb[j].clone());
+            j += 1;
+        } else {
+            let e = fa[i].1 + fb[j].1;
+            if e != 0 {
+                merged.push((fa[i].0.clone(), e));
+            }
+            i += 1;
+            j += 1;
+        }
+    }
+    let needs_reduction = merged.iter().any(|(b, e)| match b.node() {
+        Node::Func(Func::Sin, _) => *e >= 2,
+        Node::Func(Func::Sqrt, _) => e.abs() >= 2,
+        Node::Add(..) => *e > 0,
+        _ => false,
+    });
+    if !needs_reduction {
+        return match merged.len() {
+            0 => Expr::one(),
+            1 if merged[0].1 == 1 => merged[0].0.clone(),
+            _ => Expr::from_node(Node::Mul(merged)),
+        };
+    }
+    monomial(merged)
+}
+
+/// a · b, expanded.
+pub fn mul(a: &Expr, b: &Expr) -> Expr {
+    if a.is_undefined() || b.is_undefined() {
+        return Expr::undefined();
+    }
+    if let Some(k) = a.as_num() {
+        return scale(b, k);
+    }
+    if let Some(k) = b.as_num() {
+        return scale(a, k);
+    }
+    let ((ca, ta), (cb, tb)) = (parts(a), parts(b));
+    if ca.is_zero() && cb.is_zero() && ta.len() == 1 && tb.len() == 1 {
+        let Some(k) = ta[0].1.checked_mul(tb[0].1) else { return Expr::undefined() };
+        return scale(&monomial_mul(&ta[0].0, &tb[0].0), k);
+    }
+    let mut sum = SumBuilder::default();
+    let product = |x: Rational, y: Rational| x.checked_mul(y);
+    match product(ca, cb) {
+        Some(c) => sum.add_constant(c),
+        None => return Expr::undefined(),
+    }
+    for (m, k) in tb.iter() {
+        let Some(kc) = product(*k, ca) else { return Expr::undefined() };
+        sum.add_scaled(m, kc);
+    }
+    for (m, k) in ta.iter() {
+        let Some(kc) = product(*k, cb) else { return Expr::undefined() };
+        sum.add_scaled(m, kc);
+        for (n, l) in tb.iter() {
+            let Some(kl) = product(*k, *l) else { return Expr::undefined() };
+            sum.add_scaled(&monomial_mul(m, n), kl);
+        }
+    }
+    sum.build()
+}
+
+/// aⁿ for an integer n (a negative power of a sum stays a factor, the sum made monic).
+pub fn pow(a: &Expr, n: i64) -> Expr {
+    match (n, a.node()) {
+        (_, Node::Undefined) => a.clone(),
+        (0, _) => Expr::one(),
+        (1, _) => a.clone(),
+        (_, Node::Num(r)) => r.checked_pow(n).map_or_else(Expr::undefined, Expr::num),
+        (_, Node::Add(c, terms)) if c.is_zero() && terms.len() == 1 => {
+            let (m, k) = &terms[0];
+            k.checked_pow(n).map_or_else(Expr::undefined, |kn| scale(&pow(m, n), kn))
+        }
+        (_, Node::Add(..)) if n > 0 => {
+            let mut result = Expr::one();
+            let mut square = a.clone();
+            let mut e = n;
+            while e > 0 {
+                if e & 1 == 1 {
+                    result = mul(&result, &square);
+                }
+                e >>= 1;
+                if e > 0 {
+                    square = mul(&square, &square);
+                }
+            }
+            result
+        }
+        (_, Node::Add(_, terms)) => {
+            // (k·s)ⁿ = kⁿ·sⁿ with s monic in its first term, so each sum has one spelling.
+            let lead = terms[0].1;
+            let monic = scale(a, lead.checked_recip().unwrap_or(Rational::ONE));
+            lead.checked_pow(n).map_or_else(Expr::undefined, |kn| scale(&Expr::from_node(Node::Mul(vec![(monic, n)])), kn))
+        }
+        _ => {
+            let merged: Vec<(Expr, i64)> = factors(a).iter().map(|(b, e)| (b.clone(), e.saturating_mul(n))).collect();
+            monomial(merged)
+        }
+    }
+}
+
+/// a / b (a division by zero is `Undefined`).
+pub fn div(a: &Expr, b: &Expr) -> Expr {
+    if b.is_zero() {
+        return Expr::undefined();
+    }
+    mul(a, &pow(b, -1))
+}
+
+impl Expr {
+    pub fn powi(&self, n: i64) -> Expr {
+        pow(self, n)
+    }
+
+    pub fn sin(&self) -> Expr {
+        trig::sin(self)
+    }
+
+    pub fn cos(&self) -> Expr {
+        trig::cos(self)
+    }
+
+    /// √x: exact for a rational square, `Undefined` for a negative number.
+    pub fn sqrt(&self) -> Expr {
+        match self.as_num() {
+            Some(r) if r.is_negative() => Expr::undefined(),
+            Some(r) => match (isqrt(r.numer()), isqrt(r.denom())) {
+                (Some(p), Some(q)) => Expr::num(Rational::new(p, q).unwrap_or(Rational::ZERO)),
+                _ => Expr::from_node(Node::Func(Func::Sqrt, self.clone())),
+            },
+            None if self.is_undefined() => self.clone(),
+            None => Expr::from_node(Node::Func(Func::Sqrt, self.clone())),
+        }
+    }
+}
+
+/// The integer square root of a perfect square.
+fn isqrt(n: i128) -> Option<i128> {
+    if n < 0 {
+        return None;
+    }
+    #[allow(clippy::cast_possible_truncation, clippy::cast_precision_loss)]
+    let guess = (n as f64).sqrt() as i128;
+    (guess.saturating_sub(1)..=guess + 1).find(|r| r.checked_mul(*r) == Some(n))
+}
+
+impl Add for Expr {
+    type Output = Expr;
+    fn add(self, o: Expr) -> Expr {
+        add(&self, &o)
+    }
+}
+
+impl Sub for Expr {
+    type Output = Expr;
+    fn sub(self, o: Expr) -> Expr {
+        add(&self, &scale(&o, Rational::MINUS_ONE))
+    }
+}
+
+impl Mul for Expr {
+    type Output = Expr;
+    fn mul(self, o: Expr) -> Expr {
+        mul(&self, &o)
+    }
+}
+
+impl Div for Expr {
+    type Output = Expr;
+    fn div(self, o: Expr) -> Expr {
+        div(&self, &o)
+    }
+}
+
+impl Neg for Expr {
+    type Output = Expr;
+    fn neg(self) -> Expr {
+        scale(&self, Rational::MINUS_ONE)
+    }
+}
+
+impl AddAssign for Expr {
+    fn add_assign(&mut self, o: Expr) {
+        *self = add(self, &o);
+    }
+}
+
+impl SubAssign for Expr {
+    fn sub_assign(&mut self, o: Expr) {
+        *self = add(self, &scale(&o, Rational::MINUS_ONE));
+    }
+}
+
+impl MulAssign for Expr {
+    fn mul_assign(&mut self, o: Expr) {
+        *self = mul(self, &o);
+    }
+}

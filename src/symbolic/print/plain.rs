@@ -1,0 +1,132 @@
+//! Plain ASCII: `2*m2*l1*l2*cos(q2) - m2*l2^2/3`; it parses back to the same expression.
+
+use super::Form;
+use crate::symbolic::Rational;
+
+pub fn print(f: &Form) -> String {
+    let mut out = String::new();
+    write(&mut out, f);
+    out
+}
+
+fn write(out: &mut String, f: &Form) {
+    match f {
+        Form::Num(r) => write_num(out, *r),
+        Form::Sym(s) => out.push_str(&s.to_string()),
+        Form::Pi => out.push_str("pi"),
+        Form::Undefined => out.push_str("undefined"),
+        Form::Call(func, arg) => {
+            out.push_str(func.name());
+            out.push('(');
+            write(out, arg);
+            out.push(')');
+        }
+        Form::Sum(terms) => {
+            for (k, t) in terms.iter().enumerate() {
+                match (k, t) {
+                    (0, Form::Neg(inner)) => {
+                        out.push('-');
+                        write_factor(out, inner);
+                    }
+                    (0, t) => write(out, t),
+                    (_, Form::Neg(inner)) => {
+                        out.push_str(" - ");
+                        write_factor(out, inner);
+                    }
+                    (_, t) => {
+                        out.push_str(" + ");
+                        write(out, t);
+                    }
+                }
+            }
+        }
+        Form::Neg(inner) => {
+            out.push('-');
+            write_factor(out, inner);
+        }
+        Form::Power(base, n) if *n < 0 => {
+            out.push_str("1/");
+            write_power(out, base, -n);
+        }
+        Form::Power(base, n) => write_power(out, base, *n),
+        Form::Product(factors) => write_product(out, factors),
+    }
+}
+
+fn write_num(out: &mut String, r: Rational) {
+    out.push_str(&r.to_string());
+}
+
+/// A term's magnitude inside a sum: a product needs no parentheses, a sum does.
+fn write_factor(out: &mut String, f: &Form) {
+    match f {
+        Form::Sum(_) => {
+            out.push('(');
+            write(out, f);
+            out.push(')');
+        }
+        other => write(out, other),
+    }
+}
+
+fn is_atomic(f: &Form) -> bool {
+    match f {
+        Form::Sym(_) | Form::Pi | Form::Call(..) | Form::Undefined => true,
+        Form::Num(r) => r.is_integer(),
+        _ => false,
+    }
+}
+
+fn write_power(out: &mut String, base: &Form, n: i64) {
+    if is_atomic(base) {
+        write(out, base);
+    } else {
+        out.push('(');
+        write(out, base);
+        out.push(')');
+    }
+    if n != 1 {
+        out.push_str(&format!("^{n}"));
+    }
+}
+
+/// Numerator factors joined by `*`, then `/` and the denominator.
+fn write_product(out: &mut String, factors: &[Form]) {
+    let mut numerator: Vec<String> = Vec::new();
+    let mut denominator: Vec<String> = Vec::new();
+    for f in factors {
+        let mut s = String::new();
+        match f {
+            Form::Num(r) => {
+                if r.numer() != 1 {
+                    numerator.push(r.numer().to_string());
+                }
+                if r.denom() != 1 {
+                    denominator.push(r.denom().to_string());
+                }
+                continue;
+            }
+            Form::Power(base, n) if *n < 0 => {
+                write_power(&mut s, base, -n);
+                denominator.push(s);
+                continue;
+            }
+            Form::Sum(_) | Form::Neg(_) => {
+                s.push('(');
+                write(&mut s, f);
+                s.push(')');
+            }
+            other => write(&mut s, other),
+        }
+        numerator.push(s);
+    }
+    if numerator.is_empty() {
+        numerator.push("1".into());
+    }
+    out.push_str(&numerator.join("*"));
+    match denominator.len() {
+        0 => {}
+        1 => out.push_str(&format!("/{}", denominator[0])),
+        _ => out.push_str(&format!("/({})", denominator.join("*"))),
+    }
+}
