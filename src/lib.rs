@@ -16,10 +16,13 @@
 //! | [`robot`] | robot files (TOML) → validated model; the bundled robots |
 //! | [`report`] | a trace as a table, JSON, Markdown, LaTeX |
 //! | [`cli`] | the command line |
+//! | [`tui`] | the interactive stepper: app state, `update(Action)`, pure rendering |
 
 pub mod cli;
+pub mod derive;
 pub mod dynamics;
 pub mod report;
 pub mod robot;
 pub mod suggest;
 pub mod symbolic;
+pub mod tui;

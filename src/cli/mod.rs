@@ -1,10 +1,12 @@
 //! The command line of SPEC §2: clap definitions and dispatch. One file per subcommand.
 
+mod derive;
 mod robots;
 mod show;
 mod state;
 mod trace;
 
+pub use derive::{DeriveArgs, DeriveForm, DeriveFormat, Method};
 pub use state::{Setup, StateArgs};
 
 use clap::{Parser, Subcommand};
@@ -44,6 +46,8 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = TraceFormat::Table)]
         format: TraceFormat,
     },
+    /// Closed-form quantities, symbolically: τ, M/V/G, or every step.
+    Derive(DeriveArgs),
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -97,6 +101,7 @@ pub fn run(command: &Command, out: &mut dyn std::io::Write) -> Result<(), CliErr
         Command::Robots => robots::run(out),
         Command::Show { robot, set } => show::run(robot, set, out),
         Command::Trace { robot, state, format } => trace::run(robot, state, *format, out),
+        Command::Derive(args) => derive::run(args, out),
     };
     match result {
         Ok(()) => Ok(()),

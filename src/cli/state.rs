@@ -43,8 +43,8 @@ pub struct Setup {
     pub state: JointState<f64>,
 }
 
-/// Splits `a,b,(c,d)` at the commas outside parentheses.
-fn split_list(text: &str) -> Vec<&str> {
+/// Splits `a,b,(c,d)` at the commas outside parentheses: each part with its byte offset.
+fn split_list(text: &str) -> Vec<(usize, &str)> {
     let mut parts = Vec::new();
     let (mut depth, mut start) = (0i32, 0);
     for (k, c) in text.char_indices() {
@@ -52,26 +52,46 @@ fn split_list(text: &str) -> Vec<&str> {
             '(' | '[' => depth += 1,
             ')' | ']' => depth -= 1,
             ',' if depth == 0 => {
-                parts.push(&text[start..k]);
+                parts.push((start, &text[start..k]));
                 start = k + 1;
             }
             _ => {}
         }
     }
-    parts.push(&text[start..]);
+    parts.push((start, &text[start..]));
     parts
 }
 
-/// One value typed on the command line: a number or an expression over pi and the parameters.
-fn number(text: &str, flag: &str, model: &RobotModel) -> Result<f64, CliError> {
-    let names = model.parameters.iter().map(|p| p.name.clone()).collect();
-    let ctx = ParseContext { parameters: names, joints: vec![] };
-    let expr = parse(text.trim(), &ctx).map_err(|e| CliError::new(format!("{flag}: {e}")))?;
+/// The value at byte `start` of `whole` (all of `--q`'s list, say), which is `text`: a number
+/// or an expression over pi and the parameters. A syntax error shows the whole list, with
+/// the caret under the character at fault.
+fn number_in(whole: &str, start: usize, text: &str, flag: &str, model: &RobotModel) -> Result<f64, CliError> {
+    let names: Vec<String> = model.parameters.iter().map(|p| p.name.clone()).collect();
+    let ctx = ParseContext { parameters: names.clone(), joints: vec![] };
+    let before = whole[..start].chars().count() + (text.chars().count() - text.trim_start().chars().count());
+    let expr = parse(text.trim(), &ctx).map_err(|mut e| {
+        e.input = whole.to_string();
+        e.at += before;
+        let hint = e.hint.take().unwrap_or_else(|| {
+            let names = if names.is_empty() { "none".into() } else { names.join(", ") };
+            format!("each value is a number or an expression over pi and the parameters ({names}), such as pi/4")
+        });
+        CliError::new(format!("{flag}: {e}")).hint(hint)
+    })?;
     let value = expr.eval(&|s| match s {
         Symbol::Param(p) => model.parameter(p),
         _ => None,
     });
-    value.map_err(|e| CliError::new(format!("{flag}: {e}")))
+    match value {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(v) => Err(CliError::new(format!("{flag}: `{}` is {v}, not a finite number", text.trim()))),
+        Err(e) => Err(CliError::new(format!("{flag}: `{}`: {e}", text.trim()))),
+    }
+}
+
+/// One value typed on the command line.
+fn number(text: &str, flag: &str, model: &RobotModel) -> Result<f64, CliError> {
+    number_in(text, 0, text, flag, model)
 }
 
 fn list(text: &str, flag: &str, expected: usize, model: &RobotModel) -> Result<Vec<f64>, CliError> {
@@ -85,7 +105,7 @@ fn list(text: &str, flag: &str, expected: usize, model: &RobotModel) -> Result<V
         return Err(CliError::new(format!("{flag} has {} values, but it needs {what}", parts.len()))
             .hint(format!("for example {flag} {}", vec!["0"; expected].join(","))));
     }
-    parts.iter().map(|p| number(p, flag, model)).collect()
+    parts.iter().map(|&(start, part)| number_in(text, start, part, flag, model)).collect()
 }
 
 fn vector(text: &str, flag: &str, model: &RobotModel) -> Result<Vector3<f64>, CliError> {
@@ -139,8 +159,49 @@ pub fn apply_overrides(model: &mut RobotModel, set: &[String]) -> Result<(), Cli
         let Some((name, value)) = pair.split_once('=') else {
             return Err(CliError::new(format!("--set {pair}: expected NAME=VALUE")).hint("for example --set m2=1.5"));
         };
+        let name = name.trim();
+        if model.parameter(name).is_none() {
+            return Err(unknown_parameter(model, name));
+        }
         let value = number(value, &format!("--set {name}"), model)?;
-        model.set_parameter(name.trim(), value).map_err(|e| CliError::new(format!("--set: {e}")))?;
+        model.set_parameter(name, value).map_err(|e| CliError::new(format!("--set: {e}")))?;
     }
-    model.check_physics().map_err(|(link, message)| CliError::new(format!("with --set, link {link}: {message}")))
+    let given = || format!("check the values given with --set ({})", set.join(", "));
+    model
+        .check_physics()
+        .map_err(|(link, message)| CliError::new(format!("with --set, link {link}: {message}")).hint(given()))?;
+    match not_finite(model) {
+        Some(key) => Err(CliError::new(format!("with --set, {key} is not a finite number")).hint(given())),
+        None => Ok(()),
+    }
+}
+
+/// `--set NAME=…` for a name the robot does not have: the near one, and all of them.
+fn unknown_parameter(model: &RobotModel, name: &str) -> CliError {
+    let names: Vec<&str> = model.parameters.iter().map(|p| p.name.as_str()).collect();
+    let near = crate::suggest::nearest(name, names.iter().copied()).map(|n| format!("did you mean `{n}`? "));
+    let all = if names.is_empty() { "none".to_string() } else { names.join(", ") };
+    CliError::new(format!("--set: `{}` has no parameter `{name}`", model.id))
+        .hint(format!("{}its parameters: {all}", near.unwrap_or_default()))
+}
+
+/// The first constant of the robot that is not a finite number with the current
+/// parameters (`links[2].a` of `1/(l1 - 1)` at l1 = 1), as a key.
+fn not_finite(model: &RobotModel) -> Option<String> {
+    let bad = |e: &crate::symbolic::Expr| !model.evaluate(e).is_finite();
+    for (k, l) in model.links.iter().enumerate() {
+        let named = [("theta", &l.theta), ("d", &l.d), ("a", &l.a), ("alpha", &l.alpha), ("mass", &l.mass)];
+        let vectors = l.p_c.iter().map(|e| ("com", e)).chain(l.inertia.iter().flatten().map(|e| ("inertia", e)));
+        if let Some((name, _)) = named.into_iter().chain(vectors).find(|(_, e)| bad(e)) {
+            return Some(format!("links[{}].{name}", k + 1));
+        }
+    }
+    let tip = &model.tip;
+    let vectors = [
+        ("gravity", &model.gravity),
+        ("tip.force", &tip.force),
+        ("tip.moment", &tip.moment),
+        ("tip.position", &tip.position),
+    ];
+    vectors.into_iter().find(|(_, v)| v.iter().any(bad)).map(|(key, _)| key.into())
 }

@@ -2,7 +2,7 @@
 //! solutions. Every renderer reads a [`Trace`]; none recomputes dynamics.
 
 mod json;
-mod latex;
+pub mod latex;
 mod markdown;
 mod table;
 

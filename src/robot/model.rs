@@ -114,6 +114,21 @@ impl RobotModel {
         Robot { convention: self.convention, gravity: self.vector(&self.gravity), links, tip }
     }
 
+    /// The arm made of the first `k` links alone (no tip load), e.g. a SCARA's first three joints.
+    pub fn first_links(&self, k: usize) -> RobotModel {
+        let k = k.clamp(1, self.dof());
+        let zero = || [Expr::zero(), Expr::zero(), Expr::zero()];
+        let cut = |v: &[Expr]| v[..k].to_vec();
+        RobotModel {
+            id: format!("{}[1..{k}]", self.id),
+            name: format!("{} (links 1–{k})", self.name),
+            links: self.links[..k].to_vec(),
+            state: self.state.as_ref().map(|s| StateModel { q: cut(&s.q), qd: cut(&s.qd), qdd: cut(&s.qdd) }),
+            tip: TipModel { force: zero(), moment: zero(), position: zero() },
+            ..self.clone()
+        }
+    }
+
     /// The robot with its parameters kept as symbols (`pi/2` stays exact, so cos α is 0).
     pub fn symbolic(&self) -> Robot<Expr> {
         let vector = |v: &[Expr; 3]| Vector3::new(v[0].clone(), v[1].clone(), v[2].clone());
@@ -126,7 +141,11 @@ impl RobotModel {
                 Link::new(l.joint, dh, l.mass.clone(), vector(&l.p_c), inertia)
             })
             .collect();
-        let tip = Tip { force: vector(&self.tip.force), moment: vector(&self.tip.moment), position: vector(&self.tip.position) };
+        let tip = Tip {
+            force: vector(&self.tip.force),
+            moment: vector(&self.tip.moment),
+            position: vector(&self.tip.position),
+        };
         Robot { convention: self.convention, gravity: vector(&self.gravity), links, tip }
     }
 

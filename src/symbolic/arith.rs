@@ -284,7 +284,8 @@ pub fn pow(a: &Expr, n: i64) -> Expr {
             // (k·s)ⁿ = kⁿ·sⁿ with s monic in its first term, so each sum has one spelling.
             let lead = terms[0].1;
             let monic = scale(a, lead.checked_recip().unwrap_or(Rational::ONE));
-            lead.checked_pow(n).map_or_else(Expr::undefined, |kn| scale(&Expr::from_node(Node::Mul(vec![(monic, n)])), kn))
+            lead.checked_pow(n)
+                .map_or_else(Expr::undefined, |kn| scale(&Expr::from_node(Node::Mul(vec![(monic, n)])), kn))
         }
         _ => {
             let merged: Vec<(Expr, i64)> = factors(a).iter().map(|(b, e)| (b.clone(), e.saturating_mul(n))).collect();

@@ -77,8 +77,12 @@ fn substitute(e: &Expr, f: &dyn Fn(&Symbol) -> Option<Expr>, memo: &mut FxMap<u6
             let arg = substitute(arg, f, memo);
             apply(*func, &arg)
         }
-        Node::Add(c, terms) => terms.iter().fold(Expr::num(*c), |acc, (m, k)| arith::add(&acc, &arith::scale(&substitute(m, f, memo), *k))),
-        Node::Mul(factors) => factors.iter().fold(Expr::one(), |acc, (b, n)| arith::mul(&acc, &arith::pow(&substitute(b, f, memo), *n))),
+        Node::Add(c, terms) => {
+            terms.iter().fold(Expr::num(*c), |acc, (m, k)| arith::add(&acc, &arith::scale(&substitute(m, f, memo), *k)))
+        }
+        Node::Mul(factors) => {
+            factors.iter().fold(Expr::one(), |acc, (b, n)| arith::mul(&acc, &arith::pow(&substitute(b, f, memo), *n)))
+        }
     };
     memo.insert(e.id(), result.clone());
     result
@@ -117,7 +121,9 @@ fn diff(e: &Expr, s: &Symbol, memo: &mut FxMap<u64, Expr>) -> Expr {
             };
             arith::mul(&outer, &du)
         }
-        Node::Add(_, terms) => terms.iter().fold(Expr::zero(), |acc, (m, k)| arith::add(&acc, &arith::scale(&diff(m, s, memo), *k))),
+        Node::Add(_, terms) => {
+            terms.iter().fold(Expr::zero(), |acc, (m, k)| arith::add(&acc, &arith::scale(&diff(m, s, memo), *k)))
+        }
         Node::Mul(factors) => {
             let mut total = Expr::zero();
             for (j, (b, n)) in factors.iter().enumerate() {

@@ -359,12 +359,15 @@ impl Expr {
             Node::Func(_, arg) => 1 + arg.operation_count(),
             Node::Add(c, terms) => {
                 let joins = terms.len() - usize::from(c.is_zero());
-                let products: usize =
-                    terms.iter().map(|(m, k)| m.operation_count() + usize::from(!k.is_one() && *k != Rational::MINUS_ONE)).sum();
+                let products: usize = terms
+                    .iter()
+                    .map(|(m, k)| m.operation_count() + usize::from(!k.is_one() && *k != Rational::MINUS_ONE))
+                    .sum();
                 joins + products
             }
             Node::Mul(factors) => {
-                factors.len() - 1 + factors.iter().map(|(b, e)| b.operation_count() + usize::from(*e != 1)).sum::<usize>()
+                factors.len() - 1
+                    + factors.iter().map(|(b, e)| b.operation_count() + usize::from(*e != 1)).sum::<usize>()
             }
         }
     }

@@ -7,7 +7,10 @@
 mod arith;
 mod calculus;
 mod expr;
+mod factor;
+mod fold;
 mod parse;
+mod poly;
 mod print;
 mod rational;
 mod scalar;
@@ -15,6 +18,9 @@ mod trig;
 
 pub use calculus::Env;
 pub use expr::{EvalError, Expr, Func, Node, Symbol, Unbound};
+pub use factor::{FactorOrder, factor, term_form};
+pub use fold::fold_angles;
 pub use parse::{MAX_EXPONENT, ParseContext, ParseError, parse};
+pub use poly::{Term, terms};
 pub use print::{Form, Language, code, form};
 pub use rational::Rational;

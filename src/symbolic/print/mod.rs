@@ -29,6 +29,8 @@ pub enum Form {
     Product(Vec<Form>),
     Power(Box<Form>, i64),
     Neg(Box<Form>),
+    /// A non-negative number written as an exact decimal, e.g. `2.23`.
+    Decimal(String),
     Undefined,
 }
 
@@ -72,6 +74,21 @@ impl Form {
         if k.is_negative() { term.negate() } else { term }
     }
 
+    /// The same form with every fraction that has an exact short decimal written as one
+    /// (`223/100` → `2.23`), for numeric closed forms.
+    pub fn with_decimals(self) -> Form {
+        let map = |fs: Vec<Form>| fs.into_iter().map(Form::with_decimals).collect();
+        match self {
+            Form::Num(r) if !r.is_integer() => decimal(r).map_or(Form::Num(r), Form::Decimal),
+            Form::Sum(ts) => Form::Sum(map(ts)),
+            Form::Product(fs) => Form::Product(map(fs)),
+            Form::Power(b, n) => Form::Power(Box::new(b.with_decimals()), n),
+            Form::Neg(x) => Form::Neg(Box::new(x.with_decimals())),
+            Form::Call(f, x) => Form::Call(f, Box::new(x.with_decimals())),
+            other => other,
+        }
+    }
+
     pub fn plain(&self) -> String {
         plain::print(self)
     }
@@ -83,6 +100,38 @@ impl Form {
     pub fn latex(&self, joints: &[JointKind]) -> String {
         latex::print(self, joints)
     }
+}
+
+/// A sum's terms in print order: the first term that is not negative leads (a − b, not −b + a).
+pub(crate) fn print_order(terms: &[Form]) -> Vec<&Form> {
+    let lead = terms.iter().position(|t| !matches!(t, Form::Neg(_))).unwrap_or(0);
+    std::iter::once(&terms[lead]).chain(terms.iter().enumerate().filter(|(k, _)| *k != lead).map(|(_, t)| t)).collect()
+}
+
+/// `r` as an exact decimal of at most 9 places, if it has one.
+fn decimal(r: Rational) -> Option<String> {
+    let mut den = r.denom();
+    let mut places = 0u32;
+    while den % 10 == 0 || den % 2 == 0 || den % 5 == 0 {
+        den /= if den % 10 == 0 {
+            10
+        } else if den % 2 == 0 {
+            2
+        } else {
+            5
+        };
+        places += 1;
+        if places > 9 {
+            return None;
+        }
+    }
+    if den != 1 {
+        return None;
+    }
+    let scale = 10i128.pow(places);
+    let scaled = r.numer().checked_mul(scale)? / r.denom();
+    let text = format!("{}.{:0width$}", scaled / scale, scaled % scale, width = places as usize);
+    Some(text.trim_end_matches('0').trim_end_matches('.').to_string())
 }
 
 /// The layout of a canonical expression: terms and factors in a stable order for people
@@ -108,7 +157,8 @@ pub fn form(e: &Expr) -> Form {
             Form::product(fs.into_iter().map(|(f, _)| f).collect())
         }
         Node::Add(c, terms) => {
-            let mut ts: Vec<(Form, String)> = terms.iter().map(|(m, k)| (Form::scaled(*k, form(m)), sort_key(m))).collect();
+            let mut ts: Vec<(Form, String)> =
+                terms.iter().map(|(m, k)| (Form::scaled(*k, form(m)), sort_key(m))).collect();
             ts.sort_by(|a, b| a.1.cmp(&b.1));
             let mut out: Vec<Form> = ts.into_iter().map(|(f, _)| f).collect();
             if !c.is_zero() {

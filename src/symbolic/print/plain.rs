@@ -15,6 +15,7 @@ fn write(out: &mut String, f: &Form) {
         Form::Sym(s) => out.push_str(&s.to_string()),
         Form::Pi => out.push_str("pi"),
         Form::Undefined => out.push_str("undefined"),
+        Form::Decimal(text) => out.push_str(text),
         Form::Call(func, arg) => {
             out.push_str(func.name());
             out.push('(');
@@ -22,7 +23,7 @@ fn write(out: &mut String, f: &Form) {
             out.push(')');
         }
         Form::Sum(terms) => {
-            for (k, t) in terms.iter().enumerate() {
+            for (k, t) in super::print_order(terms).into_iter().enumerate() {
                 match (k, t) {
                     (0, Form::Neg(inner)) => {
                         out.push('-');

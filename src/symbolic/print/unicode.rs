@@ -56,6 +56,7 @@ fn write(out: &mut String, f: &Form, joints: &[JointKind]) {
         Form::Sym(s) => out.push_str(&symbol(s, joints)),
         Form::Pi => out.push('π'),
         Form::Undefined => out.push_str("undefined"),
+        Form::Decimal(text) => out.push_str(text),
         Form::Call(func, arg) => match abbreviation(*func, arg, joints) {
             Some(digits) => {
                 out.push(if *func == Func::Cos { 'c' } else { 's' });
@@ -73,7 +74,7 @@ fn write(out: &mut String, f: &Form, joints: &[JointKind]) {
             }
         },
         Form::Sum(terms) => {
-            for (k, t) in terms.iter().enumerate() {
+            for (k, t) in super::print_order(terms).into_iter().enumerate() {
                 match (k, t) {
                     (0, Form::Neg(inner)) => {
                         out.push('−');

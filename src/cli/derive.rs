@@ -1,0 +1,344 @@
+//! `nelab derive ROBOT`: closed forms — τ, M/V/G, or every step — symbolically.
+
+use super::{CliError, Failure, state::apply_overrides};
+use crate::derive::{Mvg, christoffel, split, tau_lagrange, tau_newton_euler, textbook, with_parameter_values};
+use crate::dynamics::{JointKind, Step, Value, trace};
+use crate::report::latex::escape;
+use crate::robot::{RobotModel, resolve};
+use crate::symbolic::{Expr, Form, Language, code};
+use std::fmt::Write as _;
+use std::io::Write;
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DeriveForm {
+    /// The joint torques τ.
+    Tau,
+    /// τ = M(q) q̈ + V(q, q̇) + G(q).
+    Mvg,
+    /// Every quantity of every step of the recursion.
+    Trace,
+}
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// The recursion of the notes (Craig's for modified DH).
+    NewtonEuler,
+    /// Euler–Lagrange equations from the energies, independently.
+    Lagrange,
+}
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DeriveFormat {
+    Unicode,
+    Latex,
+    Plain,
+    Json,
+    Rust,
+    C,
+    Python,
+}
+
+/// What `derive` was asked for.
+#[derive(clap::Args, Debug, Clone)]
+pub struct DeriveArgs {
+    /// A bundled robot id or a path to a .toml file.
+    pub robot: String,
+    /// What to derive.
+    #[arg(long, value_enum, default_value_t = DeriveForm::Tau)]
+    pub form: DeriveForm,
+    /// How to derive it (the closed forms agree exactly).
+    #[arg(long, value_enum, default_value_t = Method::NewtonEuler)]
+    pub method: Method,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = DeriveFormat::Unicode)]
+    pub format: DeriveFormat,
+    /// Substitute the parameters' values (after --set).
+    #[arg(long)]
+    pub numeric: bool,
+    /// With --form mvg: also V in Christoffel form.
+    #[arg(long)]
+    pub christoffel: bool,
+    /// Override a parameter: NAME=VALUE (repeatable).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+}
+
+/// A named value to print (one expression, or a vector of three): its name in plain,
+/// Unicode and LaTeX.
+struct Item {
+    plain: String,
+    unicode: String,
+    latex: String,
+    values: Vec<Expr>,
+}
+
+fn sub(i: usize) -> String {
+    i.to_string().chars().map(|c| char::from_u32(0x2080 + (c as u32 - '0' as u32)).unwrap_or(c)).collect()
+}
+
+fn item(plain: String, unicode: String, latex: String, value: Expr) -> Item {
+    Item { plain, unicode, latex, values: vec![value] }
+}
+
+/// `[a, b, c]` for a vector, `a` for one value.
+fn join(parts: Vec<String>, open: &str, separator: &str, close: &str) -> String {
+    if parts.len() == 1 {
+        parts.into_iter().next().unwrap_or_default()
+    } else {
+        format!("{open}{}{close}", parts.join(separator))
+    }
+}
+
+fn tau_items(tau: &[Expr]) -> Vec<Item> {
+    tau.iter()
+        .enumerate()
+        .map(|(k, t)| {
+            item(format!("tau{}", k + 1), format!("τ{}", sub(k + 1)), format!(r"\tau_{{{}}}", k + 1), t.clone())
+        })
+        .collect()
+}
+
+fn mvg_items(mvg: &Mvg, with_christoffel: bool) -> Vec<Item> {
+    let n = mvg.g.len();
+    let mut items = Vec::new();
+    for i in 0..n {
+        for j in 0..n {
+            let (a, b) = (i + 1, j + 1);
+            items.push(item(
+                format!("M{a}{b}"),
+                format!("M{}{}", sub(a), sub(b)),
+                format!("M_{{{a}{b}}}"),
+                mvg.m[i][j].clone(),
+            ));
+        }
+    }
+    for (i, v) in mvg.v.iter().enumerate() {
+        items.push(item(format!("V{}", i + 1), format!("V{}", sub(i + 1)), format!("V_{{{}}}", i + 1), v.clone()));
+    }
+    for (i, g) in mvg.g.iter().enumerate() {
+        items.push(item(format!("G{}", i + 1), format!("G{}", sub(i + 1)), format!("G_{{{}}}", i + 1), g.clone()));
+    }
+    if with_christoffel {
+        let gamma = christoffel(&mvg.m);
+        for (i, row) in gamma.iter().enumerate() {
+            for (j, col) in row.iter().enumerate() {
+                for (k, c) in col.iter().enumerate().filter(|(k, c)| !c.is_zero() && *k >= j) {
+                    let (a, b, d) = (i + 1, j + 1, k + 1);
+                    let (name, uni, tex) = (
+                        format!("Gamma{a}{b}{d}"),
+                        format!("Γ{}{}{}", sub(a), sub(b), sub(d)),
+                        format!(r"\Gamma_{{{a}{b}{d}}}"),
+                    );
+                    // Γᵢⱼₖ = Γᵢₖⱼ: list each pair once, noting the symmetry.
+                    items.push(item(name, uni, tex, c.clone()));
+                }
+            }
+        }
+    }
+    items
+}
+
+fn trace_items(model: &RobotModel, numeric: bool) -> Vec<Item> {
+    let result = trace(&model.symbolic(), &model.symbolic_state());
+    result
+        .steps
+        .iter()
+        .map(|step| {
+            let values: Vec<Expr> = match &step.value {
+                Value::Vector(v) => v.iter().cloned().collect(),
+                Value::Scalar(x) => vec![x.clone()],
+            };
+            let values =
+                values.into_iter().map(|v| if numeric { with_parameter_values(model, &v) } else { v }).collect();
+            let label = step.equation.label();
+            Item {
+                plain: format!("{}_{}_{}", step.quantity.name(), step.frame, step.link),
+                unicode: format!("{label:<8} {}", step.notation()),
+                latex: format!(r"\text{{{}}}\quad {}", escape(&label), latex_notation(step)),
+                values,
+            }
+        })
+        .collect()
+}
+
+fn latex_notation(step: &Step<Expr>) -> String {
+    let f = step.frame;
+    match step.quantity {
+        crate::dynamics::Quantity::Tau => format!(r"\tau_{{{}}}", step.link),
+        q => {
+            let symbol = match q {
+                crate::dynamics::Quantity::Omega => r"\omega".to_string(),
+                crate::dynamics::Quantity::OmegaDot => r"\dot{\omega}".to_string(),
+                crate::dynamics::Quantity::VDot => r"\dot{v}".to_string(),
+                crate::dynamics::Quantity::VcDot => r"\dot{v}_{c}".to_string(),
+                other => other.name().to_string(),
+            };
+            format!("{{}}^{{{f}}}{symbol}_{{{f}}}")
+        }
+    }
+}
+
+pub(crate) fn run(args: &DeriveArgs, out: &mut dyn Write) -> Result<(), Failure> {
+    let mut model = resolve(&args.robot)?;
+    apply_overrides(&mut model, &args.set)?;
+    if args.christoffel && args.form != DeriveForm::Mvg {
+        return Err(CliError::new("--christoffel goes with --form mvg")
+            .hint("nelab derive ROBOT --form mvg --christoffel")
+            .into());
+    }
+    let tau = match args.method {
+        Method::NewtonEuler => tau_newton_euler(&model),
+        Method::Lagrange => tau_lagrange(&model),
+    };
+    let tau: Vec<Expr> =
+        if args.numeric { tau.iter().map(|t| with_parameter_values(&model, t)).collect() } else { tau };
+    let items = match args.form {
+        DeriveForm::Tau => tau_items(&tau),
+        DeriveForm::Mvg => mvg_items(&split(&tau), args.christoffel),
+        DeriveForm::Trace => {
+            if args.method == Method::Lagrange {
+                return Err(CliError::new("--form trace shows the steps of the Newton–Euler recursion")
+                    .hint("drop --method lagrange")
+                    .into());
+            }
+            trace_items(&model, args.numeric)
+        }
+    };
+    let joints = model.joint_kinds();
+    let layout = |e: &Expr| if args.numeric { textbook(e).with_decimals() } else { textbook(e) };
+    let text = match args.format {
+        DeriveFormat::Unicode => unicode(&model, args, &items, &joints, &layout),
+        DeriveFormat::Plain => items
+            .iter()
+            .map(|i| {
+                format!(
+                    "{} = {}\n",
+                    i.plain,
+                    join(i.values.iter().map(|v| layout(v).plain()).collect(), "[", ", ", "]")
+                )
+            })
+            .collect(),
+        DeriveFormat::Latex => latex(&model, args, &items, &joints, &layout),
+        DeriveFormat::Json => json(&model, args, &tau),
+        DeriveFormat::Rust | DeriveFormat::C | DeriveFormat::Python => {
+            let language = match args.format {
+                DeriveFormat::Rust => Language::Rust,
+                DeriveFormat::C => Language::C,
+                _ => Language::Python,
+            };
+            let forms: Vec<Form> = items.iter().flat_map(|i| i.values.iter().map(layout)).collect();
+            let parameters: Vec<String> =
+                if args.numeric { vec![] } else { model.parameters.iter().map(|p| p.name.clone()).collect() };
+            let name = model.id.replace(['-', '.'], "_");
+            let mut text = format!(
+                "{} outputs: {}\n",
+                comment(language),
+                items.iter().map(|i| i.plain.as_str()).collect::<Vec<_>>().join(", ")
+            );
+            text.push_str(&code(&format!("{name}_{}", form_word(args.form)), &forms, &parameters, &joints, language));
+            text
+        }
+    };
+    out.write_all(text.as_bytes())?;
+    Ok(())
+}
+
+fn comment(language: Language) -> &'static str {
+    match language {
+        Language::Python => "#",
+        _ => "//",
+    }
+}
+
+fn form_word(form: DeriveForm) -> &'static str {
+    match form {
+        DeriveForm::Tau => "tau",
+        DeriveForm::Mvg => "mvg",
+        DeriveForm::Trace => "trace",
+    }
+}
+
+fn heading(model: &RobotModel, args: &DeriveArgs) -> String {
+    let what = match args.form {
+        DeriveForm::Tau => "closed-form joint torques",
+        DeriveForm::Mvg => "τ = M(q) q̈ + V(q, q̇) + G(q)",
+        DeriveForm::Trace => "every step of the recursion, symbolically",
+    };
+    let method = match args.method {
+        Method::NewtonEuler => "Newton–Euler",
+        Method::Lagrange => "Euler–Lagrange",
+    };
+    let parameters = if args.numeric {
+        "parameters substituted".to_string()
+    } else {
+        format!("parameters: {}", model.parameters.iter().map(|p| p.name.as_str()).collect::<Vec<_>>().join(", "))
+    };
+    format!("{} — {}: {what} ({method}, textbook form; {parameters})", model.id, model.name)
+}
+
+fn unicode(
+    model: &RobotModel,
+    args: &DeriveArgs,
+    items: &[Item],
+    joints: &[JointKind],
+    layout: &dyn Fn(&Expr) -> Form,
+) -> String {
+    let mut out = heading(model, args) + "\n\n";
+    let mut total = 0;
+    let mut expanded = 0;
+    for i in items {
+        let forms: Vec<Form> = i.values.iter().map(layout).collect();
+        total += forms.iter().map(Form::operation_count).sum::<usize>();
+        expanded += i.values.iter().map(Expr::operation_count).sum::<usize>();
+        let _ = writeln!(
+            out,
+            "{} = {}",
+            i.unicode,
+            join(forms.iter().map(|f| f.unicode(joints)).collect(), "[", ", ", "]")
+        );
+    }
+    if args.form != DeriveForm::Trace {
+        let _ = writeln!(out, "\noperations: {total} in textbook form ({expanded} expanded)");
+    }
+    out
+}
+
+fn latex(
+    model: &RobotModel,
+    args: &DeriveArgs,
+    items: &[Item],
+    joints: &[JointKind],
+    layout: &dyn Fn(&Expr) -> Form,
+) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "\\documentclass{{article}}\n\\usepackage[utf8]{{inputenc}}\n\\usepackage{{amsmath}}\n\\allowdisplaybreaks\n\\begin{{document}}"
+    );
+    let _ = writeln!(out, "\\section*{{{}}}", escape(&heading(model, args)));
+    let _ = writeln!(out, "\\begin{{align*}}");
+    for i in items {
+        let parts = i.values.iter().map(|v| layout(v).latex(joints)).collect();
+        let _ = writeln!(out, "{} &= {} \\\\", i.latex, join(parts, r"\begin{bmatrix}", r" \\ ", r"\end{bmatrix}"));
+    }
+    let _ = writeln!(out, "\\end{{align*}}\n\\end{{document}}");
+    out
+}
+
+fn json(model: &RobotModel, args: &DeriveArgs, tau: &[Expr]) -> String {
+    let plain = |e: &Expr| serde_json::Value::String(textbook(e).plain());
+    let mut doc = serde_json::json!({
+        "robot": model.id,
+        "dof": model.dof(),
+        "parameters": if args.numeric { vec![] } else { model.parameters.iter().map(|p| p.name.clone()).collect::<Vec<_>>() },
+        "tau": tau.iter().map(plain).collect::<Vec<_>>(),
+    });
+    if args.form == DeriveForm::Mvg {
+        let mvg = split(tau);
+        doc["M"] =
+            serde_json::json!(mvg.m.iter().map(|row| row.iter().map(plain).collect::<Vec<_>>()).collect::<Vec<_>>());
+        doc["V"] = serde_json::json!(mvg.v.iter().map(plain).collect::<Vec<_>>());
+        doc["G"] = serde_json::json!(mvg.g.iter().map(plain).collect::<Vec<_>>());
+    }
+    serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
+}

@@ -1,0 +1,186 @@
+//! Textbook form: a closed-form torque laid out the way Craig writes Example 6.6 —
+//!
+//! τ₁ = m₂ l₂² (θ̈₁ + θ̈₂) + m₂ l₁ l₂ c₂ (2θ̈₁ + θ̈₂) + (m₁ + m₂) l₁² θ̈₁ − m₂ l₁ l₂ s₂ θ̇₂² − …
+//!
+//! Angle sums are folded (c₁c₂ − s₁s₂ → c₁₂); terms with the same static part (masses,
+//! lengths, g, sin and cos) are grouped over their joint rates, (2θ̈₁ + θ̈₂); groups with the
+//! same rates and the same sin/cos are merged and their static parts factored, (m₁ + m₂) l₁².
+//! Acceleration terms come first, then velocity products, then gravity.
+
+use crate::symbolic::{Expr, Form, Node, Rational, Symbol, Term, factor, fold_angles, term_form, terms};
+use std::collections::BTreeMap;
+
+/// Display order inside a product: numbers, masses, other parameters, g, sin/cos, q̇, q̈.
+pub fn factor_order(e: &Expr) -> String {
+    match e.node() {
+        Node::Sym(Symbol::Param(p)) if &**p == "g" => "2g".into(),
+        Node::Sym(Symbol::Param(p)) if p.starts_with('m') => format!("0{p}"),
+        Node::Sym(Symbol::Param(p)) => format!("1{p}"),
+        Node::Sym(Symbol::Q(i)) => format!("3q{i:03}"),
+        Node::Func(..) => format!("3{e}"),
+        Node::Sym(Symbol::Qd(i)) => format!("4{i:03}"),
+        Node::Sym(Symbol::Qdd(i)) => format!("5{i:03}"),
+        _ => format!("6{e}"),
+    }
+}
+
+fn is_rate(base: &Expr) -> bool {
+    matches!(base.node(), Node::Sym(Symbol::Qd(_) | Symbol::Qdd(_)))
+}
+
+fn is_trig(base: &Expr) -> bool {
+    matches!(base.node(), Node::Func(..))
+}
+
+/// Divides every term by the sum's rational content (negative when all terms are).
+fn primitive(mut ts: Vec<Term>) -> (Rational, Vec<Term>) {
+    let first = ts.first().map_or(Rational::ONE, |t| t.coefficient);
+    // Leading coefficient positive and, where all are integers, their gcd pulled out.
+    let mut g = ts.iter().fold(0i128, |g, t| gcd(g, t.coefficient.numer()));
+    if g == 0 {
+        g = 1;
+    }
+    // Fractions (numeric parameters) stay in the terms: only the sign comes out.
+    let all_integers = ts.iter().all(|t| t.coefficient.is_integer());
+    let mut k = if all_integers { Rational::integer(g) } else { Rational::ONE };
+    if first.is_negative() {
+        k = k.checked_neg().unwrap_or(k);
+    }
+    for t in &mut ts {
+        t.coefficient = t.coefficient.checked_div(k).unwrap_or(t.coefficient);
+    }
+    (k, ts)
+}
+
+fn gcd(a: i128, b: i128) -> i128 {
+    let (mut a, mut b) = (a.abs(), b.abs());
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
+}
+
+/// Sorting class of a rate sum: accelerations (by joint), velocities, none.
+fn rate_class(rates: &[Term]) -> (u8, String) {
+    let text = Form::sum(rates.iter().map(|t| term_form(t, &factor_order)).collect()).plain();
+    let has = |f: fn(&Symbol) -> bool| {
+        rates.iter().any(|t| t.factors.iter().any(|(b, _)| matches!(b.node(), Node::Sym(s) if f(s))))
+    };
+    if has(|s| matches!(s, Symbol::Qdd(_))) {
+        (0, text)
+    } else if has(|s| matches!(s, Symbol::Qd(_))) {
+        (1, text)
+    } else {
+        (2, text)
+    }
+}
+
+/// Factors as (base, exponent).
+type Factors = Vec<(Expr, i64)>;
+/// A term's factors as a lookup key.
+type Key = Vec<(u64, i64)>;
+
+/// The textbook form of a closed-form torque (or any expression).
+pub fn textbook(e: &Expr) -> Form {
+    // Group terms by their static part: static key → (static factors, rate terms).
+    let mut by_static: BTreeMap<Key, (Factors, Vec<Term>)> = BTreeMap::new();
+    for t in fold_angles(terms(e)) {
+        let (rates, statics): (Factors, Factors) = t.factors.iter().cloned().partition(|(b, _)| is_rate(b));
+        let key = Term { coefficient: Rational::ONE, factors: statics.clone() }.key();
+        let entry = by_static.entry(key).or_insert_with(|| (statics, Vec::new()));
+        entry.1.push(Term { coefficient: t.coefficient, factors: rates });
+    }
+    // Merge groups with the same rate sum and the same sin/cos: (rates, trig) → static terms.
+    let mut merged: BTreeMap<(u8, String, Key), (Vec<Term>, Vec<Term>)> = BTreeMap::new();
+    for (_, (statics, rates)) in by_static {
+        let (k, mut rates) = primitive(rates);
+        rates.sort_by_cached_key(|t| rate_class(std::slice::from_ref(t)));
+        let (class, text) = rate_class(&rates);
+        let trig =
+            Term { coefficient: Rational::ONE, factors: statics.iter().filter(|(b, _)| is_trig(b)).cloned().collect() }
+                .key();
+        let entry = merged.entry((class, text, trig)).or_insert_with(|| (rates, Vec::new()));
+        entry.1.push(Term { coefficient: k, factors: statics });
+    }
+    let groups: Vec<Form> = merged
+        .into_values()
+        .map(|(rates, statics)| {
+            let rate_form = Form::sum(rates.iter().map(|t| term_form(t, &factor_order)).collect());
+            attach(deep_merge(factor(&statics, &factor_order)), rate_form)
+        })
+        .collect();
+    Form::sum(groups)
+}
+
+/// [`merge_shared_sums`] at every level of a form.
+fn deep_merge(f: Form) -> Form {
+    let f = match f {
+        Form::Sum(ts) => Form::Sum(ts.into_iter().map(deep_merge).collect()),
+        Form::Product(fs) => Form::Product(fs.into_iter().map(deep_merge).collect()),
+        Form::Neg(x) => Form::Neg(Box::new(deep_merge(*x))),
+        other => other,
+    };
+    merge_shared_sums(f)
+}
+
+/// static × rates: the sign in front (−m₂ l₁ l₂ s₂ θ̇₂²), numbers first, rates last.
+fn attach(statics: Form, rates: Form) -> Form {
+    let unpack = |f: Form| -> (bool, Vec<Form>) {
+        match f {
+            Form::Neg(inner) => match *inner {
+                Form::Product(fs) => (true, fs),
+                other => (true, vec![other]),
+            },
+            Form::Product(fs) => (false, fs),
+            other => (false, vec![other]),
+        }
+    };
+    let ((neg_s, fs), (neg_r, fr)) = (unpack(statics), unpack(rates));
+    let is_number = |f: &Form| matches!(f, Form::Num(_) | Form::Decimal(_));
+    let mut factors: Vec<Form> = fs.iter().chain(&fr).filter(|f| is_number(f)).cloned().collect();
+    factors.extend(fs.into_iter().chain(fr).filter(|f| !is_number(f)));
+    let product = Form::product(factors);
+    if neg_s != neg_r { product.negate() } else { product }
+}
+
+/// A sum whose terms share a parenthesized factor S: A·S + B·S → (A + B)·S, repeatedly.
+pub fn merge_shared_sums(f: Form) -> Form {
+    let Form::Sum(terms) = f else { return f };
+    let factors_of = |t: &Form| -> (bool, Vec<Form>) {
+        match t {
+            Form::Neg(inner) => match &**inner {
+                Form::Product(fs) => (true, fs.clone()),
+                other => (true, vec![other.clone()]),
+            },
+            Form::Product(fs) => (false, fs.clone()),
+            other => (false, vec![other.clone()]),
+        }
+    };
+    let split: Vec<(bool, Vec<Form>)> = terms.iter().map(factors_of).collect();
+    // The first sum factor that two or more terms share.
+    let shared = split
+        .iter()
+        .flat_map(|(_, fs)| fs.iter().filter(|f| matches!(f, Form::Sum(_))))
+        .find(|candidate| split.iter().filter(|(_, fs)| fs.contains(candidate)).count() >= 2);
+    let Some(shared) = shared.cloned() else { return Form::Sum(terms) };
+    let mut inner = Vec::new();
+    let mut rest = Vec::new();
+    let mut position = None;
+    for (k, (negative, mut fs)) in split.into_iter().enumerate() {
+        if let Some(at) = fs.iter().position(|f| *f == shared) {
+            fs.remove(at);
+            position.get_or_insert(k);
+            let term = Form::product(fs);
+            inner.push(if negative { term.negate() } else { term });
+        } else {
+            let term = Form::product(fs);
+            rest.push((k, if negative { term.negate() } else { term }));
+        }
+    }
+    let combined = Form::product(vec![merge_shared_sums(Form::sum(inner)), shared]);
+    let at = position.unwrap_or(0);
+    let mut out: Vec<Form> = rest.iter().filter(|(k, _)| *k < at).map(|(_, t)| t.clone()).collect();
+    out.push(combined);
+    out.extend(rest.into_iter().filter(|(k, _)| *k > at).map(|(_, t)| t));
+    merge_shared_sums(Form::sum(out))
+}

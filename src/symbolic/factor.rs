@@ -1,0 +1,156 @@
+//! Greedy factoring for people: pull out the common part of a sum (rational content and
+//! shared factors), then split on the factor most terms share, recursively — a
+//! multivariate Horner scheme that turns l₁²m₁θ̈₁ + l₁²m₂θ̈₁ into l₁²(m₁ + m₂)θ̈₁.
+
+use super::poly::Term;
+use super::print::{Form, form};
+use super::{Expr, Rational};
+
+/// How factors are ordered inside a product (and which factor wins a tie): lowest key first.
+pub type FactorOrder<'a> = &'a dyn Fn(&Expr) -> String;
+
+fn gcd(a: i128, b: i128) -> i128 {
+    let (mut a, mut b) = (a.abs(), b.abs());
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
+}
+
+/// The rational content: gcd of numerators over lcm of denominators, negative when every
+/// coefficient is.
+fn content(terms: &[Term]) -> Rational {
+    let mut num = 0i128;
+    let mut den = 1i128;
+    for t in terms {
+        num = gcd(num, t.coefficient.numer());
+        let d = t.coefficient.denom();
+        den = den.checked_div(gcd(den, d)).and_then(|x| x.checked_mul(d)).unwrap_or(den);
+    }
+    let positive = Rational::new(num.max(1), den).unwrap_or(Rational::ONE);
+    if terms.iter().all(|t| t.coefficient.is_negative()) {
+        positive.checked_neg().unwrap_or(positive)
+    } else {
+        positive
+    }
+}
+
+/// Factors with positive exponent common to every term, with their smallest exponent.
+fn common_factors(terms: &[Term]) -> Vec<(Expr, i64)> {
+    let Some(first) = terms.first() else { return vec![] };
+    first
+        .factors
+        .iter()
+        .filter(|(_, e)| *e > 0)
+        .filter_map(|(b, _)| {
+            let least = terms.iter().map(|t| t.exponent_of(b)).min()?;
+            (least > 0).then(|| (b.clone(), least))
+        })
+        .collect()
+}
+
+fn power(base: &Expr, e: i64) -> Form {
+    if e == 1 { form(base) } else { Form::Power(Box::new(form(base)), e) }
+}
+
+/// The factors of a product in display order.
+fn ordered(factors: &[(Expr, i64)], order: FactorOrder) -> Vec<Form> {
+    let mut sorted: Vec<&(Expr, i64)> = factors.iter().collect();
+    sorted.sort_by_cached_key(|(b, _)| order(b));
+    sorted.into_iter().map(|(b, e)| power(b, *e)).collect()
+}
+
+/// One term as a form: sign, coefficient, factors in display order.
+pub fn term_form(t: &Term, order: FactorOrder) -> Form {
+    Form::scaled(t.coefficient, Form::product(ordered(&t.factors, order)))
+}
+
+/// The terms of a sum, factored (see the module docs).
+pub fn factor(terms: &[Term], order: FactorOrder) -> Form {
+    match terms {
+        [] => Form::Num(Rational::ZERO),
+        [t] => term_form(t, order),
+        _ => factor_sum(terms, order),
+    }
+}
+
+fn factor_sum(terms: &[Term], order: FactorOrder) -> Form {
+    let k = content(terms);
+    let common = common_factors(terms);
+    if !k.is_one() || !common.is_empty() {
+        let inner: Vec<Term> = terms
+            .iter()
+            .map(|t| {
+                let mut t = t.clone();
+                t.coefficient = t.coefficient.checked_div(k).unwrap_or(t.coefficient);
+                for (b, e) in &common {
+                    t.times(b, -e);
+                }
+                t
+            })
+            .collect();
+        // The remaining sum first, as in (m₁ + m₂) l₁².
+        let mut factors = vec![factor_sum(&inner, order)];
+        factors.extend(ordered(&common, order));
+        return Form::scaled(k, Form::product(factors));
+    }
+    // The factor most terms share (ties: the first in display order).
+    let mut candidates: Vec<(usize, String, Expr)> = Vec::new();
+    for t in terms {
+        for (b, e) in &t.factors {
+            if *e > 0 && !candidates.iter().any(|(_, _, c)| c == b) {
+                let count = terms.iter().filter(|u| u.exponent_of(b) > 0).count();
+                candidates.push((count, order(b), b.clone()));
+            }
+        }
+    }
+    candidates.sort_by(|a, b| b.0.cmp(&a.0).then_with(|| a.1.cmp(&b.1)));
+    match candidates.first() {
+        Some((count, _, base)) if *count >= 2 => {
+            let (with, without): (Vec<Term>, Vec<Term>) = terms.iter().cloned().partition(|t| t.exponent_of(base) > 0);
+            let mut parts = vec![factor(&with, order)];
+            match factor(&without, order) {
+                Form::Sum(rest) => parts.extend(rest),
+                Form::Num(r) if r.is_zero() => {}
+                rest => parts.push(rest),
+            }
+            Form::sum(parts)
+        }
+        _ => Form::sum(terms.iter().map(|t| term_form(t, order)).collect()),
+    }
+}
+
+impl Form {
+    /// Operations as written: each +, −, ×, ÷, power and function call counts one
+    /// (a leading minus counts one; a minus that joins two terms is the subtraction).
+    pub fn operation_count(&self) -> usize {
+        match self {
+            Form::Num(_) | Form::Decimal(_) | Form::Sym(_) | Form::Pi | Form::Undefined => 0,
+            Form::Call(_, x) => 1 + x.operation_count(),
+            Form::Power(x, _) => 1 + x.operation_count(),
+            Form::Neg(x) => 1 + x.operation_count(),
+            Form::Sum(terms) => {
+                terms.len() - 1
+                    + terms
+                        .iter()
+                        .enumerate()
+                        .map(|(k, t)| match t {
+                            Form::Neg(x) if k > 0 => x.operation_count(),
+                            t => t.operation_count(),
+                        })
+                        .sum::<usize>()
+            }
+            Form::Product(fs) => {
+                let mut count = fs.len() - 1;
+                for f in fs {
+                    count += match f {
+                        // A coefficient p/q is a multiplication and a division.
+                        Form::Num(r) if !r.is_integer() => 1,
+                        f => f.operation_count(),
+                    };
+                }
+                count
+            }
+        }
+    }
+}
