@@ -80,6 +80,9 @@ type Factors = Vec<(Expr, i64)>;
 /// A term's factors as a lookup key.
 type Key = Vec<(u64, i64)>;
 
+/// A group: its rate terms and the static terms that multiply them.
+type RatesAndStatics = (Vec<Term>, Vec<Term>);
+
 /// The textbook form of a closed-form torque (or any expression).
 pub fn textbook(e: &Expr) -> Form {
     // Group terms by their static part: static key → (static factors, rate terms).
@@ -91,7 +94,8 @@ pub fn textbook(e: &Expr) -> Form {
         entry.1.push(Term { coefficient: t.coefficient, factors: rates });
     }
     // Merge groups with the same rate sum and the same sin/cos: (rates, trig) → static terms.
-    let mut merged: BTreeMap<(u8, String, Key), (Vec<Term>, Vec<Term>)> = BTreeMap::new();
+    // (rate class, rate text, sin/cos key) → (rate terms, static terms).
+    let mut merged: BTreeMap<(u8, String, Key), RatesAndStatics> = BTreeMap::new();
     for (_, (statics, rates)) in by_static {
         let (k, mut rates) = primitive(rates);
         rates.sort_by_cached_key(|t| rate_class(std::slice::from_ref(t)));
