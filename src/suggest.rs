@@ -17,9 +17,9 @@ fn edit_distance(a: &str, b: &str) -> usize {
 }
 
 /// The candidate closest to `typo`, if it is close enough to be what was meant
-/// (at most one edit for short names, two for names of five or more characters).
+/// (at most one edit for names of up to three characters, two for longer ones).
 pub fn nearest<'a>(typo: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
-    let limit = if typo.chars().count() >= 5 { 2 } else { 1 };
+    let limit = if typo.chars().count() >= 4 { 2 } else { 1 };
     candidates
         .into_iter()
         .map(|c| (edit_distance(&typo.to_lowercase(), &c.to_lowercase()), c))

@@ -16,15 +16,8 @@ fn short_label(equation: Equation, quantity: Quantity) -> String {
 pub fn table(run: &Run) -> String {
     let Run { model, robot, state, trace } = run;
     let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "{} — {} ({} joints {}, {})",
-        model.id,
-        model.name,
-        robot.dof(),
-        robot.joints(),
-        convention_words(robot.convention)
-    );
+    let _ = writeln!(out, "{} — {}", model.id, model.name);
+    let _ = writeln!(out, "{} joints {}, {}", robot.dof(), robot.joints(), convention_words(robot.convention));
     let _ = writeln!(out, "q   = {}", fixed_list(&state.q));
     let _ = writeln!(out, "q̇   = {}", fixed_list(&state.qd));
     let _ = writeln!(out, "q̈   = {}", fixed_list(&state.qdd));

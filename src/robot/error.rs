@@ -19,12 +19,10 @@ impl Place {
         let before = &source[..source.floor_char_boundary(offset)];
         let line_start = before.rfind('\n').map_or(0, |k| k + 1);
         let line_end = source[line_start..].find('\n').map_or(source.len(), |k| line_start + k);
-        Place {
-            file: file.to_string(),
-            line: before.matches('\n').count() + 1,
-            column: before[line_start..].chars().count() + 1,
-            text: source[line_start..line_end].trim_end_matches('\r').to_string(),
-        }
+        let text = source[line_start..line_end].trim_end_matches('\r').to_string();
+        // A place in a line's `\r\n` is its end.
+        let column = before[line_start..].chars().count().min(text.chars().count()) + 1;
+        Place { file: file.to_string(), line: before.matches('\n').count() + 1, column, text }
     }
 
     /// The blanks that put a caret under the column: tabs where the line has tabs, so that

@@ -25,21 +25,33 @@ pub fn load(id: &str, file: &str, source: &str) -> Result<RobotModel, RobotError
 /// A file that is not TOML: where the parser stopped, and how TOML is written.
 fn syntax_error(file: &str, source: &str, e: &toml::de::Error) -> RobotError {
     let offset = e.span().map_or(0, |s| s.start);
-    let message = format!("TOML syntax error: {}", e.message().trim());
-    RobotError::new(Place::of(file, source, offset), key_path_at(source, offset), message).hint(
-        "TOML is written `key = value`, one per line, with text in double quotes and tables headed [name] or [[links]]",
+    let message = e.message().trim();
+    RobotError::new(
+        Place::of(file, source, offset),
+        key_path_at(source, offset),
+        format!("TOML syntax error: {message}"),
     )
+    .hint(syntax_hint(message))
+}
+
+/// How to write what the TOML parser could not read.
+fn syntax_hint(message: &str) -> &'static str {
+    if message.starts_with("duplicate key") {
+        "a key may appear once per table: keep one of them"
+    } else if message.starts_with("invalid basic string") {
+        "close the text with `\"` on the same line"
+    } else {
+        "TOML is written `key = value`, one per line, with text in double quotes and tables headed [name] or [[links]]"
+    }
 }
 
 /// A TOML file that is not a robot: an unknown or missing key, a value of the wrong type.
 fn shape_error(file: &str, source: &str, e: &toml::de::Error) -> RobotError {
-    let offset = match e.span() {
-        // An error about the whole document: show its first entry rather than a comment.
-        Some(s) if s.start > 0 => s.start,
-        _ => first_entry(source),
+    let (place, key) = match e.span() {
+        Some(s) if s != (0..0) => (Place::of(file, source, s.start), key_path_at(source, s.start)),
+        // An error about the whole document (a missing top-level key): show its first entry.
+        _ => (Place::of(file, source, first_entry(source)), String::new()),
     };
-    let place = Place::of(file, source, offset);
-    let key = key_path_at(source, offset);
     let message = e.message().trim();
     if let Some(unknown) = quoted_after(message, "unknown field ") {
         unknown_key(place, &key, unknown)
@@ -93,12 +105,11 @@ fn missing_key(place: Place, table: &str, field: &str) -> RobotError {
         "add one [[links]] table per joint, each with joint, theta, d, a, alpha and mass".to_string()
     } else {
         let help = field_help(field).unwrap_or("see SPEC §1");
-        let table = if table.is_empty() {
-            "the top of the file, above the first [table] header (keys below a header belong to its table)".into()
+        if table.is_empty() {
+            format!("add `{field} = …` at the top of the file, above the first [table] header ({help})")
         } else {
-            format!("the table that starts here ({table})")
-        };
-        format!("add `{field} = …` to {table}: {help}")
+            format!("add `{field} = …` to {} that starts here ({help})", table_name(table))
+        }
     };
     RobotError::new(place, key, "missing key").hint(hint)
 }
@@ -129,7 +140,18 @@ fn allowed_keys(key: &str) -> &'static [&'static str] {
         t if t.starts_with("links") => raw::LINK_KEYS,
         "state" => raw::STATE_KEYS,
         "tip" => raw::TIP_KEYS,
+        // Any name is a parameter's.
+        "parameters" => &[],
         _ => raw::TOP_KEYS,
+    }
+}
+
+/// `the [[links]] table`, `the inertia table`, `the [state] table`: a table as the file shows it.
+fn table_name(table: &str) -> String {
+    match table.rsplit_once('.') {
+        Some((_, inline)) => format!("the {inline} table"),
+        None if table.starts_with("links") => "the [[links]] table".into(),
+        None => format!("the [{table}] table"),
     }
 }
 
@@ -138,7 +160,11 @@ fn allowed_keys(key: &str) -> &'static [&'static str] {
 fn misplaced(key: &str) -> Option<String> {
     let (table, field) = key.rsplit_once('.')?;
     (raw::TOP_KEYS.contains(&field) && !allowed_keys(key).contains(&field)).then(|| {
-        format!("`{field}` is a top-level key, but TOML puts every key below the [{table}] header into that table: move it above the first header")
+        let table = table_name(table);
+        format!(
+            "`{field}` is a top-level key, but TOML puts the keys below a header into {table}: \
+             move it above the first header"
+        )
     })
 }
 
@@ -148,8 +174,12 @@ fn field_help(field: &str) -> Option<&'static str> {
         "name" | "summary" | "source" => "text in double quotes",
         "convention" => "\"standard\" (the notes' DH) or \"modified\" (Craig's)",
         "joint" => "\"revolute\" or \"prismatic\"",
-        "theta" | "d" | "a" | "alpha" => "a DH constant: a number or an expression in quotes, such as 0.5, \"l1\" or \"-pi/2\"",
+        "theta" | "d" | "a" | "alpha" => {
+            "a DH constant: a number or an expression in quotes, such as 0.5, \"l1\" or \"-pi/2\""
+        }
         "mass" => "the link's mass: a number or an expression in quotes, such as 1.5 or \"m1\"",
+        "xx" | "yy" | "zz" => "a moment of inertia: a number or an expression in quotes, such as 0.1 or \"I1\"",
+        "xy" | "xz" | "yz" => "a product of inertia (default 0): a number or an expression in quotes",
         "gravity" => "[x, y, z]: the gravity acceleration in frame {0}, such as [0, 0, \"-g\"]",
         "com" => "[x, y, z]: the centre of mass in the link's frame {i}",
         "force" | "moment" | "position" => "[x, y, z], in frame {n}",
@@ -179,7 +209,7 @@ fn table_at(text: &str) -> String {
     let (mut table, mut links) = (String::new(), 0);
     for line in text.lines().map(str::trim_start) {
         if let Some(rest) = line.strip_prefix("[[") {
-            let name = rest.split("]]").next().unwrap_or("").trim();
+            let name = rest.split(']').next().unwrap_or("").trim();
             links += usize::from(name == "links");
             table = if name == "links" { format!("links[{links}]") } else { name.to_string() };
         } else if let Some(rest) = line.strip_prefix('[') {
@@ -308,7 +338,9 @@ impl Loader<'_> {
             state,
             tip,
         };
-        model.check_physics().map_err(|(link, message)| self.physics_error(&model, &raw_links[link - 1], link, message))?;
+        model
+            .check_physics()
+            .map_err(|(link, message)| self.physics_error(&model, &raw_links[link - 1], link, message))?;
         Ok(model)
     }
 
@@ -381,9 +413,11 @@ impl Loader<'_> {
                     .hint("choose another name, such as `pi2` or `my_pi`"));
             }
             let expr = self.value(value, &key, &pi_only).map_err(|mut e| {
-                if let Some(note) = misplaced(&key) {
-                    e.hint = Some(note);
-                }
+                let rule = "a parameter's value is a number or an expression over numbers and pi, not other parameters";
+                e.hint = Some(misplaced(&key).unwrap_or_else(|| match &e.hint {
+                    Some(hint) => format!("{rule}; {hint}"),
+                    None => rule.into(),
+                }));
                 e
             })?;
             parameters.push(Parameter { name: name.get_ref().clone(), value: self.number_of(&expr), offset: at });
@@ -499,10 +533,14 @@ impl Loader<'_> {
         let at = v.span().start;
         let expr = match v.get_ref() {
             RawValue::Number(x) => number(*x).ok_or_else(|| {
+                let written = self.source.get(v.span()).unwrap_or_default();
                 let (message, hint) = if x.is_finite() {
-                    (format!("{x} is too large or too precise to hold exactly"), "write it with fewer digits")
+                    (
+                        format!("{written} is too large or too precise to hold exactly"),
+                        "write it with fewer digits, or in other units",
+                    )
                 } else {
-                    (format!("{x} is not a finite number"), "write a finite number")
+                    (format!("{written} is not a finite number"), "write a finite number")
                 };
                 self.error(at, key, message).hint(hint)
             })?,
@@ -514,10 +552,12 @@ impl Loader<'_> {
                 RawValue::Text(text) => text.clone(),
                 RawValue::Number(x) => x.to_string(),
             };
+            let check = "check for a division by zero, the root of a negative number or a huge power";
             let hint = match self.uses(&[&expr]) {
-                Some(values) => format!("it uses {values}; check for a division by zero or a huge power"),
-                None => "check for a division by zero or a huge power".into(),
+                Some(values) => format!("it uses {values}; {check}"),
+                None => check.into(),
             };
+            let x = if x.is_nan() { "undefined".to_string() } else { x.to_string() };
             return Err(self.error(at, key, format!("`{written}` is not a finite number (it is {x})")).hint(hint));
         }
         Ok(expr)
@@ -527,9 +567,9 @@ impl Loader<'_> {
     fn parse_error(&self, v: &Value, text: &str, key: &str, ctx: &ParseContext, e: &ParseError) -> RobotError {
         let mut error = self.error(self.offset_in_string(v, text, e.at), key, e.message.clone());
         error.hint = e.hint.clone().or_else(|| {
-            let names = if ctx.parameters.is_empty() { "none".into() } else { ctx.parameters.join(", ") };
+            let names = if ctx.parameters.is_empty() { "the file has none".into() } else { ctx.parameters.join(", ") };
             Some(format!(
-                "a value here is a number or an expression over numbers, pi and the [parameters] (here: {names}); \
+                "a value is a number or an expression over numbers, pi and the [parameters] names ({names}); \
                  joint variables such as q1 never appear in robot files"
             ))
         });

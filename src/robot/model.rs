@@ -224,7 +224,7 @@ impl RobotModel {
                 return Err((
                     k + 1,
                     format!(
-                        "the inertia tensor is not positive semidefinite (principal moments {:.4}, {:.4}, {:.4}); check the signs of xy, xz, yz",
+                        "the inertia tensor is not positive semidefinite (principal moments {:.4}, {:.4}, {:.4}): a tensor needs xx, yy, zz ≥ 0 and xy² ≤ xx·yy, xz² ≤ xx·zz, yz² ≤ yy·zz (and det ≥ 0)",
                         eigen[0], eigen[1], eigen[2]
                     ),
                 ));

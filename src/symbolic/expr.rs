@@ -201,7 +201,7 @@ fn intern(node: Node) -> Expr {
 pub enum EvalError {
     #[error("`{0}` has no value here")]
     Unbound(Symbol),
-    #[error("the expression is undefined (an exact number overflowed, or a division by zero)")]
+    #[error("the expression is undefined (a division by zero, a square root of a negative number, or an exact number too large to hold)")]
     Undefined,
 }
 
