@@ -210,3 +210,12 @@ pub fn assert_close_floor(
 pub fn show_state(s: &JointState<f64>) -> String {
     format!("q = {:?}\n  qd = {:?}\n  qdd = {:?}", s.q, s.qd, s.qdd)
 }
+
+/// Every insta snapshot goes through here: named, in the top-level `snapshots/` folder.
+pub fn snapshot(name: &str, text: &str) {
+    let mut settings = insta::Settings::clone_current();
+    // Relative to this file (tests/common/mod.rs): the top-level snapshots/ folder.
+    settings.set_snapshot_path("../../snapshots");
+    settings.set_prepend_module_to_snapshot(false);
+    settings.bind(|| insta::assert_snapshot!(name, text));
+}
