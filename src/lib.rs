@@ -25,4 +25,5 @@ pub mod report;
 pub mod robot;
 pub mod suggest;
 pub mod symbolic;
+pub mod teach;
 pub mod tui;

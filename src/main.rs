@@ -2,7 +2,7 @@
 //! (0 done, 1 a `check` found a difference, 2 bad usage or bad input).
 
 use clap::Parser;
-use nelab::cli::{Cli, Command, run};
+use nelab::cli::{Cli, Status, run};
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
@@ -16,15 +16,13 @@ fn main() -> ExitCode {
     };
     let command = match cli.command {
         Some(command) => command,
-        None => {
-            // The stepper lands with its own issue; until then `nelab [ROBOT]` prints the trace table.
-            let robot = cli.robot.clone().unwrap_or_else(|| nelab::robot::DEFAULT.to_string());
-            Command::Trace { robot, state: cli.state.clone(), format: nelab::cli::TraceFormat::Table }
-        }
+        // `nelab [ROBOT] [STATE]`: the interactive stepper.
+        None => return nelab::tui::main(cli.robot.as_deref(), &cli.state),
     };
     let mut stdout = std::io::stdout().lock();
     match run(&command, &mut stdout) {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(Status::Done) => ExitCode::SUCCESS,
+        Ok(Status::Different) => ExitCode::from(1),
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::from(2)

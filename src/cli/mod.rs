@@ -1,12 +1,17 @@
 //! The command line of SPEC §2: clap definitions and dispatch. One file per subcommand.
 
+mod check;
 mod derive;
+mod exercise;
+mod lesson;
 mod robots;
 mod show;
 mod state;
 mod trace;
 
+pub use check::CheckArgs;
 pub use derive::{DeriveArgs, DeriveForm, DeriveFormat, Method};
+pub use exercise::ExerciseArgs;
 pub use state::{Setup, StateArgs};
 
 use clap::{Parser, Subcommand};
@@ -48,6 +53,27 @@ pub enum Command {
     },
     /// Closed-form quantities, symbolically: τ, M/V/G, or every step.
     Derive(DeriveArgs),
+    /// Is a student's expression equal to the derived one? (exit 0 equal, 1 different)
+    Check(CheckArgs),
+    /// A lesson of the course, as text (no ID: the list).
+    Lesson {
+        /// The lesson's id (see `nelab lesson`).
+        id: Option<String>,
+        /// Language: pt or en (default: from LANG, else en).
+        #[arg(long, value_parser = ["pt", "en"])]
+        lang: Option<String>,
+    },
+    /// A new arm and state with its answer key, for homework that cannot be copied.
+    Exercise(ExerciseArgs),
+}
+
+/// How a command ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Status {
+    /// Exit 0.
+    Done,
+    /// Exit 1: `check` found the expressions different.
+    Different,
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -96,17 +122,21 @@ impl From<crate::robot::RobotError> for CliError {
 ///
 /// # Errors
 /// Bad input, as a [`CliError`] (exit status 2).
-pub fn run(command: &Command, out: &mut dyn std::io::Write) -> Result<(), CliError> {
+pub fn run(command: &Command, out: &mut dyn std::io::Write) -> Result<Status, CliError> {
+    let done = |r: Result<(), Failure>| r.map(|()| Status::Done);
     let result = match command {
-        Command::Robots => robots::run(out),
-        Command::Show { robot, set } => show::run(robot, set, out),
-        Command::Trace { robot, state, format } => trace::run(robot, state, *format, out),
-        Command::Derive(args) => derive::run(args, out),
+        Command::Robots => done(robots::run(out)),
+        Command::Show { robot, set } => done(show::run(robot, set, out)),
+        Command::Trace { robot, state, format } => done(trace::run(robot, state, *format, out)),
+        Command::Derive(args) => done(derive::run(args, out)),
+        Command::Check(args) => check::run(args, out),
+        Command::Lesson { id, lang } => done(lesson::run(id.as_deref(), lang.as_deref(), out)),
+        Command::Exercise(args) => done(exercise::run(args, out)),
     };
     match result {
-        Ok(()) => Ok(()),
+        Ok(status) => Ok(status),
         // A reader that stops early (`nelab trace puma560 | head`) is not an error.
-        Err(Failure::Io(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(Failure::Io(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(Status::Done),
         Err(Failure::Io(e)) => Err(CliError::new(format!("cannot write the output: {e}"))),
         Err(Failure::Input(e)) => Err(e),
     }

@@ -20,7 +20,7 @@ pub use calculus::Env;
 pub use expr::{EvalError, Expr, Func, Node, Symbol, Unbound};
 pub use factor::{FactorOrder, factor, term_form};
 pub use fold::fold_angles;
-pub use parse::{MAX_EXPONENT, ParseContext, ParseError, parse};
+pub use parse::{MAX_EXPONENT, ParseContext, ParseError, parse, parse_list};
 pub use poly::{Term, terms};
 pub use print::{Form, Language, code, form};
 pub use rational::Rational;

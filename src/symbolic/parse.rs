@@ -12,7 +12,7 @@
 //! (`q1`, `qd1`, `qdd1` and the aliases `theta1 th1 θ1`, `d3`, `dq1 thd1 θ̇1`,
 //! `ddq1 thdd1 θ̈1`), Craig's abbreviations (`c1`, `s12` = sin(q1+q2)).
 
-use super::{Expr, Rational, Symbol};
+use super::{Expr, Func, Node, Rational, Symbol, trig};
 use crate::dynamics::JointKind;
 use crate::suggest;
 use std::fmt;
@@ -54,6 +54,9 @@ impl fmt::Display for ParseError {
 const MAX_DEPTH: usize = 200;
 /// Larger integer exponents are refused: nothing in robot dynamics needs them.
 pub const MAX_EXPONENT: i64 = 64;
+/// Expansions that need more products of terms than this are refused: every product of
+/// sums is expanded, and `(a+b+c+d+e)^60` would take minutes (here about 0.1 s at most).
+const MAX_WORK: u128 = 100_000;
 
 #[derive(Clone, Debug, PartialEq)]
 enum Tok {
@@ -83,6 +86,47 @@ pub fn parse(input: &str, ctx: &ParseContext) -> Result<Expr, ParseError> {
         Tok::Op(')') => Err(parser.error_here("unmatched `)`", None)),
         _ => Err(parser.error_here("expected an operator or the end of the expression", None)),
     }
+}
+
+/// Parses a vector `[a, b, c]` or a single expression `a` (a list of one).
+///
+/// # Errors
+/// As [`parse`], with the place counted in the whole input.
+pub fn parse_list(input: &str, ctx: &ParseContext) -> Result<Vec<Expr>, ParseError> {
+    let chars: Vec<char> = input.chars().collect();
+    let first = chars.iter().position(|c| !c.is_whitespace()).unwrap_or(0);
+    let last = chars.iter().rposition(|c| !c.is_whitespace()).unwrap_or(0);
+    let bracketed = chars.get(first) == Some(&'[');
+    if bracketed && chars.get(last) != Some(&']') {
+        return Err(error(
+            input,
+            chars.len(),
+            "expected `]` to close the vector",
+            Some("write a vector as [x, y, z]".into()),
+        ));
+    }
+    let (start, end) = if bracketed { (first + 1, last) } else { (0, chars.len()) };
+    let mut pieces = Vec::new();
+    let (mut depth, mut from) = (0i32, start);
+    for (k, c) in chars.iter().enumerate().take(end).skip(start) {
+        match c {
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth -= 1,
+            ',' if depth == 0 => {
+                pieces.push((from, k));
+                from = k + 1;
+            }
+            _ => {}
+        }
+    }
+    pieces.push((from, end));
+    pieces
+        .into_iter()
+        .map(|(a, b)| {
+            let piece: String = chars[a..b].iter().collect();
+            parse(&piece, ctx).map_err(|e| ParseError { input: input.to_string(), at: a + e.at, ..e })
+        })
+        .collect()
 }
 
 fn error(input: &str, at: usize, message: impl Into<String>, hint: Option<String>) -> ParseError {
@@ -220,7 +264,7 @@ impl Parser<'_> {
             match self.peek().tok {
                 Tok::Op('*') => {
                     self.advance();
-                    acc *= self.unary()?;
+                    acc = self.times(acc)?;
                 }
                 Tok::Op('/') => {
                     self.advance();
@@ -229,12 +273,22 @@ impl Parser<'_> {
                     if divisor.is_zero() {
                         return Err(error(self.input, at, "division by zero", None));
                     }
+                    let (size, work) = expansion(&divisor, -1);
+                    self.check_work(work.saturating_add(terms(&acc).saturating_mul(size)), at)?;
                     acc = acc / divisor;
                 }
-                _ if self.starts_atom() => acc *= self.unary()?,
+                _ if self.starts_atom() => acc = self.times(acc)?,
                 _ => return Ok(acc),
             }
         }
+    }
+
+    /// `acc` times the next factor (refused when expanding the product would take too long).
+    fn times(&mut self, acc: Expr) -> Result<Expr, ParseError> {
+        let at = self.peek().at;
+        let factor = self.unary()?;
+        self.check_work(terms(&acc).saturating_mul(terms(&factor)), at)?;
+        Ok(acc * factor)
     }
 
     fn unary(&mut self) -> Result<Expr, ParseError> {
@@ -248,7 +302,10 @@ impl Parser<'_> {
             }
             Tok::Op('+') => {
                 self.advance();
-                self.unary()
+                self.enter()?;
+                let operand = self.unary()?;
+                self.depth -= 1;
+                Ok(operand)
             }
             _ => self.power(),
         }
@@ -268,14 +325,16 @@ impl Parser<'_> {
         let Some(n) = exponent.as_num() else {
             return Err(fault(format!("the exponent `{exponent}` must be a number")));
         };
-        if n.denom() == 2 {
-            let k = i64::try_from(n.numer()).unwrap_or(i64::MAX);
-            return power_of(&base.sqrt(), k).map_err(fault);
+        let k = i64::try_from(n.numer()).unwrap_or(i64::MAX);
+        let base = match n.denom() {
+            1 => base,
+            2 => base.sqrt(),
+            _ => return Err(fault(format!("the exponent {n} must be a whole number or a half"))),
+        };
+        if k.abs() <= MAX_EXPONENT {
+            self.check_work(expansion(&base, k).1, at)?;
         }
-        if !n.is_integer() {
-            return Err(fault(format!("the exponent {n} must be a whole number or a half")));
-        }
-        power_of(&base, i64::try_from(n.numer()).unwrap_or(i64::MAX)).map_err(fault)
+        power_of(&base, k).map_err(fault)
     }
 
     fn atom(&mut self) -> Result<Expr, ParseError> {
@@ -312,8 +371,21 @@ impl Parser<'_> {
         let open = self.advance().at;
         let arg = self.sum()?;
         self.expect_close(open)?;
-        let _ = at;
+        if name != "sqrt" {
+            self.check_work(angle_sum_work(&arg), at)?;
+        }
         Ok(func(&arg))
+    }
+
+    /// Refuses, at `at`, an operation whose expansion needs more than [`MAX_WORK`] products of terms.
+    fn check_work(&self, work: u128, at: usize) -> Result<(), ParseError> {
+        if work <= MAX_WORK {
+            return Ok(());
+        }
+        let about = if work == u128::MAX { "astronomically many".to_string() } else { format!("about {work}") };
+        let message = format!("expanding this would take {about} products of terms (at most {MAX_WORK})");
+        let hint = Some("every product, power and sine of a sum is expanded: use fewer terms or a lower power".into());
+        Err(error(self.input, at, message, hint))
     }
 
     fn expect_close(&mut self, open: usize) -> Result<(), ParseError> {
@@ -323,6 +395,82 @@ impl Parser<'_> {
         }
         let hint = Some(format!("the `(` at character {} is never closed", open + 1));
         Err(self.error_here("expected `)`", hint))
+    }
+}
+
+/// The number of terms of `e` as a sum (a constant counts as one), 1 for anything else.
+fn terms(e: &Expr) -> u128 {
+    match e.node() {
+        Node::Add(c, ts) => ts.len() as u128 + u128::from(!c.is_zero()),
+        _ => 1,
+    }
+}
+
+/// C(n + k − 1, k − 1), the number of monomials of degree n in k variables (saturating).
+fn monomials(k: u128, n: u128) -> u128 {
+    let m = n.min(k.saturating_sub(1));
+    let top = n.saturating_add(k).saturating_sub(1);
+    let mut c: u128 = 1;
+    for j in 1..=m {
+        // c = C(top − m + j, j) at every step, an integer that only grows.
+        match c.checked_mul(top - m + j) {
+            Some(x) => c = x / j,
+            None => return u128::MAX,
+        }
+    }
+    c
+}
+
+/// Upper bounds on (terms of eⁿ, products of terms that expanding it takes), following
+/// `pow` in arith.rs: positive powers of sums by repeated squaring, sin²x as 1 − cos²x,
+/// (√x)² as x, the factors of a product one after the other.
+fn expansion(e: &Expr, n: i64) -> (u128, u128) {
+    match e.node() {
+        Node::Add(..) if n > 0 => sum_power(terms(e), u128::from(n.unsigned_abs())),
+        Node::Mul(fs) => fs.iter().fold((1, 0), |(size, work), (b, k)| {
+            let (s, w) = expansion(b, k.saturating_mul(n));
+            (size.saturating_mul(s), work.saturating_add(w).saturating_add(size.saturating_mul(s)))
+        }),
+        Node::Func(Func::Sin, _) if n >= 2 => sum_power(2, u128::from(n.unsigned_abs() / 2)),
+        Node::Func(Func::Sqrt, x) if n.abs() >= 2 => expansion(x, n / 2),
+        _ => (1, 0),
+    }
+}
+
+/// (terms, products of terms) of (a sum of k terms)ⁿ expanded by repeated squaring.
+fn sum_power(k: u128, n: u128) -> (u128, u128) {
+    let (mut done, mut work, mut square, mut rest) = (0u128, 0u128, 1u128, n);
+    while rest > 0 {
+        if rest & 1 == 1 {
+            if done > 0 {
+                work = work.saturating_add(monomials(k, done).saturating_mul(monomials(k, square)));
+            }
+            done = done.saturating_add(square);
+        }
+        rest >>= 1;
+        if rest > 0 {
+            let size = monomials(k, square);
+            work = work.saturating_add(size.saturating_mul(size));
+            square = square.saturating_mul(2);
+        }
+    }
+    (monomials(k, n), work)
+}
+
+/// Products of terms that expanding sin or cos of `angle` takes: sin(a + b) doubles the
+/// terms, sin(k·a) for a whole k ≤ 64 gives about k of them.
+fn angle_sum_work(angle: &Expr) -> u128 {
+    let piece = |m: &Expr, k: Rational| match m.node() {
+        Node::Pi => 1,
+        _ if k.is_integer() && k.numer().abs() <= trig::MAX_MULTIPLE => k.numer().unsigned_abs() + 1,
+        _ => 2,
+    };
+    match angle.node() {
+        Node::Add(c, ts) => {
+            ts.iter().fold(if c.is_zero() { 1 } else { 2 }, |acc: u128, (m, k)| acc.saturating_mul(piece(m, *k)))
+        }
+        Node::Num(_) => 2,
+        _ => piece(angle, Rational::ONE),
     }
 }
 

@@ -1,0 +1,135 @@
+//! Lessons: Markdown files with TOML front matter between `+++` lines, one per section of
+//! the notes and language (`lessons/pt/*.md`, `lessons/en/*.md`, compiled into the binary).
+//!
+//! ```text
+//! +++
+//! id = "forward"                 # the same in every language
+//! lang = "pt"                    # "pt" (the notes' language) or "en"
+//! title = "Iterações diretas"
+//! section = "4.1"                # the section of the notes it follows
+//! equations = [11, 12, 13]       # the notes' equations it explains
+//! robot = "planar2r"             # the arm its steps and exercises use by default
+//! order = 5                      # its place in the course
+//!
+//! [[steps]]                      # bound to the stepper, in order
+//! phase = "forward"              # "init" | "forward" | "backward"
+//! link = 2
+//! quantity = "omega"             # omega omega_dot v_dot v_c_dot F N f n tau
+//! text = "…"                     # what to say while this step is on the screen
+//! # robot, q, qd, qdd: optional, default the lesson's robot and its [state]
+//!
+//! [[exercises]]
+//! id = "w2"
+//! prompt = "…"
+//! quantity = "w2"                # as in `nelab check --quantity` (or "tau1")
+//! answer = "[0, 0, qd1 + qd2]"   # checked by the homework checker in the tests
+//! +++
+//! Markdown text, equations in Unicode.
+//! ```
+
+use serde::Deserialize;
+
+/// A lesson's front matter and text.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Lesson {
+    pub id: String,
+    pub lang: String,
+    pub title: String,
+    pub section: String,
+    #[serde(default)]
+    pub equations: Vec<u8>,
+    pub robot: String,
+    pub order: u32,
+    #[serde(default)]
+    pub steps: Vec<LessonStep>,
+    #[serde(default)]
+    pub exercises: Vec<Exercise>,
+    /// The Markdown after the front matter.
+    #[serde(skip)]
+    pub body: String,
+    /// Where it came from, for messages.
+    #[serde(skip)]
+    pub file: String,
+}
+
+/// A step of the stepper that the lesson shows, with what to say about it.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct LessonStep {
+    pub phase: String,
+    pub link: usize,
+    pub quantity: String,
+    pub text: String,
+    pub robot: Option<String>,
+    pub q: Option<Vec<toml::Value>>,
+    pub qd: Option<Vec<toml::Value>>,
+    pub qdd: Option<Vec<toml::Value>>,
+}
+
+/// An exercise the checker grades.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Exercise {
+    pub id: String,
+    pub prompt: String,
+    pub robot: Option<String>,
+    pub quantity: String,
+    pub answer: String,
+}
+
+/// Every bundled lesson file: (path, text).
+pub const BUNDLED: &[(&str, &str)] = &include!(concat!(env!("OUT_DIR"), "/lessons.rs"));
+
+/// Splits `+++ front matter +++ body` and parses the front matter.
+///
+/// # Errors
+/// A message naming the file and what is wrong.
+pub fn parse_lesson(file: &str, text: &str) -> Result<Lesson, String> {
+    let rest = text
+        .trim_start()
+        .strip_prefix("+++")
+        .ok_or_else(|| format!("{file}: a lesson starts with a `+++` line (TOML front matter)"))?;
+    let (front, body) =
+        rest.split_once("\n+++").ok_or_else(|| format!("{file}: the front matter is not closed by a `+++` line"))?;
+    let mut lesson: Lesson = toml::from_str(front).map_err(|e| format!("{file}: front matter: {}", e.message()))?;
+    lesson.body = body.trim_start_matches(['\r', '\n']).to_string();
+    lesson.file = file.to_string();
+    Ok(lesson)
+}
+
+/// All bundled lessons, in course order then language.
+///
+/// # Errors
+/// The first lesson that does not parse (a bug the tests catch).
+pub fn lessons() -> Result<Vec<Lesson>, String> {
+    let mut all = BUNDLED.iter().map(|(file, text)| parse_lesson(file, text)).collect::<Result<Vec<_>, _>>()?;
+    all.sort_by(|a, b| (a.order, &a.id, &a.lang).cmp(&(b.order, &b.id, &b.lang)));
+    Ok(all)
+}
+
+/// The lessons in `lang` (falling back to Portuguese, the notes' language, for any missing).
+///
+/// # Errors
+/// As [`lessons`].
+pub fn lessons_in(lang: &str) -> Result<Vec<Lesson>, String> {
+    let all = lessons()?;
+    let mut chosen: Vec<Lesson> = Vec::new();
+    for lesson in &all {
+        if chosen.iter().any(|l| l.id == lesson.id) {
+            continue;
+        }
+        let preferred = all.iter().find(|l| l.id == lesson.id && l.lang == lang).unwrap_or(lesson);
+        chosen.push(preferred.clone());
+    }
+    Ok(chosen)
+}
+
+/// The language to use: `--lang`, else from `LANG` (`pt_BR.UTF-8` → pt), else English.
+pub fn language(flag: Option<&str>) -> String {
+    if let Some(l) = flag {
+        return l.to_string();
+    }
+    let env = std::env::var("LANG").unwrap_or_default();
+    if env.starts_with("pt") { "pt".into() } else { "en".into() }
+}

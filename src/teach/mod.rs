@@ -1,0 +1,5 @@
+//! The course companion: lessons that follow the notes, the homework checker, exercises.
+
+pub mod check;
+pub mod exercise;
+pub mod lesson;
