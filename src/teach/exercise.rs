@@ -21,6 +21,12 @@ impl Dice {
         &options[k]
     }
 
+    /// ±k/10 for k in lo..=hi.
+    fn signed_tenths(&mut self, lo: u64, hi: u64) -> String {
+        let sign = if self.next().is_multiple_of(2) { "" } else { "-" };
+        format!("{sign}{}", self.tenths(lo, hi))
+    }
+
     /// k/10 for k in lo..=hi.
     fn tenths(&mut self, lo: u64, hi: u64) -> String {
         let k = lo + self.next() % (hi - lo + 1);
@@ -83,8 +89,8 @@ pub fn generate(seed: u64, joints: &[JointKind], convention: Convention) -> Stri
                 let _ = writeln!(links, "qlim    = [0.1, 1.0]");
             }
         }
-        qd.push(format!("{}{}", if dice.next() % 2 == 0 { "" } else { "-" }, dice.tenths(1, 9)));
-        qdd.push(format!("{}{}", if dice.next() % 2 == 0 { "" } else { "-" }, dice.tenths(1, 9)));
+        qd.push(dice.signed_tenths(1, 9));
+        qdd.push(dice.signed_tenths(1, 9));
     }
     let _ = writeln!(
         out,

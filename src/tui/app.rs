@@ -1,0 +1,652 @@
+//! The stepper's state and its only mutation.
+//!
+//! [`App`] is plain data: the robot, the state, the trace computed from them (once per
+//! change, never per frame), where the stepper stands and what is open. Every input
+//! becomes an [`Action`]; [`update`] applies one. Tests drive the app with actions and
+//! never need a terminal.
+
+use crate::cli::{CliError, StateArgs};
+use crate::dynamics::kinematics::{self, Pose};
+use crate::dynamics::{Convention, JointKind, JointState, Phase, Robot, Step, Trace, trace};
+use crate::robot::{BUNDLED, DEFAULT, RobotModel, resolve};
+use crate::symbolic::{ParseContext, Symbol, parse};
+use nalgebra::Vector3;
+
+use super::format;
+
+/// Numbers, or (with the symbolic engine) closed forms.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    Numeric,
+    /// Shows a notice until the symbolic engine can produce a `Trace<Expr>`.
+    Symbolic,
+}
+
+impl Mode {
+    pub fn word(self) -> &'static str {
+        match self {
+            Mode::Numeric => "numeric",
+            Mode::Symbolic => "symbolic",
+        }
+    }
+}
+
+/// What the right-hand pane shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Pane {
+    /// The current step: equation, formula, numbers substituted, result.
+    Step,
+    /// The lesson that goes with the current step (key `L`; its own issue fills it in).
+    Lesson,
+}
+
+/// Where the camera looks from, in degrees: azimuth about z0, elevation above the XY plane.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct View {
+    pub azimuth: f64,
+    pub elevation: f64,
+}
+
+/// The named views: a 3-D one and the three coordinate planes of frame {0}.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Preset {
+    Oblique,
+    XY,
+    XZ,
+    YZ,
+}
+
+impl Preset {
+    pub const ALL: [Preset; 4] = [Preset::Oblique, Preset::XY, Preset::XZ, Preset::YZ];
+
+    pub fn view(self) -> View {
+        let (azimuth, elevation) = match self {
+            Preset::Oblique => (-60.0, 25.0),
+            Preset::XY => (-90.0, 90.0),
+            Preset::XZ => (-90.0, 0.0),
+            Preset::YZ => (0.0, 0.0),
+        };
+        View { azimuth, elevation }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::Oblique => "3-D",
+            Preset::XY => "XY",
+            Preset::XZ => "XZ",
+            Preset::YZ => "YZ",
+        }
+    }
+}
+
+impl View {
+    /// The preset this view is exactly, if any.
+    pub fn preset(self) -> Option<Preset> {
+        Preset::ALL.into_iter().find(|p| p.view() == self)
+    }
+
+    /// (right, up) on the screen of a point of frame {0}.
+    pub fn project(self, p: &Vector3<f64>) -> (f64, f64) {
+        let (sa, ca) = self.azimuth.to_radians().sin_cos();
+        let (se, ce) = self.elevation.to_radians().sin_cos();
+        let right = Vector3::new(-sa, ca, 0.0);
+        let up = Vector3::new(-se * ca, -se * sa, ce);
+        (right.dot(p), up.dot(p))
+    }
+}
+
+/// One robot of the picker: a bundled id or a file named on the command line.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Entry {
+    /// What [`resolve`] takes.
+    pub source: String,
+    /// `Planar 2R, point masses · RR · standard`, or why it does not load.
+    pub label: String,
+}
+
+/// A field of the editor.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Field {
+    Q(usize),
+    Qd(usize),
+    Qdd(usize),
+    /// Index into the model's parameters.
+    Parameter(usize),
+}
+
+/// The editor of q, q̇, q̈ and the parameters: the selected field and what is typed there.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Editor {
+    pub selected: usize,
+    pub input: String,
+    /// Why the last input was refused (shown in place, under the field).
+    pub error: Option<String>,
+}
+
+/// What covers part of the screen and takes the keys.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Overlay {
+    None,
+    Help,
+    Picker { selected: usize, error: Option<String> },
+    Editor(Editor),
+}
+
+/// Which pane a scroll moves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scroll {
+    /// The step pane, by lines.
+    Step,
+    /// The quantity table, by columns.
+    Table,
+    /// The open overlay, by lines.
+    Overlay,
+}
+
+/// Every input, as one value.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Action {
+    Next,
+    Previous,
+    NextLink,
+    PreviousLink,
+    First,
+    Last,
+    /// Opens or closes the key overlay.
+    Help,
+    /// Opens the robot picker.
+    Picker,
+    /// Opens the editor.
+    Edit,
+    /// Numeric ↔ symbolic.
+    ToggleMode,
+    ToggleGravity,
+    /// Arrows turn the view until the mode is left.
+    ToggleViewMode,
+    /// Turns the view by these degrees.
+    Turn {
+        azimuth: f64,
+        elevation: f64,
+    },
+    Preset(Preset),
+    Scroll(Scroll, i32),
+    /// In an overlay: the previous / next entry or field.
+    Up,
+    Down,
+    /// In an overlay: load the robot, apply the input.
+    Confirm,
+    /// Closes the overlay (or leaves view mode).
+    Close,
+    Input(char),
+    Backspace,
+    /// Clears the input.
+    ClearInput,
+    /// The terminal changed size: nothing to update, the next frame lays out anew.
+    Resize,
+    Quit,
+}
+
+/// Flags of the command line that replace what the robot file says.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Overrides {
+    pub gravity: Option<Vector3<f64>>,
+    pub tip_force: Option<Vector3<f64>>,
+    pub tip_moment: Option<Vector3<f64>>,
+}
+
+/// Everything the stepper shows, as plain data.
+#[derive(Clone, Debug)]
+pub struct App {
+    pub running: bool,
+    /// The robot picker's list: bundled robots, then files from the command line.
+    pub entries: Vec<Entry>,
+    /// The entry of the robot shown.
+    pub current: usize,
+    /// The robot file, with `--set` and edited parameters applied.
+    pub model: RobotModel,
+    pub overrides: Overrides,
+    /// Revolute joint values are edited in degrees (`--deg`).
+    pub degrees: bool,
+    pub gravity_on: bool,
+    /// The numeric arm as the recursion ran it (gravity zero when it is off).
+    pub robot: Robot<f64>,
+    pub state: JointState<f64>,
+    /// The recursion's every step for `robot` and `state`.
+    pub trace: Trace<f64>,
+    /// Frames {0} … {n} in the base frame, for the drawing.
+    pub poses: Vec<Pose<f64>>,
+    /// The index of the current step in `trace.steps`.
+    pub cursor: usize,
+    pub mode: Mode,
+    pub pane: Pane,
+    pub view: View,
+    /// Arrow keys turn the view instead of stepping.
+    pub view_mode: bool,
+    pub overlay: Overlay,
+    /// Lines scrolled in the step pane, columns in the table, lines in the overlay.
+    pub scroll_step: u16,
+    pub scroll_table: i32,
+    pub scroll_overlay: u16,
+    /// A one-line message for the status bar, until the next action.
+    pub notice: Option<String>,
+}
+
+impl App {
+    /// The stepper on the first of `robots` (default `planar2r`) with the command line's state flags.
+    ///
+    /// # Errors
+    /// The robot does not load, or a flag is malformed (the messages of `nelab trace`).
+    pub fn new(robots: &[String], args: &StateArgs) -> Result<App, CliError> {
+        let first = robots.first().map_or(DEFAULT, String::as_str);
+        let setup = args.setup(resolve(first)?)?;
+        let overrides = Overrides {
+            gravity: args.gravity.is_some().then_some(setup.robot.gravity),
+            tip_force: args.tip_force.is_some().then_some(setup.robot.tip.force),
+            tip_moment: args.tip_moment.is_some().then_some(setup.robot.tip.moment),
+        };
+        let mut sources: Vec<String> = BUNDLED.iter().map(|(id, _)| (*id).to_string()).collect();
+        for r in robots {
+            if !sources.contains(r) {
+                sources.push(r.clone());
+            }
+        }
+        let current = sources.iter().position(|s| s == first).unwrap_or(0);
+        let entries = sources.into_iter().map(|source| Entry { label: describe(&source), source }).collect();
+        let mut app = App {
+            running: true,
+            entries,
+            current,
+            robot: setup.robot.clone(),
+            model: setup.model,
+            overrides,
+            degrees: args.deg,
+            gravity_on: true,
+            state: setup.state,
+            trace: Trace::with_capacity(0),
+            poses: Vec::new(),
+            cursor: 0,
+            mode: Mode::Numeric,
+            pane: Pane::Step,
+            view: Preset::Oblique.view(),
+            view_mode: false,
+            overlay: Overlay::None,
+            scroll_step: 0,
+            scroll_table: 0,
+            scroll_overlay: 0,
+            notice: None,
+        };
+        app.recompute();
+        app.view = default_view(&app.poses).view();
+        Ok(app)
+    }
+
+    /// The step the stepper stands on.
+    pub fn step(&self) -> Option<&Step<f64>> {
+        self.trace.steps.get(self.cursor)
+    }
+
+    /// The number of joints n.
+    pub fn dof(&self) -> usize {
+        self.robot.dof()
+    }
+
+    /// The editor's fields, in order: q, q̇, q̈ per joint, then the parameters.
+    pub fn fields(&self) -> Vec<Field> {
+        let n = self.dof();
+        (0..n)
+            .map(Field::Q)
+            .chain((0..n).map(Field::Qd))
+            .chain((0..n).map(Field::Qdd))
+            .chain((0..self.model.parameters.len()).map(Field::Parameter))
+            .collect()
+    }
+
+    /// A field's name as on the board (`q₁`, `q̇₂`, `l1`) and its unit note.
+    pub fn field_name(&self, field: Field) -> String {
+        let unit = |k: usize| match self.model.links.get(k).map(|l| l.joint) {
+            Some(JointKind::Revolute) if self.degrees => " (°)",
+            _ => "",
+        };
+        match field {
+            Field::Q(k) => format!("q{}{}", format::sub(k + 1), unit(k)),
+            Field::Qd(k) => format!("q̇{}{}", format::sub(k + 1), unit(k)),
+            Field::Qdd(k) => format!("q̈{}{}", format::sub(k + 1), unit(k)),
+            Field::Parameter(p) => self.model.parameters.get(p).map(|p| p.name.clone()).unwrap_or_default(),
+        }
+    }
+
+    /// A field's current value, in the unit it is edited in.
+    pub fn field_value(&self, field: Field) -> f64 {
+        let shown = |k: usize, v: f64| match self.model.links.get(k).map(|l| l.joint) {
+            Some(JointKind::Revolute) if self.degrees => v.to_degrees(),
+            _ => v,
+        };
+        let at = |v: &[f64], k: usize| v.get(k).copied().unwrap_or(f64::NAN);
+        match field {
+            Field::Q(k) => shown(k, at(&self.state.q, k)),
+            Field::Qd(k) => shown(k, at(&self.state.qd, k)),
+            Field::Qdd(k) => shown(k, at(&self.state.qdd, k)),
+            Field::Parameter(p) => self.model.parameters.get(p).map_or(f64::NAN, |p| p.value),
+        }
+    }
+
+    /// The gravity the robot has when gravity is on (the file's, or `--gravity`).
+    pub fn gravity(&self) -> Vector3<f64> {
+        self.overrides.gravity.unwrap_or_else(|| self.model.numeric().gravity)
+    }
+
+    /// Runs the recursion and the forward kinematics for the current model and state.
+    fn recompute(&mut self) {
+        let mut robot = self.model.numeric();
+        if let Some(g) = self.overrides.gravity {
+            robot.gravity = g;
+        }
+        if let Some(f) = self.overrides.tip_force {
+            robot.tip.force = f;
+        }
+        if let Some(m) = self.overrides.tip_moment {
+            robot.tip.moment = m;
+        }
+        if !self.gravity_on {
+            robot.gravity = Vector3::zeros();
+        }
+        self.trace = trace(&robot, &self.state);
+        self.poses = kinematics::frames(&robot, &self.state.q);
+        self.robot = robot;
+        self.cursor = self.cursor.min(self.trace.steps.len().saturating_sub(1));
+    }
+
+    /// (phase, link) of step k: the iteration it belongs to (all of the initialization is one).
+    fn group(&self, k: usize) -> Option<(Phase, usize)> {
+        self.trace.steps.get(k).map(|s| (s.phase, if s.phase == Phase::Init { 0 } else { s.link }))
+    }
+
+    fn group_start(&self, k: usize) -> usize {
+        let g = self.group(k);
+        let mut s = k;
+        while s > 0 && self.group(s - 1) == g {
+            s -= 1;
+        }
+        s
+    }
+
+    fn last(&self) -> usize {
+        self.trace.steps.len().saturating_sub(1)
+    }
+
+    fn go(&mut self, k: usize) {
+        self.cursor = k.min(self.last());
+        self.scroll_step = 0;
+        self.scroll_table = 0;
+    }
+
+    fn load(&mut self, entry: usize) -> Result<(), String> {
+        let source = self.entries.get(entry).map(|e| e.source.clone()).ok_or("no such entry")?;
+        let model = resolve(&source).map_err(|e| e.to_string())?;
+        self.state = model.default_state();
+        self.model = model;
+        self.overrides = Overrides::default();
+        self.gravity_on = true;
+        self.current = entry;
+        self.cursor = 0;
+        self.recompute();
+        self.view = default_view(&self.poses).view();
+        self.go(0);
+        Ok(())
+    }
+
+    /// Applies the editor's input to its field: refused (with the reason) or the recursion runs again.
+    fn commit(&mut self) -> Result<(), String> {
+        let Overlay::Editor(editor) = &self.overlay else { return Ok(()) };
+        let text = editor.input.trim().to_string();
+        if text.is_empty() {
+            return Ok(());
+        }
+        let fields = self.fields();
+        let Some(&field) = fields.get(editor.selected) else { return Ok(()) };
+        let value = evaluate(&text, &self.model)?;
+        let name = self.field_name(field);
+        let radians = |k: usize, v: f64| match self.model.links.get(k).map(|l| l.joint) {
+            Some(JointKind::Revolute) if self.degrees => v.to_radians(),
+            _ => v,
+        };
+        match field {
+            Field::Q(k) => self.state.q[k] = radians(k, value),
+            Field::Qd(k) => self.state.qd[k] = radians(k, value),
+            Field::Qdd(k) => self.state.qdd[k] = radians(k, value),
+            Field::Parameter(p) => {
+                let mut model = self.model.clone();
+                let pname = model.parameters[p].name.clone();
+                model.set_parameter(&pname, value)?;
+                model.check_physics().map_err(|(link, why)| format!("link {link}: {why}"))?;
+                self.model = model;
+            }
+        }
+        self.recompute();
+        self.notice = Some(format!("{name} = {} → τ = {}", format::number(value), format::list(&self.trace.tau)));
+        Ok(())
+    }
+
+    fn editor_mut(&mut self) -> Option<&mut Editor> {
+        match &mut self.overlay {
+            Overlay::Editor(e) => Some(e),
+            _ => None,
+        }
+    }
+
+    /// Commits the input, then moves the selection by `delta` fields; a refused input stays.
+    fn move_field(&mut self, delta: isize) {
+        let count = self.fields().len();
+        match self.commit() {
+            Ok(()) => {
+                if let Some(e) = self.editor_mut() {
+                    e.selected = e.selected.saturating_add_signed(delta).min(count.saturating_sub(1));
+                    e.input.clear();
+                    e.error = None;
+                }
+            }
+            Err(why) => {
+                if let Some(e) = self.editor_mut() {
+                    e.error = Some(why);
+                }
+            }
+        }
+    }
+}
+
+/// A text typed in the editor: a number or an expression over `pi` and the parameters.
+///
+/// # Errors
+/// The parser's message (with a caret under the place), an unknown name, a value that is not finite.
+pub fn evaluate(text: &str, model: &RobotModel) -> Result<f64, String> {
+    let names = model.parameters.iter().map(|p| p.name.clone()).collect();
+    let ctx = ParseContext { parameters: names, joints: vec![] };
+    let expr = parse(text.trim(), &ctx).map_err(|e| e.to_string())?;
+    let value = expr
+        .eval(&|s| match s {
+            Symbol::Param(p) => model.parameter(p),
+            _ => None,
+        })
+        .map_err(|e| e.to_string())?;
+    if value.is_finite() { Ok(value) } else { Err(format!("`{text}` is {value}, not a finite number")) }
+}
+
+/// A picker line for a robot source.
+fn describe(source: &str) -> String {
+    match resolve(source) {
+        Ok(m) => format!("{} · {} · {}", m.name, m.joints(), m.convention.word()),
+        Err(e) => format!("does not load: {}", e.to_string().lines().next().unwrap_or_default()),
+    }
+}
+
+/// A planar arm (every frame in the XY plane of {0}, every z parallel to z0) is seen from
+/// above its plane; any other from an oblique 3-D view.
+fn default_view(poses: &[Pose<f64>]) -> Preset {
+    let planar = poses.iter().all(|p| p.origin.z.abs() < 1e-9 && p.rotation[(2, 2)].abs() > 1.0 - 1e-9);
+    if planar { Preset::XY } else { Preset::Oblique }
+}
+
+/// Applies one action. The only place the app changes.
+pub fn update(app: &mut App, action: Action) {
+    app.notice = None;
+    match &app.overlay {
+        Overlay::Help => return update_help(app, action),
+        Overlay::Picker { .. } => return update_picker(app, action),
+        Overlay::Editor(_) => return update_editor(app, action),
+        Overlay::None => {}
+    }
+    match action {
+        Action::Next => app.go(app.cursor + 1),
+        Action::Previous => app.go(app.cursor.saturating_sub(1)),
+        Action::NextLink => {
+            let g = app.group(app.cursor);
+            let next = (app.cursor + 1..app.trace.steps.len()).find(|&k| app.group(k) != g);
+            app.go(next.unwrap_or(app.last()));
+        }
+        Action::PreviousLink => {
+            let start = app.group_start(app.cursor);
+            let target = if start < app.cursor || start == 0 { start } else { app.group_start(start - 1) };
+            app.go(target);
+        }
+        Action::First => app.go(0),
+        Action::Last => app.go(app.last()),
+        Action::Help => {
+            app.overlay = Overlay::Help;
+            app.scroll_overlay = 0;
+        }
+        Action::Picker => {
+            app.overlay = Overlay::Picker { selected: app.current, error: None };
+            app.scroll_overlay = 0;
+        }
+        Action::Edit => {
+            app.overlay = Overlay::Editor(Editor::default());
+            app.scroll_overlay = 0;
+        }
+        Action::ToggleMode => {
+            app.mode = match app.mode {
+                Mode::Numeric => Mode::Symbolic,
+                Mode::Symbolic => Mode::Numeric,
+            };
+            if app.mode == Mode::Symbolic {
+                app.notice = Some("symbolic mode arrives with the symbolic engine — press s for numbers".into());
+            }
+        }
+        Action::ToggleGravity => {
+            app.gravity_on = !app.gravity_on;
+            app.recompute();
+            let state = if app.gravity_on { "on" } else { "off: v̇₀ = 0, as in the notes" };
+            app.notice = Some(format!("gravity {state} → τ = {}", format::list(&app.trace.tau)));
+        }
+        Action::ToggleViewMode => app.view_mode = !app.view_mode,
+        Action::Turn { azimuth, elevation } => {
+            let az = (app.view.azimuth + azimuth + 180.0).rem_euclid(360.0) - 180.0;
+            app.view = View { azimuth: az, elevation: (app.view.elevation + elevation).clamp(-90.0, 90.0) };
+        }
+        Action::Preset(p) => app.view = p.view(),
+        Action::Scroll(Scroll::Step, d) => app.scroll_step = app.scroll_step.saturating_add_signed(clamp16(d)),
+        Action::Scroll(Scroll::Table, d) => app.scroll_table = app.scroll_table.saturating_add(d),
+        Action::Close if app.view_mode => app.view_mode = false,
+        Action::Quit => app.running = false,
+        Action::Scroll(Scroll::Overlay, _)
+        | Action::Up
+        | Action::Down
+        | Action::Confirm
+        | Action::Close
+        | Action::Input(_)
+        | Action::Backspace
+        | Action::ClearInput
+        | Action::Resize => {}
+    }
+}
+
+fn clamp16(d: i32) -> i16 {
+    i16::try_from(d.clamp(i32::from(i16::MIN), i32::from(i16::MAX))).unwrap_or(0)
+}
+
+fn update_help(app: &mut App, action: Action) {
+    match action {
+        Action::Help | Action::Close => app.overlay = Overlay::None,
+        Action::Quit => app.running = false,
+        Action::Scroll(_, d) => app.scroll_overlay = app.scroll_overlay.saturating_add_signed(clamp16(d)),
+        Action::Up => app.scroll_overlay = app.scroll_overlay.saturating_sub(1),
+        Action::Down => app.scroll_overlay = app.scroll_overlay.saturating_add(1),
+        _ => {}
+    }
+}
+
+fn update_picker(app: &mut App, action: Action) {
+    let Overlay::Picker { selected, .. } = &app.overlay else { return };
+    let (selected, count) = (*selected, app.entries.len());
+    let select = |app: &mut App, k: usize| app.overlay = Overlay::Picker { selected: k, error: None };
+    match action {
+        Action::Up => select(app, selected.saturating_sub(1)),
+        Action::Down => select(app, (selected + 1).min(count.saturating_sub(1))),
+        Action::Scroll(_, d) => select(app, selected.saturating_add_signed(d as isize).min(count.saturating_sub(1))),
+        Action::First => select(app, 0),
+        Action::Last => select(app, count.saturating_sub(1)),
+        Action::Confirm => match app.load(selected) {
+            Ok(()) => {
+                app.overlay = Overlay::None;
+                app.notice = Some(format!("{} loaded", app.model.id));
+            }
+            Err(why) => app.overlay = Overlay::Picker { selected, error: Some(why) },
+        },
+        Action::Picker | Action::Close => app.overlay = Overlay::None,
+        Action::Quit => app.running = false,
+        _ => {}
+    }
+}
+
+fn update_editor(app: &mut App, action: Action) {
+    match action {
+        Action::Input(c) => {
+            if let Some(e) = app.editor_mut() {
+                e.input.push(c);
+                e.error = None;
+            }
+        }
+        Action::Backspace => {
+            if let Some(e) = app.editor_mut() {
+                e.input.pop();
+                e.error = None;
+            }
+        }
+        Action::ClearInput => {
+            if let Some(e) = app.editor_mut() {
+                e.input.clear();
+                e.error = None;
+            }
+        }
+        Action::Up => app.move_field(-1),
+        Action::Down => app.move_field(1),
+        // The wheel moves between fields only when nothing is typed: it never applies an input.
+        Action::Scroll(_, d) if app.editor_mut().is_some_and(|e| e.input.is_empty()) => app.move_field(d as isize),
+        Action::Confirm => match app.commit() {
+            Ok(()) => {
+                if let Some(e) = app.editor_mut() {
+                    e.input.clear();
+                    e.error = None;
+                }
+            }
+            Err(why) => {
+                if let Some(e) = app.editor_mut() {
+                    e.error = Some(why);
+                }
+            }
+        },
+        Action::Close | Action::Edit => app.overlay = Overlay::None,
+        Action::Quit => app.running = false,
+        _ => {}
+    }
+}
+
+/// The origin and orientation in {0} of the frame a step's value is expressed in
+/// (Craig's tip frame {n+1} is {n} moved to the tip position).
+pub fn frame_pose(app: &App, frame: usize) -> Option<(Vector3<f64>, nalgebra::Matrix3<f64>)> {
+    if let Some(p) = app.poses.get(frame) {
+        return Some((p.origin, p.rotation));
+    }
+    let last = app.poses.last()?;
+    (app.robot.convention == Convention::Modified && frame == app.poses.len())
+        .then(|| (last.origin + last.rotation * app.robot.tip.position, last.rotation))
+}

@@ -1,0 +1,136 @@
+//! Terminal events → [`Action`]s. The mapping depends only on what is open (an overlay,
+//! view mode) and, for the mouse wheel, on which pane lies under the pointer.
+
+use super::app::{Action, App, Overlay, Preset, Scroll};
+use super::render::regions;
+use crossterm::event::{Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseEvent, MouseEventKind};
+use ratatui::layout::{Position, Rect};
+
+/// Degrees one key press turns the view.
+pub const TURN: f64 = 15.0;
+
+/// The action for a terminal event on a screen of size `area`, if any.
+pub fn action(app: &App, event: &Event, area: Rect) -> Option<Action> {
+    match event {
+        Event::Key(key) if key.kind != KeyEventKind::Release => key_action(app, key),
+        Event::Mouse(mouse) => mouse_action(app, mouse, area),
+        Event::Resize(..) => Some(Action::Resize),
+        _ => None,
+    }
+}
+
+/// The action for a key press.
+pub fn key_action(app: &App, key: &KeyEvent) -> Option<Action> {
+    let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
+    if ctrl && matches!(key.code, KeyCode::Char('c' | 'C')) {
+        return Some(Action::Quit);
+    }
+    match &app.overlay {
+        Overlay::Help => return help_key(key),
+        Overlay::Picker { .. } => return picker_key(key),
+        Overlay::Editor(_) => return editor_key(key, ctrl),
+        Overlay::None => {}
+    }
+    if app.view_mode
+        && let Some(a) = view_key(key)
+    {
+        return Some(a);
+    }
+    let action = match key.code {
+        KeyCode::Right | KeyCode::Char('l') => Action::Next,
+        KeyCode::Left | KeyCode::Char('h') => Action::Previous,
+        KeyCode::PageDown => Action::NextLink,
+        KeyCode::PageUp => Action::PreviousLink,
+        KeyCode::Home => Action::First,
+        KeyCode::End => Action::Last,
+        KeyCode::Down | KeyCode::Char('j') => Action::Scroll(Scroll::Step, 1),
+        KeyCode::Up | KeyCode::Char('k') => Action::Scroll(Scroll::Step, -1),
+        KeyCode::Char('?') => Action::Help,
+        KeyCode::Char('r') => Action::Picker,
+        KeyCode::Char('e') => Action::Edit,
+        KeyCode::Char('s') => Action::ToggleMode,
+        KeyCode::Char('g') => Action::ToggleGravity,
+        KeyCode::Char('v') => Action::ToggleViewMode,
+        KeyCode::Char(c @ '0'..='3') => Action::Preset(preset(c)),
+        KeyCode::Char('q') | KeyCode::Esc => Action::Quit,
+        _ => return None,
+    };
+    Some(action)
+}
+
+fn preset(c: char) -> Preset {
+    match c {
+        '1' => Preset::XY,
+        '2' => Preset::XZ,
+        '3' => Preset::YZ,
+        _ => Preset::Oblique,
+    }
+}
+
+/// View mode: arrows (and h j k l) turn, 0–3 pick a preset, v / Esc / Enter leave.
+fn view_key(key: &KeyEvent) -> Option<Action> {
+    let turn = |azimuth, elevation| Some(Action::Turn { azimuth, elevation });
+    match key.code {
+        KeyCode::Left | KeyCode::Char('h') => turn(-TURN, 0.0),
+        KeyCode::Right | KeyCode::Char('l') => turn(TURN, 0.0),
+        KeyCode::Up | KeyCode::Char('k') => turn(0.0, TURN),
+        KeyCode::Down | KeyCode::Char('j') => turn(0.0, -TURN),
+        KeyCode::Char('v') | KeyCode::Esc | KeyCode::Enter => Some(Action::ToggleViewMode),
+        _ => None,
+    }
+}
+
+fn help_key(key: &KeyEvent) -> Option<Action> {
+    Some(match key.code {
+        KeyCode::Char('?' | 'q') | KeyCode::Esc | KeyCode::Enter => Action::Close,
+        KeyCode::Up | KeyCode::Char('k') => Action::Up,
+        KeyCode::Down | KeyCode::Char('j') => Action::Down,
+        _ => return None,
+    })
+}
+
+fn picker_key(key: &KeyEvent) -> Option<Action> {
+    Some(match key.code {
+        KeyCode::Up | KeyCode::Char('k') => Action::Up,
+        KeyCode::Down | KeyCode::Char('j') => Action::Down,
+        KeyCode::Home => Action::First,
+        KeyCode::End => Action::Last,
+        KeyCode::Enter => Action::Confirm,
+        KeyCode::Esc | KeyCode::Char('q' | 'r') => Action::Close,
+        _ => return None,
+    })
+}
+
+fn editor_key(key: &KeyEvent, ctrl: bool) -> Option<Action> {
+    Some(match key.code {
+        KeyCode::Char('u') if ctrl => Action::ClearInput,
+        KeyCode::Char(c) if !ctrl => Action::Input(c),
+        KeyCode::Backspace => Action::Backspace,
+        KeyCode::Enter => Action::Confirm,
+        KeyCode::Up | KeyCode::BackTab => Action::Up,
+        KeyCode::Down | KeyCode::Tab => Action::Down,
+        KeyCode::Esc => Action::Close,
+        _ => return None,
+    })
+}
+
+/// The wheel scrolls the pane under the pointer (an open overlay takes it wherever it is).
+fn mouse_action(app: &App, mouse: &MouseEvent, area: Rect) -> Option<Action> {
+    let delta = match mouse.kind {
+        MouseEventKind::ScrollDown | MouseEventKind::ScrollRight => 1,
+        MouseEventKind::ScrollUp | MouseEventKind::ScrollLeft => -1,
+        _ => return None,
+    };
+    if app.overlay != Overlay::None {
+        return Some(Action::Scroll(Scroll::Overlay, delta));
+    }
+    let at = Position::new(mouse.column, mouse.row);
+    let r = regions(app, area)?;
+    if r.table.contains(at) {
+        Some(Action::Scroll(Scroll::Table, delta))
+    } else if r.right.contains(at) {
+        Some(Action::Scroll(Scroll::Step, delta))
+    } else {
+        None
+    }
+}

@@ -1,0 +1,96 @@
+//! The interactive stepper: `nelab [ROBOT] [STATE]`.
+//!
+//! Walks the trace of the recursion one step at a time, as on a board: the arm, the current
+//! step (equation, formula, the numbers put in, the result) and the table of every quantity
+//! filling in.
+//!
+//! The shape is ratatui's demo2 app: a plain-data [`App`] (`app.rs`); every input becomes an
+//! [`Action`] (`keys.rs` maps events); [`update`] is the only mutation; [`render`] is pure, one
+//! `render_*` helper per region (`render/`); the loop is `while running { draw; handle event }`.
+//! The trace is computed when the robot or the state changes, never per frame.
+//!
+//! Symbolic mode is a toggle that shows a notice until the symbolic engine exists. Everything
+//! that shows a value goes through [`format::Show`] and is generic over the scalar, so a
+//! `Trace<Expr>` kept beside the numeric one renders through the same table and step code.
+
+pub mod app;
+pub mod format;
+pub mod keys;
+pub mod render;
+pub mod substitute;
+
+pub use app::{Action, App, Mode, Pane, update};
+pub use render::render;
+
+use crate::cli::StateArgs;
+use crossterm::event::{self, DisableMouseCapture, EnableMouseCapture};
+use crossterm::execute;
+use ratatui::layout::Rect;
+use std::io::{self, IsTerminal};
+use std::process::ExitCode;
+
+/// `nelab [ROBOT] [STATE]`: loads the robot, checks for a terminal, runs the stepper.
+/// Exit status 0 on quit; 2 on bad input or without a terminal (messages on stderr).
+pub fn main(robot: Option<&str>, args: &StateArgs) -> ExitCode {
+    let robots: Vec<String> = robot.map(str::to_string).into_iter().collect();
+    let app = match App::new(&robots, args) {
+        Ok(app) => app,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    if !(io::stdin().is_terminal() && io::stdout().is_terminal()) {
+        eprintln!(
+            "error: the stepper needs a terminal (stdin and stdout are not both a TTY)\n  hint: for the same steps as text, run `nelab trace {}` (add --format json for scripts)",
+            app.model.id
+        );
+        return ExitCode::from(2);
+    }
+    match run(app) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: the terminal failed: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// Runs the stepper in the terminal until the user quits.
+///
+/// `ratatui::try_init` enters raw mode and the alternate screen and installs a panic hook that
+/// restores them; the hook installed before it also turns the mouse capture off. Ctrl-C
+/// arrives as a key in raw mode and quits like `q`.
+///
+/// # Errors
+/// The terminal cannot be set up, drawn on or read from.
+pub fn run(mut app: App) -> io::Result<()> {
+    let previous = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let _ = execute!(io::stdout(), DisableMouseCapture);
+        previous(info);
+    }));
+    let mut terminal = match ratatui::try_init() {
+        Ok(t) => t,
+        Err(e) => {
+            ratatui::restore();
+            return Err(e);
+        }
+    };
+    let result = execute!(io::stdout(), EnableMouseCapture).and_then(|()| event_loop(&mut terminal, &mut app));
+    let _ = execute!(io::stdout(), DisableMouseCapture);
+    ratatui::restore();
+    result
+}
+
+fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut App) -> io::Result<()> {
+    while app.running {
+        terminal.draw(|frame| render(app, frame))?;
+        let event = event::read()?;
+        let size = terminal.size()?;
+        if let Some(action) = keys::action(app, &event, Rect::new(0, 0, size.width, size.height)) {
+            update(app, action);
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,313 @@
+//! The arm: links, joints and frame axes from the forward kinematics, projected orthographically
+//! along the view direction; the current link highlighted; in the backward iterations the force
+//! f and moment n at the joint as arrows (length ∝ magnitude, the longest of the trace 0.3 of
+//! the arm's reach; a moment also as a curved arrow about its axis, so that one pointing at the
+//! viewer still shows), with their numbers in a legend.
+
+use super::super::app::{App, View, frame_pose};
+use super::super::format;
+use super::block;
+use crate::dynamics::{Convention, Phase, Quantity, Step, Value};
+use crate::report::display_width;
+use nalgebra::Vector3;
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::style::{Color, Style};
+use ratatui::symbols::Marker;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::Paragraph;
+use ratatui::widgets::canvas::{Canvas, Line as Segment};
+
+/// Colours of the drawing.
+const LINK: Color = Color::White;
+const CURRENT: Color = Color::Yellow;
+const FORCE: Color = Color::Magenta;
+const MOMENT: Color = Color::Cyan;
+const AXES: [Color; 3] = [Color::Red, Color::Green, Color::Blue];
+
+/// The longest arrow, as a fraction of the arm's reach.
+const ARROW: f64 = 0.3;
+/// Frame axes, as a fraction of the reach.
+const AXIS: f64 = 0.1;
+/// The largest moment's curved arrow: its radius, as a fraction of the reach.
+const ARC: f64 = 0.12;
+
+/// What is drawn, already projected: segments and labels in screen units (right, up).
+#[derive(Default)]
+struct Scene {
+    segments: Vec<(f64, f64, f64, f64, Color)>,
+    /// (x, y, text, colour, cells to the right of the point).
+    labels: Vec<(f64, f64, String, Color, u16)>,
+    /// Points that must be in sight (the arm and its axes).
+    extent: Vec<(f64, f64)>,
+}
+
+impl Scene {
+    fn segment(&mut self, a: (f64, f64), b: (f64, f64), color: Color, frame: bool) {
+        if [a.0, a.1, b.0, b.1].iter().all(|v| v.is_finite()) {
+            self.segments.push((a.0, a.1, b.0, b.1, color));
+            if frame {
+                self.extent.extend([a, b]);
+            }
+        }
+    }
+
+    /// A curved arrow about `axis` (unit, in {0}) through `at`: three quarters of a circle
+    /// turning by the right-hand rule, head at the end; seen edge-on it is a line.
+    fn arc(&mut self, view: View, at: &Vector3<f64>, axis: &Vector3<f64>, radius: f64, color: Color) {
+        let helper = if axis.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
+        let e1 = axis.cross(&helper).normalize();
+        let e2 = axis.cross(&e1);
+        let point = |t: f64| view.project(&(at + (e1 * t.cos() + e2 * t.sin()) * radius));
+        let steps = 24;
+        let end = 1.5 * std::f64::consts::PI;
+        let mut last = point(0.0);
+        for k in 1..=steps {
+            let next = point(end * f64::from(k) / f64::from(steps));
+            self.segment(last, next, color, false);
+            last = next;
+        }
+        let before = point(end - 0.35);
+        self.arrow(before, last, color, false, 0.5 * radius);
+    }
+
+    /// An arrow with one head (a force) or two (a moment), heads drawn on the screen plane.
+    fn arrow(&mut self, from: (f64, f64), to: (f64, f64), color: Color, double: bool, size: f64) {
+        self.segment(from, to, color, false);
+        let (dx, dy) = (to.0 - from.0, to.1 - from.1);
+        let len = dx.hypot(dy);
+        if len < 1e-9 {
+            return;
+        }
+        let h = size.min(0.4 * len);
+        let (ux, uy) = (dx / len, dy / len);
+        let mut tip = to;
+        for _ in 0..if double { 2 } else { 1 } {
+            for angle in [0.45f64, -0.45] {
+                let (s, c) = angle.sin_cos();
+                let (bx, by) = (ux * c - uy * s, ux * s + uy * c);
+                self.segment(tip, (tip.0 - h * bx, tip.1 - h * by), color, false);
+            }
+            tip = (tip.0 - 0.6 * h * ux, tip.1 - 0.6 * h * uy);
+        }
+    }
+}
+
+/// The magnitude of a vector value (0 for a scalar).
+fn norm(v: &Value<f64>) -> f64 {
+    match v {
+        Value::Vector(v) => v.norm(),
+        Value::Scalar(_) => 0.0,
+    }
+}
+
+fn vector(v: &Value<f64>) -> Vector3<f64> {
+    match v {
+        Value::Vector(v) => *v,
+        Value::Scalar(_) => Vector3::zeros(),
+    }
+}
+
+/// The latest f and n at or before the cursor, when the cursor is in the backward iterations.
+fn loads(app: &App) -> Option<(&Step<f64>, &Step<f64>)> {
+    let step = app.step()?;
+    if step.phase != Phase::Backward {
+        return None;
+    }
+    let upto = &app.trace.steps[..=app.cursor];
+    let f = upto.iter().rev().find(|s| s.quantity == Quantity::f)?;
+    let n = upto.iter().rev().find(|s| s.quantity == Quantity::n)?;
+    Some((f, n))
+}
+
+/// The largest |f| and |n| of the trace: the arrows' common scale.
+fn scale(app: &App, quantity: Quantity) -> f64 {
+    app.trace.steps.iter().filter(|s| s.quantity == quantity).map(|s| norm(&s.value)).fold(0.0, f64::max)
+}
+
+fn reach(app: &App) -> f64 {
+    let base = app.poses.first().map_or_else(Vector3::zeros, |p| p.origin);
+    let r = app.poses.iter().map(|p| (p.origin - base).norm()).fold(0.0, f64::max);
+    if r.is_finite() && r > 1e-6 { r } else { 1.0 }
+}
+
+fn scene(app: &App) -> Scene {
+    let mut scene = Scene::default();
+    let view = app.view;
+    let project = |p: &Vector3<f64>| view.project(p);
+    let reach = reach(app);
+    let current = app.step().map(|s| (s.link, s.frame, s.phase));
+    let poses = &app.poses;
+    let n = app.dof();
+
+    // Frame axes and numbers.
+    for (j, pose) in poses.iter().enumerate() {
+        let o = project(&pose.origin);
+        for (axis, color) in AXES.iter().enumerate() {
+            let end = pose.origin + pose.rotation.column(axis) * (AXIS * reach);
+            scene.segment(o, project(&end), *color, true);
+        }
+        let label_color = if current.is_some_and(|c| c.1 == j) { CURRENT } else { Color::DarkGray };
+        scene.labels.push((o.0, o.1, format!("{j}"), label_color, 1));
+    }
+
+    // Links: o_{i-1} → (d along z_{i-1}, standard; a along x_{i-1}, modified) → o_i.
+    let link_of_segment = |i: usize| match app.robot.convention {
+        Convention::Standard => i,
+        Convention::Modified => i - 1,
+    };
+    for i in 1..poses.len() {
+        let (prev, here) = (&poses[i - 1], &poses[i]);
+        let Some((_, p)) = app.trace.geometry.get(i - 1) else { continue };
+        let bend = match app.robot.convention {
+            Convention::Standard => Vector3::new(0.0, 0.0, p.z),
+            Convention::Modified => Vector3::new(p.x, 0.0, 0.0),
+        };
+        let elbow = prev.origin + prev.rotation * bend;
+        let link = link_of_segment(i);
+        let color = match current {
+            Some((l, _, phase)) if l == link && l > 0 && phase != Phase::Init => CURRENT,
+            _ if link == 0 => Color::DarkGray,
+            _ => LINK,
+        };
+        scene.segment(project(&prev.origin), project(&elbow), color, true);
+        scene.segment(project(&elbow), project(&here.origin), color, true);
+    }
+    if app.robot.convention == Convention::Modified
+        && let Some(last) = poses.last()
+    {
+        let tip = last.origin + last.rotation * app.robot.tip.position;
+        let color = if current.is_some_and(|c| c.0 == n && c.2 != Phase::Init) { CURRENT } else { LINK };
+        scene.segment(project(&last.origin), project(&tip), color, true);
+    }
+
+    // Joints: on z_{i-1} at o_{i-1} (standard), at o_i (modified).
+    for i in 1..=n {
+        let at = match app.robot.convention {
+            Convention::Standard => poses.get(i - 1),
+            Convention::Modified => poses.get(i),
+        };
+        if let Some(pose) = at {
+            let (x, y) = project(&pose.origin);
+            let color = if current.is_some_and(|c| c.0 == i && c.2 != Phase::Init) { CURRENT } else { LINK };
+            scene.labels.push((x, y, "●".into(), color, 0));
+        }
+    }
+
+    // f and n at the joint, in the backward iterations. Every arrow of the trace is kept in
+    // sight, so the drawing does not rescale from step to step.
+    let shown = loads(app);
+    let (top_f, top_n) = (scale(app, Quantity::f), scale(app, Quantity::n));
+    for (k, step) in app.trace.steps.iter().enumerate() {
+        let (color, double, top) = match step.quantity {
+            Quantity::f => (FORCE, false, top_f),
+            Quantity::n => (MOMENT, true, top_n),
+            _ => continue,
+        };
+        let Some((origin, rotation)) = frame_pose(app, step.frame) else { continue };
+        if step.phase != Phase::Backward || top <= format::ZERO || norm(&step.value) <= format::ZERO {
+            continue;
+        }
+        let v = rotation * vector(&step.value);
+        let tip = origin + v * (ARROW * reach / top);
+        let radius = ARC * reach * (norm(&step.value) / top).sqrt().max(0.3);
+        let (o, t) = (project(&origin), project(&tip));
+        scene.extent.extend([t, (o.0 - radius, o.1 - radius), (o.0 + radius, o.1 + radius)]);
+        if shown.is_some_and(|(f, n)| std::ptr::eq(f, &app.trace.steps[k]) || std::ptr::eq(n, &app.trace.steps[k])) {
+            scene.arrow(o, t, color, double, 0.06 * reach);
+            if double {
+                scene.arc(view, &origin, &v.normalize(), radius, color);
+            }
+        }
+    }
+    scene
+}
+
+/// Bounds around the scene with the arrows' room, and equal units across and up (a terminal
+/// cell is about twice as tall as it is wide).
+fn bounds(scene: &Scene, reach: f64, area: Rect) -> ([f64; 2], [f64; 2]) {
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+    for &(x, y) in &scene.extent {
+        (x0, x1, y0, y1) = (x0.min(x), x1.max(x), y0.min(y), y1.max(y));
+    }
+    if !(x0.is_finite() && x1.is_finite() && y0.is_finite() && y1.is_finite()) {
+        (x0, x1, y0, y1) = (-1.0, 1.0, -1.0, 1.0);
+    }
+    let margin = 0.05 * reach;
+    let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+    let (w, h) = (f64::from(area.width.max(1)), f64::from(area.height.max(1)));
+    let unit = ((x1 - x0 + 2.0 * margin) / w).max((y1 - y0 + 2.0 * margin) / (2.0 * h)).max(1e-9);
+    let (hx, hy) = (unit * w / 2.0, unit * h);
+    ([cx - hx, cx + hx], [cy - hy, cy + hy])
+}
+
+fn view_name(app: &App) -> String {
+    match app.view.preset() {
+        Some(p) => format!("{} view", p.name()),
+        None => format!("az {:.0}° el {:.0}°", app.view.azimuth, app.view.elevation),
+    }
+}
+
+/// The legend under the drawing: f and n with their numbers, or what the colours mean.
+fn legend(app: &App, width: u16) -> Vec<Line<'static>> {
+    let dim = Style::new().fg(Color::DarkGray);
+    match loads(app) {
+        Some((f, n)) => {
+            let line = |s: &Step<f64>, color: Color, what: &str| {
+                let value = format!("{what} {} = {}", s.notation(), format::value(&s.value));
+                let size = format!("  |{what}| {}", format::number(norm(&s.value)));
+                let fits = display_width(&value) + display_width(&size) <= usize::from(width);
+                let mut spans = vec![Span::styled(value, Style::new().fg(color))];
+                if fits {
+                    spans.push(Span::styled(size, dim));
+                }
+                Line::from(spans)
+            };
+            vec![
+                line(f, FORCE, "f"),
+                line(n, MOMENT, "n"),
+                Line::styled(
+                    format!(
+                        "longest arrow: |f| {}, |n| {}",
+                        format::number(scale(app, Quantity::f)),
+                        format::number(scale(app, Quantity::n))
+                    ),
+                    dim,
+                ),
+            ]
+        }
+        None => vec![Line::from(vec![
+            Span::styled("x", Style::new().fg(AXES[0])),
+            Span::styled(" y", Style::new().fg(AXES[1])),
+            Span::styled(" z", Style::new().fg(AXES[2])),
+            Span::styled(" axes · ", dim),
+            Span::styled("current link", Style::new().fg(CURRENT)),
+        ])],
+    }
+}
+
+pub(super) fn render_arm(app: &App, frame: &mut Frame, area: Rect) {
+    let title = format!(" Arm · {} ", view_name(app));
+    let b = block(title, app.view_mode);
+    let inner = b.inner(area);
+    frame.render_widget(b, area);
+    let legend = legend(app, inner.width);
+    let legend_h = u16::try_from(legend.len()).unwrap_or(0).min(inner.height / 2);
+    let canvas_area = Rect { height: inner.height - legend_h, ..inner };
+    let legend_area = Rect { y: inner.y + canvas_area.height, height: legend_h, ..inner };
+    let scene = scene(app);
+    let (xb, yb) = bounds(&scene, reach(app), canvas_area);
+    let cell = (xb[1] - xb[0]) / f64::from(canvas_area.width.max(1));
+    let canvas = Canvas::default().marker(Marker::Braille).x_bounds(xb).y_bounds(yb).paint(|ctx| {
+        for &(x1, y1, x2, y2, color) in &scene.segments {
+            ctx.draw(&Segment::new(x1, y1, x2, y2, color));
+        }
+        ctx.layer();
+        for (x, y, text, color, right) in &scene.labels {
+            let x = x + f64::from(*right) * cell;
+            ctx.print(x, *y, Span::styled(text.clone(), Style::new().fg(*color)));
+        }
+    });
+    frame.render_widget(canvas, canvas_area);
+    frame.render_widget(Paragraph::new(legend), legend_area);
+}

@@ -1,0 +1,199 @@
+//! The step pane: phase, i and equation; the formula as in the notes; the same formula with
+//! the numbers put in; the result; and the matrices the formula names.
+
+use super::super::app::{App, Mode};
+use super::super::format::{self, Show};
+use super::super::substitute::{Operand, Sheet, Shown, substitute};
+use super::block;
+use crate::dynamics::{Convention, Craig, Equation, Phase, Quantity, Step};
+use crate::report::display_width;
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::Paragraph;
+
+pub(super) fn render_step(app: &App, frame: &mut Frame, area: Rect) {
+    let title = format!(" Step {}/{} ", app.cursor + 1, app.trace.steps.len());
+    let mut b = block(title, false);
+    let inner = b.inner(area);
+    let lines = step_lines(app, inner.width);
+    let last = u16::try_from(lines.len().saturating_sub(1)).unwrap_or(u16::MAX);
+    let scroll = app.scroll_step.min(last);
+    let below = lines.len().saturating_sub(usize::from(scroll) + usize::from(inner.height));
+    if below > 0 {
+        b = b.title_bottom(Line::styled(format!(" ↓ {below} more (↓ or wheel) "), Style::new().fg(Color::Yellow)));
+    } else if scroll > 0 {
+        b = b.title_bottom(Line::styled(" ↑ more ", Style::new().fg(Color::Yellow)));
+    }
+    frame.render_widget(Paragraph::new(lines).block(b).scroll((scroll, 0)), area);
+}
+
+/// `forward · i = 2 · eq. (11)`.
+pub fn heading<T>(step: &Step<T>) -> String {
+    let eq = match step.equation {
+        Equation::Notes(_) => format!("eq. {}", step.equation.label()),
+        other => other.label(),
+    };
+    match step.phase {
+        Phase::Init => format!("initialization · {eq}"),
+        phase => format!("{} · i = {} · {eq}", phase.word(), step.link),
+    }
+}
+
+/// What a step computes, in words: `angular velocity of link 2, in frame {2}`.
+pub fn describe<T>(step: &Step<T>, convention: Convention) -> String {
+    let (i, k) = (step.link, step.frame);
+    let at_joint = |what: &str| match (step.phase, convention) {
+        (Phase::Init, Convention::Standard) => {
+            format!("{what} the hand exerts on the environment, about the origin of {{{k}}}, in {{{k}}}")
+        }
+        (Phase::Init, Convention::Modified) => {
+            format!("{what} the hand exerts on the environment, in {{{k}}} (parallel to {{{}}}, at the tip)", k - 1)
+        }
+        _ if i <= 1 => format!("{what} the base exerts on link 1 at joint 1, in frame {{{k}}}"),
+        _ => format!("{what} link {} exerts on link {i} at joint {i}, in frame {{{k}}}", i - 1),
+    };
+    match (step.phase, step.quantity) {
+        (Phase::Init, Quantity::Omega) => "the base does not rotate".into(),
+        (Phase::Init, Quantity::OmegaDot) => "nor does it accelerate angularly".into(),
+        (Phase::Init, Quantity::VDot) => {
+            "the base accelerates upward by g: gravity enters every link through v̇ (g toggles it)".into()
+        }
+        (_, Quantity::Omega) => format!("angular velocity of link {i}, in frame {{{k}}}"),
+        (_, Quantity::OmegaDot) => format!("angular acceleration of link {i}, in frame {{{k}}}"),
+        (_, Quantity::VDot) => format!("linear acceleration of the origin of frame {{{k}}}"),
+        (_, Quantity::VcDot) => format!("linear acceleration of link {i}'s centre of mass, in frame {{{k}}}"),
+        (_, Quantity::F) => format!("inertial force of link {i} (Newton), in frame {{{k}}}"),
+        (_, Quantity::N) => format!("inertial moment of link {i} about its centre of mass (Euler), in frame {{{k}}}"),
+        (_, Quantity::f) => at_joint("the force"),
+        (_, Quantity::n) => at_joint("the moment"),
+        (_, Quantity::Tau) => match step.equation {
+            Equation::Notes(23) | Equation::Craig(Craig::TauPrismatic) => {
+                format!("force of joint {i}: the component of f along the joint axis")
+            }
+            _ => format!("torque of joint {i}: the component of n along the joint axis"),
+        },
+    }
+}
+
+/// The pane's lines for a pane `width` columns wide.
+pub fn step_lines(app: &App, width: u16) -> Vec<Line<'static>> {
+    let Some(step) = app.step() else { return vec![Line::from("no steps")] };
+    let n = app.dof();
+    let mut lines = vec![Line::styled(heading(step), Style::new().add_modifier(Modifier::BOLD))];
+    let about = describe(step, app.robot.convention);
+    let gray = Style::new().fg(Color::Gray);
+    lines.extend(wrap(&about, usize::from(width).max(20), 0).into_iter().map(|l| Line::styled(l, gray)));
+    lines.push(Line::default());
+    let formula = step.equation.formula_unicode(step.link, n);
+    let indent = formula.find(" = ").map_or(2, |k| display_width(&formula[..k]) + 1);
+    let width = usize::from(width).max(20);
+    lines.extend(wrap(&formula, width, indent + 2).into_iter().map(Line::from));
+    match app.mode {
+        Mode::Numeric => {
+            let sheet = Sheet { robot: &app.robot, state: &app.state, trace: &app.trace };
+            worked_lines(&sheet, app.cursor, indent, width, &mut lines);
+        }
+        Mode::Symbolic => {
+            lines.push(Line::default());
+            lines.push(Line::styled(
+                "symbolic mode arrives with the symbolic engine",
+                Style::new().fg(Color::Yellow).add_modifier(Modifier::BOLD),
+            ));
+            lines.push(Line::styled("press s to go back to numbers", Style::new().fg(Color::Yellow)));
+        }
+    }
+    lines
+}
+
+/// The substituted formula, the result, and the named operands (generic: a symbolic trace
+/// renders through the same lines).
+fn worked_lines<T: crate::dynamics::Scalar + Show>(
+    sheet: &Sheet<T>,
+    k: usize,
+    indent: usize,
+    width: usize,
+    lines: &mut Vec<Line<'static>>,
+) {
+    let Some(step) = sheet.trace.steps.get(k) else { return };
+    let worked = substitute(sheet, k).unwrap_or_default();
+    let pad = " ".repeat(indent);
+    if !worked.substituted.is_empty() {
+        let text = format!("{pad}{}", worked.substituted);
+        lines.extend(wrap(&text, width, indent + 2).into_iter().map(Line::from));
+    }
+    let result = format!("{pad}= {}", format::value(&step.value));
+    let style = Style::new().fg(Color::Green).add_modifier(Modifier::BOLD);
+    lines.extend(wrap(&result, width, indent + 2).into_iter().map(|l| Line::styled(l, style)));
+    lines.push(Line::default());
+    for (j, op) in worked.operands.iter().enumerate() {
+        let lead = if j == 0 { "where " } else { "      " };
+        operand_lines(lead, op, width, lines);
+    }
+}
+
+fn operand_lines(lead: &str, op: &Operand, width: usize, lines: &mut Vec<Line<'static>>) {
+    let dim = Style::new().fg(Color::Gray);
+    match &op.value {
+        Shown::Text(t) => {
+            let text = format!("{lead}{} = {t}", op.name);
+            lines.extend(wrap(&text, width, 8).into_iter().map(|l| Line::styled(l, dim)));
+        }
+        Shown::Matrix(m) => {
+            let widths: Vec<usize> =
+                (0..3).map(|c| (0..3).map(|r| display_width(&m[r][c])).max().unwrap_or(1)).collect();
+            let head = format!("{lead}{} = ", op.name);
+            let blank = " ".repeat(display_width(&head));
+            for (r, (open, close)) in [("⎡", "⎤"), ("⎢", "⎥"), ("⎣", "⎦")].into_iter().enumerate() {
+                let cells: Vec<String> =
+                    (0..3).map(|c| format!("{}{}", " ".repeat(widths[c] - display_width(&m[r][c])), m[r][c])).collect();
+                let prefix = if r == 0 { head.clone() } else { blank.clone() };
+                lines.push(Line::from(vec![
+                    Span::styled(prefix, dim),
+                    Span::styled(format!("{open} {} {close}", cells.join("  ")), dim),
+                ]));
+            }
+        }
+    }
+}
+
+/// Breaks `text` at spaces into lines of at most `width` columns, keeping its leading
+/// spaces; continuation lines are indented by `hang` columns. A word wider than the pane is
+/// left whole (ratatui clips the line).
+pub fn wrap(text: &str, width: usize, hang: usize) -> Vec<String> {
+    let width = width.max(8);
+    let hang = hang.min(width / 2);
+    let body = text.trim_start_matches(' ');
+    let lead = text.len() - body.len();
+    let mut lines = Vec::new();
+    let (mut line, mut used, mut fresh) = (" ".repeat(lead), lead, true);
+    for word in body.split(' ') {
+        let w = display_width(word);
+        if !fresh && used + 1 + w > width {
+            lines.push(std::mem::replace(&mut line, " ".repeat(hang)));
+            (used, fresh) = (hang, true);
+        }
+        if !fresh {
+            line.push(' ');
+            used += 1;
+        }
+        line.push_str(word);
+        used += w;
+        fresh = false;
+    }
+    lines.push(line);
+    lines
+}
+
+#[cfg(test)]
+mod tests {
+    use super::wrap;
+
+    #[test]
+    fn wraps_with_a_hanging_indent() {
+        assert_eq!(wrap("a = b + c + d", 9, 4), vec!["a = b + c", "    + d"]);
+        assert_eq!(wrap("short", 40, 4), vec!["short"]);
+        assert_eq!(wrap("   = x + y", 8, 5), vec!["   = x +", "    y"]);
+    }
+}

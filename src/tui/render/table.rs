@@ -1,0 +1,133 @@
+//! The table of every quantity: rows ω, ω̇, v̇, v̇c, F, N, f, n, τ; one column per frame
+//! {0} … {n} (Craig's tip frame {n+1} too). A value sits in the column of the frame it is
+//! expressed in; τᵢ sits under link i. Cells fill in as the stepper advances; the current
+//! one is highlighted. Columns scroll sideways to keep the current cell in sight.
+
+use super::super::app::{App, Mode};
+use super::super::format::{self, Show};
+use super::block;
+use crate::dynamics::{Quantity, Step, Trace};
+use crate::report::{display_width, pad};
+use ratatui::Frame;
+use ratatui::layout::{Alignment, Rect};
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::Paragraph;
+
+/// Which step fills each cell: `cells[row][column]`, rows in the order of [`Quantity::ALL`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Grid {
+    pub columns: usize,
+    pub cells: Vec<Vec<Option<usize>>>,
+}
+
+/// The column of a step: its frame, or its link for τ.
+pub fn column<T>(step: &Step<T>) -> usize {
+    if step.quantity == Quantity::Tau { step.link } else { step.frame }
+}
+
+fn row(q: Quantity) -> usize {
+    Quantity::ALL.iter().position(|&x| x == q).unwrap_or(0)
+}
+
+/// Places every step of the trace in the table.
+pub fn grid<T>(trace: &Trace<T>) -> Grid {
+    let columns = trace.steps.iter().map(|s| column(s) + 1).max().unwrap_or(1);
+    let mut cells = vec![vec![None; columns]; Quantity::ALL.len()];
+    for (k, s) in trace.steps.iter().enumerate() {
+        cells[row(s.quantity)][column(s)] = Some(k);
+    }
+    Grid { columns, cells }
+}
+
+/// Row labels take this many columns.
+const LABEL: usize = 4;
+/// Between two columns.
+const GAP: usize = 2;
+
+pub(super) fn render_table(app: &App, frame: &mut Frame, area: Rect) {
+    if app.mode == Mode::Symbolic {
+        let b = block(" Quantities ".into(), false);
+        let inner = b.inner(area);
+        frame.render_widget(b, area);
+        let notice = vec![
+            Line::styled("symbolic mode arrives with the symbolic engine", Style::new().fg(Color::Yellow)),
+            Line::styled("(s: back to numbers)", Style::new().fg(Color::DarkGray)),
+        ];
+        let mid = inner.height.saturating_sub(2) / 2;
+        let place = Rect::new(inner.x, inner.y + mid, inner.width, inner.height - mid);
+        frame.render_widget(Paragraph::new(notice).alignment(Alignment::Center), place);
+        return;
+    }
+    let b = block(" Quantities ".into(), false);
+    let inner = b.inner(area);
+    let (lines, shown) = table_lines(&app.trace, app.cursor, app.scroll_table, inner.width, inner.height);
+    let title = match shown {
+        Some((a, b, last)) => format!(" Quantities · frames {{{a}}}…{{{b}}} of {{0}}…{{{last}}} (wheel scrolls) "),
+        None => " Quantities ".into(),
+    };
+    frame.render_widget(Paragraph::new(lines).block(block(title, false)), area);
+}
+
+/// The table's lines in a `width`×`height` box, and — when not every column fits — the first
+/// and last shown and the last there is.
+pub fn table_lines<T: Show + nalgebra::Scalar>(
+    trace: &Trace<T>,
+    cursor: usize,
+    scroll: i32,
+    width: u16,
+    height: u16,
+) -> (Vec<Line<'static>>, Option<(usize, usize, usize)>) {
+    let g = grid(trace);
+    let texts: Vec<String> = trace.steps.iter().map(|s| format::cell(&s.value)).collect();
+    let widths: Vec<usize> = (0..g.columns)
+        .map(|c| {
+            let cells = g.cells.iter().filter_map(|r| r[c]).map(|k| display_width(&texts[k]));
+            cells.chain([display_width(&format!("{{{c}}}"))]).max().unwrap_or(1) + GAP
+        })
+        .collect();
+    let current = trace.steps.get(cursor);
+    let (cur_row, cur_col) = current.map_or((0, 0), |s| (row(s.quantity), column(s)));
+    let room = usize::from(width).saturating_sub(LABEL);
+    // The first column: as far left as keeps the current one in sight, then the user's scroll.
+    let mut first = 0;
+    while first < cur_col && widths[first..=cur_col].iter().sum::<usize>() > room {
+        first += 1;
+    }
+    let last_col = g.columns.saturating_sub(1);
+    first = first.saturating_add_signed(scroll as isize).min(last_col);
+    let mut end = first;
+    let mut used = 0;
+    while end < g.columns && (end == first || used + widths[end] <= room) {
+        used += widths[end];
+        end += 1;
+    }
+    let shown = (first > 0 || end < g.columns).then(|| (first, end - 1, last_col));
+
+    let dim = Style::new().fg(Color::DarkGray);
+    let mut header = vec![Span::raw(" ".repeat(LABEL))];
+    header.extend((first..end).map(|c| Span::styled(pad(&format!("{{{c}}}"), widths[c]), dim)));
+    // Rows scroll when the box is too low for all nine.
+    let rows = usize::from(height).saturating_sub(1).max(1);
+    let top = cur_row.saturating_sub(rows - 1).min(Quantity::ALL.len().saturating_sub(rows));
+    let mut lines = vec![Line::from(header)];
+    for (r, q) in Quantity::ALL.iter().enumerate().skip(top).take(rows) {
+        let label_style = if r == cur_row { Style::new().fg(Color::Yellow).add_modifier(Modifier::BOLD) } else { dim };
+        let mut spans = vec![Span::styled(pad(q.symbol(), LABEL), label_style)];
+        for (cell, width) in g.cells[r][first..end].iter().zip(&widths[first..end]) {
+            let (text, style) = match *cell {
+                Some(k) if k == cursor => {
+                    (texts[k].clone(), Style::new().fg(Color::Black).bg(Color::Yellow).add_modifier(Modifier::BOLD))
+                }
+                Some(k) if k < cursor => (texts[k].clone(), Style::new()),
+                Some(_) => (String::new(), Style::new()),
+                None => ("·".into(), dim),
+            };
+            let gap = width.saturating_sub(display_width(&text));
+            spans.push(Span::styled(text, style));
+            spans.push(Span::raw(" ".repeat(gap)));
+        }
+        lines.push(Line::from(spans));
+    }
+    (lines, shown)
+}

@@ -1,0 +1,133 @@
+//! The real binary in a real terminal: tmux runs a shell at 120×40, the stepper is started in
+//! it, keys are sent, the screen is read back with `capture-pane`. After `q` (and Ctrl-C) the
+//! process has ended and the shell reads lines again: the terminal was restored.
+//!
+//! Skipped, with a notice, where tmux is not installed (CI installs it).
+
+use nelab::cli::StateArgs;
+use nelab::robot::resolve;
+use nelab::tui::format;
+use std::process::{Command, Output};
+use std::thread::sleep;
+use std::time::{Duration, Instant};
+
+/// A tmux server of our own (its own socket), killed when the test ends, pass or fail.
+struct Tmux {
+    socket: String,
+}
+
+impl Tmux {
+    fn start(name: &str) -> Option<Tmux> {
+        if Command::new("tmux").arg("-V").output().is_err() {
+            eprintln!("notice: tmux is not installed; skipping the end-to-end stepper test");
+            return None;
+        }
+        let tmux = Tmux { socket: format!("nelab-e2e-{name}-{}", std::process::id()) };
+        let out = tmux.run(&["new-session", "-d", "-s", "e2e", "-x", "120", "-y", "40", "env PS1='e2e$ ' sh"]);
+        assert!(out.status.success(), "tmux new-session: {}", String::from_utf8_lossy(&out.stderr));
+        Some(tmux)
+    }
+
+    fn run(&self, args: &[&str]) -> Output {
+        Command::new("tmux").args(["-L", &self.socket, "-f", "/dev/null"]).args(args).output().expect("tmux runs")
+    }
+
+    fn keys(&self, keys: &[&str]) {
+        for k in keys {
+            self.run(&["send-keys", "-t", "e2e", k]);
+            // One key at a time: an Escape followed at once by another key reads as Alt+key.
+            sleep(Duration::from_millis(40));
+        }
+    }
+
+    fn line(&self, text: &str) {
+        self.run(&["send-keys", "-t", "e2e", "-l", text]);
+        self.run(&["send-keys", "-t", "e2e", "Enter"]);
+    }
+
+    fn screen(&self) -> String {
+        String::from_utf8_lossy(&self.run(&["capture-pane", "-p", "-t", "e2e"]).stdout).into_owned()
+    }
+
+    /// Waits (up to 10 s) for the screen to satisfy `ok`; returns the last screen.
+    fn wait(&self, what: &str, ok: impl Fn(&str) -> bool) -> String {
+        let start = Instant::now();
+        loop {
+            let screen = self.screen();
+            if ok(&screen) {
+                return screen;
+            }
+            assert!(start.elapsed() < Duration::from_secs(10), "timed out waiting for {what}; the screen:\n{screen}");
+            sleep(Duration::from_millis(50));
+        }
+    }
+}
+
+impl Drop for Tmux {
+    fn drop(&mut self) {
+        let _ = self.run(&["kill-server"]);
+    }
+}
+
+fn start_stepper(tmux: &Tmux) {
+    tmux.wait("the shell prompt", |s| s.contains("e2e$"));
+    tmux.line(&format!("{} planar2r; echo rc=$?", env!("CARGO_BIN_EXE_nelab")));
+    tmux.wait("the first step", |s| s.contains("Step 1/23") && s.contains("initialization"));
+}
+
+/// After the stepper: the process is gone and the shell runs a typed line again (it would not
+/// in raw mode: Enter would not end the line).
+fn assert_restored(tmux: &Tmux) {
+    let screen = tmux.wait("the stepper to exit", |s| s.contains("rc=0"));
+    assert!(!screen.contains("Quantities"), "the alternate screen is left:\n{screen}");
+    tmux.line("echo restored-$((40+2))");
+    tmux.wait("the shell to answer", |s| s.contains("restored-42"));
+    let panes = tmux.run(&["list-panes", "-t", "e2e", "-F", "#{pane_current_command}"]);
+    assert_eq!(String::from_utf8_lossy(&panes.stdout).trim(), "sh", "only the shell is left");
+}
+
+#[test]
+fn the_stepper_steps_in_a_terminal_and_restores_it_on_q() {
+    let Some(tmux) = Tmux::start("q") else { return };
+    start_stepper(&tmux);
+    tmux.keys(&["Right"; 9]);
+    let screen = tmux.wait("step 10", |s| s.contains("Step 10/23"));
+    assert!(screen.contains("forward · i = 2 · eq. (11)"), "{screen}");
+    assert!(screen.contains("²ω₂ = ²R₁(¹ω₁ + θ̇₂ ¹Ẑ₁)"), "{screen}");
+    assert!(screen.contains("= [0, 0, 0.2]"), "{screen}");
+
+    tmux.keys(&["End"]);
+    let screen = tmux.wait("the last step", |s| s.contains("Step 23/23"));
+    let setup = StateArgs::default().setup(resolve("planar2r").expect("bundled")).expect("its state");
+    let tau1 = format::number(nelab::dynamics::tau(&setup.robot, &setup.state)[0]);
+    assert!(screen.contains("eq. (22)") && screen.contains(&format!("= {tau1}")), "τ₁ = {tau1}:\n{screen}");
+
+    tmux.keys(&["?"]);
+    tmux.wait("the help", |s| s.contains("Keys — ? or Esc closes"));
+    tmux.keys(&["Escape"]);
+    tmux.wait("the help to close", |s| !s.contains("Keys — ?"));
+    tmux.keys(&["q"]);
+    assert_restored(&tmux);
+}
+
+#[test]
+fn ctrl_c_quits_and_restores_the_terminal() {
+    let Some(tmux) = Tmux::start("ctrl-c") else { return };
+    start_stepper(&tmux);
+    tmux.keys(&["PageDown"]);
+    tmux.wait("the first forward step", |s| s.contains("Step 6/23"));
+    tmux.keys(&["C-c"]);
+    assert_restored(&tmux);
+}
+
+#[test]
+fn resizing_the_terminal_keeps_it_running() {
+    let Some(tmux) = Tmux::start("resize") else { return };
+    start_stepper(&tmux);
+    tmux.run(&["resize-window", "-t", "e2e", "-x", "30", "-y", "8"]);
+    tmux.wait("the size notice", |s| s.contains("at least 60×16"));
+    tmux.run(&["resize-window", "-t", "e2e", "-x", "100", "-y", "30"]);
+    tmux.wait("the stepper again", |s| s.contains("Step 1/23"));
+    tmux.keys(&["q"]);
+    assert_restored(&tmux);
+}
