@@ -162,20 +162,17 @@ fn trace_items(model: &RobotModel, numeric: bool) -> Vec<Item> {
 }
 
 fn latex_notation(step: &Step<Expr>) -> String {
+    use crate::dynamics::Quantity;
     let f = step.frame;
-    match step.quantity {
-        crate::dynamics::Quantity::Tau => format!(r"\tau_{{{}}}", step.link),
-        q => {
-            let symbol = match q {
-                crate::dynamics::Quantity::Omega => r"\omega".to_string(),
-                crate::dynamics::Quantity::OmegaDot => r"\dot{\omega}".to_string(),
-                crate::dynamics::Quantity::VDot => r"\dot{v}".to_string(),
-                crate::dynamics::Quantity::VcDot => r"\dot{v}_{c}".to_string(),
-                other => other.name().to_string(),
-            };
-            format!("{{}}^{{{f}}}{symbol}_{{{f}}}")
-        }
-    }
+    let (symbol, subscript) = match step.quantity {
+        Quantity::Tau => return format!(r"\tau_{{{}}}", step.link),
+        Quantity::Omega => (r"\omega".to_string(), f.to_string()),
+        Quantity::OmegaDot => (r"\dot{\omega}".to_string(), f.to_string()),
+        Quantity::VDot => (r"\dot{v}".to_string(), f.to_string()),
+        Quantity::VcDot => (r"\dot{v}".to_string(), format!("c{f}")),
+        other => (other.name().to_string(), f.to_string()),
+    };
+    format!("{{}}^{{{f}}}{symbol}_{{{subscript}}}")
 }
 
 pub(crate) fn run(args: &DeriveArgs, out: &mut dyn Write) -> Result<(), Failure> {
