@@ -12,10 +12,11 @@ use nelab::symbolic::{Expr, ParseContext, parse};
 
 /// Every 2- and 3-link arm: the bundled ones and the first three links of the 6-link arms.
 fn small_arms() -> Vec<RobotModel> {
-    let mut arms: Vec<RobotModel> = ["planar2r", "planar2r-mdh", "planar2r-rods", "planar3r", "stanford-rrp", "cylindrical", "cartesian"]
-        .iter()
-        .map(|id| resolve(id).expect("bundled"))
-        .collect();
+    let mut arms: Vec<RobotModel> =
+        ["planar2r", "planar2r-mdh", "planar2r-rods", "planar3r", "stanford-rrp", "cylindrical", "cartesian"]
+            .iter()
+            .map(|id| resolve(id).expect("bundled"))
+            .collect();
     for id in ["scara", "puma560", "puma560-mdh", "stanford"] {
         arms.push(resolve(id).expect("bundled").first_links(3));
     }
@@ -54,7 +55,10 @@ fn prove(model: &RobotModel, tau_symbolic: &[Expr], seed: u64) {
     let ctx = context(model);
     let printed: Vec<Expr> = tau_symbolic
         .iter()
-        .map(|t| parse(&textbook(t).plain(), &ctx).unwrap_or_else(|e| panic!("{}: the textbook form does not parse: {e}", model.id)))
+        .map(|t| {
+            parse(&textbook(t).plain(), &ctx)
+                .unwrap_or_else(|e| panic!("{}: the textbook form does not parse: {e}", model.id))
+        })
         .collect();
     for (k, (p, t)) in printed.iter().zip(tau_symbolic).enumerate() {
         assert_eq!(p, t, "{}: τ{} printed in textbook form is not the derived τ", model.id, k + 1);
@@ -82,7 +86,10 @@ fn closed_form_text(model: &RobotModel, tau_symbolic: &[Expr]) -> String {
         total += f.operation_count();
         text.push_str(&format!("τ{} = {}\n", k + 1, f.unicode(&joints)));
     }
-    text.push_str(&format!("operations: {total} (expanded: {})\n", tau_symbolic.iter().map(Expr::operation_count).sum::<usize>()));
+    text.push_str(&format!(
+        "operations: {total} (expanded: {})\n",
+        tau_symbolic.iter().map(Expr::operation_count).sum::<usize>()
+    ));
     text
 }
 
@@ -93,7 +100,13 @@ fn newton_euler_equals_lagrange_exactly_on_every_small_arm() {
         let lagrange = tau_lagrange(&model);
         for (k, (a, b)) in ne.iter().zip(&lagrange).enumerate() {
             let difference = a.clone() - b.clone();
-            assert!(difference.is_zero(), "{}: τ{} (Newton–Euler) − τ{} (Lagrange) = {difference}", model.id, k + 1, k + 1);
+            assert!(
+                difference.is_zero(),
+                "{}: τ{} (Newton–Euler) − τ{} (Lagrange) = {difference}",
+                model.id,
+                k + 1,
+                k + 1
+            );
         }
     }
 }
@@ -126,7 +139,8 @@ fn planar2r_has_the_structure_of_craig_example_6_6() {
     let t = tau_newton_euler(&model);
     // The terms Craig writes, each present as a factored group rather than expanded.
     let tau1 = textbook(&t[0]).unicode(&joints);
-    for piece in ["m₂ l₁ l₂ c₂ (2θ̈₁ + θ̈₂)", "(m₁ + m₂) l₁² θ̈₁", "m₂ l₂² (θ̈₁ + θ̈₂)", "(m₁ + m₂) l₁ g c₁", "m₂ l₂ g c₁₂"] {
+    for piece in ["m₂ l₁ l₂ c₂ (2θ̈₁ + θ̈₂)", "(m₁ + m₂) l₁² θ̈₁", "m₂ l₂² (θ̈₁ + θ̈₂)", "(m₁ + m₂) l₁ g c₁", "m₂ l₂ g c₁₂"]
+    {
         assert!(tau1.contains(piece), "τ1 = {tau1} lacks {piece}");
     }
     let tau2 = textbook(&t[1]).unicode(&joints);
@@ -141,7 +155,11 @@ fn planar2r_latex_and_mvg() {
     let model = resolve("planar2r").expect("bundled");
     let joints = model.joint_kinds();
     let t = tau_newton_euler(&model);
-    let latex: String = t.iter().enumerate().map(|(k, e)| format!("\\tau_{{{}}} &= {} \\\\\n", k + 1, textbook(e).latex(&joints))).collect();
+    let latex: String = t
+        .iter()
+        .enumerate()
+        .map(|(k, e)| format!("\\tau_{{{}}} &= {} \\\\\n", k + 1, textbook(e).latex(&joints)))
+        .collect();
     snapshot("closed_form_planar2r_latex", &latex);
 
     let mvg = split(&t);
@@ -164,7 +182,15 @@ fn planar2r_latex_and_mvg() {
     assert_eq!(mvg.m[1][1], craig("l2^2 m2"));
     assert_eq!(mvg.g[0], craig("m2 l2 g c12 + (m1 + m2) l1 g c1"));
     let mut text = String::new();
-    for (name, e) in [("M11", &mvg.m[0][0]), ("M12", &mvg.m[0][1]), ("M22", &mvg.m[1][1]), ("V1", &mvg.v[0]), ("V2", &mvg.v[1]), ("G1", &mvg.g[0]), ("G2", &mvg.g[1])] {
+    for (name, e) in [
+        ("M11", &mvg.m[0][0]),
+        ("M12", &mvg.m[0][1]),
+        ("M22", &mvg.m[1][1]),
+        ("V1", &mvg.v[0]),
+        ("V2", &mvg.v[1]),
+        ("G1", &mvg.g[0]),
+        ("G2", &mvg.g[1]),
+    ] {
         text.push_str(&format!("{name} = {}\n", textbook(e).unicode(&joints)));
     }
     snapshot("closed_form_planar2r_mvg", &text);

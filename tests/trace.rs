@@ -25,8 +25,11 @@ fn stanford_trace_snapshot_and_its_numbers() {
     for i in 1..=robot.dof() {
         let (_, jw) = jacobian(&robot, &poses, i, &poses[i].origin);
         let omega_base = &jw * DVector::from_column_slice(&state.qd);
-        let expected = poses[i].rotation.transpose() * nalgebra::Vector3::new(omega_base[0], omega_base[1], omega_base[2]);
-        let Some(Value::Vector(shown)) = result.find(Quantity::Omega, i).map(|s| s.value.clone()) else { panic!("ω{i} missing") };
+        let expected =
+            poses[i].rotation.transpose() * nalgebra::Vector3::new(omega_base[0], omega_base[1], omega_base[2]);
+        let Some(Value::Vector(shown)) = result.find(Quantity::Omega, i).map(|s| s.value.clone()) else {
+            panic!("ω{i} missing")
+        };
         assert!((shown - expected).norm() < 1e-12, "ω{i}: trace {shown:?} vs kinematics {expected:?}");
     }
     // τ(q, q̇, q̈) − τ(q, q̇, 0) = M(q) q̈.
@@ -34,7 +37,13 @@ fn stanford_trace_snapshot_and_its_numbers() {
     let difference: Vec<f64> = result.tau.iter().zip(tau(&robot, &no_acceleration)).map(|(a, b)| a - b).collect();
     let inertial = mass_matrix(&robot, &state.q) * DVector::from_column_slice(&state.qdd);
     for k in 0..6 {
-        assert!((difference[k] - inertial[k]).abs() < 1e-9 * inertial[k].abs().max(1.0), "joint {}: {} vs M q̈ {}", k + 1, difference[k], inertial[k]);
+        assert!(
+            (difference[k] - inertial[k]).abs() < 1e-9 * inertial[k].abs().max(1.0),
+            "joint {}: {} vs M q̈ {}",
+            k + 1,
+            difference[k],
+            inertial[k]
+        );
     }
     // τ(q, 0, 0) = ∂V/∂q by central differences.
     let at_rest = tau(&robot, &JointState { q: state.q.clone(), ..JointState::zeros(6) });
@@ -44,6 +53,12 @@ fn stanford_trace_snapshot_and_its_numbers() {
         plus[k] += h;
         minus[k] -= h;
         let gradient = (potential_energy(&robot, &plus) - potential_energy(&robot, &minus)) / (2.0 * h);
-        assert!((at_rest[k] - gradient).abs() < 1e-6 * gradient.abs().max(1.0), "joint {}: {} vs ∂V/∂q {}", k + 1, at_rest[k], gradient);
+        assert!(
+            (at_rest[k] - gradient).abs() < 1e-6 * gradient.abs().max(1.0),
+            "joint {}: {} vs ∂V/∂q {}",
+            k + 1,
+            at_rest[k],
+            gradient
+        );
     }
 }

@@ -1,6 +1,7 @@
 //! Closed forms: τ from the symbolic recursion or from Lagrange's equations, the
 //! textbook layout, the M/V/G split and the Christoffel form of V.
 
+pub mod emit;
 mod lagrange;
 mod mvg;
 mod textbook;

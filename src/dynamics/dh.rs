@@ -37,28 +37,44 @@ impl<T: Scalar> LinkFrame<T> {
     #[inline]
     fn rz_t(&self, v: &Vector3<T>) -> Vector3<T> {
         let (c, s) = (&self.cos_theta, &self.sin_theta);
-        Vector3::new(c.clone() * v.x.clone() + s.clone() * v.y.clone(), c.clone() * v.y.clone() - s.clone() * v.x.clone(), v.z.clone())
+        Vector3::new(
+            c.clone() * v.x.clone() + s.clone() * v.y.clone(),
+            c.clone() * v.y.clone() - s.clone() * v.x.clone(),
+            v.z.clone(),
+        )
     }
 
     /// Rz(θ) v.
     #[inline]
     fn rz(&self, v: &Vector3<T>) -> Vector3<T> {
         let (c, s) = (&self.cos_theta, &self.sin_theta);
-        Vector3::new(c.clone() * v.x.clone() - s.clone() * v.y.clone(), s.clone() * v.x.clone() + c.clone() * v.y.clone(), v.z.clone())
+        Vector3::new(
+            c.clone() * v.x.clone() - s.clone() * v.y.clone(),
+            s.clone() * v.x.clone() + c.clone() * v.y.clone(),
+            v.z.clone(),
+        )
     }
 
     /// Rx(α)ᵀ v.
     #[inline]
     fn rx_t(&self, v: &Vector3<T>) -> Vector3<T> {
         let (c, s) = (&self.cos_alpha, &self.sin_alpha);
-        Vector3::new(v.x.clone(), c.clone() * v.y.clone() + s.clone() * v.z.clone(), c.clone() * v.z.clone() - s.clone() * v.y.clone())
+        Vector3::new(
+            v.x.clone(),
+            c.clone() * v.y.clone() + s.clone() * v.z.clone(),
+            c.clone() * v.z.clone() - s.clone() * v.y.clone(),
+        )
     }
 
     /// Rx(α) v.
     #[inline]
     fn rx(&self, v: &Vector3<T>) -> Vector3<T> {
         let (c, s) = (&self.cos_alpha, &self.sin_alpha);
-        Vector3::new(v.x.clone(), c.clone() * v.y.clone() - s.clone() * v.z.clone(), s.clone() * v.y.clone() + c.clone() * v.z.clone())
+        Vector3::new(
+            v.x.clone(),
+            c.clone() * v.y.clone() - s.clone() * v.z.clone(),
+            s.clone() * v.y.clone() + c.clone() * v.z.clone(),
+        )
     }
 
     /// ^iR_{i-1} v: a vector of frame {i-1} expressed in frame {i}.
@@ -82,8 +98,16 @@ impl<T: Scalar> LinkFrame<T> {
     /// ^{i-1}P_{i,org}: the origin of {i} in frame {i-1}.
     pub fn origin_in_parent(&self) -> Vector3<T> {
         match self.convention {
-            Convention::Standard => Vector3::new(self.a.clone() * self.cos_theta.clone(), self.a.clone() * self.sin_theta.clone(), self.d.clone()),
-            Convention::Modified => Vector3::new(self.a.clone(), -(self.sin_alpha.clone() * self.d.clone()), self.cos_alpha.clone() * self.d.clone()),
+            Convention::Standard => Vector3::new(
+                self.a.clone() * self.cos_theta.clone(),
+                self.a.clone() * self.sin_theta.clone(),
+                self.d.clone(),
+            ),
+            Convention::Modified => Vector3::new(
+                self.a.clone(),
+                -(self.sin_alpha.clone() * self.d.clone()),
+                self.cos_alpha.clone() * self.d.clone(),
+            ),
         }
     }
 
@@ -91,7 +115,11 @@ impl<T: Scalar> LinkFrame<T> {
     #[inline]
     pub fn origin_in_child(&self) -> Vector3<T> {
         match self.convention {
-            Convention::Standard => Vector3::new(self.a.clone(), self.d.clone() * self.sin_alpha.clone(), self.d.clone() * self.cos_alpha.clone()),
+            Convention::Standard => Vector3::new(
+                self.a.clone(),
+                self.d.clone() * self.sin_alpha.clone(),
+                self.d.clone() * self.cos_alpha.clone(),
+            ),
             Convention::Modified => Vector3::new(
                 self.a.clone() * self.cos_theta.clone(),
                 -(self.a.clone() * self.sin_theta.clone()),

@@ -193,7 +193,8 @@ fn monomial_mul(a: &Expr, b: &Expr) -> Expr {
             merged.push(fb[j].clone());
             j += 1;
         } else {
-            let e = fa[i].1 + fb[j].1;
+            // An exponent beyond i64 is an overflow like any other: `Undefined`.
+            let Some(e) = fa[i].1.checked_add(fb[j].1) else { return Expr::undefined() };
             if e != 0 {
                 merged.push((fa[i].0.clone(), e));
             }
@@ -288,8 +289,9 @@ pub fn pow(a: &Expr, n: i64) -> Expr {
                 .map_or_else(Expr::undefined, |kn| scale(&Expr::from_node(Node::Mul(vec![(monic, n)])), kn))
         }
         _ => {
-            let merged: Vec<(Expr, i64)> = factors(a).iter().map(|(b, e)| (b.clone(), e.saturating_mul(n))).collect();
-            monomial(merged)
+            let merged: Option<Vec<(Expr, i64)>> =
+                factors(a).iter().map(|(b, e)| Some((b.clone(), e.checked_mul(n)?))).collect();
+            merged.map_or_else(Expr::undefined, monomial)
         }
     }
 }

@@ -201,7 +201,9 @@ fn intern(node: Node) -> Expr {
 pub enum EvalError {
     #[error("`{0}` has no value here")]
     Unbound(Symbol),
-    #[error("the expression is undefined (a division by zero, a square root of a negative number, or an exact number too large to hold)")]
+    #[error(
+        "the expression is undefined (a division by zero, a square root of a negative number, or an exact number too large to hold)"
+    )]
     Undefined,
 }
 
@@ -308,7 +310,13 @@ impl Expr {
             Node::Mul(factors) => {
                 let mut product = 1.0;
                 for (b, e) in factors {
-                    product *= b.eval(env)?.powi(i32::try_from(*e).unwrap_or(i32::MAX));
+                    let x = b.eval(env)?;
+                    product *= match i32::try_from(*e) {
+                        Ok(n) => x.powi(n),
+                        // |x|^e with the sign of an odd power (e as f64 may round to an even number).
+                        #[allow(clippy::cast_precision_loss)]
+                        Err(_) => x.abs().powf(*e as f64) * if x < 0.0 && e % 2 != 0 { -1.0 } else { 1.0 },
+                    };
                 }
                 product
             }

@@ -520,6 +520,8 @@ const JOINT_PREFIXES: &[(&str, Role, Option<JointKind>)] = &[
     ("θ", Role::Q, Some(JointKind::Revolute)),
     ("d\u{308}", Role::Qdd, Some(JointKind::Prismatic)),
     ("d\u{307}", Role::Qd, Some(JointKind::Prismatic)),
+    // ḋ as one character: the NFC form of the line above, what editors and browsers keep.
+    ("\u{1e0b}", Role::Qd, Some(JointKind::Prismatic)),
     ("d", Role::Q, Some(JointKind::Prismatic)),
 ];
 

@@ -1,6 +1,7 @@
 //! Exact rational numbers p/q with checked arithmetic.
 //!
-//! Invariant: `den > 0` and `gcd(num, den) = 1`, so equal values are equal structs.
+//! Invariant: `den > 0` and `gcd(num, den) = 1`, so equal values are equal structs;
+//! `num ≠ i128::MIN`, so every value can be negated (−2¹²⁷ counts as an overflow).
 //! Every operation is checked: an overflow is `None`, never a wrong answer.
 
 use std::cmp::Ordering;
@@ -13,13 +14,15 @@ pub struct Rational {
     den: i128,
 }
 
-fn gcd(mut a: i128, mut b: i128) -> i128 {
-    a = a.abs();
-    b = b.abs();
+/// gcd(|a|, |b|), computed on magnitudes so that no negation can overflow. It exceeds
+/// i128::MAX only for gcd(2¹²⁷, 0) and gcd(2¹²⁷, 2¹²⁷), which no caller asks for:
+/// denominators are positive and never `i128::MIN`.
+fn gcd(a: i128, b: i128) -> i128 {
+    let (mut a, mut b) = (a.unsigned_abs(), b.unsigned_abs());
     while b != 0 {
         (a, b) = (b, a % b);
     }
-    a
+    i128::try_from(a).unwrap_or(i128::MAX)
 }
 
 impl Rational {
@@ -29,7 +32,7 @@ impl Rational {
 
     /// `num / den` in lowest terms; `None` when `den = 0` or on overflow.
     pub fn new(num: i128, den: i128) -> Option<Rational> {
-        if den == 0 {
+        if den == 0 || num == i128::MIN || den == i128::MIN {
             return None;
         }
         let g = gcd(num, den);

@@ -9,7 +9,7 @@ use super::expr::Node;
 use super::{Expr, Func, Rational, arith};
 
 /// The largest multiple n in sin(nθ) that is expanded.
-const MAX_MULTIPLE: i128 = 64;
+pub(crate) const MAX_MULTIPLE: i128 = 64;
 
 /// One piece of an angle: k·m (m a monomial), a rational number of radians, or k·π.
 enum Piece {

@@ -45,6 +45,8 @@ fn write(out: &mut String, f: &Form) {
             out.push('-');
             write_factor(out, inner);
         }
+        // (a + b)^-2, not 1/(a + b)^2: that reads back as 1/(a^2 + 2*a*b + b^2), another expression.
+        Form::Power(base, n) if *n < -1 && matches!(**base, Form::Sum(_)) => write_power(out, base, *n),
         Form::Power(base, n) if *n < 0 => {
             out.push_str("1/");
             write_power(out, base, -n);
@@ -95,6 +97,7 @@ fn write_power(out: &mut String, base: &Form, n: i64) {
 fn write_product(out: &mut String, factors: &[Form]) {
     let mut numerator: Vec<String> = Vec::new();
     let mut denominator: Vec<String> = Vec::new();
+    let below = factors.iter().filter(|f| matches!(f, Form::Power(_, n) if *n < 0)).count();
     for f in factors {
         let mut s = String::new();
         match f {
@@ -107,11 +110,14 @@ fn write_product(out: &mut String, factors: &[Form]) {
                 }
                 continue;
             }
-            Form::Power(base, n) if *n < 0 => {
+            // A sum goes below the line only alone and to the first power: x/((a + b)*c) and
+            // x/(a + b)^2 would read back as x/(a*c + b*c) and x/(a^2 + 2*a*b + b^2).
+            Form::Power(base, n) if *n < 0 && (!matches!(**base, Form::Sum(_)) || (*n == -1 && below == 1)) => {
                 write_power(&mut s, base, -n);
                 denominator.push(s);
                 continue;
             }
+            Form::Power(base, n) if *n < 0 => write_power(&mut s, base, *n),
             Form::Sum(_) | Form::Neg(_) => {
                 s.push('(');
                 write(&mut s, f);
