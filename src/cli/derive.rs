@@ -1,6 +1,7 @@
 //! `nelab derive ROBOT`: closed forms — τ, M/V/G, or every step — symbolically.
 
 use super::{CliError, Failure, state::apply_overrides};
+use crate::derive::emit::record_tau;
 use crate::derive::{Mvg, christoffel, split, tau_lagrange, tau_newton_euler, textbook, with_parameter_values};
 use crate::dynamics::{JointKind, Step, Value, trace};
 use crate::report::latex::escape;
@@ -223,6 +224,20 @@ pub(crate) fn run(args: &DeriveArgs, out: &mut dyn Write) -> Result<(), Failure>
                 DeriveFormat::C => Language::C,
                 _ => Language::Python,
             };
+            let name = model.id.replace(['-', '.'], "_");
+            if args.form == DeriveForm::Tau && args.method == Method::NewtonEuler {
+                // τ for machines: straight-line code recorded from the recursion itself.
+                let program = record_tau(&model, args.numeric);
+                let function = format!("{name}_tau");
+                let body = match language {
+                    Language::Rust => program.to_rust(&function),
+                    Language::C => program.to_c(&function),
+                    Language::Python => program.to_python(&function),
+                };
+                let count = program.operation_count();
+                out.write_all(format!("{} τ of {} from the Newton–Euler recursion: {count}\n{body}", comment(language), model.id).as_bytes())?;
+                return Ok(());
+            }
             let forms: Vec<Form> = items.iter().flat_map(|i| i.values.iter().map(layout)).collect();
             let parameters: Vec<String> =
                 if args.numeric { vec![] } else { model.parameters.iter().map(|p| p.name.clone()).collect() };

@@ -1,0 +1,369 @@
+//! Code emitted from the recursion (`nelab::derive::emit`), checked against the numeric
+//! recursion it was recorded from:
+//!
+//! - the program itself, interpreted, for every bundled robot at 50 random states, with
+//!   the parameters as inputs and with them folded in as numbers;
+//! - the emitted Rust, compiled with `rustc -O` and run (and the C with `cc -O2 -lm`, the
+//!   Python with `python3`, where those exist), for planar2r, puma560 and stanford;
+//! - operation counts, against upper bounds measured when the emitter was written.
+//!
+//! Agreement is to 1e-12 relative to max(|τ|, 1), per component.
+//! Run with `--nocapture` to see the operation counts.
+
+mod common;
+
+use common::{Rng, default_range, random_state};
+use nelab::derive::emit::{OperationCount, Program, record_tau};
+use nelab::dynamics::{JointKind, JointState, tau};
+use nelab::robot::{BUNDLED, RobotModel, resolve};
+use std::collections::HashMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const TOLERANCE: f64 = 1e-12;
+
+fn model(id: &str) -> RobotModel {
+    resolve(id).unwrap_or_else(|e| panic!("bundled robot {id} does not load: {e:?}"))
+}
+
+fn parameter_values(model: &RobotModel) -> Vec<f64> {
+    model.parameters.iter().map(|p| p.value).collect()
+}
+
+/// `count` random states inside the joint limits, from a seed of their own.
+fn states(model: &RobotModel, seed: u64, count: usize) -> Vec<JointState<f64>> {
+    let ranges: Vec<(f64, f64)> =
+        model.links.iter().map(|l| l.qlim.unwrap_or_else(|| default_range(l.joint))).collect();
+    let mut rng = Rng::new(seed);
+    (0..count).map(|_| random_state(&mut rng, &ranges)).collect()
+}
+
+/// Every component of `actual` within 1e-12·max(|expected|, 1) of `expected`.
+fn assert_agrees(context: &str, actual: &[f64], expected: &[f64]) {
+    assert_eq!(actual.len(), expected.len(), "{context}: {} values, expected {}", actual.len(), expected.len());
+    for (k, (a, e)) in actual.iter().zip(expected).enumerate() {
+        let tolerance = TOLERANCE * e.abs().max(1.0);
+        assert!(
+            (a - e).abs() <= tolerance,
+            "{context}: τ{} = {a:e}, the recursion gives {e:e} (|Δ| = {:e})",
+            k + 1,
+            (a - e).abs()
+        );
+    }
+}
+
+#[test]
+fn the_program_agrees_with_the_recursion_for_every_bundled_robot() {
+    for (id, _) in BUNDLED {
+        let model = model(id);
+        let robot = model.numeric();
+        let parameters = parameter_values(&model);
+        for numeric in [false, true] {
+            let program = record_tau(&model, numeric);
+            assert_eq!(program.parameters().len(), if numeric { 0 } else { parameters.len() });
+            for (k, s) in states(&model, 7, 50).iter().enumerate() {
+                let actual = program.eval(&s.q, &s.qd, &s.qdd, &parameters);
+                assert_agrees(&format!("{id} (numeric parameters: {numeric}), state {k}"), &actual, &tau(&robot, s));
+            }
+        }
+    }
+}
+
+#[test]
+fn parameters_stay_inputs() {
+    let mut model = model("planar3r");
+    let program = record_tau(&model, false);
+    for (name, value) in [("l1", 1.3), ("m2", 0.7), ("lc3", 0.1), ("I2", 0.02), ("g", 1.62)] {
+        model.set_parameter(name, value).expect("planar3r has the parameter");
+    }
+    let robot = model.numeric();
+    let parameters = parameter_values(&model);
+    for (k, s) in states(&model, 11, 20).iter().enumerate() {
+        assert_agrees(
+            &format!("planar3r with new parameters, state {k}"),
+            &program.eval(&s.q, &s.qd, &s.qdd, &parameters),
+            &tau(&robot, s),
+        );
+    }
+}
+
+#[test]
+fn multiples_of_half_pi_fold_exactly() {
+    for id in ["puma560", "stanford", "stanford-rrp", "puma560-mdh", "cartesian"] {
+        let model = model(id);
+        let revolute = model.joint_kinds().iter().filter(|&&k| k == JointKind::Revolute).count();
+        for numeric in [false, true] {
+            let program = record_tau(&model, numeric);
+            let count = program.operation_count();
+            assert!(
+                count.sins <= revolute && count.coss <= revolute,
+                "{id}: {count}: sin/cos of a constant angle recorded"
+            );
+            let rust = program.to_rust("tau");
+            for residue in ["6.123233995736766e-17", "1.8369701987210297e-16"] {
+                assert!(!rust.contains(residue), "{id}: cos(π/2) in floating point left in the code:\n{rust}");
+            }
+        }
+    }
+}
+
+/// A 3R arm whose revolute joints have constant offsets θ of a quarter turn and more.
+const OFFSET_ARM: &str = r#"
+name = "offset 3R"
+summary = "revolute joints with constant offsets"
+source = "nelab tests"
+convention = "standard"
+gravity = [0, 0, "-g"]
+
+[parameters]
+g = 9.81
+l = 0.7
+
+[[links]]
+joint = "revolute"
+theta = "pi/2"
+d = 0.3
+a = 0
+alpha = "pi/2"
+mass = 2
+com = [0, 0.1, 0]
+inertia = { xx = 0.1, yy = 0.2, zz = 0.15 }
+
+[[links]]
+joint = "revolute"
+theta = "-pi/2"
+d = 0
+a = "l"
+alpha = 0
+mass = 1.5
+com = ["-l/2", 0, 0.05]
+inertia = { xx = 0.01, yy = 0.06, zz = 0.06 }
+
+[[links]]
+joint = "revolute"
+theta = "3*pi/2"
+d = 0.1
+a = 0.2
+alpha = "-pi/2"
+mass = 0.5
+com = [0, 0, 0.02]
+inertia = { xx = 0.004, yy = 0.004, zz = 0.002 }
+"#;
+
+#[test]
+fn quarter_turn_offsets_of_revolute_joints_are_exact() {
+    let model = nelab::robot::load("offset3r", "offset3r.toml", OFFSET_ARM).expect("the test arm loads");
+    let (robot, parameters) = (model.numeric(), parameter_values(&model));
+    for numeric in [false, true] {
+        let program = record_tau(&model, numeric);
+        let count = program.operation_count();
+        assert!(count.sins <= 3 && count.coss <= 3, "{count}: a sine of q + θ instead of ±sin q, ±cos q");
+        assert!(!program.to_rust("tau").contains("1.5707963267948966"), "π/2 left in the code");
+        for (k, s) in states(&model, 5, 20).iter().enumerate() {
+            let actual = program.eval(&s.q, &s.qd, &s.qdd, &parameters);
+            assert_agrees(&format!("offset 3R (numeric parameters: {numeric}), state {k}"), &actual, &tau(&robot, s));
+        }
+    }
+}
+
+/// (robot, numeric parameters, bound on all operations) as measured: a regression fails.
+const BOUNDS: &[(&str, bool, usize)] = &[
+    ("planar2r", false, 36),
+    ("planar2r", true, 33),
+    ("planar3r", false, 90),
+    ("planar3r", true, 82),
+    ("stanford-rrp", false, 165),
+    ("stanford-rrp", true, 164),
+    ("puma560", false, 505),
+    ("puma560", true, 505),
+    ("stanford", false, 456),
+    ("stanford", true, 456),
+];
+
+#[test]
+fn operation_counts_stay_within_the_measured_bounds() {
+    for &(id, numeric, bound) in BOUNDS {
+        let count: OperationCount = record_tau(&model(id), numeric).operation_count();
+        let kind = if numeric { "parameters folded" } else { "parameters symbolic" };
+        println!("{id:13} {kind:19} {count} ({} flops)", count.flops());
+        assert!(count.total() <= bound, "{id} ({kind}): {count}, more than the {bound} measured");
+    }
+}
+
+/// One emitted function to compile and run: its program, the model and the states.
+struct Case {
+    function: String,
+    program: Program,
+    model: RobotModel,
+    states: Vec<JointState<f64>>,
+}
+
+/// planar2r, puma560 and stanford, each with parameters as inputs and folded in.
+fn cases() -> Vec<Case> {
+    let mut cases = Vec::new();
+    for id in ["planar2r", "puma560", "stanford"] {
+        let model = model(id);
+        for numeric in [false, true] {
+            let function = format!("tau_{}_{}", id.replace('-', "_"), if numeric { "numeric" } else { "symbolic" });
+            let states = states(&model, 3, 5);
+            cases.push(Case { function, program: record_tau(&model, numeric), model: model.clone(), states });
+        }
+    }
+    cases
+}
+
+/// The arguments after q, q̇, q̈: the parameters' values, unless folded in.
+fn parameter_arguments(case: &Case) -> String {
+    if case.program.parameters().is_empty() {
+        return String::new();
+    }
+    parameter_values(&case.model).iter().map(|v| format!(", {v:?}")).collect()
+}
+
+fn list(values: &[f64]) -> String {
+    values.iter().map(|v| format!("{v:?}")).collect::<Vec<_>>().join(", ")
+}
+
+/// A Rust program: the emitted functions and a `main` printing `function state τ…` lines.
+fn rust_source(cases: &[Case]) -> String {
+    let mut src: String = cases.iter().map(|c| c.program.to_rust(&c.function) + "\n").collect();
+    src.push_str("fn show(name: &str, k: usize, tau: &[f64]) {\n    print!(\"{name} {k}\");\n");
+    src.push_str("    for t in tau {\n        print!(\" {t:e}\");\n    }\n    println!();\n}\n\nfn main() {\n");
+    for c in cases {
+        for (k, s) in c.states.iter().enumerate() {
+            let (q, qd, qdd, p) = (list(&s.q), list(&s.qd), list(&s.qdd), parameter_arguments(c));
+            let _ = writeln!(src, "    show(\"{0}\", {k}, &{0}(&[{q}], &[{qd}], &[{qdd}]{p}));", c.function);
+        }
+    }
+    src.push_str("}\n");
+    src
+}
+
+/// A C program: the emitted functions and a `main` printing `function state τ…` lines.
+fn c_source(cases: &[Case]) -> String {
+    let mut src = String::from("#include <stdio.h>\n\n");
+    src.extend(cases.iter().map(|c| c.program.to_c(&c.function) + "\n"));
+    src.push_str(
+        "static void show(const char *name, int k, const double *tau, int n) {\n    printf(\"%s %d\", name, k);\n",
+    );
+    src.push_str(
+        "    for (int i = 0; i < n; i++) printf(\" %.17e\", tau[i]);\n    printf(\"\\n\");\n}\n\nint main(void) {\n",
+    );
+    for c in cases {
+        let n = c.program.dof();
+        for (k, s) in c.states.iter().enumerate() {
+            let (q, qd, qdd, p) = (list(&s.q), list(&s.qd), list(&s.qdd), parameter_arguments(c));
+            let _ = writeln!(
+                src,
+                "    {{\n        const double q[] = {{{q}}}, qd[] = {{{qd}}}, qdd[] = {{{qdd}}};\n        double out[{n}];\n        {0}(q, qd, qdd{p}, out);\n        show(\"{0}\", {k}, out, {n});\n    }}",
+                c.function
+            );
+        }
+    }
+    src.push_str("    return 0;\n}\n");
+    src
+}
+
+/// A Python program: the emitted functions, then `function state τ…` lines.
+fn python_source(cases: &[Case]) -> String {
+    let mut src: String = cases.iter().map(|c| c.program.to_python(&c.function) + "\n\n").collect();
+    for c in cases {
+        for (k, s) in c.states.iter().enumerate() {
+            let (q, qd, qdd, p) = (list(&s.q), list(&s.qd), list(&s.qdd), parameter_arguments(c));
+            let _ = writeln!(src, "print('{0}', {k}, *map(repr, {0}([{q}], [{qd}], [{qdd}]{p})))", c.function);
+        }
+    }
+    src
+}
+
+/// A fresh directory for one language's files.
+fn scratch(language: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("nelab-emit-{}-{language}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a scratch directory");
+    dir
+}
+
+/// Runs `command`, panicking with its output when it fails; its stdout.
+fn run(command: &mut Command, what: &str, source: &Path) -> String {
+    let output = command.output().unwrap_or_else(|e| panic!("{what}: cannot start: {e}"));
+    assert!(
+        output.status.success(),
+        "{what} failed ({}); source in {}:\n{}",
+        output.status,
+        source.display(),
+        String::from_utf8_lossy(&output.stderr)
+    );
+    String::from_utf8(output.stdout).expect("the output is text")
+}
+
+/// Whether `program --version` runs.
+fn available(program: &str) -> bool {
+    Command::new(program).arg("--version").output().is_ok_and(|o| o.status.success())
+}
+
+/// Checks `function state τ…` lines against the numeric recursion, one per case and state.
+fn check_output(language: &str, output: &str, cases: &[Case]) {
+    let mut printed: HashMap<(String, usize), Vec<f64>> = HashMap::new();
+    for line in output.lines() {
+        let mut words = line.split_whitespace();
+        let (Some(name), Some(k)) = (words.next(), words.next().and_then(|k| k.parse().ok())) else {
+            panic!("{language}: unexpected line `{line}`");
+        };
+        let values = words.map(|w| w.parse().unwrap_or_else(|_| panic!("{language}: `{w}` is not a number"))).collect();
+        printed.insert((name.to_string(), k), values);
+    }
+    for c in cases {
+        let robot = c.model.numeric();
+        for (k, s) in c.states.iter().enumerate() {
+            let actual = printed
+                .get(&(c.function.clone(), k))
+                .unwrap_or_else(|| panic!("{language}: {} {k} not printed", c.function));
+            assert_agrees(&format!("{language} {}, state {k}", c.function), actual, &tau(&robot, s));
+        }
+    }
+}
+
+#[test]
+fn emitted_rust_compiles_and_agrees() {
+    let cases = cases();
+    let dir = scratch("rust");
+    let (source, binary) = (dir.join("tau.rs"), dir.join("tau"));
+    std::fs::write(&source, rust_source(&cases)).expect("the source is written");
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    run(Command::new(rustc).args(["-O", "--edition", "2021", "-o"]).arg(&binary).arg(&source), "rustc", &source);
+    let output = run(&mut Command::new(&binary), "the compiled program", &source);
+    check_output("Rust", &output, &cases);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn emitted_c_compiles_and_agrees() {
+    if !available("cc") {
+        println!("no C compiler (`cc`): the emitted C is not checked");
+        return;
+    }
+    let cases = cases();
+    let dir = scratch("c");
+    let (source, binary) = (dir.join("tau.c"), dir.join("tau"));
+    std::fs::write(&source, c_source(&cases)).expect("the source is written");
+    run(Command::new("cc").args(["-O2", "-std=c99", "-o"]).arg(&binary).arg(&source).arg("-lm"), "cc", &source);
+    let output = run(&mut Command::new(&binary), "the compiled program", &source);
+    check_output("C", &output, &cases);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn emitted_python_runs_and_agrees() {
+    if !available("python3") {
+        println!("no `python3`: the emitted Python is not checked");
+        return;
+    }
+    let cases = cases();
+    let dir = scratch("python");
+    let source = dir.join("tau.py");
+    std::fs::write(&source, python_source(&cases)).expect("the source is written");
+    let output = run(Command::new("python3").arg(&source), "python3", &source);
+    check_output("Python", &output, &cases);
+    let _ = std::fs::remove_dir_all(dir);
+}
