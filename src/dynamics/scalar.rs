@@ -56,8 +56,7 @@ const HALF_PI: [f64; 3] = [1.570_796_326_734_125_6, 6.077_100_506_303_966e-11, 2
 /// quadrant k mod 4 rotates the pair.
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    // Also false for NaN, which the standard library then handles.
-    if !(x.abs() < 1e5) {
+    if x.is_nan() || x.abs() >= 1e5 {
         return x.sin_cos();
     }
     let k = (x * std::f64::consts::FRAC_2_PI).round();
