@@ -1,0 +1,340 @@
+//! The bundled lessons (`lessons/{pt,en}/NN-slug.md`): every file parses, every lesson exists in
+//! both languages with the same structure, every reference resolves (robots, steps of the
+//! stepper, joint states, sections and equations of the notes), every exercise answer is graded
+//! correct by the homework checker, and the topics the course requires are all covered.
+//!
+//! Sections: a lesson's `section` is a section of the notes ("1", "1.1", "2", "3", "4", "4.1",
+//! "4.1.1" … "4.1.4", "4.2", "4.2.1", "4.2.2", "4.3", "4.4", "4.4.1", "4.4.2") or, for a lesson
+//! that runs across the notes, one of the tags "dh" (standard vs modified Denavit–Hartenberg),
+//! "errata" (the notes' slips) and "worked" (a robot worked end to end). See [`SECTIONS`].
+
+use nelab::dynamics::{JointState, Phase, Quantity, Trace, trace};
+use nelab::robot::{RobotModel, resolve};
+use nelab::symbolic::{ParseContext, parse};
+use nelab::teach::check::{check, target};
+use nelab::teach::lesson::{Lesson, LessonStep, lessons};
+use std::collections::{BTreeMap, BTreeSet};
+
+/// The allowed values of `section`: the notes' sections, then the cross-cutting tags.
+const SECTIONS: &[&str] = &[
+    "1", "1.1", "2", "3", "4", "4.1", "4.1.1", "4.1.2", "4.1.3", "4.1.4", "4.2", "4.2.1", "4.2.2", "4.3", "4.4",
+    "4.4.1", "4.4.2", "dh", "errata", "worked",
+];
+
+/// The topics the course must cover, each by the id of the lesson that does.
+const REQUIRED: &[(&str, &str)] = &[
+    ("equations", "§1 Newton's and Euler's equations (1)–(2), Euler in the link frame (§1.1)"),
+    ("linear-acceleration", "§2 linear acceleration, eqs (3)–(8)"),
+    ("angular-acceleration", "§3 angular acceleration, eqs (9)–(10)"),
+    ("forward", "§4.1 forward iterations, revolute (11)–(13), prismatic (14)–(16), centre of mass (17)"),
+    ("backward", "§4.2 backward iterations (18)–(23)"),
+    ("procedure", "§4.3–4.4 the whole procedure: initialization, forward, backward"),
+    ("gravity", "gravity through v̇₀ = −g"),
+    ("dh", "standard vs modified DH: planar2r vs planar2r-mdh"),
+    ("errata", "the notes' slips"),
+    ("planar2r", "a planar 2R worked end to end (Craig Example 6.6)"),
+    ("stanford", "the Stanford arm with its prismatic joint 3"),
+];
+
+/// Lessons that must have more than one exercise (at least this many).
+const MANY_EXERCISES: &[(&str, usize)] = &[("forward", 4), ("backward", 4), ("planar2r", 4), ("stanford", 4)];
+
+fn all() -> Vec<Lesson> {
+    let all = lessons().unwrap_or_else(|e| panic!("a lesson does not parse: {e}"));
+    assert!(!all.is_empty(), "no lessons are bundled (lessons/*/*.md)");
+    all
+}
+
+fn model(name: &str, place: &str) -> RobotModel {
+    resolve(name).unwrap_or_else(|e| panic!("{place}: robot `{name}` does not resolve: {e}"))
+}
+
+fn phase_word(phase: Phase) -> &'static str {
+    match phase {
+        Phase::Init => "init",
+        Phase::Forward => "forward",
+        Phase::Backward => "backward",
+    }
+}
+
+/// A step's q, q̇ or q̈ values: numbers or expressions over pi and the robot's parameters.
+fn values(model: &RobotModel, values: &[toml::Value], what: &str, place: &str) -> Vec<f64> {
+    assert_eq!(
+        values.len(),
+        model.dof(),
+        "{place}: {what} has {} values, `{}` has {} joints",
+        values.len(),
+        model.id,
+        model.dof()
+    );
+    let ctx = ParseContext { parameters: model.parameters.iter().map(|p| p.name.clone()).collect(), joints: vec![] };
+    values
+        .iter()
+        .map(|v| match v {
+            toml::Value::Integer(k) => *k as f64,
+            toml::Value::Float(x) => *x,
+            toml::Value::String(s) => {
+                let e = parse(s, &ctx).unwrap_or_else(|e| panic!("{place}: {what} value `{s}`: {e}"));
+                let x = model.evaluate(&e);
+                assert!(x.is_finite(), "{place}: {what} value `{s}` is not a number");
+                x
+            }
+            other => panic!("{place}: {what} value {other} is neither a number nor an expression"),
+        })
+        .collect()
+}
+
+/// The robot and the state a step is shown at: its own, else the lesson's robot and default state.
+fn step_setup(lesson: &Lesson, step: &LessonStep, place: &str) -> (RobotModel, JointState<f64>) {
+    let model = model(step.robot.as_deref().unwrap_or(&lesson.robot), place);
+    let mut state = model.default_state();
+    if let Some(q) = &step.q {
+        state.q = values(&model, q, "q", place);
+    }
+    if let Some(qd) = &step.qd {
+        state.qd = values(&model, qd, "qd", place);
+    }
+    if let Some(qdd) = &step.qdd {
+        state.qdd = values(&model, qdd, "qdd", place);
+    }
+    (model, state)
+}
+
+fn has_step(trace: &Trace<f64>, step: &LessonStep) -> bool {
+    trace
+        .steps
+        .iter()
+        .any(|s| phase_word(s.phase) == step.phase && s.link == step.link && s.quantity.name() == step.quantity)
+}
+
+#[test]
+fn every_lesson_parses_and_names_its_file() {
+    for lesson in all() {
+        let place = &lesson.file;
+        assert!(lesson.lang == "pt" || lesson.lang == "en", "{place}: lang `{}` is neither pt nor en", lesson.lang);
+        let expected_dir = format!("lessons/{}/", lesson.lang);
+        assert!(
+            place.starts_with(&expected_dir),
+            "{place}: lang = \"{}\" but the file is not in {expected_dir}",
+            lesson.lang
+        );
+        let name = place.trim_start_matches(&expected_dir);
+        let prefix = format!("{:02}-", lesson.order);
+        assert!(
+            name.starts_with(&prefix) && name.ends_with(".md"),
+            "{place}: a lesson of order {} is named lessons/{}/{prefix}slug.md",
+            lesson.order,
+            lesson.lang
+        );
+        assert!(!lesson.title.trim().is_empty(), "{place}: empty title");
+        assert!(!lesson.body.trim().is_empty(), "{place}: empty text");
+        assert!(!lesson.exercises.is_empty(), "{place}: a lesson has at least one exercise");
+        assert!(!lesson.steps.is_empty(), "{place}: a lesson binds at least one step of the stepper");
+    }
+}
+
+#[test]
+fn every_lesson_exists_in_both_languages_with_the_same_structure() {
+    let all = all();
+    let mut by_id: BTreeMap<&str, BTreeMap<&str, &Lesson>> = BTreeMap::new();
+    for lesson in &all {
+        let previous = by_id.entry(&lesson.id).or_default().insert(&lesson.lang, lesson);
+        assert!(previous.is_none(), "{}: a second `{}` lesson in {}", lesson.file, lesson.id, lesson.lang);
+    }
+    let mut orders = BTreeSet::new();
+    for (id, langs) in &by_id {
+        let (Some(pt), Some(en)) = (langs.get("pt"), langs.get("en")) else {
+            panic!("lesson `{id}` must exist in pt and en; it exists in {:?}", langs.keys().collect::<Vec<_>>());
+        };
+        let pair = format!("{} / {}", pt.file, en.file);
+        assert_eq!(pt.order, en.order, "{pair}: order");
+        assert_eq!(pt.section, en.section, "{pair}: section");
+        assert_eq!(pt.robot, en.robot, "{pair}: robot");
+        assert_eq!(pt.equations, en.equations, "{pair}: equations");
+        assert_eq!(pt.steps.len(), en.steps.len(), "{pair}: number of steps");
+        for (k, (a, b)) in pt.steps.iter().zip(&en.steps).enumerate() {
+            let shape = |s: &LessonStep| {
+                (s.phase.clone(), s.link, s.quantity.clone(), s.robot.clone(), s.q.clone(), s.qd.clone(), s.qdd.clone())
+            };
+            assert_eq!(shape(a), shape(b), "{pair}: step {} differs between the languages", k + 1);
+        }
+        assert_eq!(pt.exercises.len(), en.exercises.len(), "{pair}: number of exercises");
+        for (a, b) in pt.exercises.iter().zip(&en.exercises) {
+            let shape = |e: &nelab::teach::lesson::Exercise| {
+                (e.id.clone(), e.robot.clone(), e.quantity.clone(), e.answer.clone())
+            };
+            assert_eq!(shape(a), shape(b), "{pair}: exercise `{}` differs between the languages", a.id);
+        }
+        let ids: BTreeSet<&str> = pt.exercises.iter().map(|e| e.id.as_str()).collect();
+        assert_eq!(ids.len(), pt.exercises.len(), "{pair}: two exercises share an id");
+        assert!(orders.insert(pt.order), "{pair}: another lesson has order {}", pt.order);
+    }
+}
+
+#[test]
+fn sections_and_equations_are_the_notes() {
+    for lesson in all() {
+        let place = &lesson.file;
+        assert!(
+            SECTIONS.contains(&lesson.section.as_str()),
+            "{place}: section `{}` is not a section of the notes nor a tag; allowed: {}",
+            lesson.section,
+            SECTIONS.join(", ")
+        );
+        assert!(!lesson.equations.is_empty(), "{place}: name the notes' equations the lesson explains");
+        for &e in &lesson.equations {
+            assert!((1..=23).contains(&e), "{place}: the notes number their equations 1–23, not {e}");
+        }
+        let mut sorted = lesson.equations.clone();
+        sorted.sort_unstable();
+        sorted.dedup();
+        assert_eq!(sorted, lesson.equations, "{place}: equations in increasing order, each once");
+    }
+}
+
+#[test]
+fn every_step_is_a_step_of_its_robots_trace() {
+    for lesson in all() {
+        for (k, step) in lesson.steps.iter().enumerate() {
+            let place = format!("{} step {}", lesson.file, k + 1);
+            assert!(!step.text.trim().is_empty(), "{place}: say something about the step");
+            assert!(
+                Quantity::ALL.iter().any(|q| q.name() == step.quantity),
+                "{place}: quantity `{}` is none of omega omega_dot v_dot v_c_dot F N f n tau",
+                step.quantity
+            );
+            let (model, state) = step_setup(&lesson, step, &place);
+            let trace = trace(&model.numeric(), &state);
+            assert!(
+                has_step(&trace, step),
+                "{place}: `{}` has no {} step of link {} computing {}",
+                model.id,
+                step.phase,
+                step.link,
+                step.quantity
+            );
+        }
+    }
+}
+
+#[test]
+fn every_exercise_answer_is_graded_correct() {
+    for lesson in all() {
+        for exercise in &lesson.exercises {
+            let place = format!("{} exercise `{}`", lesson.file, exercise.id);
+            assert!(!exercise.prompt.trim().is_empty(), "{place}: empty prompt");
+            let model = model(exercise.robot.as_deref().unwrap_or(&lesson.robot), &place);
+            let target = target(&exercise.quantity).unwrap_or_else(|e| panic!("{place}: {e}"));
+            let outcome = check(&model, target, &exercise.answer).unwrap_or_else(|e| panic!("{place}: {e}"));
+            assert!(
+                outcome.equal,
+                "{place}: the checker rejects the answer `{}`:\n{}",
+                exercise.answer, outcome.report
+            );
+        }
+    }
+}
+
+#[test]
+fn the_required_topics_are_covered() {
+    let all = all();
+    let by_id = |id: &str| -> Vec<&Lesson> { all.iter().filter(|l| l.id == id).collect() };
+    for (id, topic) in REQUIRED {
+        assert_eq!(by_id(id).len(), 2, "no lesson `{id}` in pt and en for the required topic: {topic}");
+    }
+    for (id, min) in MANY_EXERCISES {
+        for lesson in by_id(id) {
+            assert!(lesson.exercises.len() >= *min, "{}: at least {min} exercises", lesson.file);
+        }
+    }
+    let robot_of = |l: &Lesson, s: &LessonStep| s.robot.clone().unwrap_or_else(|| l.robot.clone());
+    for lesson in by_id("forward") {
+        // Steps on planar2r, and on the Stanford arm's prismatic joint 3 (eqs 14–16).
+        assert!(lesson.steps.iter().any(|s| robot_of(lesson, s) == "planar2r"), "{}: steps on planar2r", lesson.file);
+        for quantity in ["omega", "omega_dot", "v_dot"] {
+            assert!(
+                lesson.steps.iter().any(|s| robot_of(lesson, s) == "stanford" && s.link == 3 && s.quantity == quantity),
+                "{}: a {quantity} step on the prismatic joint 3 of `stanford`",
+                lesson.file
+            );
+        }
+    }
+    for lesson in by_id("backward") {
+        assert!(lesson.steps.iter().any(|s| s.quantity == "tau"), "{}: a τ step", lesson.file);
+    }
+    for lesson in by_id("dh") {
+        let robots: BTreeSet<String> = lesson.steps.iter().map(|s| robot_of(lesson, s)).collect();
+        assert!(
+            robots.contains("planar2r") && robots.contains("planar2r-mdh"),
+            "{}: steps on planar2r and planar2r-mdh",
+            lesson.file
+        );
+    }
+    for lesson in by_id("stanford") {
+        let prismatic = lesson.steps.iter().filter(|s| s.link == 3 && robot_of(lesson, s).starts_with("stanford"));
+        assert!(prismatic.count() >= 3, "{}: steps on the prismatic joint 3", lesson.file);
+        assert!(
+            lesson.exercises.iter().any(|e| e.quantity == "tau3"),
+            "{}: an exercise on the force of the prismatic joint, eq (23)",
+            lesson.file
+        );
+    }
+    for lesson in by_id("gravity") {
+        assert!(
+            lesson.body.contains("--gravity 0,0,0"),
+            "{}: show how to reproduce the notes (no gravity)",
+            lesson.file
+        );
+    }
+}
+
+/// The worked 2R binds every step of the recursion, in the order of the trace.
+#[test]
+fn the_worked_planar_arm_walks_the_whole_recursion() {
+    for lesson in all().iter().filter(|l| l.id == "planar2r") {
+        let model = model(&lesson.robot, &lesson.file);
+        let trace = trace(&model.numeric(), &model.default_state());
+        let walked: Vec<(String, usize, String)> = lesson
+            .steps
+            .iter()
+            .filter(|s| s.robot.as_deref().is_none_or(|r| r == "planar2r"))
+            .map(|s| (s.phase.clone(), s.link, s.quantity.clone()))
+            .collect();
+        let recursion: Vec<(String, usize, String)> = trace
+            .steps
+            .iter()
+            .map(|s| (phase_word(s.phase).to_string(), s.link, s.quantity.name().to_string()))
+            .collect();
+        assert_eq!(walked, recursion, "{}: bind every step of the planar2r trace, in order", lesson.file);
+    }
+}
+
+/// The errata lesson names each slip as the notes print it.
+#[test]
+fn the_errata_lesson_quotes_each_slip() {
+    let slips = [
+        ("ⁱ⁻ⁱẐᵢ₋ᵢ", "the axis written with i−i for i−1 (§4.1.1, §4.4.1)"),
+        ("⁰ωᵢ × ᶜⁱI ⁱωᵢ", "⁰ωᵢ in the last line of §1.1"),
+        ("ⁿ⁺¹fₙ₊₁", "the gripper load (§4.4)"),
+        ("ⁱ⁻¹ω̇ᵢ × ⁱRᵢ₋₁ ⁱ⁻¹Pᵢ", "the mixed frames before eq (13) (§4.1.2)"),
+    ];
+    for lesson in all().iter().filter(|l| l.id == "errata") {
+        for (text, slip) in slips {
+            assert!(lesson.body.contains(text), "{}: quote `{text}`: {slip}", lesson.file);
+        }
+    }
+}
+
+/// Equations are written in Unicode, as on the board, and the texts have a reasonable length.
+#[test]
+fn texts_are_unicode_and_of_a_reasonable_length() {
+    for lesson in all() {
+        let place = &lesson.file;
+        for bad in ["$", "\\dot", "\\omega", "\\frac", "^{", "_{"] {
+            assert!(!lesson.body.contains(bad), "{place}: `{bad}`: write the equations in Unicode (ⁱω̇ᵢ = …)");
+        }
+        let words = lesson.body.split_whitespace().count()
+            + lesson.steps.iter().map(|s| s.text.split_whitespace().count()).sum::<usize>();
+        assert!((250..=2500).contains(&words), "{place}: {words} words; a lesson has a few hundred to ~1500");
+    }
+}
