@@ -1,26 +1,49 @@
-//! One full render of the stepper at 120×40 on a `TestBackend`: puma560, numeric, a backward
-//! step (arrows, legend, the widest substitution, the table scrolled). Target (issue 6): ≤ 2 ms.
+//! One full render of the stepper at 120×40 on a `TestBackend`. Target (issue 6): ≤ 2 ms each.
+//!
+//! - puma560, numeric, a backward step (arrows, legend, the widest substitution, the table
+//!   scrolled);
+//! - planar3r, symbolic, ¹n₁ (the longest closed forms: the step pane wraps a page of them, every
+//!   cell of the table is a cut closed form) — the textbook text is laid out once per trace, so
+//!   this measures the drawing, not the algebra;
+//! - and, for scale, what the `s` key costs once: planar3r's symbolic trace and its layout.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use nelab::cli::StateArgs;
+use nelab::tui::app::{Overrides, Symbolic};
 use nelab::tui::{Action, App, render, update};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use std::hint::black_box;
 
-fn bench(c: &mut Criterion) {
-    let mut app = App::new(&["puma560".to_string()], &StateArgs::default()).expect("puma560 is bundled");
-    for _ in 0..7 {
-        update(&mut app, Action::NextLink);
+fn app(robot: &str, actions: &[Action]) -> App {
+    let mut app = App::new(&[robot.to_string()], &StateArgs::default()).expect("bundled");
+    for a in actions {
+        update(&mut app, a.clone());
     }
-    update(&mut app, Action::Next);
-    update(&mut app, Action::Next);
-    update(&mut app, Action::Next);
+    app
+}
+
+fn bench(c: &mut Criterion) {
+    let mut puma = vec![Action::NextLink; 7];
+    puma.extend([Action::Next, Action::Next, Action::Next]);
+    let puma = app("puma560", &puma);
     let mut terminal = Terminal::new(TestBackend::new(120, 40)).expect("a test backend never fails");
     c.bench_function("tui/render/puma560/120x40", |b| {
         b.iter(|| {
-            terminal.draw(|frame| render(black_box(&app), frame)).expect("drawing on a test backend never fails");
+            terminal.draw(|frame| render(black_box(&puma), frame)).expect("drawing on a test backend never fails");
         })
+    });
+
+    let planar3r = app("planar3r", &[Action::ToggleMode, Action::Last, Action::Previous]);
+    assert!(planar3r.symbolic.is_some(), "planar3r is small enough for symbolic mode");
+    c.bench_function("tui/render/planar3r-symbolic/120x40", |b| {
+        b.iter(|| {
+            terminal.draw(|frame| render(black_box(&planar3r), frame)).expect("drawing on a test backend never fails");
+        })
+    });
+
+    c.bench_function("tui/symbolic-trace/planar3r", |b| {
+        b.iter(|| Symbolic::new(black_box(&planar3r.model), &Overrides::default(), true))
     });
 }
 

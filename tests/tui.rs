@@ -1,11 +1,15 @@
 //! The stepper without a terminal: the app driven by actions, screens rendered on ratatui's
 //! `TestBackend` (insta snapshots in `snapshots/`), the numbers on screen checked against
-//! `nelab trace --format json`, and the binary's behaviour without a TTY.
+//! `nelab trace --format json`, the closed forms of symbolic mode against `nelab::derive`,
+//! lessons driving the stepper, and the binary's behaviour without a TTY.
 
 use nelab::cli::StateArgs;
+use nelab::derive::{tau_newton_euler, textbook};
 use nelab::dynamics::{Equation, Phase, Quantity, tau};
 use nelab::robot::{BUNDLED, resolve};
-use nelab::tui::app::{Field, Overlay, Preset, Scroll};
+use nelab::symbolic::Symbol;
+use nelab::teach::lesson::{Exercise, Lesson, LessonStep, lessons_in};
+use nelab::tui::app::{Field, OpenLesson, Overlay, Preset, Scroll};
 use nelab::tui::{Action, App, Mode, format, keys, render, update};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
@@ -177,15 +181,112 @@ fn gravity_off_gives_the_torques_with_zero_gravity() {
     assert!(close(&a.trace.tau, &with));
 }
 
+/// The index of the step computing `quantity` in iteration `link` (not the initialization).
+fn step_of(a: &App, quantity: Quantity, link: usize) -> usize {
+    a.trace
+        .steps
+        .iter()
+        .position(|s| s.quantity == quantity && s.link == link && s.phase != Phase::Init)
+        .expect("a step")
+}
+
 #[test]
-fn symbolic_mode_shows_its_notice_and_toggles_back() {
+fn symbolic_mode_shows_the_closed_forms_as_on_the_board() {
     let mut a = app("planar2r");
     act(&mut a, &[Action::ToggleMode]);
     assert_eq!(a.mode, Mode::Symbolic);
-    assert!(screen(&a, 120, 40).contains("symbolic mode arrives with the symbolic engine"));
+    a.cursor = step_of(&a, Quantity::Omega, 2);
+    let shown = screen(&a, 120, 40);
+    assert!(shown.contains("²ω₂ = [0, 0, θ̇₁ + θ̇₂]"), "{shown}");
+    assert!(shown.contains("from  ²R₁([0, 0, θ̇₁] + θ̇₂·[0, 0, 1])"), "what was put in:\n{shown}");
+    assert!(row(&shown, "ω").contains("[0, 0, θ̇₁]"), "the table holds closed forms:\n{shown}");
+    act(&mut a, &[Action::Next]);
+    let shown = screen(&a, 120, 40);
+    assert!(shown.contains("²ω̇₂ = [0, 0, θ̈₁ + θ̈₂]"), "{shown}");
+    assert!(shown.contains("gravity on [0, −g, 0]"), "gravity as the file writes it:\n{shown}");
+
+    // τ₂ is the derived closed form, in textbook layout, whole (the pane is wide enough here).
+    let model = resolve("planar2r").expect("bundled");
+    let tau2 = &tau_newton_euler(&model)[1];
+    let text = textbook(tau2).unicode(&model.joint_kinds());
+    a.cursor = step_of(&a, Quantity::Tau, 2);
+    let shown = screen(&a, 200, 40);
+    assert!(shown.contains(&format!("τ₂ = {text}")), "τ₂ = {text}\n{shown}");
+    assert_eq!(a.symbolic.as_ref().map(|s| &s.trace.tau[1]), Some(tau2), "the trace is the derived τ");
+
     act(&mut a, &[Action::ToggleMode]);
     assert_eq!(a.mode, Mode::Numeric);
-    assert!(!screen(&a, 120, 40).contains("symbolic mode arrives"));
+    a.cursor = step_of(&a, Quantity::Omega, 2);
+    let shown = screen(&a, 120, 40);
+    assert!(shown.contains("= [0, 0, 0.2]") && !shown.contains("θ̇₁ + θ̇₂"), "numbers again:\n{shown}");
+}
+
+#[test]
+fn a_long_closed_form_wraps_and_scrolls_in_the_step_pane() {
+    let mut a = app("planar3r");
+    act(&mut a, &[Action::ToggleMode, Action::Last]);
+    let shown = screen(&a, 120, 40);
+    assert!(shown.contains("τ₁ = m₃ l₂ lc₃ c₃ (2θ̈₁ + 2θ̈₂ + θ̈₃)"), "{shown}");
+    assert!(shown.contains("     + m₃ lc₃ g c₁₂₃"), "continuation lines start with an operator:\n{shown}");
+    assert!(shown.contains("more (↓ or wheel)"), "the rest is below:\n{shown}");
+    act(&mut a, &[Action::Scroll(Scroll::Step, 30)]);
+    let shown = screen(&a, 120, 40);
+    assert!(shown.contains("]ᵀ·[0, 0, 1]") && shown.contains("↑ more"), "scrolled to the end, a full page:\n{shown}");
+}
+
+#[test]
+fn symbolic_mode_refuses_an_arm_of_more_than_three_links() {
+    for robot in ["puma560", "scara"] {
+        let mut a = app(robot);
+        act(&mut a, &[Action::ToggleMode]);
+        assert_eq!(a.mode, Mode::Numeric, "{robot} stays numeric");
+        assert!(a.symbolic.is_none());
+        let notice = a.notice.clone().expect("a notice");
+        assert!(notice.contains("symbolic mode is for arms of up to 3 links"), "{notice}");
+        assert!(notice.contains(&format!("nelab derive {robot} --form trace")), "{notice}");
+        assert!(screen(&a, 200, 40).contains("symbolic mode is for arms of up to 3 links"));
+    }
+}
+
+#[test]
+fn the_symbolic_trace_is_computed_once_per_robot_and_gravity() {
+    let mut a = app("planar2r");
+    act(&mut a, &[Action::ToggleMode]);
+    // A mark in the kept trace: it survives until the trace is computed again.
+    a.symbolic.as_mut().expect("computed on the toggle").trace.tau.push(nelab::symbolic::Expr::param("mark"));
+    let computed = |a: &App| a.symbolic.as_ref().map(|s| s.trace.tau.len());
+    let first = computed(&a).expect("kept");
+    // Stepping, a new state, a new parameter value, a trip to numbers and back: the same trace.
+    act(&mut a, &[Action::Next, Action::Edit]);
+    act(&mut a, &typed("pi/3"));
+    act(&mut a, &[Action::Confirm, Action::Close, Action::ToggleMode, Action::ToggleMode]);
+    let m2 = a.fields().iter().position(|f| matches!(f, Field::Parameter(p) if a.model.parameters[*p].name == "m2"));
+    act(&mut a, &[Action::Edit]);
+    act(&mut a, &times(Action::Down, m2.expect("planar2r has m2")));
+    act(&mut a, &typed("3"));
+    act(&mut a, &[Action::Confirm, Action::Close]);
+    assert!((a.state.q[0] - PI / 3.0).abs() < 1e-15 && a.model.parameter("m2") == Some(3.0));
+    assert_eq!(computed(&a), Some(first), "not computed again");
+    // Gravity off: computed again, and g is gone from every torque.
+    act(&mut a, &[Action::ToggleGravity]);
+    assert_ne!(computed(&a), Some(first));
+    let g = Symbol::param("g");
+    let tau = &a.symbolic.as_ref().expect("still symbolic").trace.tau;
+    assert!(tau.iter().all(|t| !t.contains(&g)), "{tau:?}");
+    assert!(screen(&a, 120, 40).contains("gravity OFF"));
+    // Another robot: computed for it; one of six links: back to numbers, with the reason.
+    act(&mut a, &[Action::Picker, Action::First]);
+    let index = |a: &App, id: &str| a.entries.iter().position(|e| e.source == id).expect("listed");
+    let k = index(&a, "planar3r");
+    act(&mut a, &times(Action::Down, k));
+    act(&mut a, &[Action::Confirm]);
+    assert_eq!((a.mode, a.symbolic.as_ref().map(|s| s.trace.tau.len())), (Mode::Symbolic, Some(3)));
+    act(&mut a, &[Action::Picker, Action::First]);
+    let k = index(&a, "puma560");
+    act(&mut a, &times(Action::Down, k));
+    act(&mut a, &[Action::Confirm]);
+    assert_eq!((a.mode, a.symbolic.is_none()), (Mode::Numeric, true));
+    assert!(a.notice.as_deref().is_some_and(|n| n.contains("puma560 loaded") && n.contains("up to 3 links")));
 }
 
 #[test]
@@ -251,6 +352,7 @@ fn keys_map_to_actions() {
         (KeyCode::Char('r'), Action::Picker),
         (KeyCode::Char('e'), Action::Edit),
         (KeyCode::Char('s'), Action::ToggleMode),
+        (KeyCode::Char('L'), Action::Lessons),
         (KeyCode::Char('g'), Action::ToggleGravity),
         (KeyCode::Char('v'), Action::ToggleViewMode),
         (KeyCode::Char('1'), Action::Preset(Preset::XY)),
@@ -298,6 +400,19 @@ fn every_robot_renders_at_every_size_without_panicking() {
     for (w, h) in sizes {
         let _ = screen(&a, w, h);
     }
+    // Symbolic mode and a lesson, on every arm small enough, at every size.
+    for (id, _) in BUNDLED {
+        let mut a = app(id);
+        a.lessons = vec![lesson()];
+        act(&mut a, &[Action::ToggleMode, Action::Last, Action::Lessons, Action::Confirm, Action::LessonNext]);
+        act(
+            &mut a,
+            &[Action::Lessons, Action::Lessons, Action::Down, Action::Confirm, Action::Scroll(Scroll::Lesson, 3)],
+        );
+        for (w, h) in sizes {
+            let _ = screen(&a, w, h);
+        }
+    }
 }
 
 #[test]
@@ -337,10 +452,28 @@ fn snapshot_craig_backward_step() {
 }
 
 #[test]
-fn snapshot_symbolic_notice() {
+fn snapshot_symbolic_mode() {
     let mut a = app("planar2r");
-    act(&mut a, &[Action::NextLink, Action::ToggleMode]);
-    snapshot("symbolic_notice", &a, 100, 30);
+    act(&mut a, &[Action::ToggleMode, Action::Last]);
+    snapshot("symbolic_mode", &a, 100, 30);
+}
+
+#[test]
+fn snapshot_lesson_pane() {
+    let mut a = app("planar2r");
+    a.lessons = vec![lesson()];
+    act(&mut a, &[Action::Lessons, Action::Confirm]);
+    snapshot("lesson_pane", &a, 100, 30);
+}
+
+#[test]
+fn snapshot_lesson_list() {
+    let mut a = app("planar2r");
+    let mut other = lesson();
+    (other.id, other.section, other.title) = ("backward".into(), "4.2".into(), "Backward iterations".into());
+    a.lessons = vec![lesson(), other];
+    act(&mut a, &[Action::Lessons, Action::Down]);
+    snapshot("lesson_list", &a, 100, 30);
 }
 
 #[test]
@@ -384,7 +517,7 @@ fn numbers(v: &serde_json::Value) -> Vec<f64> {
 
 fn json_vector(v: &serde_json::Value) -> String {
     let xs = numbers(v);
-    format::vector(&nalgebra::Vector3::new(xs[0], xs[1], xs[2]))
+    format::vector(&nalgebra::Vector3::new(xs[0], xs[1], xs[2]), &format::Notation::default())
 }
 
 /// The table row of `symbol` (`ω`, `τ`) on the screen.
@@ -471,7 +604,7 @@ fn the_wheel_scrolls_the_pane_under_the_pointer() {
     let area = Rect::new(0, 0, 120, 40);
     let mut a = app("planar2r");
     let r = nelab::tui::render::regions(&a, area).expect("120×40 is large enough");
-    let (table, step) = (r.table, r.right);
+    let (table, step) = (r.table.expect("no lesson is open"), r.right);
     assert_eq!(
         keys::action(&a, &wheel(MouseEventKind::ScrollDown, table.x + 5, table.y + 3), area),
         Some(Action::Scroll(Scroll::Table, 1))
@@ -485,4 +618,247 @@ fn the_wheel_scrolls_the_pane_under_the_pointer() {
         keys::action(&a, &wheel(MouseEventKind::ScrollDown, 0, 0), area),
         Some(Action::Scroll(Scroll::Overlay, 1))
     );
+}
+
+// ---- lessons --------------------------------------------------------------------------------
+
+fn lesson_step(phase: &str, link: usize, quantity: &str, text: &str) -> LessonStep {
+    LessonStep {
+        phase: phase.into(),
+        link,
+        quantity: quantity.into(),
+        text: text.into(),
+        robot: None,
+        q: None,
+        qd: None,
+        qdd: None,
+    }
+}
+
+/// A lesson of three steps: planar2r in a state of its own, then planar3r, then back.
+fn lesson() -> Lesson {
+    let mut first = lesson_step(
+        "forward",
+        2,
+        "omega",
+        "The angular velocities add up: ²ω₂ is ¹ω₁ turned into {2} plus θ̇₂ about z.",
+    );
+    first.q = Some(vec![toml::Value::Float(0.5), toml::Value::String("pi/4".into())]);
+    let mut second = lesson_step("backward", 1, "tau", "With a third link, τ₁ carries all three.");
+    second.robot = Some("planar3r".into());
+    second.qd = Some(vec![toml::Value::Integer(1), toml::Value::Integer(0), toml::Value::String("-1/2".into())]);
+    let third = lesson_step("init", 0, "v_dot", "Gravity enters as an upward acceleration of the base.");
+    Lesson {
+        id: "forward".into(),
+        lang: "en".into(),
+        title: "Forward iterations".into(),
+        section: "4.1".into(),
+        equations: vec![11, 12, 13],
+        robot: "planar2r".into(),
+        order: 1,
+        steps: vec![first, second, third],
+        exercises: vec![Exercise {
+            id: "w2".into(),
+            prompt: "Write ²ω₂ for the planar 2R arm.".into(),
+            robot: None,
+            quantity: "w2".into(),
+            answer: "[0, 0, qd1 + qd2]".into(),
+        }],
+        body: "# Outward\n\nThe forward iterations go from the base to the hand.\nEach link adds its joint's rate.\n\n- ω: (11)\n- ω̇: (12)\n".into(),
+        file: "test".into(),
+    }
+}
+
+fn at(a: &App) -> (Phase, usize, Quantity) {
+    let s = a.step().expect("a step");
+    (s.phase, s.link, s.quantity)
+}
+
+#[test]
+fn a_lesson_takes_the_stepper_to_its_steps() {
+    let mut a = app("planar3r");
+    a.lessons = vec![lesson()];
+    act(&mut a, &[Action::Lessons]);
+    assert_eq!(a.overlay, Overlay::Lessons { selected: 0 });
+    assert!(screen(&a, 100, 30).contains("forward §4.1 Forward iterations (planar2r · 3 steps)"));
+    act(&mut a, &[Action::Confirm]);
+    assert_eq!(a.overlay, Overlay::None);
+    assert_eq!(a.lesson, Some(OpenLesson { index: 0, step: 0, scroll: 0 }));
+    assert_eq!((a.model.id.as_str(), at(&a)), ("planar2r", (Phase::Forward, 2, Quantity::Omega)));
+    assert_eq!(a.state.q, vec![0.5, PI / 4.0], "the lesson's q, read like the editor reads it");
+    assert_eq!(
+        a.state.qd,
+        resolve("planar2r").expect("bundled").default_state().qd,
+        "the file's q̇ where none is given"
+    );
+    let shown = screen(&a, 120, 40);
+    assert!(shown.contains("Lesson §4.1 · Forward iterations"), "{shown}");
+    assert!(shown.contains("Step 1/3 · ²ω₂ (forward, i = 2)"), "{shown}");
+    assert!(shown.contains("The angular velocities add up"), "{shown}");
+
+    act(&mut a, &[Action::LessonNext]);
+    assert_eq!((a.model.id.as_str(), at(&a)), ("planar3r", (Phase::Backward, 1, Quantity::Tau)), "another robot");
+    assert_eq!(a.state.qd, vec![1.0, 0.0, -0.5], "and another state");
+    assert_eq!(a.lesson.map(|l| l.step), Some(1));
+    act(&mut a, &[Action::LessonNext]);
+    assert_eq!((a.model.id.as_str(), at(&a)), ("planar2r", (Phase::Init, 0, Quantity::VDot)));
+    act(&mut a, &[Action::LessonNext]);
+    assert_eq!(a.lesson.map(|l| l.step), Some(2), "the last step stays");
+    assert!(a.notice.as_deref().is_some_and(|n| n.contains("last step")));
+    act(&mut a, &[Action::LessonPrevious, Action::LessonPrevious]);
+    assert_eq!(
+        (a.model.id.as_str(), at(&a), a.state.q.clone()),
+        ("planar2r", (Phase::Forward, 2, Quantity::Omega), vec![0.5, PI / 4.0])
+    );
+
+    // The normal keys keep working; the pane says when the stepper has left the lesson's step.
+    act(&mut a, &[Action::Next]);
+    assert_eq!(at(&a), (Phase::Forward, 2, Quantity::OmegaDot));
+    assert!(screen(&a, 120, 40).contains("the stepper has moved off this step"));
+    act(&mut a, &[Action::LessonPrevious]);
+    assert_eq!(at(&a), (Phase::Forward, 2, Quantity::OmegaDot), "p on the first step stays");
+
+    // Esc closes the lesson (and only then quits); the stepper stays where it is.
+    use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+    let key = |code| KeyEvent::new(code, KeyModifiers::NONE);
+    for (code, action) in [
+        (KeyCode::Char('n'), Action::LessonNext),
+        (KeyCode::Char(']'), Action::LessonNext),
+        (KeyCode::Char('p'), Action::LessonPrevious),
+        (KeyCode::Char('['), Action::LessonPrevious),
+        (KeyCode::Char('J'), Action::Scroll(Scroll::Lesson, 1)),
+        (KeyCode::Char('L'), Action::Lessons),
+        (KeyCode::Esc, Action::Close),
+        (KeyCode::Right, Action::Next),
+    ] {
+        assert_eq!(keys::key_action(&a, &key(code)), Some(action), "{code:?} in a lesson");
+    }
+    let esc = keys::key_action(&a, &key(KeyCode::Esc)).expect("Esc does something");
+    act(&mut a, &[esc]);
+    assert_eq!((a.lesson, a.running, at(&a)), (None, true, (Phase::Forward, 2, Quantity::OmegaDot)));
+    assert!(!screen(&a, 120, 40).contains("Lesson §"));
+    assert_eq!(keys::key_action(&a, &key(KeyCode::Esc)), Some(Action::Quit));
+    assert_eq!(keys::key_action(&a, &key(KeyCode::Char('n'))), None, "n is a lesson's key");
+}
+
+#[test]
+fn the_lesson_pane_shows_the_body_and_the_exercises_with_their_check_command() {
+    let mut a = app("planar2r");
+    a.lessons = vec![lesson()];
+    act(&mut a, &[Action::Lessons, Action::Confirm]);
+    let lines: Vec<String> = nelab::tui::render::lesson_lines(&a, 46)
+        .iter()
+        .map(|l| l.spans.iter().map(|s| s.content.as_ref()).collect())
+        .collect();
+    let text = lines.join("\n");
+    let flowing = text.split_whitespace().collect::<Vec<_>>().join(" ");
+    for part in [
+        "Outward",
+        "The forward iterations go from the base to the hand. Each link adds its joint's rate.",
+        "- ω: (11) - ω̇: (12)",
+        "Exercises (w2) Write ²ω₂ for the planar 2R arm.",
+        "nelab check planar2r --quantity w2 '…'",
+    ] {
+        assert!(flowing.contains(part), "{part:?} in\n{text}");
+    }
+    assert!(lines.iter().any(|l| l == "- ω: (11)"), "a list item on a line of its own:\n{text}");
+    assert!(lines.iter().all(|l| nelab::report::display_width(l) <= 46), "wrapped to the pane:\n{text}");
+    // The pane scrolls (J, the wheel), and a new lesson step starts at its top.
+    act(&mut a, &[Action::Scroll(Scroll::Lesson, 4)]);
+    assert_eq!(a.lesson.map(|l| l.scroll), Some(4));
+    act(&mut a, &[Action::LessonNext]);
+    assert_eq!(a.lesson.map(|l| l.scroll), Some(0));
+}
+
+#[test]
+fn on_a_narrow_screen_the_lesson_takes_the_tables_place() {
+    let mut a = app("planar2r");
+    a.lessons = vec![lesson()];
+    act(&mut a, &[Action::Lessons, Action::Confirm]);
+    let area = ratatui::layout::Rect::new(0, 0, 80, 30);
+    let r = nelab::tui::render::regions(&a, area).expect("large enough");
+    assert_eq!((r.arm, r.table), (None, None));
+    let shown = screen(&a, 80, 30);
+    assert!(
+        shown.contains("Lesson §4.1") && shown.contains("²ω₂ = ²R₁(¹ω₁ + θ̇₂ ¹Ẑ₁)") && !shown.contains("Quantities"),
+        "{shown}"
+    );
+    let wide = nelab::tui::render::regions(&a, ratatui::layout::Rect::new(0, 0, 120, 40)).expect("large enough");
+    assert!(wide.arm.is_none() && wide.table.is_some() && wide.lesson.is_some(), "beside the step, in the arm's place");
+}
+
+#[test]
+fn lessons_say_so_when_there_are_none_or_a_step_is_wrong() {
+    let mut a = app("planar2r");
+    a.lessons = vec![];
+    a.lessons_error = None;
+    act(&mut a, &[Action::Lessons]);
+    assert_eq!(a.overlay, Overlay::None);
+    assert!(a.notice.as_deref().is_some_and(|n| n.contains("no lessons are bundled yet")), "{:?}", a.notice);
+
+    let mut broken = lesson();
+    broken.steps[0].quantity = "omegaa".into();
+    broken.steps[1].q = Some(vec![toml::Value::String("pi/".into()); 3]);
+    broken.steps[2].robot = Some("nosuchrobot".into());
+    a.lessons = vec![broken];
+    let before = (a.cursor, a.state.clone());
+    act(&mut a, &[Action::Lessons, Action::Confirm]);
+    assert!(
+        a.notice.as_deref().is_some_and(|n| n.contains("lesson step 1/3") && n.contains("unknown quantity `omegaa`")),
+        "{:?}",
+        a.notice
+    );
+    assert_eq!((a.cursor, &a.state), (before.0, &before.1), "nothing moved");
+    act(&mut a, &[Action::LessonNext]);
+    assert!(a.notice.as_deref().is_some_and(|n| n.contains("q[1]") && n.contains("pi/")), "{:?}", a.notice);
+    assert_eq!(a.model.id, "planar2r", "the robot is not changed by a step that does not read");
+    act(&mut a, &[Action::LessonNext]);
+    assert!(a.notice.as_deref().is_some_and(|n| n.contains("nosuchrobot")), "{:?}", a.notice);
+    let _ = screen(&a, 100, 30);
+}
+
+#[test]
+fn a_lesson_in_symbolic_mode_keeps_it_where_the_arm_is_small_enough() {
+    let mut a = app("planar2r");
+    let mut l = lesson();
+    l.steps[1].robot = Some("puma560".into());
+    l.steps[1].qd = None;
+    a.lessons = vec![l];
+    act(&mut a, &[Action::ToggleMode, Action::Lessons, Action::Confirm]);
+    assert_eq!(a.mode, Mode::Symbolic);
+    assert!(screen(&a, 120, 40).contains("²ω₂ = [0, 0, θ̇₁ + θ̇₂]"));
+    act(&mut a, &[Action::LessonNext]);
+    assert_eq!((a.model.id.as_str(), a.mode), ("puma560", Mode::Numeric));
+    assert!(a.notice.as_deref().is_some_and(|n| n.contains("up to 3 links")), "{:?}", a.notice);
+}
+
+#[test]
+fn every_step_of_every_bundled_lesson_can_be_selected_in_the_stepper() {
+    for lang in ["pt", "en"] {
+        let lessons = lessons_in(lang).expect("the bundled lessons parse");
+        for (index, l) in lessons.iter().enumerate() {
+            let mut a = app("planar2r");
+            a.lessons = lessons.clone();
+            act(&mut a, &[Action::Lessons, Action::First]);
+            act(&mut a, &times(Action::Down, index));
+            act(&mut a, &[Action::Confirm]);
+            for (k, step) in l.steps.iter().enumerate() {
+                if k > 0 {
+                    act(&mut a, &[Action::LessonNext]);
+                }
+                let place = format!("{lang}/{} step {}", l.id, k + 1);
+                assert_eq!(a.lesson.map(|o| o.step), Some(k), "{place}");
+                let robot = step.robot.as_deref().unwrap_or(&l.robot);
+                assert_eq!(a.entries[a.current].source, robot, "{place}: {:?}", a.notice);
+                let target = nelab::tui::lesson::target(step).expect("a known phase and quantity");
+                assert_eq!(at(&a).0, target.0, "{place}: {:?}", a.notice);
+                assert_eq!(at(&a).2, target.2, "{place}: {:?}", a.notice);
+                assert!(!a.notice.as_deref().is_some_and(|n| n.starts_with("lesson step")), "{place}: {:?}", a.notice);
+                assert!(
+                    screen(&a, 120, 40).contains(step.text.split_whitespace().next().unwrap_or_default()),
+                    "{place}"
+                );
+            }
+        }
+    }
 }

@@ -111,6 +111,32 @@ fn the_stepper_steps_in_a_terminal_and_restores_it_on_q() {
 }
 
 #[test]
+fn symbolic_mode_and_a_lesson_in_a_terminal() {
+    let Some(tmux) = Tmux::start("symbolic") else { return };
+    start_stepper(&tmux);
+    tmux.keys(&["s"]);
+    tmux.wait("symbolic mode", |s| s.contains("· symbolic ·"));
+    tmux.keys(&["Right"; 9]);
+    let screen = tmux.wait("step 10", |s| s.contains("Step 10/23"));
+    assert!(screen.contains("²ω₂ = [0, 0, θ̇₁ + θ̇₂]"), "{screen}");
+    tmux.keys(&["s"]);
+    tmux.wait("numbers again", |s| s.contains("· numeric ·") && s.contains("= [0, 0, 0.2]"));
+
+    tmux.keys(&["L"]);
+    let screen = tmux.wait("the lessons or why there are none", |s| {
+        s.contains("Lessons — ↑↓ choose") || s.contains("no lessons are bundled")
+    });
+    if screen.contains("Lessons — ↑↓ choose") {
+        tmux.keys(&["Enter"]);
+        tmux.wait("the lesson pane", |s| s.contains("Lesson §") && s.contains("Step 1/"));
+        tmux.keys(&["Escape"]);
+        tmux.wait("the lesson to close", |s| !s.contains("Lesson §") && s.contains("Quantities"));
+    }
+    tmux.keys(&["q"]);
+    assert_restored(&tmux);
+}
+
+#[test]
 fn ctrl_c_quits_and_restores_the_terminal() {
     let Some(tmux) = Tmux::start("ctrl-c") else { return };
     start_stepper(&tmux);

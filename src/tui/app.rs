@@ -6,19 +6,25 @@
 //! never need a terminal.
 
 use crate::cli::{CliError, StateArgs};
+use crate::derive::exact;
 use crate::dynamics::kinematics::{self, Pose};
-use crate::dynamics::{Convention, JointKind, JointState, Phase, Robot, Step, Trace, trace};
+use crate::dynamics::{Convention, JointKind, JointState, Phase, Robot, Step, Trace, Value, trace};
 use crate::robot::{BUNDLED, DEFAULT, RobotModel, resolve};
-use crate::symbolic::{ParseContext, Symbol, parse};
+use crate::symbolic::{Expr, ParseContext, Symbol, parse};
+use crate::teach::lesson::{Lesson, LessonStep, language, lessons_in};
 use nalgebra::Vector3;
 
-use super::format;
+use super::format::{self, Notation};
+use super::lesson;
 
-/// Numbers, or (with the symbolic engine) closed forms.
+/// Symbolic mode is for arms of up to this many links (beyond, the closed forms fill pages).
+pub const SYMBOLIC_LINKS: usize = 3;
+
+/// Numbers, or closed forms (parameters and q, q̇, q̈ kept as symbols).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Mode {
     Numeric,
-    /// Shows a notice until the symbolic engine can produce a `Trace<Expr>`.
+    /// The symbolic trace ([`App::symbolic`]) is shown; only for arms of up to [`SYMBOLIC_LINKS`] links.
     Symbolic,
 }
 
@@ -31,13 +37,73 @@ impl Mode {
     }
 }
 
-/// What the right-hand pane shows.
+/// The recursion on `Expr`: the robot with its parameters as symbols, the joint state as
+/// symbols, every step's closed form, and their textbook text laid out once. It depends on
+/// neither the state nor the parameters' values, so only another robot or the gravity toggle
+/// computes it again.
+#[derive(Clone, Debug)]
+pub struct Symbolic {
+    pub robot: Robot<Expr>,
+    pub state: JointState<Expr>,
+    pub trace: Trace<Expr>,
+    pub notation: Notation,
+}
+
+impl Symbolic {
+    /// The symbolic trace of `model` with the command line's overrides (as exact numbers),
+    /// gravity zero when it is off.
+    pub fn new(model: &RobotModel, overrides: &Overrides, gravity_on: bool) -> Symbolic {
+        let exactly = |v: Vector3<f64>| v.map(|x| exact(x).unwrap_or_else(Expr::undefined));
+        let mut robot = model.symbolic();
+        if let Some(g) = overrides.gravity {
+            robot.gravity = exactly(g);
+        }
+        if let Some(f) = overrides.tip_force {
+            robot.tip.force = exactly(f);
+        }
+        if let Some(m) = overrides.tip_moment {
+            robot.tip.moment = exactly(m);
+        }
+        if !gravity_on {
+            robot.gravity = Vector3::zeros();
+        }
+        let state = model.symbolic_state();
+        let trace = trace(&robot, &state);
+        let mut notation = Notation::new(model.joint_kinds());
+        let mut learn = |e: &Expr| notation.learn(e);
+        for step in &trace.steps {
+            match &step.value {
+                Value::Vector(v) => v.iter().for_each(&mut learn),
+                Value::Scalar(x) => learn(x),
+            }
+        }
+        for (r, p) in &trace.geometry {
+            r.iter().chain(p.iter()).for_each(&mut learn);
+        }
+        for link in &robot.links {
+            learn(&link.mass);
+            link.p_c.iter().chain(link.inertia.iter()).for_each(&mut learn);
+        }
+        let tip = &robot.tip;
+        robot
+            .gravity
+            .iter()
+            .chain(tip.force.iter())
+            .chain(tip.moment.iter())
+            .chain(tip.position.iter())
+            .for_each(&mut learn);
+        state.qd.iter().chain(&state.qdd).for_each(&mut learn);
+        Symbolic { robot, state, trace, notation }
+    }
+}
+
+/// The lesson open in the lesson pane: which one (index into [`App::lessons`]), which of its
+/// steps the stepper was taken to, and how far its pane is scrolled.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Pane {
-    /// The current step: equation, formula, numbers substituted, result.
-    Step,
-    /// The lesson that goes with the current step (key `L`; its own issue fills it in).
-    Lesson,
+pub struct OpenLesson {
+    pub index: usize,
+    pub step: usize,
+    pub scroll: u16,
 }
 
 /// Where the camera looks from, in degrees: azimuth about z0, elevation above the XY plane.
@@ -128,8 +194,15 @@ pub struct Editor {
 pub enum Overlay {
     None,
     Help,
-    Picker { selected: usize, error: Option<String> },
+    Picker {
+        selected: usize,
+        error: Option<String>,
+    },
     Editor(Editor),
+    /// The list of lessons (`L`).
+    Lessons {
+        selected: usize,
+    },
 }
 
 /// Which pane a scroll moves.
@@ -137,6 +210,8 @@ pub enum Overlay {
 pub enum Scroll {
     /// The step pane, by lines.
     Step,
+    /// The lesson pane, by lines.
+    Lesson,
     /// The quantity table, by columns.
     Table,
     /// The open overlay, by lines.
@@ -160,6 +235,11 @@ pub enum Action {
     Edit,
     /// Numeric ↔ symbolic.
     ToggleMode,
+    /// Opens the list of lessons; with a lesson open, closes it.
+    Lessons,
+    /// The open lesson's next / previous step (the stepper goes there).
+    LessonNext,
+    LessonPrevious,
     ToggleGravity,
     /// Arrows turn the view until the mode is left.
     ToggleViewMode,
@@ -175,7 +255,7 @@ pub enum Action {
     Down,
     /// In an overlay: load the robot, apply the input.
     Confirm,
-    /// Closes the overlay (or leaves view mode).
+    /// Closes the overlay (or leaves view mode, or closes the lesson).
     Close,
     Input(char),
     Backspace,
@@ -218,7 +298,13 @@ pub struct App {
     /// The index of the current step in `trace.steps`.
     pub cursor: usize,
     pub mode: Mode,
-    pub pane: Pane,
+    /// The symbolic trace of the current robot and gravity, once symbolic mode asked for it.
+    pub symbolic: Option<Symbolic>,
+    /// The lessons in the user's language (`LANG`), and why there are none if they did not load.
+    pub lessons: Vec<Lesson>,
+    pub lessons_error: Option<String>,
+    /// The lesson shown beside the step pane.
+    pub lesson: Option<OpenLesson>,
     pub view: View,
     /// Arrow keys turn the view instead of stepping.
     pub view_mode: bool,
@@ -252,6 +338,10 @@ impl App {
         }
         let current = sources.iter().position(|s| s == first).unwrap_or(0);
         let entries = sources.into_iter().map(|source| Entry { label: describe(&source), source }).collect();
+        let (lessons, lessons_error) = match lessons_in(&language(None)) {
+            Ok(l) => (l, None),
+            Err(e) => (Vec::new(), Some(e)),
+        };
         let mut app = App {
             running: true,
             entries,
@@ -266,7 +356,10 @@ impl App {
             poses: Vec::new(),
             cursor: 0,
             mode: Mode::Numeric,
-            pane: Pane::Step,
+            symbolic: None,
+            lessons,
+            lessons_error,
+            lesson: None,
             view: Preset::Oblique.view(),
             view_mode: false,
             overlay: Overlay::None,
@@ -383,7 +476,13 @@ impl App {
     fn load(&mut self, entry: usize) -> Result<(), String> {
         let source = self.entries.get(entry).map(|e| e.source.clone()).ok_or("no such entry")?;
         let model = resolve(&source).map_err(|e| e.to_string())?;
-        self.state = model.default_state();
+        self.install(entry, model, None);
+        Ok(())
+    }
+
+    /// Puts `model` (the robot of `entry`) on the screen in `state` (else its default state).
+    fn install(&mut self, entry: usize, model: RobotModel, state: Option<JointState<f64>>) {
+        self.state = state.unwrap_or_else(|| model.default_state());
         self.model = model;
         self.overrides = Overrides::default();
         self.gravity_on = true;
@@ -392,6 +491,111 @@ impl App {
         self.recompute();
         self.view = default_view(&self.poses).view();
         self.go(0);
+        self.symbolic = None;
+        if self.mode == Mode::Symbolic && !self.refresh_symbolic() {
+            self.mode = Mode::Numeric;
+        }
+    }
+
+    /// The entry of a robot source, added to the picker's list if it is not there.
+    fn entry_of(&mut self, source: &str) -> usize {
+        if let Some(k) = self.entries.iter().position(|e| e.source == source) {
+            return k;
+        }
+        self.entries.push(Entry { label: describe(source), source: source.to_string() });
+        self.entries.len() - 1
+    }
+
+    /// Computes the symbolic trace if it is not there and the arm is small enough; whether
+    /// there is one now.
+    fn refresh_symbolic(&mut self) -> bool {
+        if self.dof() > SYMBOLIC_LINKS {
+            self.symbolic = None;
+            return false;
+        }
+        if self.symbolic.is_none() {
+            self.symbolic = Some(Symbolic::new(&self.model, &self.overrides, self.gravity_on));
+        }
+        true
+    }
+
+    /// Why symbolic mode is refused for this arm, and what to run instead.
+    pub fn symbolic_refusal(&self) -> String {
+        format!(
+            "symbolic mode is for arms of up to {SYMBOLIC_LINKS} links ({} has {}); try `nelab derive {} --form trace`",
+            self.model.id,
+            self.dof(),
+            self.entries.get(self.current).map_or(self.model.id.as_str(), |e| e.source.as_str())
+        )
+    }
+
+    /// The open lesson and the lesson step it stands on.
+    pub fn open_lesson(&self) -> Option<(&Lesson, OpenLesson)> {
+        let open = self.lesson?;
+        Some((self.lessons.get(open.index)?, open))
+    }
+
+    /// Opens lesson `index` at its first step.
+    fn start_lesson(&mut self, index: usize) {
+        let Some(l) = self.lessons.get(index) else { return };
+        let (robot, steps) = (l.robot.clone(), l.steps.len());
+        self.lesson = Some(OpenLesson { index, step: 0, scroll: 0 });
+        if steps > 0 {
+            self.lesson_step(0);
+            return;
+        }
+        let current = self.entries.get(self.current).map(|e| e.source.clone());
+        if current.as_deref() != Some(robot.as_str()) {
+            let entry = self.entry_of(&robot);
+            if let Err(why) = self.load(entry) {
+                self.notice = Some(format!("lesson robot `{robot}`: {why}"));
+                return;
+            }
+        }
+        self.notice = Some("this lesson has no steps in the stepper: read it in the pane".into());
+    }
+
+    /// Takes the stepper to step `k` of the open lesson: its robot (loaded if it is another),
+    /// its state (the robot's default where it gives none) and the step of the trace it names.
+    fn lesson_step(&mut self, k: usize) {
+        let Some((l, open)) = self.open_lesson() else { return };
+        let Some(step) = l.steps.get(k).cloned() else { return };
+        let robot = step.robot.clone().unwrap_or_else(|| l.robot.clone());
+        let what = format!("lesson step {}/{}", k + 1, l.steps.len());
+        self.lesson = Some(OpenLesson { step: k, scroll: 0, ..open });
+        if let Err(why) = self.show_lesson_step(&step, &robot) {
+            self.notice = Some(format!("{what}: {why}"));
+        }
+    }
+
+    /// [`App::lesson_step`]'s work: nothing changes unless the robot, the state and the step
+    /// are all found.
+    fn show_lesson_step(&mut self, step: &LessonStep, robot: &str) -> Result<(), String> {
+        let target = lesson::target(step)?;
+        let current = self.entries.get(self.current).map(|e| e.source.clone());
+        let model = if current.as_deref() == Some(robot) {
+            None
+        } else {
+            Some(resolve(robot).map_err(|e| format!("robot `{robot}`: {e}"))?)
+        };
+        let state = lesson::state(step, model.as_ref().unwrap_or(&self.model))?;
+        let mode = self.mode;
+        if let Some(model) = model {
+            let entry = self.entry_of(robot);
+            self.install(entry, model, Some(state));
+            self.notice = Some(format!("this step is on {}: {} loaded", self.model.name, self.model.id));
+        } else {
+            self.state = state;
+            self.recompute();
+        }
+        if mode == Mode::Symbolic && self.mode == Mode::Numeric {
+            self.notice = Some(self.symbolic_refusal());
+        }
+        let (phase, link, quantity) = target;
+        let at = lesson::find(&self.trace, target).ok_or_else(|| {
+            format!("{} has no step ({}, i = {link}, {})", self.model.id, phase.word(), quantity.name())
+        })?;
+        self.go(at);
         Ok(())
     }
 
@@ -493,6 +697,7 @@ pub fn update(app: &mut App, action: Action) {
         Overlay::Help => return update_help(app, action),
         Overlay::Picker { .. } => return update_picker(app, action),
         Overlay::Editor(_) => return update_editor(app, action),
+        Overlay::Lessons { .. } => return update_lessons(app, action),
         Overlay::None => {}
     }
     match action {
@@ -522,17 +727,48 @@ pub fn update(app: &mut App, action: Action) {
             app.overlay = Overlay::Editor(Editor::default());
             app.scroll_overlay = 0;
         }
+        Action::ToggleMode if app.mode == Mode::Symbolic => app.mode = Mode::Numeric,
         Action::ToggleMode => {
-            app.mode = match app.mode {
-                Mode::Numeric => Mode::Symbolic,
-                Mode::Symbolic => Mode::Numeric,
-            };
-            if app.mode == Mode::Symbolic {
-                app.notice = Some("symbolic mode arrives with the symbolic engine — press s for numbers".into());
+            if app.refresh_symbolic() {
+                app.mode = Mode::Symbolic;
+                app.notice =
+                    Some("symbolic: the parameters and q, q̇, q̈ stay symbols, as on the board — s: numbers".into());
+            } else {
+                app.notice = Some(app.symbolic_refusal());
+            }
+        }
+        Action::Lessons if app.lesson.is_some() => app.lesson = None,
+        Action::Lessons => match (&app.lessons_error, app.lessons.is_empty()) {
+            (Some(why), _) => app.notice = Some(format!("the lessons do not load: {why}")),
+            (None, true) => {
+                app.notice = Some("no lessons are bundled yet (they go in lessons/pt and lessons/en)".into());
+            }
+            (None, false) => {
+                app.overlay = Overlay::Lessons { selected: app.lesson.map_or(0, |l| l.index) };
+                app.scroll_overlay = 0;
+            }
+        },
+        Action::LessonNext | Action::LessonPrevious => {
+            if let Some((l, open)) = app.open_lesson() {
+                let count = l.steps.len();
+                let next = if action == Action::LessonNext { open.step + 1 } else { open.step.wrapping_sub(1) };
+                if next < count {
+                    app.lesson_step(next);
+                } else if count == 0 {
+                    app.notice = Some("this lesson has no steps in the stepper".into());
+                } else if action == Action::LessonNext {
+                    app.notice = Some(format!("that was the lesson's last step ({count}/{count}); L closes it"));
+                } else {
+                    app.notice = Some("this is the lesson's first step".into());
+                }
             }
         }
         Action::ToggleGravity => {
             app.gravity_on = !app.gravity_on;
+            app.symbolic = None;
+            if app.mode == Mode::Symbolic {
+                app.refresh_symbolic();
+            }
             app.recompute();
             let state = if app.gravity_on { "on" } else { "off: v̇₀ = 0, as in the notes" };
             app.notice = Some(format!("gravity {state} → τ = {}", format::list(&app.trace.tau)));
@@ -546,6 +782,12 @@ pub fn update(app: &mut App, action: Action) {
         Action::Scroll(Scroll::Step, d) => app.scroll_step = app.scroll_step.saturating_add_signed(clamp16(d)),
         Action::Scroll(Scroll::Table, d) => app.scroll_table = app.scroll_table.saturating_add(d),
         Action::Close if app.view_mode => app.view_mode = false,
+        Action::Close if app.lesson.is_some() => app.lesson = None,
+        Action::Scroll(Scroll::Lesson, d) => {
+            if let Some(open) = &mut app.lesson {
+                open.scroll = open.scroll.saturating_add_signed(clamp16(d));
+            }
+        }
         Action::Quit => app.running = false,
         Action::Scroll(Scroll::Overlay, _)
         | Action::Up
@@ -576,7 +818,7 @@ fn update_help(app: &mut App, action: Action) {
 
 fn update_picker(app: &mut App, action: Action) {
     let Overlay::Picker { selected, .. } = &app.overlay else { return };
-    let (selected, count) = (*selected, app.entries.len());
+    let (selected, count, mode) = (*selected, app.entries.len(), app.mode);
     let select = |app: &mut App, k: usize| app.overlay = Overlay::Picker { selected: k, error: None };
     match action {
         Action::Up => select(app, selected.saturating_sub(1)),
@@ -588,10 +830,33 @@ fn update_picker(app: &mut App, action: Action) {
             Ok(()) => {
                 app.overlay = Overlay::None;
                 app.notice = Some(format!("{} loaded", app.model.id));
+                if mode == Mode::Symbolic && app.mode == Mode::Numeric {
+                    app.notice = Some(format!("{} loaded, in numbers: {}", app.model.id, app.symbolic_refusal()));
+                }
             }
             Err(why) => app.overlay = Overlay::Picker { selected, error: Some(why) },
         },
         Action::Picker | Action::Close => app.overlay = Overlay::None,
+        Action::Quit => app.running = false,
+        _ => {}
+    }
+}
+
+fn update_lessons(app: &mut App, action: Action) {
+    let Overlay::Lessons { selected } = app.overlay else { return };
+    let last = app.lessons.len().saturating_sub(1);
+    let select = |app: &mut App, k: usize| app.overlay = Overlay::Lessons { selected: k.min(last) };
+    match action {
+        Action::Up => select(app, selected.saturating_sub(1)),
+        Action::Down => select(app, selected + 1),
+        Action::Scroll(_, d) => select(app, selected.saturating_add_signed(d as isize)),
+        Action::First => select(app, 0),
+        Action::Last => select(app, last),
+        Action::Confirm => {
+            app.overlay = Overlay::None;
+            app.start_lesson(selected);
+        }
+        Action::Lessons | Action::Close => app.overlay = Overlay::None,
         Action::Quit => app.running = false,
         _ => {}
     }

@@ -1,28 +1,97 @@
-//! Numbers as the stepper shows them: four significant digits, no `-0`, no round-off noise.
+//! Values as the stepper shows them. Numbers: four significant digits, no `-0`, no round-off
+//! noise. Closed forms (`Expr`): the textbook layout in Unicode, `m₂ l₁ l₂ c₂ θ̈₁ + …`.
 //!
-//! Every cell and every substituted operand goes through [`Show`], so a trace of another
-//! scalar (the symbolic `Expr`, once it implements the dynamics `Scalar`) is shown by
-//! implementing `Show` for it — `impl Show for Expr { fn show(&self) -> String { self.to_string() } }`
-//! — and nothing else in the stepper changes.
+//! Every cell and every substituted operand goes through [`Show`], so the numeric trace and
+//! the symbolic one render through the same table and step code. A closed form needs to know
+//! the joints (θ₁ or d₃) and is slow to lay out, so [`Notation`] carries the joints and the
+//! text of every expression of a symbolic trace, laid out once when the trace is computed.
 
-use crate::dynamics::Value;
+use crate::derive::textbook;
+use crate::dynamics::{JointKind, Value};
+use crate::report::display_width;
+use crate::symbolic::Expr;
 use nalgebra::Vector3;
+use std::collections::HashMap;
+
+/// What a value needs to read as on the board: the joints' kinds (θ₁ or d₃) and the
+/// textbook text of the expressions already laid out. Numbers need nothing of it.
+#[derive(Clone, Debug, Default)]
+pub struct Notation {
+    pub joints: Vec<JointKind>,
+    texts: HashMap<Expr, String>,
+}
+
+impl Notation {
+    pub fn new(joints: Vec<JointKind>) -> Notation {
+        Notation { joints, texts: HashMap::new() }
+    }
+
+    /// Lays `e` out once; [`Notation::text`] then reads it back.
+    pub fn learn(&mut self, e: &Expr) {
+        let joints = &self.joints;
+        self.texts.entry(e.clone()).or_insert_with(|| textbook(e).unicode(joints));
+    }
+
+    /// The textbook text of `e` (laid out now if it was not learnt).
+    pub fn text(&self, e: &Expr) -> String {
+        self.texts.get(e).cloned().unwrap_or_else(|| textbook(e).unicode(&self.joints))
+    }
+
+    /// How many expressions are laid out.
+    pub fn len(&self) -> usize {
+        self.texts.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.texts.is_empty()
+    }
+}
 
 /// How a step's value reads on screen.
 pub trait Show {
-    fn show(&self) -> String;
+    fn show(&self, notation: &Notation) -> String;
 
-    /// As a factor in a product: negative numbers and sums in parentheses, `(-0.3)·[0, 0, 1]`.
-    fn factor(&self) -> String {
-        let s = self.show();
-        if s.starts_with('-') || s.contains(' ') { format!("({s})") } else { s }
+    /// As a factor in a product: negative values and sums in parentheses, `(-0.3)·[0, 0, 1]`.
+    fn factor(&self, notation: &Notation) -> String {
+        let s = self.show(notation);
+        if s.starts_with(['-', '−']) || s.contains(' ') { format!("({s})") } else { s }
     }
 }
 
 impl Show for f64 {
-    fn show(&self) -> String {
+    fn show(&self, _: &Notation) -> String {
         number(*self)
     }
+}
+
+impl Show for Expr {
+    fn show(&self, notation: &Notation) -> String {
+        notation.text(self)
+    }
+}
+
+/// `text` cut to at most `width` display columns, ending in `…` when it was cut.
+pub fn truncate(text: &str, width: usize) -> String {
+    if display_width(text) <= width {
+        return text.to_string();
+    }
+    let room = width.saturating_sub(1);
+    let mut out = String::new();
+    let mut used = 0;
+    for c in text.chars() {
+        let w = display_width(c.encode_utf8(&mut [0; 4]));
+        if used + w > room {
+            break;
+        }
+        out.push(c);
+        used += w;
+    }
+    let kept = out.trim_end().len();
+    out.truncate(kept);
+    if width > 0 {
+        out.push('…');
+    }
+    out
 }
 
 /// Below this magnitude a number is round-off (cos(π/2) = 6e-17) and shows as `0`.
@@ -54,8 +123,8 @@ fn trim_zeros(s: &str) -> String {
 }
 
 /// `[x, y, z]`.
-pub fn vector<T: Show + nalgebra::Scalar>(v: &Vector3<T>) -> String {
-    format!("[{}, {}, {}]", v[0].show(), v[1].show(), v[2].show())
+pub fn vector<T: Show + nalgebra::Scalar>(v: &Vector3<T>, n: &Notation) -> String {
+    format!("[{}, {}, {}]", v[0].show(n), v[1].show(n), v[2].show(n))
 }
 
 /// `[a, b, …]` of plain numbers (the joint state in the status line).
@@ -64,16 +133,16 @@ pub fn list(values: &[f64]) -> String {
 }
 
 /// A step's value: a vector `[x, y, z]` or a scalar.
-pub fn value<T: Show + nalgebra::Scalar>(v: &Value<T>) -> String {
+pub fn value<T: Show + nalgebra::Scalar>(v: &Value<T>, n: &Notation) -> String {
     match v {
-        Value::Vector(v) => vector(v),
-        Value::Scalar(x) => x.show(),
+        Value::Vector(v) => vector(v, n),
+        Value::Scalar(x) => x.show(n),
     }
 }
 
-/// The cell of the quantity table for a step's value (the same text as [`value`]).
-pub fn cell<T: Show + nalgebra::Scalar>(v: &Value<T>) -> String {
-    value(v)
+/// The cell of the quantity table for a step's value: the text of [`value`], cut to `width`.
+pub fn cell<T: Show + nalgebra::Scalar>(v: &Value<T>, n: &Notation, width: usize) -> String {
+    truncate(&value(v, n), width)
 }
 
 /// `⁰`, `¹²`: a number as a superscript.
@@ -110,7 +179,26 @@ mod tests {
         ] {
             assert_eq!(number(x), s, "{x}");
         }
-        assert_eq!((-0.3f64).factor(), "(-0.3)");
-        assert_eq!(0.2f64.factor(), "0.2");
+        let plain = Notation::default();
+        assert_eq!((-0.3f64).factor(&plain), "(-0.3)");
+        assert_eq!(0.2f64.factor(&plain), "0.2");
+    }
+
+    #[test]
+    fn closed_forms_read_as_on_the_board() {
+        let n = Notation::new(vec![JointKind::Revolute, JointKind::Prismatic]);
+        let sum = Expr::qd(1) + Expr::qd(2);
+        assert_eq!(sum.show(&n), "θ̇₁ + d\u{307}₂");
+        assert_eq!(sum.factor(&n), "(θ̇₁ + d\u{307}₂)");
+        assert_eq!(Expr::qd(1).factor(&n), "θ̇₁");
+        assert_eq!((-Expr::qd(1)).factor(&n), "(−θ̇₁)");
+    }
+
+    #[test]
+    fn truncation_keeps_accents_and_ends_in_an_ellipsis() {
+        assert_eq!(truncate("[0, 0, θ̇₁ + θ̇₂]", 40), "[0, 0, θ̇₁ + θ̇₂]");
+        assert_eq!(truncate("[0, 0, θ̇₁ + θ̇₂]", 9), "[0, 0, θ̇…");
+        assert_eq!(truncate("[0, 0, θ̇₁ + θ̇₂]", 8), "[0, 0,…");
+        assert_eq!(truncate("abc", 0), "");
     }
 }

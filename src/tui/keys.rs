@@ -1,5 +1,5 @@
 //! Terminal events → [`Action`]s. The mapping depends only on what is open (an overlay,
-//! view mode) and, for the mouse wheel, on which pane lies under the pointer.
+//! view mode, a lesson) and, for the mouse wheel, on which pane lies under the pointer.
 
 use super::app::{Action, App, Overlay, Preset, Scroll};
 use super::render::regions;
@@ -29,10 +29,16 @@ pub fn key_action(app: &App, key: &KeyEvent) -> Option<Action> {
         Overlay::Help => return help_key(key),
         Overlay::Picker { .. } => return picker_key(key),
         Overlay::Editor(_) => return editor_key(key, ctrl),
+        Overlay::Lessons { .. } => return lessons_key(key),
         Overlay::None => {}
     }
     if app.view_mode
         && let Some(a) = view_key(key)
+    {
+        return Some(a);
+    }
+    if app.lesson.is_some()
+        && let Some(a) = lesson_key(key)
     {
         return Some(a);
     }
@@ -49,6 +55,7 @@ pub fn key_action(app: &App, key: &KeyEvent) -> Option<Action> {
         KeyCode::Char('r') => Action::Picker,
         KeyCode::Char('e') => Action::Edit,
         KeyCode::Char('s') => Action::ToggleMode,
+        KeyCode::Char('L') => Action::Lessons,
         KeyCode::Char('g') => Action::ToggleGravity,
         KeyCode::Char('v') => Action::ToggleViewMode,
         KeyCode::Char(c @ '0'..='3') => Action::Preset(preset(c)),
@@ -78,6 +85,30 @@ fn view_key(key: &KeyEvent) -> Option<Action> {
         KeyCode::Char('v') | KeyCode::Esc | KeyCode::Enter => Some(Action::ToggleViewMode),
         _ => None,
     }
+}
+
+/// A lesson is open: n p (] [) its steps, J K scroll its pane, Esc closes it (L too).
+fn lesson_key(key: &KeyEvent) -> Option<Action> {
+    Some(match key.code {
+        KeyCode::Char('n' | ']') => Action::LessonNext,
+        KeyCode::Char('p' | '[') => Action::LessonPrevious,
+        KeyCode::Char('J') => Action::Scroll(Scroll::Lesson, 1),
+        KeyCode::Char('K') => Action::Scroll(Scroll::Lesson, -1),
+        KeyCode::Esc => Action::Close,
+        _ => return None,
+    })
+}
+
+fn lessons_key(key: &KeyEvent) -> Option<Action> {
+    Some(match key.code {
+        KeyCode::Up | KeyCode::Char('k') => Action::Up,
+        KeyCode::Down | KeyCode::Char('j') => Action::Down,
+        KeyCode::Home => Action::First,
+        KeyCode::End => Action::Last,
+        KeyCode::Enter => Action::Confirm,
+        KeyCode::Esc | KeyCode::Char('q' | 'L') => Action::Close,
+        _ => return None,
+    })
 }
 
 fn help_key(key: &KeyEvent) -> Option<Action> {
@@ -126,8 +157,10 @@ fn mouse_action(app: &App, mouse: &MouseEvent, area: Rect) -> Option<Action> {
     }
     let at = Position::new(mouse.column, mouse.row);
     let r = regions(app, area)?;
-    if r.table.contains(at) {
+    if r.table.is_some_and(|t| t.contains(at)) {
         Some(Action::Scroll(Scroll::Table, delta))
+    } else if r.lesson.is_some_and(|l| l.contains(at)) {
+        Some(Action::Scroll(Scroll::Lesson, delta))
     } else if r.right.contains(at) {
         Some(Action::Scroll(Scroll::Step, delta))
     } else {

@@ -5,21 +5,28 @@
 //! filling in.
 //!
 //! The shape is ratatui's demo2 app: a plain-data [`App`] (`app.rs`); every input becomes an
-//! [`Action`] (`keys.rs` maps events); [`update`] is the only mutation; [`render`] is pure, one
+//! [`Action`] (`keys.rs` maps events); [`update`] is the only mutation; [`render()`] is pure, one
 //! `render_*` helper per region (`render/`); the loop is `while running { draw; handle event }`.
 //! The trace is computed when the robot or the state changes, never per frame.
 //!
-//! Symbolic mode is a toggle that shows a notice until the symbolic engine exists. Everything
-//! that shows a value goes through [`format::Show`] and is generic over the scalar, so a
-//! `Trace<Expr>` kept beside the numeric one renders through the same table and step code.
+//! Symbolic mode (`s`, arms of up to 3 links) shows the same recursion run on `Expr`: the
+//! `Trace<Expr>` is computed once per robot and gravity setting (it depends on neither the
+//! state nor the parameters' values) and kept beside the numeric one, with the textbook text
+//! of every expression laid out once ([`format::Notation`]). Everything that shows a value
+//! goes through [`format::Show`] and is generic over the scalar, so both traces render through
+//! the same table and step code.
+//!
+//! Lessons (`L`, `lesson.rs`): a lesson's steps name places in the trace; opening one puts its
+//! text beside the step pane and takes the stepper there, robot and state included.
 
 pub mod app;
 pub mod format;
 pub mod keys;
+pub mod lesson;
 pub mod render;
 pub mod substitute;
 
-pub use app::{Action, App, Mode, Pane, update};
+pub use app::{Action, App, Mode, update};
 pub use render::render;
 
 use crate::cli::StateArgs;

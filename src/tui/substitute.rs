@@ -9,10 +9,10 @@
 //! and scalars are substituted in place; rotation and inertia matrices are named in the
 //! formula and written out as operands.
 //!
-//! Generic over the scalar, so a symbolic trace renders the same way once it exists.
+//! Generic over the scalar: the symbolic trace renders the same way, its operands closed forms.
 
-use super::format::{Show, sub, sup, vector};
-use crate::dynamics::{Convention, Craig, Equation, Init, JointState, Quantity, Robot, Scalar, Step, Trace, Value};
+use super::format::{self, Notation, Show, sub, sup};
+use crate::dynamics::{Convention, Craig, Equation, Init, JointState, Quantity, Robot, Scalar, Step, Trace};
 use nalgebra::{Matrix3, Vector3};
 
 /// What the recursion ran on and what it computed.
@@ -20,6 +20,8 @@ pub struct Sheet<'a, T> {
     pub robot: &'a Robot<T>,
     pub state: &'a JointState<T>,
     pub trace: &'a Trace<T>,
+    /// How its values read (joints, closed forms laid out once).
+    pub notation: &'a Notation,
 }
 
 /// An operand's value as text.
@@ -47,13 +49,21 @@ pub struct Worked {
 const Z: &str = "[0, 0, 1]";
 
 impl<T: Scalar + Show> Sheet<'_, T> {
+    fn vector(&self, v: &Vector3<T>) -> String {
+        format::vector(v, self.notation)
+    }
+
+    fn matrix(&self, m: &Matrix3<T>) -> Shown {
+        Shown::Matrix(std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)].show(self.notation))))
+    }
+
     /// The value of `quantity` expressed in `frame` (unique in a trace), as text.
     fn get(&self, quantity: Quantity, frame: usize) -> String {
         self.trace
             .steps
             .iter()
             .find(|s| s.quantity == quantity && s.frame == frame)
-            .map_or_else(|| "?".into(), |s| value_text(&s.value))
+            .map_or_else(|| "?".into(), |s| format::value(&s.value, self.notation))
     }
 
     fn transform(&self, i: usize) -> Option<&(Matrix3<T>, Vector3<T>)> {
@@ -62,23 +72,23 @@ impl<T: Scalar + Show> Sheet<'_, T> {
 
     /// ^{i-1}P_i.
     fn p(&self, i: usize) -> String {
-        self.transform(i).map_or_else(|| "?".into(), |(_, p)| vector(p))
+        self.transform(i).map_or_else(|| "?".into(), |(_, p)| self.vector(p))
     }
 
     /// ^iR_{i-1} = (^{i-1}R_i)ᵀ, written out.
     fn rotation_down(&self, i: usize) -> Operand {
         let name = format!("{} = ({})ᵀ", rot(i, i.saturating_sub(1)), rot(i.saturating_sub(1), i));
-        Operand { name, value: self.transform(i).map_or(Shown::Text("?".into()), |(r, _)| matrix(&r.transpose())) }
+        Operand { name, value: self.transform(i).map_or(Shown::Text("?".into()), |(r, _)| self.matrix(&r.transpose())) }
     }
 
     /// ^{i-1}R_i, written out.
     fn rotation_up(&self, i: usize) -> Operand {
         let name = rot(i.saturating_sub(1), i);
-        Operand { name, value: self.transform(i).map_or(Shown::Text("?".into()), |(r, _)| matrix(r)) }
+        Operand { name, value: self.transform(i).map_or(Shown::Text("?".into()), |(r, _)| self.matrix(r)) }
     }
 
     fn joint_rate(&self, v: &[T], i: usize) -> String {
-        i.checked_sub(1).and_then(|k| v.get(k)).map_or_else(|| "?".into(), Show::factor)
+        i.checked_sub(1).and_then(|k| v.get(k)).map_or_else(|| "?".into(), |x| x.factor(self.notation))
     }
 
     fn link_data<R>(&self, i: usize, f: impl Fn(&crate::dynamics::Link<T>) -> R) -> Option<R> {
@@ -89,14 +99,6 @@ impl<T: Scalar + Show> Sheet<'_, T> {
 /// `²R₁`.
 fn rot(up: usize, down: usize) -> String {
     format!("{}R{}", sup(up), sub(down))
-}
-
-fn value_text<T: Show + nalgebra::Scalar>(v: &Value<T>) -> String {
-    super::format::value(v)
-}
-
-fn matrix<T: Show + nalgebra::Scalar>(m: &Matrix3<T>) -> Shown {
-    Shown::Matrix(std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)].show())))
 }
 
 fn worked(substituted: String, operands: Vec<Operand>) -> Worked {
@@ -134,17 +136,17 @@ fn initialization<T: Scalar + Show>(s: &Sheet<T>, init: Init) -> Worked {
     match init {
         Init::Omega | Init::OmegaDot => Worked::default(),
         Init::VDot => worked(
-            format!("= -{}", vector(&s.robot.gravity)),
+            format!("= -{}", s.vector(&s.robot.gravity)),
             vec![Operand { name: "g".into(), value: Shown::Text("gravity in {0} (g toggles it)".into()) }],
         ),
-        Init::TipForce => worked(format!("= {}", vector(&tip.force)), vec![]),
+        Init::TipForce => worked(format!("= {}", s.vector(&tip.force)), vec![]),
         Init::TipMoment => match s.robot.convention {
             Convention::Standard => worked(
-                format!("= {} + {} × {}", vector(&tip.moment), vector(&tip.position), vector(&tip.force)),
+                format!("= {} + {} × {}", s.vector(&tip.moment), s.vector(&tip.position), s.vector(&tip.force)),
                 vec![],
             ),
             // Craig applies the tip position in the moment balance of link n.
-            Convention::Modified => worked(format!("= {}", vector(&tip.moment)), vec![]),
+            Convention::Modified => worked(format!("= {}", s.vector(&tip.moment)), vec![]),
         },
     }
 }
@@ -210,7 +212,7 @@ fn linear_acceleration<T: Scalar + Show>(s: &Sheet<T>, step: &Step<T>) -> Worked
 /// (17), Craig's v̇c.
 fn centre_of_mass<T: Scalar + Show>(s: &Sheet<T>, step: &Step<T>) -> Worked {
     let i = step.link;
-    let pc = s.link_data(i, |l| vector(&l.p_c)).unwrap_or_else(|| "?".into());
+    let pc = s.link_data(i, |l| s.vector(&l.p_c)).unwrap_or_else(|| "?".into());
     let (w, wd, vd) = (s.get(Quantity::Omega, i), s.get(Quantity::OmegaDot, i), s.get(Quantity::VDot, i));
     let text = match step.equation {
         Equation::Notes(_) => format!("= {vd} + {wd} × {pc} + {w} × ({w} × {pc})"),
@@ -222,7 +224,7 @@ fn centre_of_mass<T: Scalar + Show>(s: &Sheet<T>, step: &Step<T>) -> Worked {
 /// (18): F = m v̇c.
 fn newton<T: Scalar + Show>(s: &Sheet<T>, step: &Step<T>) -> Worked {
     let i = step.link;
-    let m = s.link_data(i, |l| l.mass.factor()).unwrap_or_else(|| "?".into());
+    let m = s.link_data(i, |l| l.mass.factor(s.notation)).unwrap_or_else(|| "?".into());
     worked(format!("= {m}·{}", s.get(Quantity::VcDot, i)), vec![])
 }
 
@@ -231,7 +233,7 @@ fn euler<T: Scalar + Show>(s: &Sheet<T>, step: &Step<T>) -> Worked {
     let i = step.link;
     let name = crate::dynamics::latex_to_unicode(&format!("^{{c{i}}}I_{{{i}}}"));
     let (w, wd) = (s.get(Quantity::Omega, i), s.get(Quantity::OmegaDot, i));
-    let inertia = s.link_data(i, |l| matrix(&l.inertia)).unwrap_or(Shown::Text("?".into()));
+    let inertia = s.link_data(i, |l| s.matrix(&l.inertia)).unwrap_or(Shown::Text("?".into()));
     worked(format!("= {name}·{wd} + {w} × {name}·{w}"), vec![Operand { name, value: inertia }])
 }
 
@@ -239,10 +241,10 @@ fn euler<T: Scalar + Show>(s: &Sheet<T>, step: &Step<T>) -> Worked {
 fn next_frame<T: Scalar + Show>(s: &Sheet<T>, i: usize) -> (Operand, String) {
     let name = rot(i, i + 1);
     match s.trace.geometry.get(i) {
-        Some((r, p)) => (Operand { name, value: matrix(r) }, vector(p)),
+        Some((r, p)) => (Operand { name, value: s.matrix(r) }, s.vector(p)),
         None => (
             Operand { name, value: Shown::Text(format!("I (frame {{{}}} is {{{i}}} moved to the tip)", i + 1)) },
-            vector(&s.robot.tip.position),
+            s.vector(&s.robot.tip.position),
         ),
     }
 }
@@ -267,7 +269,7 @@ fn force_balance<T: Scalar + Show>(s: &Sheet<T>, step: &Step<T>) -> Worked {
 /// (21), Craig's inward n.
 fn moment_balance<T: Scalar + Show>(s: &Sheet<T>, step: &Step<T>) -> Worked {
     let i = step.link;
-    let pc = s.link_data(i, |l| vector(&l.p_c)).unwrap_or_else(|| "?".into());
+    let pc = s.link_data(i, |l| s.vector(&l.p_c)).unwrap_or_else(|| "?".into());
     let moment = s.get(Quantity::N, i);
     match step.equation {
         Equation::Notes(_) => {
@@ -275,7 +277,7 @@ fn moment_balance<T: Scalar + Show>(s: &Sheet<T>, step: &Step<T>) -> Worked {
             let (up, down) = (rot(prev, i), rot(i, prev));
             let (f_prev, f_i, n_i) = (s.get(Quantity::f, prev), s.get(Quantity::f, i), s.get(Quantity::n, i));
             // ^iP_{i-1} = −^iR_{i-1} ^{i-1}P_i: where joint i sits in frame {i}.
-            let back = s.transform(i).map_or_else(|| "?".into(), |(r, p)| vector(&-(r.transpose() * p)));
+            let back = s.transform(i).map_or_else(|| "?".into(), |(r, p)| s.vector(&-(r.transpose() * p)));
             let p_back = format!("{}P{}", sup(i), sub(prev));
             let text = format!("= {up}[{moment} + {n_i} + ({pc} - {back}) × {down}·{f_prev} - {pc} × {f_i}]");
             let operands = vec![

@@ -254,7 +254,8 @@ fn legend(app: &App, width: u16) -> Vec<Line<'static>> {
     match loads(app) {
         Some((f, n)) => {
             let line = |s: &Step<f64>, color: Color, what: &str| {
-                let value = format!("{what} {} = {}", s.notation(), format::value(&s.value));
+                let value =
+                    format!("{what} {} = {}", s.notation(), format::value(&s.value, &format::Notation::default()));
                 let size = format!("  |{what}| {}", format::number(norm(&s.value)));
                 let fits = display_width(&value) + display_width(&size) <= usize::from(width);
                 let mut spans = vec![Span::styled(value, Style::new().fg(color))];

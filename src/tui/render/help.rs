@@ -1,4 +1,5 @@
-//! What opens over the panes: the keys (`?`), the robot picker (`r`) and the editor (`e`).
+//! What opens over the panes: the keys (`?`), the robot picker (`r`), the editor (`e`) and
+//! the list of lessons (`L`).
 
 use super::super::app::{App, Editor};
 use super::super::format;
@@ -19,7 +20,10 @@ pub const HELP: &[(&str, &str)] = &[
     ("↑ ↓  k j", "scroll the step pane (the mouse wheel scrolls the pane under it)"),
     ("e", "edit q, q̇, q̈ and the parameters (Enter applies, Esc closes)"),
     ("r", "pick a robot (bundled ones and files named on the command line)"),
-    ("s", "numeric ↔ symbolic"),
+    ("s", "numeric ↔ symbolic: closed forms as on the board (up to 3 links)"),
+    ("L", "lessons: Enter opens one beside the step; the stepper follows it"),
+    ("n p  ] [", "in a lesson: its next / previous step (robot, state); J K scroll it"),
+    ("L  Esc", "in a lesson: close it (the stepper stays where it is)"),
     ("g", "gravity on/off (off: v̇₀ = 0, as in the notes)"),
     ("v", "turn the view: ←→ azimuth, ↑↓ elevation, v or Esc when done"),
     ("1 2 3  0", "view the XY, XZ, YZ plane of {0}; 0: the 3-D view"),
@@ -95,6 +99,46 @@ pub(super) fn render_picker(app: &App, selected: usize, error: Option<&str>, fra
     let top = lines_u16(selected.saturating_sub(rows - 1));
     let block = Block::bordered()
         .title(" Robot — ↑↓ choose, Enter loads, Esc closes ")
+        .border_style(Style::new().fg(Color::Yellow));
+    frame.render_widget(Clear, box_area);
+    frame.render_widget(Paragraph::new(lines).block(block).scroll((top, 0)), box_area);
+}
+
+pub(super) fn render_lessons(app: &App, selected: usize, frame: &mut Frame, area: Rect) {
+    let id_width = app.lessons.iter().map(|l| l.id.len()).max().unwrap_or(4).clamp(4, 24);
+    let section_width = app.lessons.iter().map(|l| l.section.len() + 1).max().unwrap_or(2).clamp(2, 10);
+    let open = app.lesson.map(|l| l.index);
+    let lines: Vec<Line> = app
+        .lessons
+        .iter()
+        .enumerate()
+        .map(|(k, l)| {
+            let mark = if Some(k) == open { "●" } else { " " };
+            let steps = match l.steps.len() {
+                0 => String::new(),
+                1 => " · 1 step".into(),
+                n => format!(" · {n} steps"),
+            };
+            let text = format!(
+                "{mark} {}{}{} ({}{steps})",
+                pad(&l.id, id_width + 1),
+                pad(&format!("§{}", l.section), section_width + 1),
+                l.title,
+                l.robot
+            );
+            if k == selected {
+                Line::styled(text, Style::new().fg(Color::Black).bg(Color::Yellow))
+            } else {
+                Line::from(text)
+            }
+        })
+        .collect();
+    let width = lines.iter().map(Line::width).max().unwrap_or(40) + 4;
+    let box_area = centred(area, u16::try_from(width.max(50)).unwrap_or(u16::MAX), lines_u16(lines.len() + 2));
+    let rows = usize::from(box_area.height.saturating_sub(2)).max(1);
+    let top = lines_u16(selected.saturating_sub(rows - 1));
+    let block = Block::bordered()
+        .title(" Lessons — ↑↓ choose, Enter opens, Esc closes ")
         .border_style(Style::new().fg(Color::Yellow));
     frame.render_widget(Clear, box_area);
     frame.render_widget(Paragraph::new(lines).block(block).scroll((top, 0)), box_area);

@@ -2,29 +2,32 @@
 //! `render_*` helper per region.
 //!
 //! ```text
-//! ┌ arm ──────────┐┌ step (or lesson) ────────────────┐
-//! │  canvas       ││ phase · i · equation             │
-//! │  f, n legend  ││ formula, numbers put in, result  │
-//! └───────────────┘└──────────────────────────────────┘
-//! ┌ quantities: ω ω̇ v̇ v̇c F N f n τ × frames ──────────┐
-//! └──────────────────────────────────────────────────┘
-//!  robot · convention · mode · gravity        step k/N
+//! ┌ arm (or lesson) ┐┌ step ────────────────────────────┐
+//! │  canvas         ││ phase · i · equation             │
+//! │  f, n legend    ││ formula, numbers put in, result  │
+//! └─────────────────┘└──────────────────────────────────┘
+//! ┌ quantities: ω ω̇ v̇ v̇c F N f n τ × frames ────────────┐
+//! └────────────────────────────────────────────────────┘
+//!  robot · convention · mode · gravity          step k/N
 //!  q q̇ q̈
 //!  keys (or the last action's notice)
 //! ```
-//! The arm is left out below [`ARM_WIDTH`] columns; below [`MIN_WIDTH`]×[`MIN_HEIGHT`] the
-//! screen says how large a terminal it needs.
+//! The arm is left out below [`ARM_WIDTH`] columns; an open lesson takes the arm's place
+//! (below [`ARM_WIDTH`], the table's: the step pane stays whole either way); below
+//! [`MIN_WIDTH`]×[`MIN_HEIGHT`] the screen says how large a terminal it needs.
 
 mod arm;
 mod help;
+mod lesson;
 mod status;
 mod step;
 mod table;
 
+pub use lesson::lesson_lines;
 pub use step::step_lines;
 pub use table::{Grid, grid};
 
-use super::app::{App, Overlay, Pane};
+use super::app::{App, Overlay};
 use ratatui::Frame;
 use ratatui::layout::{Alignment, Rect};
 use ratatui::style::{Color, Modifier, Style};
@@ -43,9 +46,12 @@ pub const TABLE_HEIGHT: u16 = 12;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Regions {
     pub arm: Option<Rect>,
-    /// The step pane (or the lesson pane).
+    /// The step pane.
     pub right: Rect,
-    pub table: Rect,
+    /// The lesson pane, when a lesson is open.
+    pub lesson: Option<Rect>,
+    /// The quantity table (a lesson takes its place on a narrow screen).
+    pub table: Option<Rect>,
     pub status: Rect,
 }
 
@@ -61,13 +67,19 @@ pub fn regions(app: &App, area: Rect) -> Option<Regions> {
     let top_h = h.saturating_sub(status_h + table_h);
     let status = Rect::new(x, y + h - status_h, w, status_h);
     let table = Rect::new(x, y + top_h, w, table_h);
-    let (arm, right) = if w >= ARM_WIDTH {
+    let lesson = app.lesson.is_some();
+    let (left, right) = if w >= ARM_WIDTH {
         let arm_w = w * 2 / 5;
         (Some(Rect::new(x, y, arm_w, top_h)), Rect::new(x + arm_w, y, w - arm_w, top_h))
     } else {
         (None, Rect::new(x, y, w, top_h))
     };
-    Some(Regions { arm, right, table, status })
+    let (arm, lesson, table) = match (left, lesson) {
+        (left, false) => (left, None, Some(table)),
+        (Some(left), true) => (None, Some(left), Some(table)),
+        (None, true) => (None, Some(table), None),
+    };
+    Some(Regions { arm, right, lesson, table, status })
 }
 
 /// Draws the whole screen.
@@ -80,23 +92,21 @@ pub fn render(app: &App, frame: &mut Frame) {
     if let Some(arm) = r.arm {
         arm::render_arm(app, frame, arm);
     }
-    match app.pane {
-        Pane::Step => step::render_step(app, frame, r.right),
-        Pane::Lesson => render_lesson(frame, r.right),
+    if let Some(l) = r.lesson {
+        lesson::render_lesson(app, frame, l);
     }
-    table::render_table(app, frame, r.table);
+    step::render_step(app, frame, r.right);
+    if let Some(t) = r.table {
+        table::render_table(app, frame, t);
+    }
     status::render_status(app, frame, r.status);
     match &app.overlay {
         Overlay::None => {}
         Overlay::Help => help::render_help(app, frame, area),
         Overlay::Picker { selected, error } => help::render_picker(app, *selected, error.as_deref(), frame, area),
-        Overlay::Editor(editor) => help::render_editor(app, editor, frame, r.arm.unwrap_or(r.right)),
+        Overlay::Editor(editor) => help::render_editor(app, editor, frame, r.arm.or(r.lesson).unwrap_or(r.right)),
+        Overlay::Lessons { selected } => help::render_lessons(app, *selected, frame, area),
     }
-}
-
-/// The lesson pane's place: its issue fills it in.
-fn render_lesson(frame: &mut Frame, area: Rect) {
-    frame.render_widget(Block::bordered().title(" Lesson "), area);
 }
 
 /// What a too small screen shows instead of a cramped stepper.
@@ -110,6 +120,11 @@ fn render_too_small(frame: &mut Frame, area: Rect) {
     let top = area.height.saturating_sub(lines) / 2;
     let inner = Rect::new(area.x, area.y + top, area.width, area.height - top);
     frame.render_widget(Paragraph::new(text).alignment(Alignment::Center).wrap(Wrap { trim: true }), inner);
+}
+
+/// The farthest a pane of `height` rows showing `lines` lines scrolls: its last page, full.
+pub(crate) fn full_page(lines: usize, height: u16) -> u16 {
+    u16::try_from(lines.saturating_sub(usize::from(height))).unwrap_or(u16::MAX)
 }
 
 /// A bordered block whose title is highlighted when `active`.

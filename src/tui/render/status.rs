@@ -1,8 +1,8 @@
 //! The status bar: robot, convention, mode, gravity and where the stepper stands; the joint
 //! state; the keys (or what the last action did).
 
-use super::super::app::App;
-use super::super::format;
+use super::super::app::{App, Mode};
+use super::super::format::{self, Notation};
 use crate::report::display_width;
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -11,17 +11,26 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
 /// The keys line on a narrow screen.
-pub const SHORT_KEYS: &str = "←/→ step  PgUp/PgDn link  e edit  r robot  ? help  q quit";
+pub const SHORT_KEYS: &str = "←/→ step  e edit  r robot  L lessons  ? help  q quit";
 
 /// The keys line of the status bar.
 pub const KEYS: &str =
-    "←/→ step  PgUp/PgDn link  Home/End  e edit  r robot  s symbolic  g gravity  v view  ? help  q quit";
+    "←/→ step  PgUp/PgDn link  e edit  r robot  s symbolic  g gravity  v view  L lessons  ? help  q quit";
+
+/// The keys line while a lesson is open (narrow, then wide).
+pub const LESSON_KEYS: &str = "n/p lesson step  J/K scroll it  ←/→ step  L/Esc close lesson  ? help  q quit";
+pub const WIDE_LESSON_KEYS: &str =
+    "n/p (or ]/[) lesson step  J/K scroll lesson  ←/→ step  s symbolic  e edit  L/Esc close lesson  ? help  q quit";
 
 pub(super) fn render_status(app: &App, frame: &mut Frame, area: Rect) {
     let bold = Style::new().add_modifier(Modifier::BOLD);
     let dim = Style::new().fg(Color::DarkGray);
     let gravity = if app.gravity_on {
-        format!("gravity on {}", format::vector(&app.robot.gravity))
+        let g = match (app.mode, &app.symbolic) {
+            (Mode::Symbolic, Some(s)) => format::vector(&s.robot.gravity, &s.notation),
+            _ => format::vector(&app.robot.gravity, &Notation::default()),
+        };
+        format!("gravity on {g}")
     } else {
         "gravity OFF (v̇₀ = 0)".into()
     };
@@ -42,10 +51,11 @@ pub(super) fn render_status(app: &App, frame: &mut Frame, area: Rect) {
     let first = Line::from(first);
     let mut lines = vec![first];
     lines.extend(state_lines(app, area.width).into_iter().map(Line::from));
+    let (wide, narrow) = if app.lesson.is_some() { (WIDE_LESSON_KEYS, LESSON_KEYS) } else { (KEYS, SHORT_KEYS) };
     lines.push(match &app.notice {
         Some(n) => Line::styled(format!(" {n}"), Style::new().fg(Color::Yellow)),
-        None if display_width(KEYS) < usize::from(area.width) => Line::styled(format!(" {KEYS}"), dim),
-        None => Line::styled(format!(" {SHORT_KEYS}"), dim),
+        None if display_width(wide) < usize::from(area.width) => Line::styled(format!(" {wide}"), dim),
+        None => Line::styled(format!(" {narrow}"), dim),
     });
     frame.render_widget(Paragraph::new(lines), area);
 }

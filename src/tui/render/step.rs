@@ -1,8 +1,12 @@
 //! The step pane: phase, i and equation; the formula as in the notes; the same formula with
 //! the numbers put in; the result; and the matrices the formula names.
+//!
+//! In symbolic mode the closed form comes right under the formula, named and whole
+//! (`²ω̇₂ = [0, 0, θ̈₁ + θ̈₂]`, wrapped, the pane scrolls), then what was put in: closed forms
+//! are long, and the result is what the mode is for.
 
 use super::super::app::{App, Mode};
-use super::super::format::{self, Show};
+use super::super::format::{self, Notation, Show};
 use super::super::substitute::{Operand, Sheet, Shown, substitute};
 use super::block;
 use crate::dynamics::{Convention, Craig, Equation, Phase, Quantity, Step};
@@ -19,7 +23,7 @@ pub(super) fn render_step(app: &App, frame: &mut Frame, area: Rect) {
     let inner = b.inner(area);
     let lines = step_lines(app, inner.width);
     let last = u16::try_from(lines.len().saturating_sub(1)).unwrap_or(u16::MAX);
-    let scroll = app.scroll_step.min(last);
+    let scroll = app.scroll_step.min(last).min(super::full_page(lines.len(), inner.height));
     let below = lines.len().saturating_sub(usize::from(scroll) + usize::from(inner.height));
     if below > 0 {
         b = b.title_bottom(Line::styled(format!(" ↓ {below} more (↓ or wheel) "), Style::new().fg(Color::Yellow)));
@@ -89,43 +93,52 @@ pub fn step_lines(app: &App, width: u16) -> Vec<Line<'static>> {
     let formula = step.equation.formula_unicode(step.link, n);
     let indent = formula.find(" = ").map_or(2, |k| display_width(&formula[..k]) + 1);
     let width = usize::from(width).max(20);
-    lines.extend(wrap(&formula, width, indent + 2).into_iter().map(Line::from));
-    match app.mode {
-        Mode::Numeric => {
-            let sheet = Sheet { robot: &app.robot, state: &app.state, trace: &app.trace };
-            worked_lines(&sheet, app.cursor, indent, width, &mut lines);
+    lines.extend(wrap_formula(&formula, width, indent + 2).into_iter().map(Line::from));
+    match (app.mode, &app.symbolic) {
+        (Mode::Symbolic, Some(s)) => {
+            let sheet = Sheet { robot: &s.robot, state: &s.state, trace: &s.trace, notation: &s.notation };
+            worked_lines(&sheet, app.cursor, indent, width, true, &mut lines);
         }
-        Mode::Symbolic => {
-            lines.push(Line::default());
-            lines.push(Line::styled(
-                "symbolic mode arrives with the symbolic engine",
-                Style::new().fg(Color::Yellow).add_modifier(Modifier::BOLD),
-            ));
-            lines.push(Line::styled("press s to go back to numbers", Style::new().fg(Color::Yellow)));
+        _ => {
+            let plain = Notation::default();
+            let sheet = Sheet { robot: &app.robot, state: &app.state, trace: &app.trace, notation: &plain };
+            worked_lines(&sheet, app.cursor, indent, width, false, &mut lines);
         }
     }
     lines
 }
 
-/// The substituted formula, the result, and the named operands (generic: a symbolic trace
-/// renders through the same lines).
+/// The substituted formula, the result, and the named operands (generic: the symbolic trace
+/// renders through the same lines). `closed_form`: the result first, named (see the module docs).
 fn worked_lines<T: crate::dynamics::Scalar + Show>(
     sheet: &Sheet<T>,
     k: usize,
     indent: usize,
     width: usize,
+    closed_form: bool,
     lines: &mut Vec<Line<'static>>,
 ) {
     let Some(step) = sheet.trace.steps.get(k) else { return };
     let worked = substitute(sheet, k).unwrap_or_default();
     let pad = " ".repeat(indent);
-    if !worked.substituted.is_empty() {
-        let text = format!("{pad}{}", worked.substituted);
-        lines.extend(wrap(&text, width, indent + 2).into_iter().map(Line::from));
-    }
-    let result = format!("{pad}= {}", format::value(&step.value));
+    let value = format::value(&step.value, sheet.notation);
     let style = Style::new().fg(Color::Green).add_modifier(Modifier::BOLD);
-    lines.extend(wrap(&result, width, indent + 2).into_iter().map(|l| Line::styled(l, style)));
+    if closed_form {
+        let result = format!("{} = {value}", step.notation());
+        lines.extend(wrap_formula(&result, width, indent + 2).into_iter().map(|l| Line::styled(l, style)));
+        if let Some(put_in) = worked.substituted.strip_prefix("= ") {
+            lines.push(Line::default());
+            let text = format!("from  {put_in}");
+            lines.extend(wrap_formula(&text, width, 8).into_iter().map(Line::from));
+        }
+    } else {
+        if !worked.substituted.is_empty() {
+            let text = format!("{pad}{}", worked.substituted);
+            lines.extend(wrap_formula(&text, width, indent + 2).into_iter().map(Line::from));
+        }
+        let result = format!("{pad}= {value}");
+        lines.extend(wrap_formula(&result, width, indent + 2).into_iter().map(|l| Line::styled(l, style)));
+    }
     lines.push(Line::default());
     for (j, op) in worked.operands.iter().enumerate() {
         let lead = if j == 0 { "where " } else { "      " };
@@ -186,9 +199,58 @@ pub fn wrap(text: &str, width: usize, hang: usize) -> Vec<String> {
     lines
 }
 
+/// [`wrap`] for a formula: a line that must break breaks inside as few parentheses as it can
+/// and there, before an operator (`+`, `−`, `×`, `=`) or after a comma when that keeps at
+/// least half the line, so that continuation lines start with an operator or a component, as
+/// written by hand.
+pub fn wrap_formula(text: &str, width: usize, hang: usize) -> Vec<String> {
+    let width = width.max(8);
+    let hang = hang.min(width / 2);
+    let body = text.trim_start_matches(' ');
+    let lead = text.len() - body.len();
+    let words: Vec<&str> = body.split(' ').collect();
+    // The parentheses open before each word.
+    let mut depth = Vec::with_capacity(words.len());
+    let mut open = 0usize;
+    for w in &words {
+        depth.push(open);
+        open = (open + w.matches('(').count()).saturating_sub(w.matches(')').count());
+    }
+    // Before an operator, or after a comma (between a vector's components).
+    let is_break = |k: usize| matches!(words[k], "+" | "−" | "-" | "×" | "=") || words[k - 1].ends_with(',');
+    let span = |indent: usize, a: usize, b: usize| {
+        indent + words[a..b].iter().map(|w| display_width(w)).sum::<usize>() + (b - a).saturating_sub(1)
+    };
+    let mut lines = Vec::new();
+    let (mut start, mut indent) = (0, lead);
+    for k in 1..words.len() {
+        if span(indent, start, k + 1) > width {
+            // Of the places that keep half the line and of the plain break here: the outermost,
+            // then a break before an operator or after a comma, then the last.
+            let places = (start + 1..k).filter(|&j| is_break(j) && span(indent, start, j) * 2 >= width);
+            let cut = places.chain([k]).min_by_key(|&j| (depth[j], !is_break(j), std::cmp::Reverse(j))).unwrap_or(k);
+            lines.push(format!("{}{}", " ".repeat(indent), words[start..cut].join(" ")));
+            (start, indent) = (cut, hang);
+        }
+    }
+    lines.push(format!("{}{}", " ".repeat(indent), words[start..].join(" ")));
+    lines
+}
+
 #[cfg(test)]
 mod tests {
-    use super::wrap;
+    use super::{wrap, wrap_formula};
+
+    #[test]
+    fn formulas_break_before_an_operator() {
+        assert_eq!(wrap_formula("a = b + c + d", 9, 4), vec!["a = b + c", "    + d"]);
+        assert_eq!(wrap_formula("τ = m l g c + m", 12, 4), vec!["τ = m l g c", "    + m"]);
+        assert_eq!(wrap_formula("x = aaaa bbbb cccc", 10, 2), vec!["x = aaaa", "  bbbb", "  cccc"]);
+        assert_eq!(wrap_formula("x = a (b + c) d + e", 14, 2), vec!["x = a (b + c)", "  d + e"]);
+        assert_eq!(wrap_formula("x = R(a (b + c) − d e f)", 18, 2), vec!["x = R(a (b + c)", "  − d e f)"]);
+        assert_eq!(wrap_formula("x = aaaa + (b + c) d", 16, 2), vec!["x = aaaa", "  + (b + c) d"]);
+        assert_eq!(wrap_formula("short", 40, 4), vec!["short"]);
+    }
 
     #[test]
     fn wraps_with_a_hanging_indent() {

@@ -1,15 +1,17 @@
 //! The table of every quantity: rows ω, ω̇, v̇, v̇c, F, N, f, n, τ; one column per frame
 //! {0} … {n} (Craig's tip frame {n+1} too). A value sits in the column of the frame it is
 //! expressed in; τᵢ sits under link i. Cells fill in as the stepper advances; the current
-//! one is highlighted. Columns scroll sideways to keep the current cell in sight.
+//! one is highlighted. Columns scroll sideways to keep the current cell in sight. In symbolic
+//! mode a cell holds the closed form, cut with `…` so that every frame's column fits (the step
+//! pane shows the current one whole).
 
 use super::super::app::{App, Mode};
-use super::super::format::{self, Show};
+use super::super::format::{self, Notation, Show};
 use super::block;
 use crate::dynamics::{Quantity, Step, Trace};
 use crate::report::{display_width, pad};
 use ratatui::Frame;
-use ratatui::layout::{Alignment, Rect};
+use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
@@ -44,24 +46,30 @@ pub fn grid<T>(trace: &Trace<T>) -> Grid {
 const LABEL: usize = 4;
 /// Between two columns.
 const GAP: usize = 2;
+/// A closed-form cell is never cut narrower than this.
+const MIN_CELL: usize = 12;
 
 pub(super) fn render_table(app: &App, frame: &mut Frame, area: Rect) {
-    if app.mode == Mode::Symbolic {
-        let b = block(" Quantities ".into(), false);
-        let inner = b.inner(area);
-        frame.render_widget(b, area);
-        let notice = vec![
-            Line::styled("symbolic mode arrives with the symbolic engine", Style::new().fg(Color::Yellow)),
-            Line::styled("(s: back to numbers)", Style::new().fg(Color::DarkGray)),
-        ];
-        let mid = inner.height.saturating_sub(2) / 2;
-        let place = Rect::new(inner.x, inner.y + mid, inner.width, inner.height - mid);
-        frame.render_widget(Paragraph::new(notice).alignment(Alignment::Center), place);
-        return;
-    }
     let b = block(" Quantities ".into(), false);
     let inner = b.inner(area);
-    let (lines, shown) = table_lines(&app.trace, app.cursor, app.scroll_table, inner.width, inner.height);
+    let (lines, shown) = match (app.mode, &app.symbolic) {
+        (Mode::Symbolic, Some(s)) => {
+            // Every column gets an equal share of the width.
+            let columns = grid(&s.trace).columns.max(1);
+            let share = usize::from(inner.width).saturating_sub(LABEL) / columns;
+            let cap = share.saturating_sub(GAP).max(MIN_CELL);
+            table_lines(&s.trace, &s.notation, cap, app.cursor, app.scroll_table, inner.width, inner.height)
+        }
+        _ => table_lines(
+            &app.trace,
+            &Notation::default(),
+            usize::MAX,
+            app.cursor,
+            app.scroll_table,
+            inner.width,
+            inner.height,
+        ),
+    };
     let title = match shown {
         Some((a, b, last)) => format!(" Quantities · frames {{{a}}}…{{{b}}} of {{0}}…{{{last}}} (wheel scrolls) "),
         None => " Quantities ".into(),
@@ -69,17 +77,19 @@ pub(super) fn render_table(app: &App, frame: &mut Frame, area: Rect) {
     frame.render_widget(Paragraph::new(lines).block(block(title, false)), area);
 }
 
-/// The table's lines in a `width`×`height` box, and — when not every column fits — the first
-/// and last shown and the last there is.
+/// The table's lines in a `width`×`height` box, each cell at most `cap` columns, and — when
+/// not every column fits — the first and last shown and the last there is.
 pub fn table_lines<T: Show + nalgebra::Scalar>(
     trace: &Trace<T>,
+    notation: &Notation,
+    cap: usize,
     cursor: usize,
     scroll: i32,
     width: u16,
     height: u16,
 ) -> (Vec<Line<'static>>, Option<(usize, usize, usize)>) {
     let g = grid(trace);
-    let texts: Vec<String> = trace.steps.iter().map(|s| format::cell(&s.value)).collect();
+    let texts: Vec<String> = trace.steps.iter().map(|s| format::cell(&s.value, notation, cap)).collect();
     let widths: Vec<usize> = (0..g.columns)
         .map(|c| {
             let cells = g.cells.iter().filter_map(|r| r[c]).map(|k| display_width(&texts[k]));

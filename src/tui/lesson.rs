@@ -1,0 +1,67 @@
+//! A lesson's steps as places in the stepper: the (phase, link, quantity) a step names, the
+//! joint state it asks for (read like the editor reads a field: a number or an expression
+//! over `pi` and the parameters), and the step of the trace that matches.
+
+use super::app::evaluate;
+use crate::dynamics::{JointState, Phase, Quantity, Trace};
+use crate::robot::RobotModel;
+use crate::teach::lesson::LessonStep;
+
+/// What a lesson step points at: phase, link i and quantity.
+pub type Target = (Phase, usize, Quantity);
+
+/// The phase, link and quantity a lesson step names.
+///
+/// # Errors
+/// An unknown phase or quantity, with the names understood.
+pub fn target(step: &LessonStep) -> Result<Target, String> {
+    let phase = match step.phase.as_str() {
+        "init" => Phase::Init,
+        "forward" => Phase::Forward,
+        "backward" => Phase::Backward,
+        other => return Err(format!("unknown phase `{other}`: use init, forward or backward")),
+    };
+    let quantity = Quantity::ALL.into_iter().find(|q| q.name() == step.quantity).ok_or_else(|| {
+        let names: Vec<&str> = Quantity::ALL.iter().map(|q| q.name()).collect();
+        format!("unknown quantity `{}`: use {}", step.quantity, names.join(", "))
+    })?;
+    Ok((phase, step.link, quantity))
+}
+
+/// The joint state a lesson step asks for on `model`: its q, q̇, q̈ where given, the robot's
+/// default state (its `[state]`, else rest) where not.
+///
+/// # Errors
+/// A list of the wrong length or a value that does not read, naming which.
+pub fn state(step: &LessonStep, model: &RobotModel) -> Result<JointState<f64>, String> {
+    let mut state = model.default_state();
+    let n = model.dof();
+    for (name, given, into) in
+        [("q", &step.q, &mut state.q), ("qd", &step.qd, &mut state.qd), ("qdd", &step.qdd, &mut state.qdd)]
+    {
+        let Some(values) = given else { continue };
+        if values.len() != n {
+            return Err(format!("{name} has {} values; {} has {n} joints", values.len(), model.id));
+        }
+        for (k, v) in values.iter().enumerate() {
+            let text = match v {
+                toml::Value::String(s) => s.clone(),
+                toml::Value::Integer(_) | toml::Value::Float(_) => v.to_string(),
+                other => {
+                    return Err(format!("{name}[{}] = {other}: a number or an expression such as \"pi/4\"", k + 1));
+                }
+            };
+            into[k] = evaluate(&text, model).map_err(|e| format!("{name}[{}]: {e}", k + 1))?;
+        }
+    }
+    Ok(state)
+}
+
+/// The index of the step of `trace` that `target` names. The initialization's steps are
+/// found by their quantity alone (their link is 0 for the base values, n for the tip load).
+pub fn find<T>(trace: &Trace<T>, (phase, link, quantity): Target) -> Option<usize> {
+    let exact = trace.steps.iter().position(|s| s.phase == phase && s.link == link && s.quantity == quantity);
+    exact.or_else(|| {
+        (phase == Phase::Init).then(|| trace.steps.iter().position(|s| s.phase == phase && s.quantity == quantity))?
+    })
+}

@@ -1,0 +1,238 @@
+//! The lesson pane: the lesson's title and section, the text of the step it has taken the
+//! stepper to, then (scrolling) the lesson's body and its exercises, each with the
+//! `nelab check` command that grades it.
+
+use super::super::app::App;
+use super::super::lesson;
+use super::block;
+use super::step::{wrap, wrap_formula};
+use crate::dynamics::Phase;
+use crate::report::display_width;
+use crate::teach::lesson::{Lesson, LessonStep};
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::text::Line;
+use ratatui::widgets::Paragraph;
+
+/// The few words of the pane that are the lesson's, not the stepper's.
+struct Words {
+    step: &'static str,
+    phases: [&'static str; 3],
+    exercises: &'static str,
+    moved: &'static str,
+    no_steps: &'static str,
+}
+
+fn words(lang: &str) -> Words {
+    if lang == "pt" {
+        Words {
+            step: "Passo",
+            phases: ["inicialização", "direta", "reversa"],
+            exercises: "Exercícios",
+            moved: "(o stepper saiu deste passo: n / p voltam aos passos da lição)",
+            no_steps: "(esta lição não tem passos no stepper)",
+        }
+    } else {
+        Words {
+            step: "Step",
+            phases: ["initialization", "forward", "backward"],
+            exercises: "Exercises",
+            moved: "(the stepper has moved off this step: n / p return to the lesson's steps)",
+            no_steps: "(this lesson has no steps in the stepper)",
+        }
+    }
+}
+
+pub(super) fn render_lesson(app: &App, frame: &mut Frame, area: Rect) {
+    let Some((l, open)) = app.open_lesson() else { return };
+    let title = format!(" Lesson §{} · {} ", l.section, l.title);
+    let mut b = block(title, true);
+    let inner = b.inner(area);
+    let lines = lesson_lines(app, inner.width);
+    let last = u16::try_from(lines.len().saturating_sub(1)).unwrap_or(u16::MAX);
+    let scroll = open.scroll.min(last).min(super::full_page(lines.len(), inner.height));
+    let below = lines.len().saturating_sub(usize::from(scroll) + usize::from(inner.height));
+    if below > 0 {
+        b = b.title_bottom(Line::styled(format!(" ↓ {below} more (J or wheel) "), Style::new().fg(Color::Yellow)));
+    } else if scroll > 0 {
+        b = b.title_bottom(Line::styled(" ↑ more (K) ", Style::new().fg(Color::Yellow)));
+    }
+    frame.render_widget(Paragraph::new(lines).block(b).scroll((scroll, 0)), area);
+}
+
+/// The pane's lines for a pane `width` columns wide (empty when no lesson is open).
+pub fn lesson_lines(app: &App, width: u16) -> Vec<Line<'static>> {
+    let Some((l, open)) = app.open_lesson() else { return Vec::new() };
+    let width = usize::from(width).max(20);
+    let w = words(&l.lang);
+    let bold = Style::new().add_modifier(Modifier::BOLD);
+    let gray = Style::new().fg(Color::Gray);
+    let mut lines = Vec::new();
+    match l.steps.get(open.step) {
+        Some(step) => {
+            let head = format!("{} {}/{} · {}", w.step, open.step + 1, l.steps.len(), place(app, l, step, &w));
+            lines.extend(wrap(&head, width, 2).into_iter().map(|t| Line::styled(t, bold.fg(Color::Yellow))));
+            lines.extend(wrap(step.text.trim(), width, 0).into_iter().map(Line::from));
+            if !on_step(app, l, step) {
+                lines.extend(wrap(w.moved, width, 1).into_iter().map(|t| Line::styled(t, gray)));
+            }
+        }
+        None => lines.push(Line::styled(w.no_steps, gray)),
+    }
+    lines.push(Line::default());
+    lines.extend(markdown(&l.body, width));
+    if !l.exercises.is_empty() {
+        lines.push(Line::default());
+        lines.push(Line::styled(w.exercises, bold));
+        for e in &l.exercises {
+            let prompt = format!("({}) {}", e.id, e.prompt.trim());
+            lines.extend(wrap(&prompt, width, 2).into_iter().map(Line::from));
+            let robot = e.robot.as_deref().unwrap_or(&l.robot);
+            let command = format!("  nelab check {robot} --quantity {} '…'", e.quantity);
+            lines.push(Line::styled(command, Style::new().fg(Color::Cyan)));
+        }
+    }
+    lines
+}
+
+/// `²ω₂ (forward, i = 2)`: where the step takes the stepper (the status bar names the robot).
+fn place(app: &App, l: &Lesson, step: &LessonStep, w: &Words) -> String {
+    let robot = step.robot.as_deref().unwrap_or(&l.robot);
+    match lesson::target(step) {
+        Ok((phase, link, quantity)) => {
+            let notation = lesson::find(&app.trace, (phase, link, quantity))
+                .filter(|_| same_robot(app, robot))
+                .and_then(|k| app.trace.steps.get(k))
+                .map_or_else(|| quantity.symbol().to_string(), crate::dynamics::Step::notation);
+            match phase {
+                Phase::Init => format!("{notation} ({})", w.phases[0]),
+                Phase::Forward => format!("{notation} ({}, i = {link})", w.phases[1]),
+                Phase::Backward => format!("{notation} ({}, i = {link})", w.phases[2]),
+            }
+        }
+        Err(why) => why,
+    }
+}
+
+fn same_robot(app: &App, robot: &str) -> bool {
+    app.entries.get(app.current).is_some_and(|e| e.source == robot)
+}
+
+/// Whether the stepper stands on the step the lesson step names.
+fn on_step(app: &App, l: &Lesson, step: &LessonStep) -> bool {
+    let robot = step.robot.as_deref().unwrap_or(&l.robot);
+    same_robot(app, robot) && lesson::target(step).ok().and_then(|t| lesson::find(&app.trace, t)) == Some(app.cursor)
+}
+
+/// A lesson's Markdown, lightly: headings bold, paragraphs joined and wrapped, list items and
+/// table rows with a hanging indent, quotes behind a bar, code as it is (a line too wide for
+/// the pane wrapped like a formula), `**` dropped.
+fn markdown(body: &str, width: usize) -> Vec<Line<'static>> {
+    let mut out = Vec::new();
+    let mut paragraph: Vec<&str> = Vec::new();
+    let mut code = false;
+    let cyan = Style::new().fg(Color::Cyan);
+    for raw in body.lines() {
+        let line = raw.trim_end();
+        let trimmed = line.trim_start();
+        if trimmed.starts_with("```") {
+            flush(&mut paragraph, width, &mut out);
+            code = !code;
+            continue;
+        }
+        if code || (paragraph.is_empty() && line.starts_with("    ") && !trimmed.is_empty()) {
+            out.extend(code_lines(line, width).into_iter().map(|t| Line::styled(t, cyan)));
+            continue;
+        }
+        if trimmed.is_empty() {
+            flush(&mut paragraph, width, &mut out);
+            if out.last().is_some_and(|l: &Line| l.width() > 0) {
+                out.push(Line::default());
+            }
+        } else if let Some(heading) = trimmed.strip_prefix('#') {
+            flush(&mut paragraph, width, &mut out);
+            let heading = heading.trim_start_matches('#').trim().replace("**", "");
+            let style = Style::new().add_modifier(Modifier::BOLD);
+            out.extend(wrap(&heading, width, 0).into_iter().map(|t| Line::styled(t, style)));
+        } else if let Some(row) = trimmed.strip_prefix('|') {
+            flush(&mut paragraph, width, &mut out);
+            // A table row: cells between bars; the |---| line under the header is left out.
+            if !row.chars().all(|c| matches!(c, '|' | '-' | ':' | ' ')) {
+                let cells: Vec<&str> = row.trim_end_matches('|').split('|').map(str::trim).collect();
+                let text = cells.join(" │ ").replace("**", "");
+                out.extend(wrap(&text, width, 2).into_iter().map(Line::from));
+            }
+        } else if let Some(quote) = trimmed.strip_prefix('>') {
+            flush(&mut paragraph, width, &mut out);
+            let text = quote.trim().replace("**", "");
+            let gray = Style::new().fg(Color::Gray);
+            out.extend(
+                wrap(&text, width.saturating_sub(2), 0).into_iter().map(|t| Line::styled(format!("▎ {t}"), gray)),
+            );
+        } else if (trimmed.starts_with(['-', '*']) && trimmed[1..].starts_with(' '))
+            || (trimmed.starts_with(|c: char| c.is_ascii_digit()) && trimmed.contains(". "))
+        {
+            // A list item starts a paragraph of its own.
+            flush(&mut paragraph, width, &mut out);
+            paragraph.push(trimmed);
+        } else {
+            paragraph.push(trimmed);
+        }
+    }
+    flush(&mut paragraph, width, &mut out);
+    while out.last().is_some_and(|l| l.width() == 0) {
+        out.pop();
+    }
+    out
+}
+
+/// The paragraph gathered so far, joined and wrapped (a list item with a hanging indent).
+fn flush(paragraph: &mut Vec<&str>, width: usize, out: &mut Vec<Line<'static>>) {
+    if paragraph.is_empty() {
+        return;
+    }
+    let text = paragraph.join(" ").replace("**", "");
+    let hang = if text.starts_with("- ") || text.starts_with("* ") { 2 } else { 0 };
+    out.extend(wrap(&text, width, hang).into_iter().map(Line::from));
+    paragraph.clear();
+}
+
+/// A code line as it is when it fits; else its runs of spaces (the alignment of equation
+/// numbers) shortened and the line wrapped like a formula.
+fn code_lines(line: &str, width: usize) -> Vec<String> {
+    let line = format!("  {line}");
+    if display_width(&line) <= width {
+        return vec![line];
+    }
+    let words: Vec<&str> = line.split(' ').filter(|w| !w.is_empty()).collect();
+    wrap_formula(&format!("  {}", words.join(" ")), width, 6)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::markdown;
+
+    fn text(body: &str, width: usize) -> Vec<String> {
+        markdown(body, width).iter().map(|l| l.spans.iter().map(|s| s.content.as_ref()).collect()).collect()
+    }
+
+    #[test]
+    fn markdown_reads_as_text() {
+        let body =
+            "# Forward\n\nThe **angular** velocity\nadds up.\n\n- one item\n- two\n\n```\nnelab trace planar2r\n```\n";
+        assert_eq!(
+            text(body, 40),
+            vec![
+                "Forward",
+                "",
+                "The angular velocity adds up.",
+                "",
+                "- one item",
+                "- two",
+                "",
+                "  nelab trace planar2r"
+            ]
+        );
+    }
+}
