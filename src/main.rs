@@ -17,7 +17,7 @@ fn main() -> ExitCode {
     let command = match cli.command {
         Some(command) => command,
         // `nelab [ROBOT] [STATE]`: the interactive stepper.
-        None => return nelab::tui::main(cli.robot.as_deref(), &cli.state),
+        None => return nelab::tui::main(&cli.robots, cli.lang.as_deref(), &cli.state),
     };
     let mut stdout = std::io::stdout().lock();
     match run(&command, &mut stdout) {

@@ -23,8 +23,13 @@ use std::fmt;
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
-    /// A bundled robot id (see `nelab robots`) or a path to a .toml file; opens the stepper.
-    pub robot: Option<String>,
+    /// Bundled robot ids (see `nelab robots`) or paths to .toml files: the stepper opens the
+    /// first; all of them join its robot picker (`r`).
+    #[arg(value_name = "ROBOT")]
+    pub robots: Vec<String>,
+    /// The stepper's lessons in this language (default: from LANG, else en).
+    #[arg(long, value_parser = ["pt", "en"])]
+    pub lang: Option<String>,
     #[command(flatten)]
     pub state: StateArgs,
 }

@@ -318,6 +318,14 @@ pub struct App {
 }
 
 impl App {
+    /// The same stepper with its lessons in `lang` (`pt` or `en`); `None` keeps LANG's choice.
+    pub fn with_language(mut self, lang: Option<&str>) -> App {
+        if let Some(Ok(lessons)) = lang.map(|l| lessons_in(&language(Some(l)))) {
+            self.lessons = lessons;
+        }
+        self
+    }
+
     /// The stepper on the first of `robots` (default `planar2r`) with the command line's state flags.
     ///
     /// # Errors

@@ -36,12 +36,11 @@ use ratatui::layout::Rect;
 use std::io::{self, IsTerminal};
 use std::process::ExitCode;
 
-/// `nelab [ROBOT] [STATE]`: loads the robot, checks for a terminal, runs the stepper.
+/// `nelab [ROBOT…] [--lang pt|en] [STATE]`: loads the first robot, checks for a terminal, runs the stepper.
 /// Exit status 0 on quit; 2 on bad input or without a terminal (messages on stderr).
-pub fn main(robot: Option<&str>, args: &StateArgs) -> ExitCode {
-    let robots: Vec<String> = robot.map(str::to_string).into_iter().collect();
-    let app = match App::new(&robots, args) {
-        Ok(app) => app,
+pub fn main(robots: &[String], lang: Option<&str>, args: &StateArgs) -> ExitCode {
+    let app = match App::new(robots, args) {
+        Ok(app) => app.with_language(lang),
         Err(e) => {
             eprintln!("error: {e}");
             return ExitCode::from(2);
