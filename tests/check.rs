@@ -183,7 +183,8 @@ fn assert_well_formed_latex(latex: &str) {
     for part in latex.split("\\begin{").skip(1) {
         stack.push(part.split('}').next().unwrap_or("").to_string());
     }
-    let ends: Vec<String> = latex.split("\\end{").skip(1).map(|p| p.split('}').next().unwrap_or("").to_string()).collect();
+    let ends: Vec<String> =
+        latex.split("\\end{").skip(1).map(|p| p.split('}').next().unwrap_or("").to_string()).collect();
     stack.sort();
     let mut sorted_ends = ends.clone();
     sorted_ends.sort();
@@ -216,4 +217,17 @@ fn worked_solutions_are_well_formed_latex_and_compile_where_tex_is_installed() {
             println!("pdflatex is not installed: checked well-formedness only");
         }
     }
+}
+
+#[test]
+fn worked_solutions_show_each_step_with_its_values_put_in() {
+    let markdown = text(&nelab(&["trace", "planar2r", "--format", "markdown"])).0;
+    // Equation, substitution (the previous step's value, the joint rate, the axis), result.
+    let row = markdown.lines().find(|l| l.starts_with("| (11) | ²ω₂")).expect("eq. (11) for link 2");
+    assert!(row.contains("= ²R₁([0, 0, 0.5] + (-0.3) [0, 0, 1])") && row.ends_with("| ²ω₂ = [0, 0, 0.2] |"), "{row}");
+    let row = markdown.lines().find(|l| l.starts_with("| (21) | ¹n₁")).expect("eq. (21) for link 2");
+    assert!(row.contains("- [-0.8, 0, 0]) × ²R₁ [6.694, 13.114181, 0]"), "{row}");
+    // The symbolic worked solution puts the previous closed forms in.
+    let latex = text(&nelab(&["derive", "planar2r", "--form", "trace", "--format", "latex"])).0;
+    assert!(latex.contains(r"\left[0, 0, \dot{\theta}_{1}\right]"), "the substitution of ¹ω₁ into eq. (11) for link 2");
 }

@@ -5,6 +5,7 @@ use crate::derive::emit::record_tau;
 use crate::derive::{Mvg, christoffel, split, tau_lagrange, tau_newton_euler, textbook, with_parameter_values};
 use crate::dynamics::{JointKind, Step, Value, trace};
 use crate::report::latex::escape;
+use crate::report::substitute::{Operands, bmatrix, substitute};
 use crate::robot::{RobotModel, resolve};
 use crate::symbolic::{Expr, Form, Language, code};
 use std::fmt::Write as _;
@@ -71,6 +72,8 @@ struct Item {
     unicode: String,
     latex: String,
     values: Vec<Expr>,
+    /// For a step of the recursion: its formula with the symbolic values put in (LaTeX).
+    substituted: Option<String>,
 }
 
 fn sub(i: usize) -> String {
@@ -78,7 +81,7 @@ fn sub(i: usize) -> String {
 }
 
 fn item(plain: String, unicode: String, latex: String, value: Expr) -> Item {
-    Item { plain, unicode, latex, values: vec![value] }
+    Item { plain, unicode, latex, values: vec![value], substituted: None }
 }
 
 /// `[a, b, c]` for a vector, `a` for one value.
@@ -140,7 +143,17 @@ fn mvg_items(mvg: &Mvg, with_christoffel: bool) -> Vec<Item> {
 }
 
 fn trace_items(model: &RobotModel, numeric: bool) -> Vec<Item> {
-    let result = trace(&model.symbolic(), &model.symbolic_state());
+    let robot = model.symbolic();
+    let state = model.symbolic_state();
+    let result = trace(&robot, &state);
+    let joints = model.joint_kinds();
+    let show = |e: &Expr| {
+        let e = if numeric { with_parameter_values(model, e) } else { e.clone() };
+        let f = if numeric { textbook(&e).with_decimals() } else { textbook(&e) };
+        let text = f.latex(&joints);
+        if matches!(f, Form::Sum(_)) { format!(r"\left({text}\right)") } else { text }
+    };
+    let operands = Operands { robot: &robot, state: &state, trace: &result, show: &show };
     result
         .steps
         .iter()
@@ -157,6 +170,15 @@ fn trace_items(model: &RobotModel, numeric: bool) -> Vec<Item> {
                 unicode: format!("{label:<8} {}", step.notation()),
                 latex: format!(r"\text{{{}}}\quad {}", escape(&label), latex_notation(step)),
                 values,
+                substituted: Some(substitute(&operands, step)).filter(|w| !w.rhs.is_empty()).map(|w| {
+                    let formula = step.equation.formula_latex(step.link, model.dof());
+                    let rhs = formula.split_once(" = ").map_or(formula.clone(), |(_, r)| r.to_string());
+                    let mut text = format!(r"&= {rhs} \\ &= {} \\", w.rhs);
+                    for (name, rows) in &w.where_ {
+                        text.push_str(&format!(r" &\qquad\text{{where }} {name} = {} \\", bmatrix(rows)));
+                    }
+                    text
+                }),
             }
         })
         .collect()
@@ -235,7 +257,10 @@ pub(crate) fn run(args: &DeriveArgs, out: &mut dyn Write) -> Result<(), Failure>
                     Language::Python => program.to_python(&function),
                 };
                 let count = program.operation_count();
-                out.write_all(format!("{} τ of {} from the Newton–Euler recursion: {count}\n{body}", comment(language), model.id).as_bytes())?;
+                out.write_all(
+                    format!("{} τ of {} from the Newton–Euler recursion: {count}\n{body}", comment(language), model.id)
+                        .as_bytes(),
+                )?;
                 return Ok(());
             }
             let forms: Vec<Form> = items.iter().flat_map(|i| i.values.iter().map(layout)).collect();
@@ -331,7 +356,15 @@ fn latex(
     let _ = writeln!(out, "\\begin{{align*}}");
     for i in items {
         let parts = i.values.iter().map(|v| layout(v).latex(joints)).collect();
-        let _ = writeln!(out, "{} &= {} \\\\", i.latex, join(parts, r"\begin{bmatrix}", r" \\ ", r"\end{bmatrix}"));
+        let value = join(parts, r"\begin{bmatrix}", r" \\ ", r"\end{bmatrix}");
+        match &i.substituted {
+            Some(worked) => {
+                let _ = writeln!(out, "{} {worked}\n&= {value} \\\\", i.latex);
+            }
+            None => {
+                let _ = writeln!(out, "{} &= {value} \\\\", i.latex);
+            }
+        }
     }
     let _ = writeln!(out, "\\end{{align*}}\n\\end{{document}}");
     out

@@ -1,6 +1,7 @@
 //! `trace --format latex`: a complete LaTeX document (amsmath) with every step.
 
-use super::{Run, convention_words, fixed, vector_values};
+use super::substitute::{Operands, bmatrix, substitute};
+use super::{Run, compact, convention_words, vector_values};
 use crate::dynamics::Phase;
 use std::fmt::Write;
 
@@ -58,7 +59,7 @@ pub fn escape(text: &str) -> String {
 }
 
 fn column(values: &[f64]) -> String {
-    let numbers: Vec<String> = values.iter().map(|x| fixed(*x)).collect();
+    let numbers: Vec<String> = values.iter().map(|x| compact(*x)).collect();
     match numbers.as_slice() {
         [x] => x.clone(),
         xs => format!(r"\begin{{bmatrix}} {} \end{{bmatrix}}", xs.join(r" \\ ")),
@@ -75,7 +76,7 @@ pub fn latex(run: &Run) -> String {
     let _ = writeln!(out, r"\begin{{document}}");
     let _ = writeln!(out, r"\section*{{Newton--Euler: {} --- {}}}", escape(&model.id), escape(&model.name));
     let _ = writeln!(out, r"Convention: {}.\\", escape(convention_words(robot.convention)));
-    let vector = |v: &[f64]| format!("({})", v.iter().map(|x| fixed(*x)).collect::<Vec<_>>().join(", "));
+    let vector = |v: &[f64]| format!("({})", v.iter().map(|x| compact(*x)).collect::<Vec<_>>().join(", "));
     let _ = writeln!(
         out,
         r"$q = {}$, $\dot q = {}$, $\ddot q = {}$, $g = {}$.",
@@ -84,6 +85,8 @@ pub fn latex(run: &Run) -> String {
         vector(&state.qdd),
         vector(robot.gravity.as_slice())
     );
+    let show = |x: &f64| compact(*x);
+    let operands = Operands { robot, state, trace, show: &show };
     let mut phase = None;
     let mut link = usize::MAX;
     for step in &trace.steps {
@@ -105,12 +108,20 @@ pub fn latex(run: &Run) -> String {
         let (lhs, rhs) = formula.split_once(" = ").unwrap_or((&formula, ""));
         let value = column(&vector_values(&step.value));
         let tag = escape(&step.equation.label());
-        let _ = writeln!(out, r"{lhs} &= {rhs} = {value} && \text{{{tag}}} \\");
+        let worked = substitute(&operands, step);
+        let _ = writeln!(out, r"{lhs} &= {rhs} && \text{{{tag}}} \\");
+        if !worked.rhs.is_empty() {
+            let _ = writeln!(out, r"&= {} \\", worked.rhs);
+        }
+        for (name, rows) in &worked.where_ {
+            let _ = writeln!(out, r"&\qquad\text{{where }} {name} = {} \\", bmatrix(rows));
+        }
+        let _ = writeln!(out, r"&= {value} \\");
     }
     if phase.is_some() {
         let _ = writeln!(out, r"\end{{align*}}");
     }
-    let tau: Vec<String> = trace.tau.iter().map(|x| fixed(*x)).collect();
+    let tau: Vec<String> = trace.tau.iter().map(|x| compact(*x)).collect();
     let _ = writeln!(out, r"\subsection*{{Result}}");
     let _ = writeln!(out, r"\[ \tau = ({}) \]", tau.join(", "));
     let _ = writeln!(out, r"\end{{document}}");

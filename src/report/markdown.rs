@@ -1,7 +1,9 @@
 //! `trace --format markdown`: a worked solution to hand out, one table per iteration.
 
-use super::{Run, convention_words, fixed, fixed_list, vector_values};
+use super::substitute::{Operands, inline, substitute};
+use super::{Run, compact, compact_list, convention_words, vector_values};
 use crate::dynamics::Phase;
+use crate::dynamics::latex_to_unicode;
 use std::fmt::Write;
 
 fn heading(phase: Phase, link: usize) -> String {
@@ -24,21 +26,40 @@ pub fn markdown(run: &Run) -> String {
     let parameters: Vec<String> = model.parameters.iter().map(|p| format!("{} = {}", p.name, p.value)).collect();
     let _ =
         writeln!(out, "- parameters: {}", if parameters.is_empty() { "none".into() } else { parameters.join(", ") });
-    let _ =
-        writeln!(out, "- q = {}, q̇ = {}, q̈ = {}", fixed_list(&state.q), fixed_list(&state.qd), fixed_list(&state.qdd));
-    let _ = writeln!(out, "- gravity g = {} in {{0}}, so v̇₀ = −g", fixed_list(robot.gravity.as_slice()));
+    let _ = writeln!(
+        out,
+        "- q = {}, q̇ = {}, q̈ = {}",
+        compact_list(&state.q),
+        compact_list(&state.qd),
+        compact_list(&state.qdd)
+    );
+    let _ = writeln!(out, "- gravity g = {} in {{0}}, so v̇₀ = −g", compact_list(robot.gravity.as_slice()));
+    let show = |x: &f64| compact(*x);
+    let operands = Operands { robot, state, trace, show: &show };
     let mut current = String::new();
     for step in &trace.steps {
         let this = heading(step.phase, step.link);
         if this != current {
-            let _ = writeln!(out, "\n## {this}\n\n| eq. | formula | value |\n|---|---|---|");
+            let _ = writeln!(out, "\n## {this}\n\n| eq. | formula | with the values | result |\n|---|---|---|---|");
             current = this;
         }
         let values = vector_values(&step.value);
-        let value = if values.len() == 1 { fixed(values[0]) } else { fixed_list(&values) };
+        let value = if values.len() == 1 { compact(values[0]) } else { compact_list(&values) };
         let formula = step.equation.formula_unicode(step.link, robot.dof());
-        let _ = writeln!(out, "| {} | {} | {} = {value} |", step.equation.label(), formula, step.notation());
+        let worked = substitute(&operands, step);
+        let mut with_values =
+            if worked.rhs.is_empty() { String::new() } else { format!("= {}", latex_to_unicode(&worked.rhs)) };
+        for (name, rows) in &worked.where_ {
+            let _ = write!(with_values, "; {} = {}", latex_to_unicode(name), inline(rows));
+        }
+        let _ = writeln!(
+            out,
+            "| {} | {} | {with_values} | {} = {value} |",
+            step.equation.label(),
+            formula,
+            step.notation()
+        );
     }
-    let _ = writeln!(out, "\n## Result\n\nτ = {}", fixed_list(&trace.tau));
+    let _ = writeln!(out, "\n## Result\n\nτ = {}", compact_list(&trace.tau));
     out
 }

@@ -4,6 +4,7 @@
 mod json;
 pub mod latex;
 mod markdown;
+pub mod substitute;
 mod table;
 
 pub use json::json;
@@ -31,6 +32,17 @@ pub fn fixed(x: f64) -> String {
     } else {
         s
     }
+}
+
+/// A number for worked solutions: at most six decimals, trailing zeros dropped (`9.81`, `0.866025`).
+pub fn compact(x: f64) -> String {
+    let s = fixed(x);
+    if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
+}
+
+/// `[a, b, c]` with [`compact`] numbers.
+pub fn compact_list(values: &[f64]) -> String {
+    format!("[{}]", values.iter().map(|x| compact(*x)).collect::<Vec<_>>().join(", "))
 }
 
 /// `[a, b, c]` with [`fixed`] numbers.
