@@ -588,10 +588,8 @@ fn tape_robot(model: &RobotModel, numeric_parameters: bool) -> Robot<Tape> {
         .map(|l| {
             let dh = [&l.theta, &l.d, &l.a, &l.alpha].map(&c);
             let inertia = Matrix3::from_fn(|r, k| c(&l.inertia[r][k]));
-            let mut link = Link::new(l.joint, dh, c(&l.mass), vector(&l.p_c), inertia);
-            link.sin_cos_alpha = (c(&l.alpha.sin()), c(&l.alpha.cos()));
-            link.sin_cos_theta = (c(&l.theta.sin()), c(&l.theta.cos()));
-            link
+            Link::new(l.joint, dh, c(&l.mass), vector(&l.p_c), inertia)
+                .with_exact_trig((c(&l.alpha.sin()), c(&l.alpha.cos())), (c(&l.theta.sin()), c(&l.theta.cos())))
         })
         .collect();
     let tip = Tip {

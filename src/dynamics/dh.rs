@@ -6,6 +6,7 @@
 //! The recursion never builds R: it rotates through the two elementary rotations, which
 //! costs less and, in symbolic mode, never creates a cos² + sin² to simplify.
 
+use super::model::Twist;
 use super::{Convention, JointKind, Link, Scalar};
 use nalgebra::{Matrix3, Vector3};
 
@@ -19,6 +20,7 @@ pub struct LinkFrame<T> {
     pub sin_alpha: T,
     pub a: T,
     pub d: T,
+    pub(crate) twist: Twist,
 }
 
 impl<T: Scalar> LinkFrame<T> {
@@ -30,7 +32,7 @@ impl<T: Scalar> LinkFrame<T> {
             JointKind::Prismatic => (link.sin_cos_theta.clone(), link.d.clone() + q.clone()),
         };
         let (sin_alpha, cos_alpha) = link.sin_cos_alpha.clone();
-        LinkFrame { convention, cos_theta, sin_theta, cos_alpha, sin_alpha, a: link.a.clone(), d }
+        LinkFrame { convention, cos_theta, sin_theta, cos_alpha, sin_alpha, a: link.a.clone(), d, twist: link.twist }
     }
 
     /// Rz(θ)ᵀ v.
@@ -58,6 +60,12 @@ impl<T: Scalar> LinkFrame<T> {
     /// Rx(α)ᵀ v.
     #[inline]
     fn rx_t(&self, v: &Vector3<T>) -> Vector3<T> {
+        match self.twist {
+            Twist::Zero => return v.clone(),
+            Twist::PlusHalfPi => return Vector3::new(v.x.clone(), v.z.clone(), -v.y.clone()),
+            Twist::MinusHalfPi => return Vector3::new(v.x.clone(), -v.z.clone(), v.y.clone()),
+            Twist::General => {}
+        }
         let (c, s) = (&self.cos_alpha, &self.sin_alpha);
         Vector3::new(
             v.x.clone(),
@@ -69,6 +77,12 @@ impl<T: Scalar> LinkFrame<T> {
     /// Rx(α) v.
     #[inline]
     fn rx(&self, v: &Vector3<T>) -> Vector3<T> {
+        match self.twist {
+            Twist::Zero => return v.clone(),
+            Twist::PlusHalfPi => return Vector3::new(v.x.clone(), -v.z.clone(), v.y.clone()),
+            Twist::MinusHalfPi => return Vector3::new(v.x.clone(), v.z.clone(), -v.y.clone()),
+            Twist::General => {}
+        }
         let (c, s) = (&self.cos_alpha, &self.sin_alpha);
         Vector3::new(
             v.x.clone(),

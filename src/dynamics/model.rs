@@ -66,13 +66,46 @@ pub struct Link<T> {
     /// (sin α, cos α), and (sin θ, cos θ) of a prismatic joint's constant θ.
     pub(crate) sin_cos_alpha: (T, T),
     pub(crate) sin_cos_theta: (T, T),
+    /// α = 0 or ±π/2 exactly, so that rotations about x skip their multiplications.
+    pub(crate) twist: Twist,
+}
+
+/// The link twist α when it is one of the values most arms use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Twist {
+    Zero,
+    PlusHalfPi,
+    MinusHalfPi,
+    General,
+}
+
+impl Twist {
+    fn of<T: Scalar>((s, c): &(T, T)) -> Twist {
+        let (zero, one) = (T::zero(), T::one());
+        match (s, c) {
+            (s, c) if *s == zero && *c == one => Twist::Zero,
+            (s, c) if *s == one && *c == zero => Twist::PlusHalfPi,
+            (s, c) if *s == -one.clone() && *c == zero => Twist::MinusHalfPi,
+            _ => Twist::General,
+        }
+    }
 }
 
 impl<T: Scalar> Link<T> {
     pub fn new(joint: JointKind, [theta, d, a, alpha]: [T; 4], mass: T, p_c: Vector3<T>, inertia: Matrix3<T>) -> Self {
         let sin_cos_alpha = alpha.sin_cos();
         let sin_cos_theta = theta.sin_cos();
-        Link { joint, theta, d, a, alpha, mass, p_c, inertia, sin_cos_alpha, sin_cos_theta }
+        let twist = Twist::of(&sin_cos_alpha);
+        Link { joint, theta, d, a, alpha, mass, p_c, inertia, sin_cos_alpha, sin_cos_theta, twist }
+    }
+
+    /// The same link with (sin α, cos α) and a prismatic joint's (sin θ, cos θ) given exactly
+    /// (from exact expressions, so that cos(π/2) is 0 rather than 6e-17).
+    pub fn with_exact_trig(mut self, sin_cos_alpha: (T, T), sin_cos_theta: (T, T)) -> Self {
+        self.twist = Twist::of(&sin_cos_alpha);
+        self.sin_cos_alpha = sin_cos_alpha;
+        self.sin_cos_theta = sin_cos_theta;
+        self
     }
 }
 

@@ -43,6 +43,7 @@ impl<T: Scalar> Workspace<T> {
             sin_alpha: T::zero(),
             a: T::zero(),
             d: T::zero(),
+            twist: super::model::Twist::Zero,
         };
         let zero = LinkKinematics {
             frame: identity,
@@ -91,6 +92,16 @@ pub fn trace<T: Scalar>(robot: &Robot<T>, state: &JointState<T>) -> Trace<T> {
     let mut trace = Trace::with_capacity(robot.dof());
     trace.tau = inverse_dynamics(robot, state, &mut ws, &mut trace).to_vec();
     trace
+}
+
+/// v + s·Ẑ: only the z component changes.
+fn plus_z<T: Scalar>(v: &Vector3<T>, s: &T) -> Vector3<T> {
+    Vector3::new(v.x.clone(), v.y.clone(), v.z.clone() + s.clone())
+}
+
+/// v × s·Ẑ = [s v_y, −s v_x, 0].
+fn cross_z<T: Scalar>(v: &Vector3<T>, s: &T) -> Vector3<T> {
+    Vector3::new(v.y.clone() * s.clone(), -(v.x.clone() * s.clone()), T::zero())
 }
 
 fn z_times<T: Scalar>(s: &T) -> Vector3<T> {
@@ -155,10 +166,11 @@ fn notes<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
         let p = frame.origin_in_child();
         let (omega_i, omega_dot_i) = match link.joint {
             JointKind::Revolute => {
-                let spin = z_times(&s.qd[k]);
+                // θ̇ᵢ ⁱ⁻¹Ẑᵢ₋₁ and θ̈ᵢ ⁱ⁻¹Ẑᵢ₋₁ only touch z; ω × θ̇ Ẑ has no z.
+                let (rate, acceleration) = (&s.qd[k], &s.qdd[k]);
                 (
-                    frame.to_child(&(&omega + &spin)),
-                    frame.to_child(&(&omega_dot + z_times(&s.qdd[k]) + omega.cross(&spin))),
+                    frame.to_child(&plus_z(&omega, rate)),
+                    frame.to_child(&(plus_z(&omega_dot, acceleration) + cross_z(&omega, rate))),
                 )
             }
             JointKind::Prismatic => (frame.to_child(&omega), frame.to_child(&omega_dot)),
@@ -171,8 +183,10 @@ fn notes<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
         rec.record(vector(Forward, i, Quantity::OmegaDot, i, Equation::Notes(eq_wd), &omega_dot_i));
         let mut v_dot_i = frame.to_child(&v_dot) + omega_dot_i.cross(&p) + omega_i.cross(&omega_i.cross(&p));
         if link.joint == JointKind::Prismatic {
-            let slide = frame.to_child(&z_times(&s.qd[k]));
-            v_dot_i += omega_i.cross(&slide) * T::from_i32(2) + frame.to_child(&z_times(&s.qdd[k]));
+            // ⁱRᵢ₋₁ ⁱ⁻¹Ẑᵢ₋₁, the joint axis seen from {i}.
+            let axis = frame.to_child(&z_times(&T::one()));
+            let slide = &axis * s.qd[k].clone();
+            v_dot_i += omega_i.cross(&slide) * T::from_i32(2) + axis * s.qdd[k].clone();
         }
         rec.record(vector(Forward, i, Quantity::VDot, i, Equation::Notes(eq_v), &v_dot_i));
         let v_c_dot = &v_dot_i + omega_dot_i.cross(&link.p_c) + omega_i.cross(&omega_i.cross(&link.p_c));
@@ -226,9 +240,9 @@ fn craig<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
         let carried = frame.to_child(&omega);
         let (omega_i, omega_dot_i, eqs) = match link.joint {
             JointKind::Revolute => {
-                let spin = z_times(&s.qd[k]);
-                let wd = frame.to_child(&omega_dot) + carried.cross(&spin) + z_times(&s.qdd[k]);
-                (carried + spin, wd, [Craig::OmegaRevolute, Craig::OmegaDotRevolute, Craig::VDotRevolute])
+                let (rate, acceleration) = (&s.qd[k], &s.qdd[k]);
+                let wd = plus_z(&(frame.to_child(&omega_dot) + cross_z(&carried, rate)), acceleration);
+                (plus_z(&carried, rate), wd, [Craig::OmegaRevolute, Craig::OmegaDotRevolute, Craig::VDotRevolute])
             }
             JointKind::Prismatic => (
                 carried,
@@ -240,7 +254,7 @@ fn craig<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
         rec.record(vector(Forward, i, Quantity::OmegaDot, i, Equation::Craig(eqs[1]), &omega_dot_i));
         let mut v_dot_i = frame.to_child(&(omega_dot.cross(&p) + omega.cross(&omega.cross(&p)) + &v_dot));
         if link.joint == JointKind::Prismatic {
-            v_dot_i += omega_i.cross(&z_times(&s.qd[k])) * T::from_i32(2) + z_times(&s.qdd[k]);
+            v_dot_i += cross_z(&omega_i, &s.qd[k]) * T::from_i32(2) + z_times(&s.qdd[k]);
         }
         rec.record(vector(Forward, i, Quantity::VDot, i, Equation::Craig(eqs[2]), &v_dot_i));
         let v_c_dot = omega_dot_i.cross(&link.p_c) + omega_i.cross(&omega_i.cross(&link.p_c)) + &v_dot_i;

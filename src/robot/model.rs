@@ -103,7 +103,10 @@ impl RobotModel {
             .map(|l| {
                 let dh = [&l.theta, &l.d, &l.a, &l.alpha].map(|e| self.evaluate(e));
                 let inertia = Matrix3::from_fn(|r, c| self.evaluate(&l.inertia[r][c]));
+                // sin and cos of the exact constants: cos(π/2) is 0, not 6e-17.
+                let exact = |angle: &Expr| (self.evaluate(&angle.sin()), self.evaluate(&angle.cos()));
                 Link::new(l.joint, dh, self.evaluate(&l.mass), self.vector(&l.p_c), inertia)
+                    .with_exact_trig(exact(&l.alpha), exact(&l.theta))
             })
             .collect();
         let tip = Tip {
