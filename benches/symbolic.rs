@@ -20,8 +20,9 @@ use std::time::{Duration, Instant};
 const ROBOTS: [&str; 2] = ["planar3r", "stanford-rrp"];
 
 /// What a student types for τ1 of planar3r: Craig's abbreviations, juxtaposition, aliases.
-const STUDENT: &str = "(m1 lc1^2 + I1 + m2 (l1^2 + lc2^2 + 2 l1 lc2 c2) + I2) thdd1 + m2 (lc2^2 + l1 lc2 c2) thdd2 \
-                       - 2 m2 l1 lc2 s2 thd1 thd2 - m2 l1 lc2 s2 thd2^2 + (m1 lc1 + m2 l1) g c1 + m2 lc2 g c12 + m3 g lc3 c123";
+const STUDENT: &str = "(m1 lc1^2 + I1 + m2 (l1^2 + lc2^2 + 2 l1 lc2 c2) + I2) thdd1 \
+                       + m2 (lc2^2 + l1 lc2 c2) thdd2 - 2 m2 l1 lc2 s2 thd1 thd2 - m2 l1 lc2 s2 thd2^2 \
+                       + (m1 lc1 + m2 l1) g c1 + m2 lc2 g c12 + m3 g lc3 c123";
 
 fn student_context() -> ParseContext {
     let model = resolve("planar3r").expect("bundled robots load");
@@ -74,7 +75,9 @@ fn three_runs(id: &'static str) -> [Duration; 3] {
 fn cold_runs() {
     for id in ROBOTS {
         let [first, second, warm] = three_runs(id);
-        eprintln!("symbolic tau/{id}: first run in a fresh thread {first:?}; again {second:?}; with a result alive {warm:?}");
+        eprintln!(
+            "symbolic tau/{id}: first run in a fresh thread {first:?}; again {second:?}; with a result alive {warm:?}"
+        );
     }
     let student = std::thread::spawn(|| {
         let ctx = student_context();
@@ -82,7 +85,10 @@ fn cold_runs() {
         black_box(parse(STUDENT, &ctx).expect("the student expression parses"));
         start.elapsed()
     });
-    eprintln!("parse/student expression: first run in a fresh thread {:?}", student.join().expect("the parse finishes"));
+    eprintln!(
+        "parse/student expression: first run in a fresh thread {:?}",
+        student.join().expect("the parse finishes")
+    );
 }
 
 criterion_group!(benches, symbolic_tau, student_parse);

@@ -193,8 +193,9 @@ fn monomial_mul(a: &Expr, b: &Expr) -> Expr {
             merged.push(fb[j].clone());
             j += 1;
         } else {
-            // An exponent beyond i64 is an overflow like any other: `Undefined`.
-            let Some(e) = fa[i].1.checked_add(fb[j].1) else { return Expr::undefined() };
+            // An exponent beyond i64 is an overflow like any other: `Undefined` (and so is
+            // i64::MIN, which cannot be negated: every exponent has a reciprocal).
+            let Some(e) = fa[i].1.checked_add(fb[j].1).filter(|e| *e != i64::MIN) else { return Expr::undefined() };
             if e != 0 {
                 merged.push((fa[i].0.clone(), e));
             }
@@ -258,7 +259,7 @@ pub fn mul(a: &Expr, b: &Expr) -> Expr {
 /// aⁿ for an integer n (a negative power of a sum stays a factor, the sum made monic).
 pub fn pow(a: &Expr, n: i64) -> Expr {
     match (n, a.node()) {
-        (_, Node::Undefined) => a.clone(),
+        (_, Node::Undefined) | (i64::MIN, _) => Expr::undefined(),
         (0, _) => Expr::one(),
         (1, _) => a.clone(),
         (_, Node::Num(r)) => r.checked_pow(n).map_or_else(Expr::undefined, Expr::num),
@@ -289,8 +290,10 @@ pub fn pow(a: &Expr, n: i64) -> Expr {
                 .map_or_else(Expr::undefined, |kn| scale(&Expr::from_node(Node::Mul(vec![(monic, n)])), kn))
         }
         _ => {
-            let merged: Option<Vec<(Expr, i64)>> =
-                factors(a).iter().map(|(b, e)| Some((b.clone(), e.checked_mul(n)?))).collect();
+            let merged: Option<Vec<(Expr, i64)>> = factors(a)
+                .iter()
+                .map(|(b, e)| Some((b.clone(), e.checked_mul(n).filter(|e| *e != i64::MIN)?)))
+                .collect();
             merged.map_or_else(Expr::undefined, monomial)
         }
     }

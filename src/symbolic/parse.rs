@@ -426,52 +426,108 @@ fn monomials(k: u128, n: u128) -> u128 {
 /// (√x)² as x, the factors of a product one after the other.
 fn expansion(e: &Expr, n: i64) -> (u128, u128) {
     match e.node() {
-        Node::Add(..) if n > 0 => sum_power(terms(e), u128::from(n.unsigned_abs())),
+        // k·m, a monomial with a coefficient: (k·m)ⁿ = kⁿ·mⁿ
+        Node::Add(c, ts) if c.is_zero() && ts.len() == 1 => expansion(&ts[0].0, n),
+        Node::Add(..) if n > 0 => sum_power(|p| power_size(e, p), u128::from(n.unsigned_abs())),
         Node::Mul(fs) => fs.iter().fold((1, 0), |(size, work), (b, k)| {
             let (s, w) = expansion(b, k.saturating_mul(n));
             (size.saturating_mul(s), work.saturating_add(w).saturating_add(size.saturating_mul(s)))
         }),
-        Node::Func(Func::Sin, _) if n >= 2 => sum_power(2, u128::from(n.unsigned_abs() / 2)),
+        // sinⁿx = sin^(n mod 2)x · (1 − cos²x)^(n/2)
+        Node::Func(Func::Sin, _) if n >= 2 => sum_power(|p| p + 1, u128::from(n.unsigned_abs() / 2)),
         Node::Func(Func::Sqrt, x) if n.abs() >= 2 => expansion(x, n / 2),
         _ => (1, 0),
     }
 }
 
-/// (terms, products of terms) of (a sum of k terms)ⁿ expanded by repeated squaring.
-fn sum_power(k: u128, n: u128) -> (u128, u128) {
+/// (terms, products of terms) of sⁿ for a sum s expanded by repeated squaring, where
+/// `size(p)` bounds the terms of sᵖ.
+fn sum_power(size: impl Fn(u128) -> u128, n: u128) -> (u128, u128) {
     let (mut done, mut work, mut square, mut rest) = (0u128, 0u128, 1u128, n);
     while rest > 0 {
         if rest & 1 == 1 {
             if done > 0 {
-                work = work.saturating_add(monomials(k, done).saturating_mul(monomials(k, square)));
+                work = work.saturating_add(size(done).saturating_mul(size(square)));
             }
             done = done.saturating_add(square);
         }
         rest >>= 1;
         if rest > 0 {
-            let size = monomials(k, square);
-            work = work.saturating_add(size.saturating_mul(size));
+            let terms = size(square);
+            work = work.saturating_add(terms.saturating_mul(terms));
             square = square.saturating_mul(2);
         }
     }
-    (monomials(k, n), work)
+    (size(n), work)
 }
 
-/// Products of terms that expanding sin or cos of `angle` takes: sin(a + b) doubles the
-/// terms, sin(k·a) for a whole k ≤ 64 gives about k of them.
+/// A bound on the terms of sᵖ for a sum s of k terms: the multinomial count C(p + k − 1, k − 1),
+/// times what rewriting sin^j x as 1 − cos² x can make of each (j/2 + 1 terms); and at most
+/// the number of exponent combinations its factors can reach (for sin x and cos x: sin to
+/// the power 0 or 1, cos up to p times both their exponents).
+fn power_size(sum: &Expr, p: u128) -> u128 {
+    let Node::Add(_, terms_of) = sum.node() else { return 1 };
+    // Per base: (lowest, highest exponent) over the terms, 0 included; trig bases by angle.
+    let mut ranges: Vec<(Expr, i64, i64)> = Vec::new();
+    let mut angles: Vec<(Expr, [i64; 4])> = Vec::new(); // sin min, sin max, cos min, cos max
+    for (m, _) in terms_of {
+        let factors = match m.node() {
+            Node::Mul(fs) => fs.clone(),
+            _ => vec![(m.clone(), 1)],
+        };
+        for (b, e) in factors {
+            let (angle, slot) = match b.node() {
+                Node::Func(Func::Sin, x) => (x.clone(), 0),
+                Node::Func(Func::Cos, x) => (x.clone(), 2),
+                _ => {
+                    match ranges.iter_mut().find(|(x, ..)| *x == b) {
+                        Some(r) => (r.1, r.2) = (r.1.min(e), r.2.max(e)),
+                        None => ranges.push((b, e.min(0), e.max(0))),
+                    }
+                    continue;
+                }
+            };
+            let index = angles.iter().position(|(x, _)| *x == angle).unwrap_or_else(|| {
+                angles.push((angle, [0; 4]));
+                angles.len() - 1
+            });
+            let r = &mut angles[index].1;
+            (r[slot], r[slot + 1]) = (r[slot].min(e), r[slot + 1].max(e));
+        }
+    }
+    let span = |lo: i64, hi: i64| p.saturating_mul(u128::from(hi.abs_diff(lo))).saturating_add(1);
+    let plain = ranges.iter().fold(1u128, |acc, (_, lo, hi)| acc.saturating_mul(span(*lo, *hi)));
+    let (mut combinations, mut rewritten) = (plain, 1u128);
+    for (_, [s_lo, s_hi, c_lo, c_hi]) in &angles {
+        let sin_states = span(*s_lo, 0).saturating_add(u128::from(*s_hi > 0));
+        combinations = combinations.saturating_mul(sin_states).saturating_mul(span(*c_lo, c_hi + s_hi));
+        let highest_sin = p.saturating_mul(u128::from(s_hi.unsigned_abs()));
+        rewritten = rewritten.saturating_mul(highest_sin / 2 + 1);
+    }
+    combinations.min(monomials(terms(sum), p).saturating_mul(rewritten))
+}
+
+/// Products of terms that expanding sin or cos of `angle` takes, following trig.rs: the
+/// angle's pieces one after the other by sin(a + b) = sa cb + ca sb (four products), a
+/// whole multiple k·x ≤ 64 first by k − 1 such steps (about k + 1 terms).
 fn angle_sum_work(angle: &Expr) -> u128 {
     let piece = |m: &Expr, k: Rational| match m.node() {
         Node::Pi => 1,
         _ if k.is_integer() && k.numer().abs() <= trig::MAX_MULTIPLE => k.numer().unsigned_abs() + 1,
         _ => 2,
     };
-    match angle.node() {
-        Node::Add(c, ts) => {
-            ts.iter().fold(if c.is_zero() { 1 } else { 2 }, |acc: u128, (m, k)| acc.saturating_mul(piece(m, *k)))
-        }
-        Node::Num(_) => 2,
-        _ => piece(angle, Rational::ONE),
+    let pieces: Vec<u128> = match angle.node() {
+        Node::Add(c, ts) => ts.iter().map(|(m, k)| piece(m, *k)).chain((!c.is_zero()).then_some(2)).collect(),
+        Node::Num(_) => vec![2],
+        _ => vec![piece(angle, Rational::ONE)],
+    };
+    let (mut size, mut work) = (1u128, 0u128);
+    for p in pieces {
+        let multiple = 4 * p * p; // sin(k·x), cos(k·x) step by step
+        work = work.saturating_add(multiple).saturating_add(size.saturating_mul(4 * p));
+        size = size.saturating_mul(p);
     }
+    work
 }
 
 fn power_of(base: &Expr, n: i64) -> Result<Expr, String> {

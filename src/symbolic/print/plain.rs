@@ -1,7 +1,7 @@
 //! Plain ASCII: `2*m2*l1*l2*cos(q2) - m2*l2^2/3`; it parses back to the same expression.
 
 use super::Form;
-use crate::symbolic::Rational;
+use crate::symbolic::{Func, MAX_EXPONENT, Rational};
 
 pub fn print(f: &Form) -> String {
     let mut out = String::new();
@@ -46,7 +46,7 @@ fn write(out: &mut String, f: &Form) {
             write_factor(out, inner);
         }
         // (a + b)^-2, not 1/(a + b)^2: that reads back as 1/(a^2 + 2*a*b + b^2), another expression.
-        Form::Power(base, n) if *n < -1 && matches!(**base, Form::Sum(_)) => write_power(out, base, *n),
+        Form::Power(base, n) if *n < 0 && !invertible(base, *n) => write_power(out, base, *n),
         Form::Power(base, n) if *n < 0 => {
             out.push_str("1/");
             write_power(out, base, -n);
@@ -80,7 +80,26 @@ fn is_atomic(f: &Form) -> bool {
     }
 }
 
+/// Whether base^n (n < 0) may be written 1/base^-n: reading base^-n back must give that very
+/// power, but (a + b)^2 is expanded and sin(x)^2 becomes 1 - cos(x)^2.
+fn invertible(base: &Form, n: i64) -> bool {
+    n == -1 || !matches!(base, Form::Sum(_) | Form::Call(Func::Sin, _))
+}
+
 fn write_power(out: &mut String, base: &Form, n: i64) {
+    if n.unsigned_abs() > MAX_EXPONENT.unsigned_abs() {
+        // The parser takes exponents up to 64: q1^4097 reads back from ((q1^64)^64*q1).
+        let (high, low) = (n / MAX_EXPONENT, n % MAX_EXPONENT);
+        out.push_str("((");
+        write_power(out, base, high);
+        out.push_str(&format!(")^{MAX_EXPONENT}"));
+        if low != 0 {
+            out.push('*');
+            write_power(out, base, low);
+        }
+        out.push(')');
+        return;
+    }
     if is_atomic(base) {
         write(out, base);
     } else {
@@ -112,7 +131,9 @@ fn write_product(out: &mut String, factors: &[Form]) {
             }
             // A sum goes below the line only alone and to the first power: x/((a + b)*c) and
             // x/(a + b)^2 would read back as x/(a*c + b*c) and x/(a^2 + 2*a*b + b^2).
-            Form::Power(base, n) if *n < 0 && (!matches!(**base, Form::Sum(_)) || (*n == -1 && below == 1)) => {
+            Form::Power(base, n)
+                if *n < 0 && invertible(base, *n) && (!matches!(**base, Form::Sum(_)) || below == 1) =>
+            {
                 write_power(&mut s, base, -n);
                 denominator.push(s);
                 continue;

@@ -1,0 +1,30 @@
+//! The parser on arbitrary bytes: it answers Ok or a placed error and never panics; what it
+//! accepts prints (plain, Unicode, LaTeX) without panicking, and the plain text parses back
+//! to the very same expression.
+
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+use nelab::dynamics::JointKind;
+use nelab::symbolic::{ParseContext, parse};
+
+fuzz_target!(|data: &[u8]| {
+    let Ok(text) = std::str::from_utf8(data) else { return };
+    let joints = vec![JointKind::Revolute, JointKind::Revolute, JointKind::Revolute, JointKind::Prismatic];
+    let ctx = ParseContext { parameters: ["l1", "l2", "m1", "m2", "g", "a", "b"].map(String::from).to_vec(), joints };
+    match parse(text, &ctx) {
+        Ok(e) => {
+            let _ = (e.unicode(&ctx.joints), e.latex(&ctx.joints));
+            if !e.is_undefined() {
+                let printed = e.to_string();
+                let back = parse(&printed, &ctx)
+                    .unwrap_or_else(|err| panic!("`{printed}` (from `{text}`) does not parse:\n{err}"));
+                assert!(back == e, "`{text}` prints as `{printed}`, which parses to `{back}`");
+            }
+        }
+        Err(err) => {
+            assert!(err.at <= text.chars().count(), "caret beyond the input");
+            let _ = err.to_string();
+        }
+    }
+});
