@@ -68,6 +68,69 @@ pub struct Link<T> {
     pub(crate) sin_cos_theta: (T, T),
     /// α = 0 or ±π/2 exactly, so that rotations about x skip their multiplications.
     pub(crate) twist: Twist,
+    /// The shape of the mass distribution, so that products with zeros are skipped.
+    pub(crate) shape: Shape,
+}
+
+/// Which entries of ^iP_ci and ^{ci}I_i are exactly zero (point masses, principal axes).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Shape {
+    /// ^iP_ci = 0: the centre of mass at the frame origin.
+    pub com_at_origin: bool,
+    /// ^{ci}I_i diagonal (all the bundled robots), or zero (point masses).
+    pub inertia: InertiaShape,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum InertiaShape {
+    Zero,
+    Diagonal,
+    Full,
+}
+
+impl Shape {
+    fn of<T: Scalar>(p_c: &Vector3<T>, inertia: &Matrix3<T>) -> Shape {
+        let zero = T::zero();
+        let off_diagonal_zero = (0..3).all(|r| (0..3).all(|c| r == c || inertia[(r, c)] == zero));
+        let inertia = match (off_diagonal_zero, inertia.iter().all(|x| *x == zero)) {
+            (_, true) => InertiaShape::Zero,
+            (true, false) => InertiaShape::Diagonal,
+            (false, false) => InertiaShape::Full,
+        };
+        Shape { com_at_origin: p_c.iter().all(|x| *x == zero), inertia }
+    }
+}
+
+impl<T: Scalar> Link<T> {
+    /// ^{ci}I_i v, skipping the zero entries.
+    #[inline]
+    pub fn inertia_times(&self, v: &Vector3<T>) -> Vector3<T> {
+        let i = &self.inertia;
+        match self.shape.inertia {
+            InertiaShape::Zero => Vector3::zeros(),
+            InertiaShape::Diagonal => Vector3::new(
+                i[(0, 0)].clone() * v.x.clone(),
+                i[(1, 1)].clone() * v.y.clone(),
+                i[(2, 2)].clone() * v.z.clone(),
+            ),
+            InertiaShape::Full => i * v,
+        }
+    }
+
+    /// ω̇ × ^iP_ci + ω × (ω × ^iP_ci): how far the centre of mass accelerates from the origin.
+    #[inline]
+    pub fn com_acceleration(&self, omega: &Vector3<T>, omega_dot: &Vector3<T>) -> Vector3<T> {
+        if self.shape.com_at_origin {
+            return Vector3::zeros();
+        }
+        omega_dot.cross(&self.p_c) + omega.cross(&omega.cross(&self.p_c))
+    }
+
+    /// ^iP_ci × v (zero for a centre of mass at the origin).
+    #[inline]
+    pub fn com_cross(&self, v: &Vector3<T>) -> Vector3<T> {
+        if self.shape.com_at_origin { Vector3::zeros() } else { self.p_c.cross(v) }
+    }
 }
 
 /// The link twist α when it is one of the values most arms use.
@@ -96,7 +159,8 @@ impl<T: Scalar> Link<T> {
         let sin_cos_alpha = alpha.sin_cos();
         let sin_cos_theta = theta.sin_cos();
         let twist = Twist::of(&sin_cos_alpha);
-        Link { joint, theta, d, a, alpha, mass, p_c, inertia, sin_cos_alpha, sin_cos_theta, twist }
+        let shape = Shape::of(&p_c, &inertia);
+        Link { joint, theta, d, a, alpha, mass, p_c, inertia, sin_cos_alpha, sin_cos_theta, twist, shape }
     }
 
     /// The same link with (sin α, cos α) and a prismatic joint's (sin θ, cos θ) given exactly

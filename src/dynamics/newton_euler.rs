@@ -189,7 +189,7 @@ fn notes<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
             v_dot_i += omega_i.cross(&slide) * T::from_i32(2) + axis * s.qdd[k].clone();
         }
         rec.record(vector(Forward, i, Quantity::VDot, i, Equation::Notes(eq_v), &v_dot_i));
-        let v_c_dot = &v_dot_i + omega_dot_i.cross(&link.p_c) + omega_i.cross(&omega_i.cross(&link.p_c));
+        let v_c_dot = &v_dot_i + link.com_acceleration(&omega_i, &omega_dot_i);
         rec.record(vector(Forward, i, Quantity::VcDot, i, Equation::Notes(17), &v_c_dot));
         let slot = &mut ws.links[k];
         slot.frame = frame;
@@ -204,14 +204,14 @@ fn notes<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
         let i = k + 1;
         let kin = &ws.links[k];
         let force = &kin.v_c_dot * link.mass.clone();
-        let inertia_omega = &link.inertia * &kin.omega;
-        let moment_i = &link.inertia * &kin.omega_dot + kin.omega.cross(&inertia_omega);
+        let moment_i = link.inertia_times(&kin.omega_dot) + kin.omega.cross(&link.inertia_times(&kin.omega));
         rec.record(vector(Backward, i, Quantity::F, i, Equation::Notes(18), &force));
         rec.record(vector(Backward, i, Quantity::N, i, Equation::Notes(19), &moment_i));
         // ^iR_{i-1} ^{i-1}f_{i-1} = ^iF_i + ^if_i by (20); ^iP_{i-1} = −position.
         let f_prev_in_i = force + &f;
-        let lever = &link.p_c + &kin.position;
-        let n_prev_in_i = moment_i + &moment + lever.cross(&f_prev_in_i) - link.p_c.cross(&f);
+        // (^iP_ci − ^iP_{i-1}) × f' − ^iP_ci × ^if_i, with ^iP_{i-1} = −position.
+        let levers = kin.position.cross(&f_prev_in_i) + link.com_cross(&(&f_prev_in_i - &f));
+        let n_prev_in_i = moment_i + &moment + levers;
         f = kin.frame.to_parent(&f_prev_in_i);
         moment = kin.frame.to_parent(&n_prev_in_i);
         rec.record(vector(Backward, i, Quantity::f, k, Equation::Notes(20), &f));
@@ -257,10 +257,10 @@ fn craig<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
             v_dot_i += cross_z(&omega_i, &s.qd[k]) * T::from_i32(2) + z_times(&s.qdd[k]);
         }
         rec.record(vector(Forward, i, Quantity::VDot, i, Equation::Craig(eqs[2]), &v_dot_i));
-        let v_c_dot = omega_dot_i.cross(&link.p_c) + omega_i.cross(&omega_i.cross(&link.p_c)) + &v_dot_i;
+        let v_c_dot = link.com_acceleration(&omega_i, &omega_dot_i) + &v_dot_i;
         rec.record(vector(Forward, i, Quantity::VcDot, i, Equation::Craig(Craig::VcDot), &v_c_dot));
         let force = &v_c_dot * link.mass.clone();
-        let moment = &link.inertia * &omega_dot_i + omega_i.cross(&(&link.inertia * &omega_i));
+        let moment = link.inertia_times(&omega_dot_i) + omega_i.cross(&link.inertia_times(&omega_i));
         rec.record(vector(Forward, i, Quantity::F, i, Equation::Craig(Craig::Force), &force));
         rec.record(vector(Forward, i, Quantity::N, i, Equation::Craig(Craig::Moment), &moment));
         let slot = &mut ws.links[k];
@@ -281,7 +281,7 @@ fn craig<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
         };
         let kin = &ws.links[k];
         f = &f_next + &kin.force;
-        moment = &kin.moment + n_next + link.p_c.cross(&kin.force) + next_position.cross(&f_next);
+        moment = &kin.moment + n_next + link.com_cross(&kin.force) + next_position.cross(&f_next);
         rec.record(vector(Backward, i, Quantity::f, i, Equation::Craig(Craig::ForceBalance), &f));
         rec.record(vector(Backward, i, Quantity::n, i, Equation::Craig(Craig::MomentBalance), &moment));
         let (tau, eq) = match link.joint {
