@@ -294,11 +294,15 @@ fn witness(model: &RobotModel, right: &[Expr], yours: &[Expr]) -> Option<String>
         })
         .max_by(|a, b| a.0.total_cmp(&b.0))?;
     let (_, s, r, y) = best;
+    let values: Vec<String> =
+        model.parameters.iter().map(|p| format!("{} = {}", p.name, crate::report::compact(p.value))).collect();
+    let parameters = if values.is_empty() { "no parameters".to_string() } else { values.join(", ") };
     Some(format!(
-        "  at q = {}, q̇ = {}, q̈ = {} (the robot's parameter values):\n    right: {}\n    yours: {}\n",
+        "  at q = {}, q̇ = {}, q̈ = {}, with {}:\n    right: {}\n    yours: {}\n",
         fmt(&s.q),
         fmt(&s.qd),
         fmt(&s.qdd),
+        parameters,
         fmt(&r),
         fmt(&y)
     ))
