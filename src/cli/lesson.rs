@@ -10,7 +10,7 @@ pub(crate) fn run(id: Option<&str>, lang: Option<&str>, out: &mut dyn Write) -> 
     let Some(id) = id else {
         writeln!(out, "lessons ({lang}); read one with `nelab lesson ID`:")?;
         for l in &all {
-            writeln!(out, "  {:<14} §{:<6} {}", l.id, l.section, l.title)?;
+            writeln!(out, "  {:<22} §{:<7} {}", l.id, l.section, l.title)?;
         }
         return Ok(());
     };
@@ -23,7 +23,9 @@ pub(crate) fn run(id: Option<&str>, lang: Option<&str>, out: &mut dyn Write) -> 
             .hint(format!("{near}lessons: {}", ids.join(", ")))
             .into());
     };
-    writeln!(out, "# {} (§{})\n", lesson.title, lesson.section)?;
+    if !lesson.body.trim_start().starts_with("# ") {
+        writeln!(out, "# {} (§{})\n", lesson.title, lesson.section)?;
+    }
     writeln!(out, "{}", lesson.body.trim_end())?;
     if !lesson.steps.is_empty() {
         let heading = if lang == "pt" { "Passos no stepper" } else { "Steps in the stepper" };

@@ -27,10 +27,10 @@ pub struct StateArgs {
     /// Gravity acceleration in frame {0}: X,Y,Z (default: the robot file's).
     #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
     pub gravity: Option<String>,
-    /// Force the last link exerts on the environment, in frame {n}: X,Y,Z.
+    /// Force the last link exerts on the environment, in the last frame (the notes' ^n f_n): X,Y,Z.
     #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
     pub tip_force: Option<String>,
-    /// Moment the last link exerts on the environment, in frame {n}: X,Y,Z.
+    /// Moment the last link exerts on the environment, in the last frame (^n n_n): X,Y,Z.
     #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
     pub tip_moment: Option<String>,
 }
