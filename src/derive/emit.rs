@@ -30,10 +30,9 @@
 //! program agrees with the numeric recursion to about 1e-15 relative. `x·0 = 0` assumes
 //! finite values.
 
-use crate::dynamics::{JointState, Link, Robot, Scalar, Tip, Workspace, inverse_dynamics};
+use crate::dynamics::{JointState, Robot, Scalar, Workspace, inverse_dynamics};
 use crate::robot::{Parameter, RobotModel};
 use crate::symbolic::{Expr, Func, Language, Node as ExprNode, Symbol};
-use nalgebra::{Matrix3, Vector3};
 use num_traits::{One, Zero};
 use std::cell::RefCell;
 use std::collections::HashMap;
@@ -578,26 +577,9 @@ fn symbol(s: &Symbol, parameters: &[Parameter]) -> Tape {
     }
 }
 
-/// The model as a `Robot<Tape>`, with sin/cos of α and of a prismatic joint's θ exact.
+/// The model as a `Robot<Tape>` (constants as `constant` records them).
 fn tape_robot(model: &RobotModel, numeric_parameters: bool) -> Robot<Tape> {
-    let c = |e: &Expr| constant(model, numeric_parameters, e);
-    let vector = |v: &[Expr; 3]| Vector3::new(c(&v[0]), c(&v[1]), c(&v[2]));
-    let links = model
-        .links
-        .iter()
-        .map(|l| {
-            let dh = [&l.theta, &l.d, &l.a, &l.alpha].map(&c);
-            let inertia = Matrix3::from_fn(|r, k| c(&l.inertia[r][k]));
-            Link::new(l.joint, dh, c(&l.mass), vector(&l.p_c), inertia)
-                .with_exact_trig((c(&l.alpha.sin()), c(&l.alpha.cos())), (c(&l.theta.sin()), c(&l.theta.cos())))
-        })
-        .collect();
-    let tip = Tip {
-        force: vector(&model.tip.force),
-        moment: vector(&model.tip.moment),
-        position: vector(&model.tip.position),
-    };
-    Robot { convention: model.convention, gravity: vector(&model.gravity), links, tip }
+    model.robot(&|e: &Expr| constant(model, numeric_parameters, e))
 }
 
 /// The joint state as inputs q_k, q̇_k, q̈_k.

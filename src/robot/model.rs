@@ -2,7 +2,7 @@
 //! a `Robot<f64>` (parameters substituted) or a `Robot<Expr>` (parameters kept as symbols).
 
 use super::error::Warning;
-use crate::dynamics::{Convention, JointKind, JointState, Link, Robot, Tip, link_transform};
+use crate::dynamics::{Convention, JointKind, JointState, Link, Robot, Scalar, Tip, link_transform};
 use crate::symbolic::{Expr, Symbol};
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 
@@ -91,30 +91,33 @@ impl RobotModel {
         .unwrap_or(f64::NAN)
     }
 
-    fn vector(&self, v: &[Expr; 3]) -> Vector3<f64> {
-        Vector3::new(self.evaluate(&v[0]), self.evaluate(&v[1]), self.evaluate(&v[2]))
-    }
-
-    /// The robot with every parameter replaced by its number.
-    pub fn numeric(&self) -> Robot<f64> {
+    /// The robot with every constant of the file turned into a scalar by `constant` —
+    /// the one way a `Robot<T>` is built from a file. sin and cos of α (and of a prismatic
+    /// joint's θ) come from the exact expressions, so cos(π/2) is 0, not 6e-17.
+    pub fn robot<T: Scalar>(&self, constant: &dyn Fn(&Expr) -> T) -> Robot<T> {
+        let vector = |v: &[Expr; 3]| Vector3::new(constant(&v[0]), constant(&v[1]), constant(&v[2]));
         let links = self
             .links
             .iter()
             .map(|l| {
-                let dh = [&l.theta, &l.d, &l.a, &l.alpha].map(|e| self.evaluate(e));
-                let inertia = Matrix3::from_fn(|r, c| self.evaluate(&l.inertia[r][c]));
-                // sin and cos of the exact constants: cos(π/2) is 0, not 6e-17.
-                let exact = |angle: &Expr| (self.evaluate(&angle.sin()), self.evaluate(&angle.cos()));
-                Link::new(l.joint, dh, self.evaluate(&l.mass), self.vector(&l.p_c), inertia)
+                let dh = [&l.theta, &l.d, &l.a, &l.alpha].map(constant);
+                let inertia = Matrix3::from_fn(|r, c| constant(&l.inertia[r][c]));
+                let exact = |angle: &Expr| (constant(&angle.sin()), constant(&angle.cos()));
+                Link::new(l.joint, dh, constant(&l.mass), vector(&l.p_c), inertia)
                     .with_exact_trig(exact(&l.alpha), exact(&l.theta))
             })
             .collect();
         let tip = Tip {
-            force: self.vector(&self.tip.force),
-            moment: self.vector(&self.tip.moment),
-            position: self.vector(&self.tip.position),
+            force: vector(&self.tip.force),
+            moment: vector(&self.tip.moment),
+            position: vector(&self.tip.position),
         };
-        Robot { convention: self.convention, gravity: self.vector(&self.gravity), links, tip }
+        Robot { convention: self.convention, gravity: vector(&self.gravity), links, tip }
+    }
+
+    /// The robot with every parameter replaced by its number.
+    pub fn numeric(&self) -> Robot<f64> {
+        self.robot(&|e| self.evaluate(e))
     }
 
     /// The arm made of the first `k` links alone (no tip load), e.g. a SCARA's first three joints.
@@ -134,22 +137,7 @@ impl RobotModel {
 
     /// The robot with its parameters kept as symbols (`pi/2` stays exact, so cos α is 0).
     pub fn symbolic(&self) -> Robot<Expr> {
-        let vector = |v: &[Expr; 3]| Vector3::new(v[0].clone(), v[1].clone(), v[2].clone());
-        let links = self
-            .links
-            .iter()
-            .map(|l| {
-                let dh = [&l.theta, &l.d, &l.a, &l.alpha].map(Clone::clone);
-                let inertia = Matrix3::from_fn(|r, c| l.inertia[r][c].clone());
-                Link::new(l.joint, dh, l.mass.clone(), vector(&l.p_c), inertia)
-            })
-            .collect();
-        let tip = Tip {
-            force: vector(&self.tip.force),
-            moment: vector(&self.tip.moment),
-            position: vector(&self.tip.position),
-        };
-        Robot { convention: self.convention, gravity: vector(&self.gravity), links, tip }
+        self.robot(&Clone::clone)
     }
 
     /// The joint state as symbols: q_i, q̇_i, q̈_i.
