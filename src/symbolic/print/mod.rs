@@ -102,6 +102,34 @@ impl Form {
     }
 }
 
+/// Writes a sum in print order: `minus` before a negative first term, ` minus ` or ` + `
+/// between terms. `term` writes a term; `negated` writes what follows a minus sign.
+pub(crate) fn write_sum(
+    out: &mut String,
+    terms: &[Form],
+    minus: &str,
+    term: &dyn Fn(&mut String, &Form),
+    negated: &dyn Fn(&mut String, &Form),
+) {
+    for (k, t) in print_order(terms).into_iter().enumerate() {
+        match (k, t) {
+            (0, Form::Neg(inner)) => {
+                out.push_str(minus);
+                negated(out, inner);
+            }
+            (0, t) => term(out, t),
+            (_, Form::Neg(inner)) => {
+                out.push_str(&format!(" {minus} "));
+                negated(out, inner);
+            }
+            (_, t) => {
+                out.push_str(" + ");
+                term(out, t);
+            }
+        }
+    }
+}
+
 /// A sum's terms in print order: the first term that is not negative leads (a − b, not −b + a).
 pub(crate) fn print_order(terms: &[Form]) -> Vec<&Form> {
     let lead = terms.iter().position(|t| !matches!(t, Form::Neg(_))).unwrap_or(0);

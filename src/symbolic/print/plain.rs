@@ -22,25 +22,7 @@ fn write(out: &mut String, f: &Form) {
             write(out, arg);
             out.push(')');
         }
-        Form::Sum(terms) => {
-            for (k, t) in super::print_order(terms).into_iter().enumerate() {
-                match (k, t) {
-                    (0, Form::Neg(inner)) => {
-                        out.push('-');
-                        write_factor(out, inner);
-                    }
-                    (0, t) => write(out, t),
-                    (_, Form::Neg(inner)) => {
-                        out.push_str(" - ");
-                        write_factor(out, inner);
-                    }
-                    (_, t) => {
-                        out.push_str(" + ");
-                        write(out, t);
-                    }
-                }
-            }
-        }
+        Form::Sum(terms) => super::write_sum(out, terms, "-", &|o, t| write(o, t), &|o, t| write_factor(o, t)),
         Form::Neg(inner) => {
             out.push('-');
             write_factor(out, inner);

@@ -74,23 +74,7 @@ fn write(out: &mut String, f: &Form, joints: &[JointKind]) {
             }
         },
         Form::Sum(terms) => {
-            for (k, t) in super::print_order(terms).into_iter().enumerate() {
-                match (k, t) {
-                    (0, Form::Neg(inner)) => {
-                        out.push('−');
-                        write_term(out, inner, joints);
-                    }
-                    (0, t) => write(out, t, joints),
-                    (_, Form::Neg(inner)) => {
-                        out.push_str(" − ");
-                        write_term(out, inner, joints);
-                    }
-                    (_, t) => {
-                        out.push_str(" + ");
-                        write(out, t, joints);
-                    }
-                }
-            }
+            super::write_sum(out, terms, "−", &|o, t| write(o, t, joints), &|o, t| write_term(o, t, joints));
         }
         Form::Neg(inner) => {
             out.push('−');
