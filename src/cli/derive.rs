@@ -76,8 +76,9 @@ struct Item {
     substituted: Option<String>,
 }
 
+/// `i` as subscript digits: ₁₂.
 fn sub(i: usize) -> String {
-    i.to_string().chars().map(|c| char::from_u32(0x2080 + (c as u32 - '0' as u32)).unwrap_or(c)).collect()
+    crate::dynamics::latex_to_unicode(&format!("_{{{i}}}"))
 }
 
 fn item(plain: String, unicode: String, latex: String, value: Expr) -> Item {
