@@ -207,9 +207,6 @@ pub enum EvalError {
     Undefined,
 }
 
-/// Kept for callers that name the unbound-symbol case.
-pub type Unbound = EvalError;
-
 impl Expr {
     pub fn node(&self) -> &Node {
         &self.0.node

@@ -17,7 +17,7 @@ mod scalar;
 mod trig;
 
 pub use calculus::Env;
-pub use expr::{EvalError, Expr, Func, Node, Symbol, Unbound};
+pub use expr::{EvalError, Expr, Func, Node, Symbol};
 pub use factor::{FactorOrder, factor, term_form};
 pub use fold::fold_angles;
 pub use parse::{MAX_EXPONENT, ParseContext, ParseError, parse, parse_list};
