@@ -2,6 +2,8 @@
 //! explained (where, what, which part of τ), bad syntax is pointed at; sheets name the
 //! first wrong step. Also the exercise generator and the worked-solution documents.
 
+mod common;
+
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
@@ -193,7 +195,7 @@ fn assert_well_formed_latex(latex: &str) {
 }
 
 #[test]
-fn worked_solutions_are_well_formed_latex_and_compile_where_tex_is_installed() {
+fn worked_solutions_are_well_formed_latex_and_compile() {
     let documents = [
         text(&nelab(&["trace", "planar2r", "--format", "latex"])).0,
         text(&nelab(&["trace", "stanford", "--format", "latex"])).0,
@@ -202,8 +204,7 @@ fn worked_solutions_are_well_formed_latex_and_compile_where_tex_is_installed() {
     ];
     for (k, doc) in documents.iter().enumerate() {
         assert_well_formed_latex(doc);
-        let tex = Command::new("pdflatex").arg("--version").output();
-        if tex.is_ok_and(|o| o.status.success()) {
+        if common::tool("pdflatex") {
             let file = scratch(&format!("doc{k}.tex"), doc);
             let dir = file.parent().expect("folder");
             let run = Command::new("pdflatex")
@@ -213,8 +214,6 @@ fn worked_solutions_are_well_formed_latex_and_compile_where_tex_is_installed() {
                 .output()
                 .expect("pdflatex runs");
             assert!(run.status.success(), "pdflatex failed on document {k}:\n{}", String::from_utf8_lossy(&run.stdout));
-        } else if k == 0 {
-            println!("pdflatex is not installed: checked well-formedness only");
         }
     }
 }

@@ -297,11 +297,6 @@ fn run(command: &mut Command, what: &str, source: &Path) -> String {
     String::from_utf8(output.stdout).expect("the output is text")
 }
 
-/// Whether `program --version` runs.
-fn available(program: &str) -> bool {
-    Command::new(program).arg("--version").output().is_ok_and(|o| o.status.success())
-}
-
 /// Checks `function state τ…` lines against the numeric recursion, one per case and state.
 fn check_output(language: &str, output: &str, cases: &[Case]) {
     let mut printed: HashMap<(String, usize), Vec<f64>> = HashMap::new();
@@ -331,6 +326,9 @@ fn emitted_rust_compiles_and_agrees() {
     let (source, binary) = (dir.join("tau.rs"), dir.join("tau"));
     std::fs::write(&source, rust_source(&cases)).expect("the source is written");
     let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    if !common::tool(&rustc) {
+        return;
+    }
     run(Command::new(rustc).args(["-O", "--edition", "2021", "-o"]).arg(&binary).arg(&source), "rustc", &source);
     let output = run(&mut Command::new(&binary), "the compiled program", &source);
     check_output("Rust", &output, &cases);
@@ -339,7 +337,7 @@ fn emitted_rust_compiles_and_agrees() {
 
 #[test]
 fn emitted_c_compiles_and_agrees() {
-    if !available("cc") {
+    if !common::tool("cc") {
         println!("no C compiler (`cc`): the emitted C is not checked");
         return;
     }
@@ -355,7 +353,7 @@ fn emitted_c_compiles_and_agrees() {
 
 #[test]
 fn emitted_python_runs_and_agrees() {
-    if !available("python3") {
+    if !common::tool("python3") {
         println!("no `python3`: the emitted Python is not checked");
         return;
     }

@@ -11,6 +11,8 @@
 //! and Spong, against Lagrange's equations (built with this engine's calculus), and
 //! against the numeric recursion for every bundled robot.
 
+mod common;
+
 use nelab::dynamics::{self, JointKind, JointState, Quantity, Trace, Value};
 use nelab::robot::{BUNDLED, RobotModel, resolve};
 use nelab::symbolic::{Env, EvalError, Expr, Form, Func, Language, ParseContext, Rational, Symbol, code, form, parse};
@@ -758,10 +760,6 @@ fn scratch(name: &str) -> PathBuf {
     dir
 }
 
-fn available(program: &str) -> bool {
-    Command::new(program).arg("--version").output().is_ok_and(|o| o.status.success())
-}
-
 const CODE_PARAMETERS: [&str; 7] = ["l1", "l2", "m1", "m2", "g", "a", "b"];
 
 /// Expressions with repeated parts: cos(q2), sin(q2) and l1·l2·m2 occur in several.
@@ -848,7 +846,7 @@ int main(void) {{
 
 #[test]
 fn generated_c_compiles_and_computes_the_same_numbers() {
-    if !available("cc") {
+    if !common::tool("cc") {
         eprintln!("no cc: skipping the C compilation");
         return;
     }
@@ -862,7 +860,7 @@ fn generated_c_compiles_and_computes_the_same_numbers() {
 
 #[test]
 fn generated_python_runs_and_computes_the_same_numbers() {
-    if !available("python3") {
+    if !common::tool("python3") {
         eprintln!("no python3: skipping");
         return;
     }
@@ -886,7 +884,7 @@ fn generated_python_runs_and_computes_the_same_numbers() {
 #[test]
 fn generated_rust_compiles_and_computes_the_same_numbers() {
     let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
-    if !available(&rustc) {
+    if !common::tool(&rustc) {
         eprintln!("no rustc: skipping");
         return;
     }
@@ -912,7 +910,7 @@ fn generated_rust_compiles_and_computes_the_same_numbers() {
 
 #[test]
 fn generated_c_for_a_robot_matches_the_numeric_recursion() {
-    if !available("cc") {
+    if !common::tool("cc") {
         eprintln!("no cc: skipping the C compilation");
         return;
     }

@@ -4,6 +4,8 @@
 //!
 //! Skipped, with a notice, where tmux is not installed (CI installs it).
 
+mod common;
+
 use nelab::cli::StateArgs;
 use nelab::robot::resolve;
 use nelab::tui::format;
@@ -18,8 +20,7 @@ struct Tmux {
 
 impl Tmux {
     fn start(name: &str) -> Option<Tmux> {
-        if Command::new("tmux").arg("-V").output().is_err() {
-            eprintln!("notice: tmux is not installed; skipping the end-to-end stepper test");
+        if !common::tool("tmux") {
             return None;
         }
         let tmux = Tmux { socket: format!("nelab-e2e-{name}-{}", std::process::id()) };

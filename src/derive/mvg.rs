@@ -30,7 +30,7 @@ pub fn split(tau: &[Expr]) -> Mvg {
     Mvg { m, v, g }
 }
 
-/// Γᵢⱼₖ (Christoffel symbols of the first kind), indexed [i][j][k] from 0.
+/// Γᵢⱼₖ (Christoffel symbols of the first kind), indexed `[i][j][k]` from 0.
 pub fn christoffel(m: &[Vec<Expr>]) -> Vec<Vec<Vec<Expr>>> {
     let n = m.len();
     let half = Expr::ratio(1, 2);

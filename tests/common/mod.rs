@@ -219,3 +219,17 @@ pub fn snapshot(name: &str, text: &str) {
     settings.set_prepend_module_to_snapshot(false);
     settings.bind(|| insta::assert_snapshot!(name, text));
 }
+
+/// Whether the external `program` (tmux, pdflatex, cc, python3, rustc) answers `--version`
+/// (tmux: `-V`). In CI (`CI` or `NELAB_REQUIRE_TOOLS` set) a missing tool is a failure, so
+/// a test that needs it can never pass by skipping; elsewhere it says so and returns false.
+pub fn tool(program: &str) -> bool {
+    let flag = if program.ends_with("tmux") { "-V" } else { "--version" };
+    let found = std::process::Command::new(program).arg(flag).output().is_ok_and(|o| o.status.success());
+    let required = ["CI", "NELAB_REQUIRE_TOOLS"].iter().any(|v| std::env::var_os(v).is_some_and(|s| !s.is_empty()));
+    assert!(found || !required, "`{program}` is required here (CI or NELAB_REQUIRE_TOOLS is set) but does not run");
+    if !found {
+        eprintln!("notice: `{program}` is not installed; this check is skipped (it fails in CI)");
+    }
+    found
+}
