@@ -17,7 +17,13 @@ fn main() -> ExitCode {
     let command = match cli.command {
         Some(command) => command,
         // `nelab [ROBOT] [STATE]`: the interactive stepper.
-        None => return nelab::tui::main(&cli.robots, cli.lang.as_deref(), &cli.state),
+        None => {
+            if let Some(e) = cli.robots.first().and_then(|word| nelab::cli::mistyped_subcommand(word)) {
+                eprintln!("error: {e}");
+                return ExitCode::from(2);
+            }
+            return nelab::tui::main(&cli.robots, cli.lang.as_deref(), &cli.state);
+        }
     };
     let mut stdout = std::io::stdout().lock();
     match run(&command, &mut stdout) {

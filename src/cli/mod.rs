@@ -1,6 +1,7 @@
 //! The command line of SPEC §2: clap definitions and dispatch. One file per subcommand.
 
 mod check;
+mod completions;
 mod derive;
 mod exercise;
 mod lesson;
@@ -70,6 +71,39 @@ pub enum Command {
     },
     /// A new arm and state with its answer key, for homework that cannot be copied.
     Exercise(ExerciseArgs),
+    /// A shell completion script: `nelab completions bash > ~/.local/share/bash-completion/completions/nelab`.
+    Completions {
+        /// The shell.
+        shell: clap_complete::Shell,
+    },
+    /// The manual pages (roff): `nelab man > nelab.1; man -l nelab.1`, `nelab man trace`, or
+    /// every page with `--dir DIR` (nelab.1, nelab-trace.1, …).
+    Man {
+        /// A subcommand's page (`trace` gives nelab-trace(1)); none: nelab(1).
+        command: Option<String>,
+        /// Write every page into this folder instead.
+        #[arg(long, value_name = "DIR", conflicts_with = "command")]
+        dir: Option<std::path::PathBuf>,
+    },
+}
+
+/// `nelab WORD …` where WORD is no bundled robot and no file but is close to a subcommand's
+/// name (`nelab trcae planar2r`): the error that asks "did you mean `nelab trace`?".
+#[must_use]
+pub fn mistyped_subcommand(word: &str) -> Option<CliError> {
+    use clap::CommandFactory;
+    let is_robot = crate::robot::BUNDLED.iter().any(|(id, _)| *id == word) || std::path::Path::new(word).exists();
+    let ids = crate::robot::BUNDLED.iter().map(|(id, _)| *id);
+    if is_robot || crate::suggest::nearest(word, ids).is_some() {
+        return None; // a robot, or a typo of one: the robot's own message says what was meant
+    }
+    let command = Cli::command();
+    let names: Vec<&str> = command.get_subcommands().map(clap::Command::get_name).collect();
+    let near = crate::suggest::nearest(word, names.iter().copied())?;
+    Some(
+        CliError::new(format!("no subcommand, bundled robot or file `{word}`"))
+            .hint(format!("did you mean `nelab {near}`? (commands: {}; robots: `nelab robots`)", names.join(", "))),
+    )
 }
 
 /// How a command ended.
@@ -137,6 +171,8 @@ pub fn run(command: &Command, out: &mut dyn std::io::Write) -> Result<Status, Cl
         Command::Check(args) => check::run(args, out),
         Command::Lesson { id, lang } => done(lesson::run(id.as_deref(), lang.as_deref(), out)),
         Command::Exercise(args) => done(exercise::run(args, out)),
+        Command::Completions { shell } => done(completions::completions(*shell, out)),
+        Command::Man { command, dir } => done(completions::man(command.as_deref(), dir.as_deref(), out)),
     };
     match result {
         Ok(status) => Ok(status),

@@ -18,7 +18,7 @@ pub struct StateArgs {
     /// Joint accelerations q̈.
     #[arg(long, value_name = "LIST", allow_hyphen_values = true)]
     pub qdd: Option<String>,
-    /// Read revolute-joint values (q, q̇, q̈) in degrees.
+    /// Read revolute-joint values of --q, --qd and --qdd in degrees.
     #[arg(long)]
     pub deg: bool,
     /// Override a parameter: NAME=VALUE (repeatable).
