@@ -17,6 +17,7 @@
 //! | [`report`] | a trace as a table, JSON, Markdown, LaTeX |
 //! | [`cli`] | the command line |
 //! | [`tui`] | the interactive stepper: app state, `update(Action)`, pure rendering |
+//! | [`words`] | counts that agree with their noun |
 
 pub mod cli;
 pub mod derive;
@@ -27,3 +28,4 @@ pub mod suggest;
 pub mod symbolic;
 pub mod teach;
 pub mod tui;
+pub mod words;

@@ -223,7 +223,10 @@ fn worked_solutions_show_each_step_with_its_values_put_in() {
     let markdown = text(&nelab(&["trace", "planar2r", "--format", "markdown"])).0;
     // Equation, substitution (the previous step's value, the joint rate, the axis), result.
     let row = markdown.lines().find(|l| l.starts_with("| (11) | ²ω₂")).expect("eq. (11) for link 2");
-    assert!(row.contains("= ²R₁([0, 0, 0.5] + (-0.3) [0, 0, 1])") && row.ends_with("| ²ω₂ = [0, 0, 0.2] |"), "{row}");
+    assert!(
+        row.contains("= ²R₁([0, 0, 0.5] + (-0.3) [0, 0, 1])") && row.ends_with("| ²ω₂ = [0, 0, 0.2] rad/s |"),
+        "{row}"
+    );
     let row = markdown.lines().find(|l| l.starts_with("| (21) | ¹n₁")).expect("eq. (21) for link 2");
     assert!(row.contains("- [-0.8, 0, 0]) × ²R₁ [6.694, 13.114181, 0]"), "{row}");
     // The symbolic worked solution puts the previous closed forms in.

@@ -5,6 +5,7 @@ use super::CliError;
 use crate::dynamics::{JointKind, JointState, Robot};
 use crate::robot::RobotModel;
 use crate::symbolic::{ParseContext, Symbol, parse};
+use crate::words::count;
 use nalgebra::Vector3;
 
 #[derive(clap::Args, Debug, Clone, Default, PartialEq)]
@@ -100,10 +101,13 @@ fn list(text: &str, flag: &str, expected: usize, model: &RobotModel) -> Result<V
         let what = if expected == 3 {
             "3 components (x,y,z)".to_string()
         } else {
-            format!("{expected} values, one per joint")
+            format!("{}, one per joint", count(expected, "value", "values"))
         };
-        return Err(CliError::new(format!("{flag} has {} values, but it needs {what}", parts.len()))
-            .hint(format!("for example {flag} {}", vec!["0"; expected].join(","))));
+        return Err(CliError::new(format!(
+            "{flag} has {}, but it needs {what}",
+            count(parts.len(), "value", "values")
+        ))
+        .hint(format!("for example {flag} {}", vec!["0"; expected].join(","))));
     }
     parts.iter().map(|&(start, part)| number_in(text, start, part, flag, model)).collect()
 }

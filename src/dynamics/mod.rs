@@ -16,4 +16,4 @@ pub use equation::{Craig, Equation, Init, latex_to_unicode};
 pub use model::{Convention, JointKind, JointState, Link, Robot, Tip};
 pub use newton_euler::{Workspace, inverse_dynamics, tau, trace};
 pub use scalar::Scalar;
-pub use trace::{Phase, Quantity, Recorder, Step, Trace, Value};
+pub use trace::{Phase, Quantity, Recorder, Step, Trace, Unit, Value};

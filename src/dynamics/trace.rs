@@ -4,7 +4,7 @@
 //! A [`Recorder`] receives the steps. `()` records nothing and costs nothing (the
 //! closures it is handed are never called); a [`Trace`] keeps everything.
 
-use super::Equation;
+use super::{Equation, JointKind};
 use nalgebra::{Matrix3, Vector3};
 
 /// Which part of the procedure of §4.4 a step belongs to.
@@ -105,12 +105,37 @@ impl Quantity {
         }
     }
 
+    /// The SI unit of the value, in Unicode and in LaTeX: ω rad/s, ω̇ rad/s², v̇ and v̇c m/s²,
+    /// F and f N, N and n N·m; τ is a moment (N·m) at a revolute joint and a force (N) at a
+    /// prismatic one (the notes' 𝓕ᵢ, eq. 23).
+    pub fn unit(self, joint: JointKind) -> Unit {
+        let (unicode, latex) = match self {
+            Quantity::Omega => ("rad/s", r"\mathrm{rad/s}"),
+            Quantity::OmegaDot => ("rad/s²", r"\mathrm{rad/s^2}"),
+            Quantity::VDot | Quantity::VcDot => ("m/s²", r"\mathrm{m/s^2}"),
+            Quantity::F | Quantity::f => ("N", r"\mathrm{N}"),
+            Quantity::N | Quantity::n => ("N·m", r"\mathrm{N\,m}"),
+            Quantity::Tau => match joint {
+                JointKind::Revolute => ("N·m", r"\mathrm{N\,m}"),
+                JointKind::Prismatic => ("N", r"\mathrm{N}"),
+            },
+        };
+        Unit { unicode, latex }
+    }
+
     /// `^{frame}ω_{frame}` in Unicode, e.g. `²ω̇₂`, `⁰f₀`.
     pub fn notation(self, frame: usize) -> String {
         let sup = super::equation::latex_to_unicode(&format!("^{{{frame}}}"));
         let sub = super::equation::latex_to_unicode(&format!("_{{{frame}}}"));
         format!("{sup}{}{sub}", self.symbol())
     }
+}
+
+/// A unit of measure as people read it (`N·m`) and as LaTeX sets it (`\mathrm{N\,m}`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Unit {
+    pub unicode: &'static str,
+    pub latex: &'static str,
 }
 
 /// A step's value: a vector in the step's frame, or a scalar (τ).

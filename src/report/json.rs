@@ -55,5 +55,17 @@ pub fn json(run: &Run) -> String {
         "q": state.q, "qd": state.qd, "qdd": state.qdd, "tau": trace.tau,
         "links": links, "steps": steps,
     });
+    let mut document = document;
+    positive_zeros(&mut document);
     serde_json::to_string_pretty(&document).unwrap_or_default()
+}
+
+/// Every −0.0 in `value` made 0.0: `[-0.0, -0.0, 9.81]` reads as a sign where there is none.
+pub fn positive_zeros(value: &mut Json) {
+    match value {
+        Json::Number(x) if x.as_f64() == Some(0.0) && x.is_f64() => *value = json!(0.0),
+        Json::Array(items) => items.iter_mut().for_each(positive_zeros),
+        Json::Object(fields) => fields.values_mut().for_each(positive_zeros),
+        _ => {}
+    }
 }

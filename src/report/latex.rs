@@ -1,7 +1,7 @@
 //! `trace --format latex`: a complete LaTeX document (amsmath) with every step.
 
 use super::substitute::{Operands, bmatrix, substitute};
-use super::{Run, compact, convention_words, vector_values};
+use super::{Run, compact, convention_words, state_units, tau_units, unit, vector_values};
 use crate::dynamics::Phase;
 use std::fmt::Write;
 
@@ -77,12 +77,20 @@ pub fn latex(run: &Run) -> String {
     let _ = writeln!(out, r"\section*{{Newton--Euler: {} --- {}}}", escape(&model.id), escape(&model.name));
     let _ = writeln!(out, r"Convention: {}.\\", escape(convention_words(robot.convention)));
     let vector = |v: &[f64]| format!("({})", v.iter().map(|x| compact(*x)).collect::<Vec<_>>().join(", "));
+    let with_units = |v: &[f64], order: usize| {
+        let parts: Vec<String> = v
+            .iter()
+            .zip(state_units(robot, order))
+            .map(|(x, u)| format!(r"{}\,\mathrm{{{}}}", compact(*x), u.replace('²', "^2")))
+            .collect();
+        format!("({})", parts.join(", "))
+    };
     let _ = writeln!(
         out,
-        r"$q = {}$, $\dot q = {}$, $\ddot q = {}$, $g = {}$.",
-        vector(&state.q),
-        vector(&state.qd),
-        vector(&state.qdd),
+        r"$q = {}$, $\dot q = {}$, $\ddot q = {}$, $g = {}\,\mathrm{{m/s^2}}$.",
+        with_units(&state.q, 0),
+        with_units(&state.qd, 1),
+        with_units(&state.qdd, 2),
         vector(robot.gravity.as_slice())
     );
     let show = |x: &f64| compact(*x);
@@ -116,12 +124,13 @@ pub fn latex(run: &Run) -> String {
         for (name, rows) in &worked.where_ {
             let _ = writeln!(out, r"&\qquad\text{{where }} {name} = {} \\", bmatrix(rows));
         }
-        let _ = writeln!(out, r"&= {value} \\");
+        let _ = writeln!(out, r"&= {value}\;{} \\", unit(*robot, step).latex);
     }
     if phase.is_some() {
         let _ = writeln!(out, r"\end{{align*}}");
     }
-    let tau: Vec<String> = trace.tau.iter().map(|x| compact(*x)).collect();
+    let tau: Vec<String> =
+        trace.tau.iter().zip(tau_units(robot)).map(|(x, u)| format!(r"{}\,{}", compact(*x), u.latex)).collect();
     let _ = writeln!(out, r"\subsection*{{Result}}");
     let _ = writeln!(out, r"\[ \tau = ({}) \]", tau.join(", "));
     let _ = writeln!(out, r"\end{{document}}");

@@ -1,7 +1,9 @@
 //! `trace --format markdown`: a worked solution to hand out, one table per iteration.
 
 use super::substitute::{Operands, inline, substitute};
-use super::{Run, compact, compact_list, convention_words, vector_values};
+use super::{
+    Run, compact, compact_list, convention_words, state_units, tau_with_units, unit, vector_values, with_units,
+};
 use crate::dynamics::Phase;
 use crate::dynamics::latex_to_unicode;
 use std::fmt::Write;
@@ -29,11 +31,11 @@ pub fn markdown(run: &Run) -> String {
     let _ = writeln!(
         out,
         "- q = {}, q̇ = {}, q̈ = {}",
-        compact_list(&state.q),
-        compact_list(&state.qd),
-        compact_list(&state.qdd)
+        with_units(&state.q, state_units(robot, 0), compact),
+        with_units(&state.qd, state_units(robot, 1), compact),
+        with_units(&state.qdd, state_units(robot, 2), compact)
     );
-    let _ = writeln!(out, "- gravity g = {} in {{0}}, so v̇₀ = −g", compact_list(robot.gravity.as_slice()));
+    let _ = writeln!(out, "- gravity g = {} m/s² in {{0}}, so v̇₀ = −g", compact_list(robot.gravity.as_slice()));
     let show = |x: &f64| compact(*x);
     let operands = Operands { robot, state, trace, show: &show };
     let mut current = String::new();
@@ -54,12 +56,13 @@ pub fn markdown(run: &Run) -> String {
         }
         let _ = writeln!(
             out,
-            "| {} | {} | {with_values} | {} = {value} |",
+            "| {} | {} | {with_values} | {} = {value} {} |",
             step.equation.label(),
             formula,
-            step.notation()
+            step.notation(),
+            unit(*robot, step).unicode
         );
     }
-    let _ = writeln!(out, "\n## Result\n\nτ = {}", compact_list(&trace.tau));
+    let _ = writeln!(out, "\n## Result\n\nτ = {}", tau_with_units(robot, &trace.tau, compact));
     out
 }

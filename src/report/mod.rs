@@ -7,12 +7,12 @@ mod markdown;
 pub mod substitute;
 mod table;
 
-pub use json::json;
+pub use json::{json, positive_zeros};
 pub use latex::latex;
 pub use markdown::markdown;
 pub use table::table;
 
-use crate::dynamics::{Convention, JointState, Robot, Trace, Value};
+use crate::dynamics::{Convention, JointKind, JointState, Quantity, Robot, Step, Trace, Unit, Value};
 use crate::robot::RobotModel;
 use nalgebra::Vector3;
 
@@ -24,8 +24,49 @@ pub struct Run<'a> {
     pub trace: &'a Trace<f64>,
 }
 
-/// A number for people: six decimals, no `-0.000000`.
+/// The unit of a step's value; τᵢ's depends on joint i's kind.
+pub fn unit<T, U>(robot: &Robot<T>, step: &Step<U>) -> Unit {
+    step.quantity.unit(joint_kind(robot, step.link))
+}
+
+/// Joint i's kind (1-based; the base's "joint" 0 counts as revolute: only τ asks, and it has i ≥ 1).
+fn joint_kind<T>(robot: &Robot<T>, i: usize) -> JointKind {
+    i.checked_sub(1).and_then(|k| robot.links.get(k)).map_or(JointKind::Revolute, |l| l.joint)
+}
+
+/// The units of τ₁ … τₙ: N·m at revolute joints, N at prismatic ones.
+pub fn tau_units<T>(robot: &Robot<T>) -> Vec<Unit> {
+    (1..=robot.links.len()).map(|i| Quantity::Tau.unit(joint_kind(robot, i))).collect()
+}
+
+/// The units of q, q̇ or q̈ (`order` 0, 1, 2) joint by joint: rad, rad/s, rad/s² at revolute
+/// joints, m, m/s, m/s² at prismatic ones.
+pub fn state_units<T>(robot: &Robot<T>, order: usize) -> Vec<&'static str> {
+    let (angle, length) = [("rad", "m"), ("rad/s", "m/s"), ("rad/s²", "m/s²")][order.min(2)];
+    robot.links.iter().map(|l| if l.joint == JointKind::Revolute { angle } else { length }).collect()
+}
+
+/// `[a N·m, b N·m, c N]`: values, each with its unit.
+pub fn with_units<'u>(
+    values: &[f64],
+    units: impl IntoIterator<Item = &'u str>,
+    number: impl Fn(f64) -> String,
+) -> String {
+    let parts: Vec<String> = values.iter().zip(units).map(|(x, u)| format!("{} {u}", number(*x))).collect();
+    format!("[{}]", parts.join(", "))
+}
+
+/// τ with each joint's unit: `[a N·m, b N·m, c N]`.
+pub fn tau_with_units<T>(robot: &Robot<T>, tau: &[f64], number: impl Fn(f64) -> String) -> String {
+    with_units(tau, tau_units(robot).iter().map(|u| u.unicode), number)
+}
+
+/// A number for people: six decimals, no `-0.000000`; below 10⁻³ (and above round-off, 10⁻⁹)
+/// six significant digits, `1.23457e-6`, so that a small robot's values do not read as zeros.
 pub fn fixed(x: f64) -> String {
+    if (1e-9..1e-3).contains(&x.abs()) {
+        return format!("{x:.5e}");
+    }
     let s = format!("{x:.6}");
     if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
         s.trim_start_matches('-').to_string()
@@ -37,7 +78,9 @@ pub fn fixed(x: f64) -> String {
 /// A number for worked solutions: at most six decimals, trailing zeros dropped (`9.81`, `0.866025`).
 pub fn compact(x: f64) -> String {
     let s = fixed(x);
-    if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
+    let (mantissa, exponent) = s.split_once('e').map_or((s.as_str(), String::new()), |(m, e)| (m, format!("e{e}")));
+    let mantissa = if mantissa.contains('.') { mantissa.trim_end_matches('0').trim_end_matches('.') } else { mantissa };
+    format!("{mantissa}{exponent}")
 }
 
 /// `[a, b, c]` with [`compact`] numbers.

@@ -1,6 +1,9 @@
 //! `trace --format table`: the board, one line per step, within 100 columns.
 
-use super::{Run, convention_words, fixed, fixed_list, pad, vector_values};
+use super::{
+    Run, compact, convention_words, fixed, fixed_list, pad, state_units, tau_with_units, unit, vector_values,
+    with_units,
+};
 use crate::dynamics::{Equation, Phase, Quantity};
 use std::fmt::Write;
 
@@ -18,14 +21,14 @@ pub fn table(run: &Run) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "{} — {}", model.id, model.name);
     let _ = writeln!(out, "{} joints {}, {}", robot.dof(), robot.joints(), convention_words(robot.convention));
-    let _ = writeln!(out, "q   = {}", fixed_list(&state.q));
-    let _ = writeln!(out, "q̇   = {}", fixed_list(&state.qd));
-    let _ = writeln!(out, "q̈   = {}", fixed_list(&state.qdd));
-    let _ = writeln!(out, "g   = {}   (v̇₀ = −g)", fixed_list(robot.gravity.as_slice()));
+    let _ = writeln!(out, "q   = {}", with_units(&state.q, state_units(robot, 0), compact));
+    let _ = writeln!(out, "q̇   = {}", with_units(&state.qd, state_units(robot, 1), compact));
+    let _ = writeln!(out, "q̈   = {}", with_units(&state.qdd, state_units(robot, 2), compact));
+    let _ = writeln!(out, "g   = {} m/s²   (v̇₀ = −g)", fixed_list(robot.gravity.as_slice()));
     let _ = writeln!(out);
     let _ = writeln!(
         out,
-        "{:>4}  {}{}{}{:>14}{:>14}{:>14}",
+        "{:>4}  {}{}{}{:>14}{:>14}{:>14}  unit",
         "step",
         pad("eq.", 10),
         pad("quantity", 10),
@@ -34,7 +37,7 @@ pub fn table(run: &Run) -> String {
         "y",
         "z"
     );
-    let _ = writeln!(out, "{}", "─".repeat(73));
+    let _ = writeln!(out, "{}", "─".repeat(81));
     let mut heading = String::new();
     for (k, step) in trace.steps.iter().enumerate() {
         let this = match step.phase {
@@ -51,10 +54,17 @@ pub fn table(run: &Run) -> String {
             xs => xs.iter().map(|x| format!("{:>14}", fixed(*x))).collect(),
         };
         let label = short_label(step.equation, step.quantity);
-        let _ =
-            writeln!(out, "{:>4}  {}{}{}{values}", k + 1, pad(&label, 10), pad(&step.notation(), 10), pad(&frame, 7));
+        let unit = unit(robot, step).unicode;
+        let _ = writeln!(
+            out,
+            "{:>4}  {}{}{}{values}  {unit}",
+            k + 1,
+            pad(&label, 10),
+            pad(&step.notation(), 10),
+            pad(&frame, 7)
+        );
     }
-    let _ = writeln!(out, "{}", "─".repeat(73));
-    let _ = writeln!(out, "τ = {}", fixed_list(&trace.tau));
+    let _ = writeln!(out, "{}", "─".repeat(81));
+    let _ = writeln!(out, "τ = {}", tau_with_units(robot, &trace.tau, fixed));
     out
 }

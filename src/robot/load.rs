@@ -493,7 +493,11 @@ impl Loader<'_> {
                     .error(
                         v.span().start,
                         &key,
-                        format!("`{name}` has {} values, but the robot has {n} joints", v.get_ref().len()),
+                        format!(
+                            "`{name}` has {}, but the robot has {}",
+                            crate::words::count(v.get_ref().len(), "value", "values"),
+                            crate::words::count(n, "joint", "joints")
+                        ),
                     )
                     .hint(format!("give one value per joint: {n} in all")));
             }

@@ -1,0 +1,107 @@
+//! What a reader sees besides the numbers: every value with its unit (rad/s, rad/s², m/s², N,
+//! N·m; a prismatic joint's τ is a force), counts that agree with their noun, no `-0.0` in
+//! JSON, and small values that keep their significant digits instead of reading as zeros.
+
+use serde_json::Value;
+use std::process::{Command, Output};
+
+fn nelab(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_nelab")).args(args).output().expect("the binary runs")
+}
+
+fn ok(args: &[&str]) -> String {
+    let out = nelab(args);
+    assert!(out.status.success(), "nelab {args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8(out.stdout).expect("text")
+}
+
+/// The unit each quantity's table row must end with, by its symbol's first letters.
+fn expected_unit(quantity: &str, prismatic_tau: bool) -> &'static str {
+    match quantity.trim_start_matches(|c: char| "⁰¹²³⁴⁵⁶⁷⁸⁹".contains(c)) {
+        q if q.starts_with("ω̇") => "rad/s²",
+        q if q.starts_with('ω') => "rad/s",
+        q if q.starts_with("v̇") => "m/s²",
+        q if q.starts_with('F') || q.starts_with('f') => "N",
+        q if q.starts_with('N') || q.starts_with('n') => "N·m",
+        q if q.starts_with('τ') && prismatic_tau => "N",
+        q if q.starts_with('τ') => "N·m",
+        q => panic!("unknown quantity {q}"),
+    }
+}
+
+#[test]
+fn every_table_row_has_its_unit_and_a_prismatic_tau_is_a_force() {
+    let table = ok(&["trace", "stanford-rrp"]);
+    let mut rows = 0;
+    for line in table.lines() {
+        let words: Vec<&str> = line.split_whitespace().collect();
+        if !line.starts_with(' ') || words.len() < 4 || words[0].parse::<usize>().is_err() {
+            continue;
+        }
+        let quantity = words[2];
+        let prismatic = quantity == "τ₃"; // stanford-rrp is RRP
+        assert_eq!(words.last().copied(), Some(expected_unit(quantity, prismatic)), "{line}");
+        rows += 1;
+    }
+    assert_eq!(rows, 5 + 3 * 4 + 3 * 5, "every step of the 3-link trace was read");
+    assert!(table.contains("q   = [0.523599 rad, -0.785398 rad, 0.6 m]"), "{table}");
+    let result = table.lines().find(|l| l.starts_with("τ = [")).expect("the result line");
+    assert!(result.matches(" N·m").count() == 2 && result.ends_with(" N]"), "{result}");
+}
+
+#[test]
+fn worked_solutions_carry_units() {
+    let markdown = ok(&["trace", "stanford-rrp", "--format", "markdown"]);
+    assert!(markdown.contains("¹ω₁ = [0, -0.4, 0] rad/s |"), "{markdown}");
+    assert!(markdown.contains("0.6 m]") && markdown.contains("m/s²"));
+    let result = markdown.lines().last().expect("a result line");
+    assert!(result.starts_with("τ = [") && result.matches(" N·m").count() == 2 && result.ends_with(" N]"), "{result}");
+    let latex = ok(&["trace", "stanford-rrp", "--format", "latex"]);
+    for unit in [r"\mathrm{rad/s}", r"\mathrm{rad/s^2}", r"\mathrm{m/s^2}", r"\mathrm{N}", r"\mathrm{N\,m}"] {
+        assert!(latex.contains(unit), "LaTeX lacks {unit}");
+    }
+    let tau_line = latex.lines().find(|l| l.starts_with(r"\[ \tau =")).expect("the result");
+    assert_eq!(tau_line.matches(r"\mathrm{N\,m}").count(), 2, "{tau_line}");
+    assert!(tau_line.contains(r"\,\mathrm{N})"), "{tau_line}");
+}
+
+#[test]
+fn json_has_no_negative_zeros_and_stays_unitless() {
+    for robot in ["planar2r", "stanford", "puma560"] {
+        let text = ok(&["trace", robot, "--format", "json"]);
+        assert!(!text.contains("-0.0,") && !text.contains("-0.0\n"), "{robot}: a -0.0 in the JSON");
+        let json: Value = serde_json::from_str(&text).expect("JSON");
+        assert!(json["tau"].as_array().is_some_and(|t| t.iter().all(Value::is_number)), "τ is plain numbers (SI)");
+    }
+}
+
+#[test]
+fn counts_agree_with_their_noun() {
+    let one = String::from_utf8_lossy(&nelab(&["trace", "planar2r", "--q", "1"]).stderr).into_owned();
+    assert!(one.contains("--q has 1 value, but it needs 2 values, one per joint"), "{one}");
+    let three = String::from_utf8_lossy(&nelab(&["trace", "planar2r", "--q", "1,2,3"]).stderr).into_owned();
+    assert!(three.contains("--q has 3 values, but it needs 2 values"), "{three}");
+}
+
+/// τ is linear in the masses of a point-mass arm: with m₁ = m₂ = 10⁻⁶ it is 10⁻⁶ times τ with
+/// unit masses, and the table must print those small torques with their digits.
+#[test]
+fn a_micro_robots_torques_keep_their_significant_digits() {
+    let unit: Value =
+        serde_json::from_str(&ok(&["trace", "planar2r", "--set", "m1=1", "--set", "m2=1", "--format", "json"]))
+            .expect("JSON");
+    let table = ok(&["trace", "planar2r", "--set", "m1=1e-6", "--set", "m2=1e-6"]);
+    let line = table.lines().find(|l| l.starts_with("τ = [")).expect("the τ line");
+    let printed: Vec<f64> = line
+        .trim_start_matches("τ = [")
+        .trim_end_matches(']')
+        .split(", ")
+        .map(|v| v.trim_end_matches(" N·m").parse().expect("a number"))
+        .collect();
+    let unit_tau: Vec<f64> = unit["tau"].as_array().expect("τ").iter().map(|t| t.as_f64().expect("number")).collect();
+    for (p, u) in printed.iter().zip(&unit_tau) {
+        let expected = u * 1e-6;
+        assert!(expected.abs() < 1e-3, "the case is a small torque");
+        assert!(((p - expected) / expected).abs() < 1e-5, "{line}: {p} vs {expected}");
+    }
+}
