@@ -110,3 +110,41 @@ fn a_mistyped_subcommand_is_named() {
     assert!(err.contains("did you mean `planar2r`?") && !err.contains("nelab trace"), "{err}");
     assert!(!String::from_utf8_lossy(&nelab(&["man", "trcae"]).stderr).is_empty());
 }
+
+/// `nelab lesson ID` on a terminal: rendered (no `**`, `#`, code fences; headings underlined),
+/// wrapped to the terminal's width, and paged through `$PAGER` when longer than the screen.
+/// Piped, it is the lesson's Markdown as written.
+#[test]
+fn lessons_are_rendered_and_paged_on_a_terminal_and_plain_when_piped() {
+    let piped = stdout(&["lesson", "forward", "--lang", "en"]);
+    assert!(piped.starts_with("# Forward iterations") && piped.contains("**from the base to the gripper**"));
+    if !common::tool("tmux") {
+        return;
+    }
+    let socket = format!("nelab-lesson-{}", std::process::id());
+    let tmux = |args: &[&str]| {
+        Command::new("tmux").args(["-L", &socket, "-f", "/dev/null"]).args(args).output().expect("tmux runs")
+    };
+    let paged = std::env::temp_dir().join(format!("nelab-paged-{}.txt", std::process::id()));
+    let _ = std::fs::remove_file(&paged);
+    let command = format!(
+        "env NO_COLOR=1 PAGER='cat > {}' {} lesson forward --lang en; tmux -L {socket} wait-for -S done",
+        paged.display(),
+        env!("CARGO_BIN_EXE_nelab")
+    );
+    tmux(&["new-session", "-d", "-s", "l", "-x", "72", "-y", "24", "sh"]);
+    tmux(&["send-keys", "-t", "l", &command, "Enter"]);
+    let waited = Command::new("timeout")
+        .args(["10", "tmux", "-L", &socket, "-f", "/dev/null", "wait-for", "done"])
+        .status()
+        .expect("timeout runs");
+    tmux(&["kill-server"]);
+    assert!(waited.success(), "the lesson command ended");
+    let shown = std::fs::read_to_string(&paged).expect("the pager received the lesson");
+    let _ = std::fs::remove_file(&paged);
+    assert!(shown.starts_with("Forward iterations\n══════════════════\n"), "{shown}");
+    assert!(!shown.contains("**") && !shown.contains("```") && !shown.contains("\n#"), "{shown}");
+    assert!(shown.contains("from the base to the"), "{shown}");
+    let widest = shown.lines().filter(|l| !l.starts_with("    ")).map(nelab::cli::terminal_markdown::shown_width).max();
+    assert!(widest.is_some_and(|w| w <= 72), "prose fits the 72-column terminal: {widest:?}");
+}

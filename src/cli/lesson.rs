@@ -1,8 +1,10 @@
 //! `nelab lesson [ID] [--lang pt|en]`: the course's lessons, as text.
 
+use super::terminal_markdown::render;
 use super::{CliError, Failure};
-use crate::teach::lesson::{language, lessons_in};
-use std::io::Write;
+use crate::teach::lesson::{Lesson, language, lessons_in};
+use std::io::{IsTerminal, Write};
+use std::process::{Command, Stdio};
 
 pub(crate) fn run(id: Option<&str>, lang: Option<&str>, out: &mut dyn Write) -> Result<(), Failure> {
     let lang = language(lang);
@@ -23,24 +25,57 @@ pub(crate) fn run(id: Option<&str>, lang: Option<&str>, out: &mut dyn Write) -> 
             .hint(format!("{near}lessons: {}", ids.join(", ")))
             .into());
     };
-    if !lesson.body.trim_start().starts_with("# ") {
-        writeln!(out, "# {} (§{})\n", lesson.title, lesson.section)?;
+    let text = markdown(lesson, &lang);
+    let terminal = std::io::stdout().is_terminal();
+    if !terminal {
+        return Ok(out.write_all(text.as_bytes())?);
     }
-    writeln!(out, "{}", lesson.body.trim_end())?;
+    let (columns, rows) = crossterm::terminal::size().unwrap_or((80, 24));
+    let colour = std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty());
+    let shown = render(&text, usize::from(columns).min(100), colour);
+    if shown.lines().count() < usize::from(rows) || !page(&shown) {
+        out.write_all(shown.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// The lesson as Markdown: its text, the stepper steps it walks, its exercises.
+fn markdown(lesson: &Lesson, lang: &str) -> String {
+    let mut text = String::new();
+    if !lesson.body.trim_start().starts_with("# ") {
+        text += &format!("# {} (§{})\n\n", lesson.title, lesson.section);
+    }
+    text += lesson.body.trim_end();
+    text.push('\n');
     if !lesson.steps.is_empty() {
         let heading = if lang == "pt" { "Passos no stepper" } else { "Steps in the stepper" };
-        writeln!(out, "\n## {heading} (nelab {}, key L)\n", lesson.robot)?;
+        text += &format!("\n## {heading} (nelab {}, key L)\n\n", lesson.robot);
         for (k, s) in lesson.steps.iter().enumerate() {
-            writeln!(out, "{}. [{} i = {}, {}] {}", k + 1, s.phase, s.link, s.quantity, s.text)?;
+            text += &format!("{}. [{} i = {}, {}] {}\n", k + 1, s.phase, s.link, s.quantity, s.text);
         }
     }
     if !lesson.exercises.is_empty() {
         let heading = if lang == "pt" { "Exercícios" } else { "Exercises" };
-        writeln!(out, "\n## {heading}\n")?;
+        text += &format!("\n## {heading}\n\n");
         for e in &lesson.exercises {
             let robot = e.robot.as_deref().unwrap_or(&lesson.robot);
-            writeln!(out, "- ({}) {}\n  check: nelab check {robot} --quantity {} '…'", e.id, e.prompt, e.quantity)?;
+            text +=
+                &format!("- ({}) {}\n  check: `nelab check {robot} --quantity {} '…'`\n", e.id, e.prompt, e.quantity);
         }
     }
-    Ok(())
+    text
+}
+
+/// Shows `text` through `$PAGER` (default `less -R`, run by `sh -c` as git does); false when
+/// no pager could be started, so the caller prints it instead.
+fn page(text: &str) -> bool {
+    let pager = std::env::var("PAGER").ok().filter(|p| !p.trim().is_empty()).unwrap_or_else(|| "less -R".into());
+    let Ok(mut child) = Command::new("sh").args(["-c", &pager]).stdin(Stdio::piped()).spawn() else {
+        return false;
+    };
+    if let Some(mut stdin) = child.stdin.take() {
+        // A pager that quits early closes its input: that is not an error.
+        let _ = stdin.write_all(text.as_bytes());
+    }
+    child.wait().is_ok()
 }

@@ -8,6 +8,7 @@ mod lesson;
 mod robots;
 mod show;
 mod state;
+pub mod terminal_markdown;
 mod trace;
 
 pub use check::CheckArgs;
