@@ -2,7 +2,9 @@
 
 use super::{CliError, Failure, state::apply_overrides};
 use crate::derive::emit::record_tau;
-use crate::derive::{Mvg, christoffel, split, tau_lagrange, tau_newton_euler, textbook, with_parameter_values};
+use crate::derive::{
+    Mvg, christoffel, coriolis, skew_defects, split, tau_lagrange, tau_newton_euler, textbook, with_parameter_values,
+};
 use crate::dynamics::{JointKind, Step, Value, trace};
 use crate::report::latex::escape;
 use crate::report::substitute::{Operands, bmatrix, substitute};
@@ -57,9 +59,13 @@ pub struct DeriveArgs {
     /// Substitute the parameters' values (after --set).
     #[arg(long)]
     pub numeric: bool,
-    /// With --form mvg: also V in Christoffel form.
+    /// With --form mvg: also V in Christoffel form (the index convention is printed with it).
     #[arg(long)]
     pub christoffel: bool,
+    /// With --form mvg: also the Coriolis matrix C(q, q̇), V = C q̇, with the exact check that
+    /// Ṁ − 2C is skew-symmetric.
+    #[arg(long)]
+    pub coriolis: bool,
     /// Override a parameter: NAME=VALUE (repeatable).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
@@ -103,7 +109,7 @@ fn tau_items(tau: &[Expr]) -> Vec<Item> {
         .collect()
 }
 
-fn mvg_items(mvg: &Mvg, with_christoffel: bool) -> Vec<Item> {
+fn mvg_items(mvg: &Mvg, with_christoffel: bool, with_coriolis: bool) -> Vec<Item> {
     let n = mvg.g.len();
     let mut items = Vec::new();
     for i in 0..n {
@@ -122,6 +128,19 @@ fn mvg_items(mvg: &Mvg, with_christoffel: bool) -> Vec<Item> {
     }
     for (i, g) in mvg.g.iter().enumerate() {
         items.push(item(format!("G{}", i + 1), format!("G{}", sub(i + 1)), format!("G_{{{}}}", i + 1), g.clone()));
+    }
+    if with_coriolis {
+        for (i, row) in coriolis(&christoffel(&mvg.m)).iter().enumerate() {
+            for (j, c) in row.iter().enumerate() {
+                let (a, b) = (i + 1, j + 1);
+                items.push(item(
+                    format!("C{a}{b}"),
+                    format!("C{}{}", sub(a), sub(b)),
+                    format!("C_{{{a}{b}}}"),
+                    c.clone(),
+                ));
+            }
+        }
     }
     if with_christoffel {
         let gamma = christoffel(&mvg.m);
@@ -202,10 +221,12 @@ fn latex_notation(step: &Step<Expr>) -> String {
 pub(crate) fn run(args: &DeriveArgs, out: &mut dyn Write) -> Result<(), Failure> {
     let mut model = resolve(&args.robot)?;
     apply_overrides(&mut model, &args.set)?;
-    if args.christoffel && args.form != DeriveForm::Mvg {
-        return Err(CliError::new("--christoffel goes with --form mvg")
-            .hint("nelab derive ROBOT --form mvg --christoffel")
-            .into());
+    for (flag, set) in [("--christoffel", args.christoffel), ("--coriolis", args.coriolis)] {
+        if set && args.form != DeriveForm::Mvg {
+            return Err(CliError::new(format!("{flag} goes with --form mvg"))
+                .hint(format!("nelab derive ROBOT --form mvg {flag}"))
+                .into());
+        }
     }
     let tau = match args.method {
         Method::NewtonEuler => tau_newton_euler(&model),
@@ -215,7 +236,7 @@ pub(crate) fn run(args: &DeriveArgs, out: &mut dyn Write) -> Result<(), Failure>
         if args.numeric { tau.iter().map(|t| with_parameter_values(&model, t)).collect() } else { tau };
     let items = match args.form {
         DeriveForm::Tau => tau_items(&tau),
-        DeriveForm::Mvg => mvg_items(&split(&tau), args.christoffel),
+        DeriveForm::Mvg => mvg_items(&split(&tau), args.christoffel, args.coriolis),
         DeriveForm::Trace => {
             if args.method == Method::Lagrange {
                 return Err(CliError::new("--form trace shows the steps of the Newton–Euler recursion")
@@ -228,7 +249,7 @@ pub(crate) fn run(args: &DeriveArgs, out: &mut dyn Write) -> Result<(), Failure>
     let joints = model.joint_kinds();
     let layout = |e: &Expr| if args.numeric { textbook(e).with_decimals() } else { textbook(e) };
     let text = match args.format {
-        DeriveFormat::Unicode => unicode(&model, args, &items, &joints, &layout),
+        DeriveFormat::Unicode => unicode(&model, args, &tau, &items, &joints, &layout),
         DeriveFormat::Plain => items
             .iter()
             .map(|i| {
@@ -239,7 +260,7 @@ pub(crate) fn run(args: &DeriveArgs, out: &mut dyn Write) -> Result<(), Failure>
                 )
             })
             .collect(),
-        DeriveFormat::Latex => latex(&model, args, &items, &joints, &layout),
+        DeriveFormat::Latex => latex(&model, args, &tau, &items, &joints, &layout),
         DeriveFormat::Json => json(&model, args, &tau),
         DeriveFormat::Rust | DeriveFormat::C | DeriveFormat::Python => {
             let language = match args.format {
@@ -317,11 +338,18 @@ fn heading(model: &RobotModel, args: &DeriveArgs) -> String {
 fn unicode(
     model: &RobotModel,
     args: &DeriveArgs,
+    tau: &[Expr],
     items: &[Item],
     joints: &[JointKind],
     layout: &dyn Fn(&Expr) -> Form,
 ) -> String {
     let mut out = heading(model, args) + "\n\n";
+    for (text, _) in definitions(args) {
+        let _ = writeln!(out, "{text}");
+    }
+    if !definitions(args).is_empty() {
+        out.push('\n');
+    }
     let mut total = 0;
     let mut expanded = 0;
     for i in items {
@@ -335,15 +363,61 @@ fn unicode(
             join(forms.iter().map(|f| f.unicode(joints)).collect(), "[", ", ", "]")
         );
     }
+    if let Some((check, _)) = skew_check(args, tau) {
+        let _ = writeln!(out, "\n{check}");
+    }
     if args.form != DeriveForm::Trace {
         let _ = writeln!(out, "\noperations: {total} in textbook form ({expanded} expanded)");
     }
     out
 }
 
+/// What `--christoffel` and `--coriolis` print before the entries: their definitions and
+/// index conventions (Unicode, LaTeX), so that they can be compared with a textbook's.
+fn definitions(args: &DeriveArgs) -> Vec<(&'static str, &'static str)> {
+    let mut lines = Vec::new();
+    if args.christoffel || args.coriolis {
+        lines.push((
+            "Γᵢⱼₖ = ½ (∂Mᵢⱼ/∂qₖ + ∂Mᵢₖ/∂qⱼ − ∂Mⱼₖ/∂qᵢ), Christoffel symbols of the first kind, i the row of τ: Vᵢ = Σⱼₖ Γᵢⱼₖ q̇ⱼ q̇ₖ.",
+            r"\Gamma_{ijk} = \tfrac12 \left( \frac{\partial M_{ij}}{\partial q_k} + \frac{\partial M_{ik}}{\partial q_j} - \frac{\partial M_{jk}}{\partial q_i} \right), \quad V_i = \sum_{j,k} \Gamma_{ijk}\, \dot q_j \dot q_k",
+        ));
+        lines.push((
+            "Γᵢⱼₖ = Γᵢₖⱼ (each pair is listed once). Spong writes the row last: his cᵢⱼₖ is Γₖᵢⱼ here (c₁₁₂ = Γ₂₁₁).",
+            r"\Gamma_{ijk} = \Gamma_{ikj}; \text{ Spong's } c_{ijk} = \Gamma_{kij}",
+        ));
+    }
+    if args.coriolis {
+        lines.push((
+            "Cᵢⱼ = Σₖ Γᵢⱼₖ q̇ₖ, so that V = C(q, q̇) q̇ and Ṁ − 2C is skew-symmetric.",
+            r"C_{ij} = \sum_k \Gamma_{ijk}\, \dot q_k, \quad V = C(q, \dot q)\, \dot q",
+        ));
+    }
+    lines
+}
+
+/// With `--coriolis`: the exact check that Ṁ − 2C is skew-symmetric, as a sentence (Unicode, LaTeX).
+fn skew_check(args: &DeriveArgs, tau: &[Expr]) -> Option<(String, String)> {
+    if !args.coriolis {
+        return None;
+    }
+    let mvg = split(tau);
+    let defects = skew_defects(&mvg.m, &coriolis(&christoffel(&mvg.m)));
+    Some(if defects.is_empty() {
+        (
+            "check: Ṁ − 2C is skew-symmetric — every (Ṁ − 2C)ᵢⱼ + (Ṁ − 2C)ⱼᵢ is exactly 0.".into(),
+            r"\dot M - 2C \text{ is skew-symmetric: } (\dot M - 2C) + (\dot M - 2C)^T = 0 \text{ exactly.}".into(),
+        )
+    } else {
+        let at: Vec<String> = defects.iter().map(|(i, j)| format!("({}, {})", i + 1, j + 1)).collect();
+        let text = format!("check FAILED: Ṁ − 2C is not skew-symmetric at {}", at.join(", "));
+        (text.clone(), format!(r"\text{{{}}}", escape(&text)))
+    })
+}
+
 fn latex(
     model: &RobotModel,
     args: &DeriveArgs,
+    tau: &[Expr],
     items: &[Item],
     joints: &[JointKind],
     layout: &dyn Fn(&Expr) -> Form,
@@ -354,6 +428,9 @@ fn latex(
         "\\documentclass{{article}}\n\\usepackage[utf8]{{inputenc}}\n\\usepackage{{amsmath}}\n\\allowdisplaybreaks\n\\begin{{document}}"
     );
     let _ = writeln!(out, "\\section*{{{}}}", escape(&heading(model, args)));
+    for (_, definition) in definitions(args) {
+        let _ = writeln!(out, "\\[ {definition} \\]");
+    }
     let _ = writeln!(out, "\\begin{{align*}}");
     for i in items {
         let parts = i.values.iter().map(|v| layout(v).latex(joints)).collect();
@@ -367,7 +444,11 @@ fn latex(
             }
         }
     }
-    let _ = writeln!(out, "\\end{{align*}}\n\\end{{document}}");
+    let _ = writeln!(out, "\\end{{align*}}");
+    if let Some((_, check)) = skew_check(args, tau) {
+        let _ = writeln!(out, "\\[ {check} \\]");
+    }
+    let _ = writeln!(out, "\\end{{document}}");
     out
 }
 
@@ -385,6 +466,18 @@ fn json(model: &RobotModel, args: &DeriveArgs, tau: &[Expr]) -> String {
             serde_json::json!(mvg.m.iter().map(|row| row.iter().map(plain).collect::<Vec<_>>()).collect::<Vec<_>>());
         doc["V"] = serde_json::json!(mvg.v.iter().map(plain).collect::<Vec<_>>());
         doc["G"] = serde_json::json!(mvg.g.iter().map(plain).collect::<Vec<_>>());
+        let gamma = christoffel(&mvg.m);
+        if args.coriolis {
+            let c = coriolis(&gamma);
+            doc["C"] =
+                serde_json::json!(c.iter().map(|row| row.iter().map(plain).collect::<Vec<_>>()).collect::<Vec<_>>());
+        }
+        if args.christoffel {
+            let entries = |row: &Vec<Vec<Expr>>| {
+                row.iter().map(|col| col.iter().map(plain).collect::<Vec<_>>()).collect::<Vec<_>>()
+            };
+            doc["Gamma"] = serde_json::json!(gamma.iter().map(entries).collect::<Vec<_>>());
+        }
     }
     serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
 }

@@ -7,7 +7,7 @@ mod mvg;
 mod textbook;
 
 pub use lagrange::tau_lagrange;
-pub use mvg::{Mvg, christoffel, split};
+pub use mvg::{Mvg, christoffel, coriolis, mass_matrix_rate, skew_defects, split};
 pub use textbook::{factor_order, textbook};
 
 use crate::dynamics::tau;

@@ -1,5 +1,6 @@
 //! τ = M(q) q̈ + V(q, q̇) + G(q) (Craig's form), read off a closed-form τ, and V in
-//! Christoffel form: Vᵢ = Σⱼₖ Γᵢⱼₖ q̇ⱼ q̇ₖ with Γᵢⱼₖ = ½(∂Mᵢⱼ/∂qₖ + ∂Mᵢₖ/∂qⱼ − ∂Mⱼₖ/∂qᵢ).
+//! Christoffel form: Vᵢ = Σⱼₖ Γᵢⱼₖ q̇ⱼ q̇ₖ with Γᵢⱼₖ = ½(∂Mᵢⱼ/∂qₖ + ∂Mᵢₖ/∂qⱼ − ∂Mⱼₖ/∂qᵢ),
+//! and the Coriolis matrix C(q, q̇) with V = C q̇ and Ṁ − 2C skew-symmetric.
 
 use crate::symbolic::{Expr, Symbol};
 
@@ -48,4 +49,40 @@ pub fn christoffel(m: &[Vec<Expr>]) -> Vec<Vec<Vec<Expr>>> {
                 .collect()
         })
         .collect()
+}
+
+/// The Coriolis matrix of Spong's form, V = C(q, q̇) q̇: Cᵢⱼ = Σₖ Γᵢⱼₖ q̇ₖ (i the row of τ).
+/// With this choice (and only with a choice of this kind) Ṁ − 2C is skew-symmetric.
+pub fn coriolis(gamma: &[Vec<Vec<Expr>>]) -> Vec<Vec<Expr>> {
+    gamma
+        .iter()
+        .map(|row| {
+            row.iter()
+                .map(|gij| gij.iter().enumerate().fold(Expr::zero(), |acc, (k, g)| acc + g.clone() * Expr::qd(k + 1)))
+                .collect()
+        })
+        .collect()
+}
+
+/// Ṁ = dM/dt along the motion: Ṁᵢⱼ = Σₖ ∂Mᵢⱼ/∂qₖ q̇ₖ.
+pub fn mass_matrix_rate(m: &[Vec<Expr>]) -> Vec<Vec<Expr>> {
+    let n = m.len();
+    m.iter()
+        .map(|row| {
+            row.iter()
+                .map(|mij| (1..=n).fold(Expr::zero(), |acc, k| acc + mij.diff(&Symbol::Q(k)) * Expr::qd(k)))
+                .collect()
+        })
+        .collect()
+}
+
+/// The entries (i, j), i ≤ j, where Ṁ − 2C fails to be skew-symmetric, i.e. where
+/// (Ṁ − 2C)ᵢⱼ + (Ṁ − 2C)ⱼᵢ is not exactly 0; empty when it is skew (Spong's property 2,
+/// the passivity of the arm). Exact: the entries are canonical expressions.
+pub fn skew_defects(m: &[Vec<Expr>], c: &[Vec<Expr>]) -> Vec<(usize, usize)> {
+    let m_dot = mass_matrix_rate(m);
+    let n = m.len();
+    let two = Expr::int(2);
+    let entry = |i: usize, j: usize| m_dot[i][j].clone() - two.clone() * c[i][j].clone();
+    (0..n).flat_map(|i| (i..n).map(move |j| (i, j))).filter(|&(i, j)| !(entry(i, j) + entry(j, i)).is_zero()).collect()
 }
