@@ -9,12 +9,40 @@
 //! (`()` for speed, [`dynamics::Trace`] for every step). Everything that shows a result
 //! reads a trace.
 //!
+//! # Quick start
+//!
+//! ```
+//! use nelab::derive::{tau_newton_euler, textbook};
+//! use nelab::dynamics::{JointState, tau};
+//!
+//! let model = nelab::robot::resolve("planar2r")?; // a bundled robot, or a .toml path
+//!
+//! // τ at one state, numerically: at rest with the arm horizontal, gravity alone,
+//! // τ₁ = (m₁ + m₂) l₁ g + m₂ l₂ g with Craig's Ex. 6.6 data (l = 1, 0.8; m = 2, 1.5).
+//! let rest = JointState { q: vec![0.0, 0.0], qd: vec![0.0, 0.0], qdd: vec![0.0, 0.0] };
+//! let t = tau(&model.numeric(), &rest);
+//! assert!((t[0] - (3.5 * 1.0 * 9.81 + 1.5 * 0.8 * 9.81)).abs() < 1e-12);
+//!
+//! // The same τ as closed forms, in textbook form.
+//! let closed = tau_newton_euler(&model);
+//! assert_eq!(
+//!     textbook(&closed[1]).unicode(&model.joint_kinds()),
+//!     "m₂ l₁ l₂ c₂ θ̈₁ + m₂ l₂² (θ̈₁ + θ̈₂) + m₂ l₁ l₂ s₂ θ̇₁² + m₂ l₂ g c₁₂"
+//! );
+//! # Ok::<(), nelab::robot::RobotError>(())
+//! ```
+//!
+//! More in `examples/`: `numeric_tau`, `closed_form`, `custom_robot` (a robot from a TOML string).
+//!
 //! | module | what it holds |
 //! |---|---|
+//! | [`derive`] | closed forms: τ by Newton–Euler or Lagrange, the textbook layout, M/V/G, C, code |
 //! | [`dynamics`] | scalar trait, DH transforms, the recursion, trace, kinematics and energy |
 //! | [`symbolic`] | expressions: exact numbers, parser, printers, evaluation |
 //! | [`robot`] | robot files (TOML) → validated model; the bundled robots |
 //! | [`report`] | a trace as a table, JSON, Markdown, LaTeX |
+//! | [`teach`] | lessons, the homework checker, exercises |
+//! | [`suggest`] | "did you mean …?" by edit distance |
 //! | [`cli`] | the command line |
 //! | [`tui`] | the interactive stepper: app state, `update(Action)`, pure rendering |
 //! | [`words`] | counts that agree with their noun |
