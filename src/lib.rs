@@ -36,7 +36,7 @@
 //!
 //! | module | what it holds |
 //! |---|---|
-//! | [`derive`] | closed forms: τ by Newton–Euler or Lagrange, the textbook layout, M/V/G, C, code |
+//! | [`derive`](mod@derive) | closed forms: τ by Newton–Euler or Lagrange, the textbook layout, M/V/G, C, code |
 //! | [`dynamics`] | scalar trait, DH transforms, the recursion, trace, kinematics and energy |
 //! | [`symbolic`] | expressions: exact numbers, parser, printers, evaluation |
 //! | [`robot`] | robot files (TOML) → validated model; the bundled robots |
