@@ -112,9 +112,10 @@ pub fn convention_words(c: Convention) -> &'static str {
     }
 }
 
-/// The number of characters a terminal shows (combining marks take no column).
+/// The columns a terminal gives `s` (combining marks take none, wide characters two), as
+/// ratatui counts them.
 pub fn display_width(s: &str) -> usize {
-    s.chars().filter(|c| !('\u{300}'..='\u{36f}').contains(c)).count()
+    unicode_width::UnicodeWidthStr::width(s)
 }
 
 /// `s` padded with spaces to `width` display columns, and at least one space after it.
