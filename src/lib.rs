@@ -16,11 +16,13 @@
 //! | [`robot`] | robot files (TOML) → validated model; the bundled robots |
 //! | [`report`] | a trace as a table, JSON, Markdown, LaTeX |
 //! | [`cli`] | the command line |
+//! | [`i18n`] | the words of the interface in pt-BR and en; the language from --lang, LC_ALL, LC_MESSAGES, LANG |
 //! | [`tui`] | the interactive stepper: app state, `update(Action)`, pure rendering |
 
 pub mod cli;
 pub mod derive;
 pub mod dynamics;
+pub mod i18n;
 pub mod report;
 pub mod robot;
 pub mod suggest;

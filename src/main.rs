@@ -17,7 +17,14 @@ fn main() -> ExitCode {
     let command = match cli.command {
         Some(command) => command,
         // `nelab [ROBOT] [STATE]`: the interactive stepper.
-        None => return nelab::tui::main(&cli.robots, cli.lang.as_deref(), &cli.state),
+        None => {
+            let options = nelab::tui::Options {
+                lang: cli.lang.as_deref(),
+                theme: cli.theme,
+                play_seconds: Some(cli.play_seconds),
+            };
+            return nelab::tui::main(&cli.robots, options, &cli.state);
+        }
     };
     let mut stdout = std::io::stdout().lock();
     match run(&command, &mut stdout) {

@@ -6,6 +6,7 @@
 use nelab::cli::StateArgs;
 use nelab::derive::{tau_newton_euler, textbook};
 use nelab::dynamics::{Equation, Phase, Quantity, tau};
+use nelab::i18n::Lang;
 use nelab::robot::{BUNDLED, resolve};
 use nelab::symbolic::Symbol;
 use nelab::teach::lesson::{Exercise, Lesson, LessonStep, lessons_in};
@@ -16,8 +17,9 @@ use ratatui::backend::TestBackend;
 use std::f64::consts::PI;
 use std::process::{Command, Stdio};
 
+/// The stepper in English, whatever the locale of the test run.
 fn app(robot: &str) -> App {
-    App::new(&[robot.to_string()], &StateArgs::default()).expect("bundled robots load")
+    App::new(&[robot.to_string()], &StateArgs::default()).expect("bundled robots load").with_lang(Lang::En)
 }
 
 fn act(app: &mut App, actions: &[Action]) {
@@ -357,7 +359,7 @@ fn keys_map_to_actions() {
         (KeyCode::Char('v'), Action::ToggleViewMode),
         (KeyCode::Char('1'), Action::Preset(Preset::XY)),
         (KeyCode::Char('q'), Action::Quit),
-        (KeyCode::Esc, Action::Quit),
+        (KeyCode::Esc, Action::Close),
     ] {
         assert_eq!(keys::key_action(&a, &key(code)), Some(action), "{code:?}");
     }
@@ -737,7 +739,10 @@ fn a_lesson_takes_the_stepper_to_its_steps() {
     act(&mut a, &[esc]);
     assert_eq!((a.lesson, a.running, at(&a)), (None, true, (Phase::Forward, 2, Quantity::OmegaDot)));
     assert!(!screen(&a, 120, 40).contains("Lesson §"));
-    assert_eq!(keys::key_action(&a, &key(KeyCode::Esc)), Some(Action::Quit));
+    // One Esc too many never quits: it says what quits.
+    assert_eq!(keys::key_action(&a, &key(KeyCode::Esc)), Some(Action::Close));
+    act(&mut a, &[Action::Close]);
+    assert!(a.running && a.notice.as_deref().is_some_and(|n| n.contains("q quits")), "{:?}", a.notice);
     assert_eq!(keys::key_action(&a, &key(KeyCode::Char('n'))), None, "n is a lesson's key");
 }
 
@@ -850,7 +855,8 @@ fn every_step_of_every_bundled_lesson_can_be_selected_in_the_stepper() {
                 assert_eq!(a.lesson.map(|o| o.step), Some(k), "{place}");
                 let robot = step.robot.as_deref().unwrap_or(&l.robot);
                 assert_eq!(a.entries[a.current].source, robot, "{place}: {:?}", a.notice);
-                let target = nelab::tui::lesson::target(step).expect("a known phase and quantity");
+                let target =
+                    nelab::tui::lesson::target(step, nelab::i18n::Lang::En).expect("a known phase and quantity");
                 assert_eq!(at(&a).0, target.0, "{place}: {:?}", a.notice);
                 assert_eq!(at(&a).2, target.2, "{place}: {:?}", a.notice);
                 assert!(!a.notice.as_deref().is_some_and(|n| n.starts_with("lesson step")), "{place}: {:?}", a.notice);

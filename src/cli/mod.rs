@@ -27,9 +27,15 @@ pub struct Cli {
     /// first; all of them join its robot picker (`r`).
     #[arg(value_name = "ROBOT")]
     pub robots: Vec<String>,
-    /// The stepper's lessons in this language (default: from LANG, else en).
+    /// The stepper's language, every word and the lessons (default: LC_ALL, LC_MESSAGES, LANG, else en).
     #[arg(long, value_parser = ["pt", "en"])]
     pub lang: Option<String>,
+    /// The stepper's colours, for a projector (`c` cycles them; NO_COLOR is honoured).
+    #[arg(long, value_enum, default_value_t = crate::tui::ThemeName::Dark)]
+    pub theme: crate::tui::ThemeName,
+    /// Seconds per step of the stepper's auto-play (Space), 0.25–10.
+    #[arg(long, value_name = "SECONDS", default_value_t = crate::tui::app::PLAY_SECONDS)]
+    pub play_seconds: f64,
     #[command(flatten)]
     pub state: StateArgs,
 }
@@ -64,7 +70,7 @@ pub enum Command {
     Lesson {
         /// The lesson's id (see `nelab lesson`).
         id: Option<String>,
-        /// Language: pt or en (default: from LANG, else en).
+        /// Language: pt or en (default: LC_ALL, LC_MESSAGES, LANG, else en).
         #[arg(long, value_parser = ["pt", "en"])]
         lang: Option<String>,
     },

@@ -267,6 +267,16 @@ impl RobotModel {
         warnings
     }
 
+    /// The joints whose q lies outside their `qlim`: (index from 0, q, (lowest, highest)).
+    pub fn outside_limits(&self, q: &[f64]) -> Vec<(usize, f64, (f64, f64))> {
+        self.links
+            .iter()
+            .zip(q)
+            .enumerate()
+            .filter_map(|(k, (link, &q))| link.qlim.filter(|&(lo, hi)| !(lo..=hi).contains(&q)).map(|r| (k, q, r)))
+            .collect()
+    }
+
     /// Where link k+1's other joint lies in its own frame, at the ends of its range: the
     /// link is the segment from the origin to each of these points.
     fn link_segment(&self, robot: &Robot<f64>, k: usize) -> Vec<Vector3<f64>> {

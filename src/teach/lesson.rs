@@ -127,9 +127,5 @@ pub fn lessons_in(lang: &str) -> Result<Vec<Lesson>, String> {
 
 /// The language to use: `--lang`, else from `LANG` (`pt_BR.UTF-8` → pt), else English.
 pub fn language(flag: Option<&str>) -> String {
-    if let Some(l) = flag {
-        return l.to_string();
-    }
-    let env = std::env::var("LANG").unwrap_or_default();
-    if env.starts_with("pt") { "pt".into() } else { "en".into() }
+    crate::i18n::Lang::detect(flag).code().to_string()
 }

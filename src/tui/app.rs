@@ -9,13 +9,15 @@ use crate::cli::{CliError, StateArgs};
 use crate::derive::exact;
 use crate::dynamics::kinematics::{self, Pose};
 use crate::dynamics::{Convention, JointKind, JointState, Phase, Robot, Step, Trace, Value, trace};
+use crate::i18n::{Lang, Msg};
 use crate::robot::{BUNDLED, DEFAULT, RobotModel, resolve};
 use crate::symbolic::{Expr, ParseContext, Symbol, parse};
-use crate::teach::lesson::{Lesson, LessonStep, language, lessons_in};
+use crate::teach::lesson::{Lesson, LessonStep, lessons_in};
 use nalgebra::Vector3;
 
 use super::format::{self, Notation};
 use super::lesson;
+use super::theme::{Theme, ThemeName};
 
 /// Symbolic mode is for arms of up to this many links (beyond, the closed forms fill pages).
 pub const SYMBOLIC_LINKS: usize = 3;
@@ -29,10 +31,10 @@ pub enum Mode {
 }
 
 impl Mode {
-    pub fn word(self) -> &'static str {
+    pub fn word(self, lang: Lang) -> String {
         match self {
-            Mode::Numeric => "numeric",
-            Mode::Symbolic => "symbolic",
+            Mode::Numeric => Msg::Numeric.text(lang),
+            Mode::Symbolic => Msg::Symbolic.text(lang),
         }
     }
 }
@@ -203,6 +205,10 @@ pub enum Overlay {
     Lessons {
         selected: usize,
     },
+    /// The sliders (`m`): `selected` indexes the first 3n [`App::fields`] (q, q̇, q̈).
+    Pose {
+        selected: usize,
+    },
 }
 
 /// Which pane a scroll moves.
@@ -263,8 +269,35 @@ pub enum Action {
     ClearInput,
     /// The terminal changed size: nothing to update, the next frame lays out anew.
     Resize,
+    /// The arm alone on the whole screen, and back.
+    ToggleArmOnly,
+    /// The next colour theme.
+    CycleTheme,
+    /// Opens the sliders.
+    Pose,
+    /// In the sliders: moves the selected value by one step (`fine`: a tenth of one) in `direction` (±1).
+    Slide {
+        direction: i8,
+        fine: bool,
+    },
+    /// Auto-play on / off; a tick of its clock (one step); faster, slower.
+    TogglePlay,
+    Tick,
+    Faster,
+    Slower,
+    /// Shows the `nelab trace …` command of this robot and state (and keeps it for stdout).
+    PrintCommand,
+    /// The formula of each step before its numbers.
+    ToggleQuiz,
     Quit,
 }
+
+/// Auto-play's interval: default, shortest, longest (seconds).
+pub const PLAY_SECONDS: f64 = 1.0;
+pub const PLAY_FASTEST: f64 = 0.25;
+pub const PLAY_SLOWEST: f64 = 10.0;
+/// A slider's range is divided into this many steps (Shift: ten times as many).
+pub const SLIDER_STEPS: f64 = 40.0;
 
 /// Flags of the command line that replace what the robot file says.
 #[derive(Clone, Debug, PartialEq, Default)]
@@ -315,15 +348,52 @@ pub struct App {
     pub scroll_overlay: u16,
     /// A one-line message for the status bar, until the next action.
     pub notice: Option<String>,
+    /// The language of every word on screen.
+    pub lang: Lang,
+    pub theme: ThemeName,
+    /// `NO_COLOR` is set: highlights by reverse video.
+    pub no_color: bool,
+    /// The arm alone on the screen (`a`).
+    pub arm_only: bool,
+    /// Auto-play, one step every `play_seconds`.
+    pub playing: bool,
+    pub play_seconds: f64,
+    /// Quiz mode: a step shows its formula first, its numbers after the next →.
+    pub quiz: bool,
+    pub revealed: bool,
+    /// The parameters as the robot file gives them, before `--set` and the editor.
+    pub file_parameters: Vec<(String, f64)>,
+    /// The commands `x` printed, written to stdout when the stepper ends.
+    pub commands: Vec<String>,
 }
 
 impl App {
-    /// The same stepper with its lessons in `lang` (`pt` or `en`); `None` keeps LANG's choice.
-    pub fn with_language(mut self, lang: Option<&str>) -> App {
-        if let Some(Ok(lessons)) = lang.map(|l| lessons_in(&language(Some(l)))) {
-            self.lessons = lessons;
+    /// The same stepper in `lang`: every word on screen and the lessons.
+    pub fn with_lang(mut self, lang: Lang) -> App {
+        self.lang = lang;
+        for e in &mut self.entries {
+            e.label = describe(&e.source, lang);
+        }
+        match lessons_in(lang.code()) {
+            Ok(l) => (self.lessons, self.lessons_error) = (l, None),
+            Err(e) => (self.lessons, self.lessons_error) = (Vec::new(), Some(e)),
         }
         self
+    }
+
+    /// The same stepper with `--lang` (else the locale's language, see [`Lang::detect`]).
+    pub fn with_language(self, lang: Option<&str>) -> App {
+        self.with_lang(Lang::detect(lang))
+    }
+
+    /// The colours of the screen.
+    pub fn colors(&self) -> Theme {
+        Theme::of(self.theme, self.no_color)
+    }
+
+    /// A message in the stepper's language.
+    pub fn text(&self, msg: &Msg) -> String {
+        msg.text(self.lang)
     }
 
     /// The stepper on the first of `robots` (default `planar2r`) with the command line's state flags.
@@ -332,7 +402,9 @@ impl App {
     /// The robot does not load, or a flag is malformed (the messages of `nelab trace`).
     pub fn new(robots: &[String], args: &StateArgs) -> Result<App, CliError> {
         let first = robots.first().map_or(DEFAULT, String::as_str);
-        let setup = args.setup(resolve(first)?)?;
+        let file = resolve(first)?;
+        let file_parameters = file.parameters.iter().map(|p| (p.name.clone(), p.value)).collect();
+        let setup = args.setup(file)?;
         let overrides = Overrides {
             gravity: args.gravity.is_some().then_some(setup.robot.gravity),
             tip_force: args.tip_force.is_some().then_some(setup.robot.tip.force),
@@ -345,8 +417,10 @@ impl App {
             }
         }
         let current = sources.iter().position(|s| s == first).unwrap_or(0);
-        let entries = sources.into_iter().map(|source| Entry { label: describe(&source), source }).collect();
-        let (lessons, lessons_error) = match lessons_in(&language(None)) {
+        let entries =
+            sources.into_iter().map(|source| Entry { label: describe(&source, Lang::default()), source }).collect();
+        let lang = Lang::detect(None);
+        let (lessons, lessons_error) = match lessons_in(lang.code()) {
             Ok(l) => (l, None),
             Err(e) => (Vec::new(), Some(e)),
         };
@@ -375,6 +449,16 @@ impl App {
             scroll_table: 0,
             scroll_overlay: 0,
             notice: None,
+            lang,
+            theme: ThemeName::Dark,
+            no_color: std::env::var_os("NO_COLOR").is_some_and(|v| !v.is_empty()),
+            arm_only: false,
+            playing: false,
+            play_seconds: PLAY_SECONDS,
+            quiz: false,
+            revealed: false,
+            file_parameters,
+            commands: Vec::new(),
         };
         app.recompute();
         app.view = default_view(&app.poses).view();
@@ -476,7 +560,11 @@ impl App {
     }
 
     fn go(&mut self, k: usize) {
-        self.cursor = k.min(self.last());
+        let k = k.min(self.last());
+        if k != self.cursor {
+            self.revealed = false;
+        }
+        self.cursor = k;
         self.scroll_step = 0;
         self.scroll_table = 0;
     }
@@ -491,6 +579,7 @@ impl App {
     /// Puts `model` (the robot of `entry`) on the screen in `state` (else its default state).
     fn install(&mut self, entry: usize, model: RobotModel, state: Option<JointState<f64>>) {
         self.state = state.unwrap_or_else(|| model.default_state());
+        self.file_parameters = model.parameters.iter().map(|p| (p.name.clone(), p.value)).collect();
         self.model = model;
         self.overrides = Overrides::default();
         self.gravity_on = true;
@@ -510,7 +599,7 @@ impl App {
         if let Some(k) = self.entries.iter().position(|e| e.source == source) {
             return k;
         }
-        self.entries.push(Entry { label: describe(source), source: source.to_string() });
+        self.entries.push(Entry { label: describe(source, self.lang), source: source.to_string() });
         self.entries.len() - 1
     }
 
@@ -529,12 +618,133 @@ impl App {
 
     /// Why symbolic mode is refused for this arm, and what to run instead.
     pub fn symbolic_refusal(&self) -> String {
-        format!(
-            "symbolic mode is for arms of up to {SYMBOLIC_LINKS} links ({} has {}); try `nelab derive {} --form trace`",
-            self.model.id,
-            self.dof(),
-            self.entries.get(self.current).map_or(self.model.id.as_str(), |e| e.source.as_str())
-        )
+        self.text(&Msg::SymbolicRefused {
+            max: SYMBOLIC_LINKS,
+            robot: &self.model.id,
+            links: self.dof(),
+            source: self.source(),
+        })
+    }
+
+    /// What the robot was loaded from (a bundled id or a path).
+    pub fn source(&self) -> &str {
+        self.entries.get(self.current).map_or(self.model.id.as_str(), |e| e.source.as_str())
+    }
+
+    /// A slider's range for `field`, in SI units: q within `qlim` (else ±π rad, ±1 m), q̇
+    /// within ±π rad/s (±1 m/s), q̈ within ±2π rad/s² (±2 m/s²).
+    pub fn slider_range(&self, field: Field) -> (f64, f64) {
+        let kind = |k: usize| self.model.links.get(k).map_or(JointKind::Revolute, |l| l.joint);
+        let sym = |revolute: f64, prismatic: f64, k: usize| {
+            let r = if kind(k) == JointKind::Revolute { revolute } else { prismatic };
+            (-r, r)
+        };
+        let pi = std::f64::consts::PI;
+        match field {
+            Field::Q(k) => self.model.links.get(k).and_then(|l| l.qlim).unwrap_or_else(|| sym(pi, 1.0, k)),
+            Field::Qd(k) => sym(pi, 1.0, k),
+            Field::Qdd(k) => sym(2.0 * pi, 2.0, k),
+            Field::Parameter(_) => (f64::NEG_INFINITY, f64::INFINITY),
+        }
+    }
+
+    /// A joint value in SI units.
+    fn joint_value(&self, field: Field) -> Option<f64> {
+        match field {
+            Field::Q(k) => self.state.q.get(k).copied(),
+            Field::Qd(k) => self.state.qd.get(k).copied(),
+            Field::Qdd(k) => self.state.qdd.get(k).copied(),
+            Field::Parameter(_) => None,
+        }
+    }
+
+    fn set_joint_value(&mut self, field: Field, value: f64) {
+        let slot = match field {
+            Field::Q(k) => self.state.q.get_mut(k),
+            Field::Qd(k) => self.state.qd.get_mut(k),
+            Field::Qdd(k) => self.state.qdd.get_mut(k),
+            Field::Parameter(_) => None,
+        };
+        if let Some(v) = slot {
+            *v = value;
+        }
+    }
+
+    /// Moves a slider by a step of its range (a tenth of one when `fine`), kept within the range.
+    fn slide(&mut self, field: Field, direction: i8, fine: bool) {
+        let (lo, hi) = self.slider_range(field);
+        let Some(v) = self.joint_value(field) else { return };
+        let step = (hi - lo) / SLIDER_STEPS / if fine { 10.0 } else { 1.0 };
+        let moved = (v + f64::from(direction) * step).clamp(lo.min(v), hi.max(v));
+        // A value outside the range (typed in the editor) moves back towards it, never further out.
+        let moved = if (lo..=hi).contains(&v) { moved.clamp(lo, hi) } else { moved };
+        self.set_joint_value(field, moved);
+        self.recompute();
+    }
+
+    /// The joints whose q lies outside their `qlim`: (field name, value, range) as shown.
+    pub fn outside_limits(&self) -> Vec<(String, f64, (f64, f64))> {
+        self.model
+            .outside_limits(&self.state.q)
+            .into_iter()
+            .map(|(k, q, range)| (self.field_name(Field::Q(k)), q, range))
+            .collect()
+    }
+
+    /// What differs from the robot file: edited or `--set` parameters, gravity, tip loads.
+    pub fn changes(&self) -> Vec<String> {
+        let mut out: Vec<String> = self
+            .model
+            .parameters
+            .iter()
+            .filter(|p| self.file_parameters.iter().find(|(n, _)| *n == p.name).is_none_or(|(_, v)| *v != p.value))
+            .map(|p| format!("{} = {}", p.name, format::number(p.value)))
+            .collect();
+        let v = |x: &Vector3<f64>| format::list(x.as_slice());
+        if let Some(g) = &self.overrides.gravity {
+            out.push(format!("g⃗ = {}", v(g)));
+        }
+        if let Some(f) = &self.overrides.tip_force {
+            out.push(format!("f_tip = {}", v(f)));
+        }
+        if let Some(m) = &self.overrides.tip_moment {
+            out.push(format!("n_tip = {}", v(m)));
+        }
+        out
+    }
+
+    /// The `nelab trace …` command that reproduces the robot, state and parameters on screen
+    /// (values in radians and SI units, each exactly: Rust prints the shortest text that reads back).
+    pub fn command(&self) -> String {
+        let list = |v: &[f64]| v.iter().map(f64::to_string).collect::<Vec<_>>().join(",");
+        let mut cmd = format!(
+            "nelab trace {} --q {} --qd {} --qdd {}",
+            shell_word(self.source()),
+            list(&self.state.q),
+            list(&self.state.qd),
+            list(&self.state.qdd)
+        );
+        for p in &self.model.parameters {
+            if self.file_parameters.iter().find(|(n, _)| *n == p.name).is_none_or(|(_, v)| *v != p.value) {
+                cmd.push_str(&format!(" --set {}={}", shell_word(&p.name), p.value));
+            }
+        }
+        let gravity = if self.gravity_on { self.overrides.gravity } else { Some(Vector3::zeros()) };
+        for (flag, v) in [
+            ("--gravity", gravity),
+            ("--tip-force", self.overrides.tip_force),
+            ("--tip-moment", self.overrides.tip_moment),
+        ] {
+            if let Some(v) = v {
+                cmd.push_str(&format!(" {flag} {}", list(v.as_slice())));
+            }
+        }
+        cmd
+    }
+
+    /// Whether the current step's numbers are hidden (quiz mode, not yet revealed).
+    pub fn hidden(&self) -> bool {
+        self.quiz && !self.revealed
     }
 
     /// The open lesson and the lesson step it stands on.
@@ -556,11 +766,11 @@ impl App {
         if current.as_deref() != Some(robot.as_str()) {
             let entry = self.entry_of(&robot);
             if let Err(why) = self.load(entry) {
-                self.notice = Some(format!("lesson robot `{robot}`: {why}"));
+                self.notice = Some(self.text(&Msg::LessonRobot { robot: &robot, why: &why }));
                 return;
             }
         }
-        self.notice = Some("this lesson has no steps in the stepper: read it in the pane".into());
+        self.notice = Some(self.text(&Msg::LessonNoStepsRead));
     }
 
     /// Takes the stepper to step `k` of the open lesson: its robot (loaded if it is another),
@@ -569,29 +779,29 @@ impl App {
         let Some((l, open)) = self.open_lesson() else { return };
         let Some(step) = l.steps.get(k).cloned() else { return };
         let robot = step.robot.clone().unwrap_or_else(|| l.robot.clone());
-        let what = format!("lesson step {}/{}", k + 1, l.steps.len());
+        let n = l.steps.len();
         self.lesson = Some(OpenLesson { step: k, scroll: 0, ..open });
         if let Err(why) = self.show_lesson_step(&step, &robot) {
-            self.notice = Some(format!("{what}: {why}"));
+            self.notice = Some(self.text(&Msg::LessonStepFailed { k: k + 1, n, why: &why }));
         }
     }
 
     /// [`App::lesson_step`]'s work: nothing changes unless the robot, the state and the step
     /// are all found.
     fn show_lesson_step(&mut self, step: &LessonStep, robot: &str) -> Result<(), String> {
-        let target = lesson::target(step)?;
+        let target = lesson::target(step, self.lang)?;
         let current = self.entries.get(self.current).map(|e| e.source.clone());
         let model = if current.as_deref() == Some(robot) {
             None
         } else {
-            Some(resolve(robot).map_err(|e| format!("robot `{robot}`: {e}"))?)
+            Some(resolve(robot).map_err(|e| self.text(&Msg::RobotFailed { robot, why: &e.to_string() }))?)
         };
-        let state = lesson::state(step, model.as_ref().unwrap_or(&self.model))?;
+        let state = lesson::state(step, model.as_ref().unwrap_or(&self.model), self.lang)?;
         let mode = self.mode;
         if let Some(model) = model {
             let entry = self.entry_of(robot);
             self.install(entry, model, Some(state));
-            self.notice = Some(format!("this step is on {}: {} loaded", self.model.name, self.model.id));
+            self.notice = Some(self.text(&Msg::StepOnRobot { name: &self.model.name, robot: &self.model.id }));
         } else {
             self.state = state;
             self.recompute();
@@ -601,7 +811,7 @@ impl App {
         }
         let (phase, link, quantity) = target;
         let at = lesson::find(&self.trace, target).ok_or_else(|| {
-            format!("{} has no step ({}, i = {link}, {})", self.model.id, phase.word(), quantity.name())
+            self.text(&Msg::NoSuchStep { robot: &self.model.id, phase, i: link, quantity: quantity.name() })
         })?;
         self.go(at);
         Ok(())
@@ -616,7 +826,7 @@ impl App {
         }
         let fields = self.fields();
         let Some(&field) = fields.get(editor.selected) else { return Ok(()) };
-        let value = evaluate(&text, &self.model)?;
+        let value = evaluate(&text, &self.model, self.lang)?;
         let name = self.field_name(field);
         let radians = |k: usize, v: f64| match self.model.links.get(k).map(|l| l.joint) {
             Some(JointKind::Revolute) if self.degrees => v.to_radians(),
@@ -630,12 +840,13 @@ impl App {
                 let mut model = self.model.clone();
                 let pname = model.parameters[p].name.clone();
                 model.set_parameter(&pname, value)?;
-                model.check_physics().map_err(|(link, why)| format!("link {link}: {why}"))?;
+                model.check_physics().map_err(|(link, why)| self.text(&Msg::LinkRefused { link, why: &why }))?;
                 self.model = model;
             }
         }
         self.recompute();
-        self.notice = Some(format!("{name} = {} → τ = {}", format::number(value), format::list(&self.trace.tau)));
+        let (value, tau) = (format::number(value), format::list(&self.trace.tau));
+        self.notice = Some(self.text(&Msg::Applied { name: &name, value: &value, tau: &tau }));
         Ok(())
     }
 
@@ -646,10 +857,12 @@ impl App {
         }
     }
 
-    /// Commits the input, then moves the selection by `delta` fields; a refused input stays.
+    /// Commits the input, then moves the selection by `delta` fields. A refused input stays,
+    /// with its reason, until the next move, which drops it and moves on.
     fn move_field(&mut self, delta: isize) {
         let count = self.fields().len();
-        match self.commit() {
+        let refused = self.editor_mut().is_some_and(|e| e.error.is_some());
+        match if refused { Ok(()) } else { self.commit() } {
             Ok(()) => {
                 if let Some(e) = self.editor_mut() {
                     e.selected = e.selected.saturating_add_signed(delta).min(count.saturating_sub(1));
@@ -670,24 +883,40 @@ impl App {
 ///
 /// # Errors
 /// The parser's message (with a caret under the place), an unknown name, a value that is not finite.
-pub fn evaluate(text: &str, model: &RobotModel) -> Result<f64, String> {
+pub fn evaluate(text: &str, model: &RobotModel, lang: Lang) -> Result<f64, String> {
     let names = model.parameters.iter().map(|p| p.name.clone()).collect();
     let ctx = ParseContext { parameters: names, joints: vec![] };
-    let expr = parse(text.trim(), &ctx).map_err(|e| e.to_string())?;
+    let expr = parse(text.trim(), &ctx).map_err(|e| match lang {
+        Lang::En => e.to_string(),
+        // The parser speaks English: in Portuguese, where it stops, with the caret under it.
+        Lang::Pt => {
+            let caret = " ".repeat(e.at);
+            format!("{}\n  {}\n  {caret}^", Msg::SyntaxAt { at: e.at + 1 }.text(lang), e.input)
+        }
+    })?;
     let value = expr
         .eval(&|s| match s {
             Symbol::Param(p) => model.parameter(p),
             _ => None,
         })
         .map_err(|e| e.to_string())?;
-    if value.is_finite() { Ok(value) } else { Err(format!("`{text}` is {value}, not a finite number")) }
+    if value.is_finite() { Ok(value) } else { Err(Msg::NotFinite { text, value: &value.to_string() }.text(lang)) }
+}
+
+/// `word` as one shell word: as it is when it is plain, else in single quotes.
+fn shell_word(word: &str) -> String {
+    if !word.is_empty() && word.chars().all(|c| c.is_ascii_alphanumeric() || "_-./=+,:".contains(c)) {
+        word.to_string()
+    } else {
+        format!("'{}'", word.replace('\'', r"'\''"))
+    }
 }
 
 /// A picker line for a robot source.
-fn describe(source: &str) -> String {
+fn describe(source: &str, lang: Lang) -> String {
     match resolve(source) {
-        Ok(m) => format!("{} · {} · {}", m.name, m.joints(), m.convention.word()),
-        Err(e) => format!("does not load: {}", e.to_string().lines().next().unwrap_or_default()),
+        Ok(m) => format!("{} · {} · {}", m.name, m.joints(), Msg::Convention(m.convention).text(lang)),
+        Err(e) => Msg::DoesNotLoad { why: e.to_string().lines().next().unwrap_or_default() }.text(lang),
     }
 }
 
@@ -700,16 +929,65 @@ fn default_view(poses: &[Pose<f64>]) -> Preset {
 
 /// Applies one action. The only place the app changes.
 pub fn update(app: &mut App, action: Action) {
-    app.notice = None;
+    if action != Action::Tick {
+        app.notice = None;
+    }
     match &app.overlay {
         Overlay::Help => return update_help(app, action),
         Overlay::Picker { .. } => return update_picker(app, action),
         Overlay::Editor(_) => return update_editor(app, action),
         Overlay::Lessons { .. } => return update_lessons(app, action),
+        Overlay::Pose { .. } => return update_pose(app, action),
         Overlay::None => {}
     }
     match action {
+        Action::Next if app.hidden() => app.revealed = true,
         Action::Next => app.go(app.cursor + 1),
+        Action::Tick => {
+            if app.hidden() {
+                app.revealed = true;
+            } else if app.cursor < app.last() {
+                app.go(app.cursor + 1);
+            } else {
+                app.playing = false;
+            }
+        }
+        Action::TogglePlay => {
+            app.playing = !app.playing;
+            let seconds = format::number(app.play_seconds);
+            app.notice = Some(if app.playing {
+                if app.cursor == app.last() {
+                    app.go(0);
+                }
+                app.text(&Msg::PlayStarted { seconds: &seconds })
+            } else {
+                app.text(&Msg::PlayStopped)
+            });
+        }
+        Action::Faster | Action::Slower => {
+            let factor = if action == Action::Faster { 0.5 } else { 2.0 };
+            app.play_seconds = (app.play_seconds * factor).clamp(PLAY_FASTEST, PLAY_SLOWEST);
+            app.notice = Some(app.text(&Msg::PlaySpeed { seconds: &format::number(app.play_seconds) }));
+        }
+        Action::ToggleQuiz => {
+            app.quiz = !app.quiz;
+            app.revealed = false;
+            app.notice = Some(app.text(&Msg::QuizToggled { on: app.quiz }));
+        }
+        Action::PrintCommand => {
+            let command = app.command();
+            app.notice = Some(app.text(&Msg::Command { command: &command }));
+            app.commands.push(command);
+        }
+        Action::ToggleArmOnly => app.arm_only = !app.arm_only,
+        Action::CycleTheme => {
+            app.theme = app.theme.next();
+            app.notice = Some(app.text(&Msg::Theme { name: app.theme.word() }));
+        }
+        Action::Pose => {
+            app.overlay = Overlay::Pose { selected: 0 };
+            app.scroll_overlay = 0;
+        }
         Action::Previous => app.go(app.cursor.saturating_sub(1)),
         Action::NextLink => {
             let g = app.group(app.cursor);
@@ -739,18 +1017,15 @@ pub fn update(app: &mut App, action: Action) {
         Action::ToggleMode => {
             if app.refresh_symbolic() {
                 app.mode = Mode::Symbolic;
-                app.notice =
-                    Some("symbolic: the parameters and q, q̇, q̈ stay symbols, as on the board — s: numbers".into());
+                app.notice = Some(app.text(&Msg::SymbolicOn));
             } else {
                 app.notice = Some(app.symbolic_refusal());
             }
         }
         Action::Lessons if app.lesson.is_some() => app.lesson = None,
         Action::Lessons => match (&app.lessons_error, app.lessons.is_empty()) {
-            (Some(why), _) => app.notice = Some(format!("the lessons do not load: {why}")),
-            (None, true) => {
-                app.notice = Some("no lessons are bundled yet (they go in lessons/pt and lessons/en)".into());
-            }
+            (Some(why), _) => app.notice = Some(app.text(&Msg::LessonsDoNotLoad { why })),
+            (None, true) => app.notice = Some(app.text(&Msg::NoLessons)),
             (None, false) => {
                 app.overlay = Overlay::Lessons { selected: app.lesson.map_or(0, |l| l.index) };
                 app.scroll_overlay = 0;
@@ -763,11 +1038,11 @@ pub fn update(app: &mut App, action: Action) {
                 if next < count {
                     app.lesson_step(next);
                 } else if count == 0 {
-                    app.notice = Some("this lesson has no steps in the stepper".into());
+                    app.notice = Some(app.text(&Msg::LessonNoSteps));
                 } else if action == Action::LessonNext {
-                    app.notice = Some(format!("that was the lesson's last step ({count}/{count}); L closes it"));
+                    app.notice = Some(app.text(&Msg::LessonLast { count }));
                 } else {
-                    app.notice = Some("this is the lesson's first step".into());
+                    app.notice = Some(app.text(&Msg::LessonFirst));
                 }
             }
         }
@@ -778,8 +1053,8 @@ pub fn update(app: &mut App, action: Action) {
                 app.refresh_symbolic();
             }
             app.recompute();
-            let state = if app.gravity_on { "on" } else { "off: v̇₀ = 0, as in the notes" };
-            app.notice = Some(format!("gravity {state} → τ = {}", format::list(&app.trace.tau)));
+            let tau = format::list(&app.trace.tau);
+            app.notice = Some(app.text(&Msg::GravityToggled { on: app.gravity_on, tau: &tau }));
         }
         Action::ToggleViewMode => app.view_mode = !app.view_mode,
         Action::Turn { azimuth, elevation } => {
@@ -790,7 +1065,10 @@ pub fn update(app: &mut App, action: Action) {
         Action::Scroll(Scroll::Step, d) => app.scroll_step = app.scroll_step.saturating_add_signed(clamp16(d)),
         Action::Scroll(Scroll::Table, d) => app.scroll_table = app.scroll_table.saturating_add(d),
         Action::Close if app.view_mode => app.view_mode = false,
+        Action::Close if app.arm_only => app.arm_only = false,
         Action::Close if app.lesson.is_some() => app.lesson = None,
+        Action::Close if app.playing => app.playing = false,
+        Action::Close => app.notice = Some(app.text(&Msg::NothingToClose)),
         Action::Scroll(Scroll::Lesson, d) => {
             if let Some(open) = &mut app.lesson {
                 open.scroll = open.scroll.saturating_add_signed(clamp16(d));
@@ -801,11 +1079,45 @@ pub fn update(app: &mut App, action: Action) {
         | Action::Up
         | Action::Down
         | Action::Confirm
-        | Action::Close
         | Action::Input(_)
         | Action::Backspace
         | Action::ClearInput
+        | Action::Slide { .. }
         | Action::Resize => {}
+    }
+}
+
+/// The sliders: ↑↓ choose among q, q̇, q̈ of every joint, ←/→ move, Home/End go to the range's ends.
+fn update_pose(app: &mut App, action: Action) {
+    let Overlay::Pose { selected } = app.overlay else { return };
+    let count = 3 * app.dof();
+    let field = app.fields().get(selected).copied();
+    let select = |app: &mut App, k: usize| app.overlay = Overlay::Pose { selected: k.min(count.saturating_sub(1)) };
+    match action {
+        Action::Up => select(app, selected.saturating_sub(1)),
+        Action::Down => select(app, selected + 1),
+        Action::Scroll(_, d) => select(app, selected.saturating_add_signed(d as isize)),
+        Action::Slide { direction, fine } => {
+            if let Some(f) = field {
+                app.slide(f, direction, fine);
+            }
+        }
+        Action::First | Action::Last => {
+            if let Some(f) = field {
+                let (lo, hi) = app.slider_range(f);
+                app.set_joint_value(f, if action == Action::First { lo } else { hi });
+                app.recompute();
+            }
+        }
+        // Stepping and auto-play go on under the sliders.
+        Action::Next | Action::Previous | Action::Tick | Action::TogglePlay => {
+            app.overlay = Overlay::None;
+            update(app, action);
+            app.overlay = Overlay::Pose { selected };
+        }
+        Action::Pose | Action::Close => app.overlay = Overlay::None,
+        Action::Quit => app.running = false,
+        _ => {}
     }
 }
 
@@ -837,9 +1149,10 @@ fn update_picker(app: &mut App, action: Action) {
         Action::Confirm => match app.load(selected) {
             Ok(()) => {
                 app.overlay = Overlay::None;
-                app.notice = Some(format!("{} loaded", app.model.id));
+                app.notice = Some(app.text(&Msg::Loaded { robot: &app.model.id }));
                 if mode == Mode::Symbolic && app.mode == Mode::Numeric {
-                    app.notice = Some(format!("{} loaded, in numbers: {}", app.model.id, app.symbolic_refusal()));
+                    let why = app.symbolic_refusal();
+                    app.notice = Some(app.text(&Msg::LoadedNumeric { robot: &app.model.id, why: &why }));
                 }
             }
             Err(why) => app.overlay = Overlay::Picker { selected, error: Some(why) },

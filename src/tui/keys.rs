@@ -30,6 +30,7 @@ pub fn key_action(app: &App, key: &KeyEvent) -> Option<Action> {
         Overlay::Picker { .. } => return picker_key(key),
         Overlay::Editor(_) => return editor_key(key, ctrl),
         Overlay::Lessons { .. } => return lessons_key(key),
+        Overlay::Pose { .. } => return pose_key(key),
         Overlay::None => {}
     }
     if app.view_mode
@@ -59,7 +60,17 @@ pub fn key_action(app: &App, key: &KeyEvent) -> Option<Action> {
         KeyCode::Char('g') => Action::ToggleGravity,
         KeyCode::Char('v') => Action::ToggleViewMode,
         KeyCode::Char(c @ '0'..='3') => Action::Preset(preset(c)),
-        KeyCode::Char('q') | KeyCode::Esc => Action::Quit,
+        KeyCode::Char('a') => Action::ToggleArmOnly,
+        KeyCode::Char('c') => Action::CycleTheme,
+        KeyCode::Char('m') => Action::Pose,
+        KeyCode::Char(' ') => Action::TogglePlay,
+        KeyCode::Char('+' | '=') => Action::Faster,
+        KeyCode::Char('-') => Action::Slower,
+        KeyCode::Char('x') => Action::PrintCommand,
+        KeyCode::Char('f') => Action::ToggleQuiz,
+        // Esc closes what is open (a lesson, the arm view, auto-play) and never quits.
+        KeyCode::Esc => Action::Close,
+        KeyCode::Char('q') => Action::Quit,
         _ => return None,
     };
     Some(action)
@@ -107,6 +118,27 @@ fn lessons_key(key: &KeyEvent) -> Option<Action> {
         KeyCode::End => Action::Last,
         KeyCode::Enter => Action::Confirm,
         KeyCode::Esc | KeyCode::Char('q' | 'L') => Action::Close,
+        _ => return None,
+    })
+}
+
+/// The sliders: ↑↓ choose, ←/→ move (Shift: fine), Home/End the range's ends, m/Esc close.
+fn pose_key(key: &KeyEvent) -> Option<Action> {
+    let fine = key.modifiers.contains(KeyModifiers::SHIFT);
+    Some(match key.code {
+        KeyCode::Up | KeyCode::Char('k') | KeyCode::BackTab => Action::Up,
+        KeyCode::Down | KeyCode::Char('j') | KeyCode::Tab => Action::Down,
+        KeyCode::Left => Action::Slide { direction: -1, fine },
+        KeyCode::Right => Action::Slide { direction: 1, fine },
+        KeyCode::Char('h') => Action::Slide { direction: -1, fine: false },
+        KeyCode::Char('l') => Action::Slide { direction: 1, fine: false },
+        KeyCode::Char('H') => Action::Slide { direction: -1, fine: true },
+        KeyCode::Char('L') => Action::Slide { direction: 1, fine: true },
+        KeyCode::Home => Action::First,
+        KeyCode::End => Action::Last,
+        KeyCode::Char(' ') => Action::TogglePlay,
+        KeyCode::Char('m') | KeyCode::Esc | KeyCode::Enter => Action::Close,
+        KeyCode::Char('q') => Action::Quit,
         _ => return None,
     })
 }

@@ -4,6 +4,7 @@
 
 use super::app::evaluate;
 use crate::dynamics::{JointState, Phase, Quantity, Trace};
+use crate::i18n::{Lang, Msg};
 use crate::robot::RobotModel;
 use crate::teach::lesson::LessonStep;
 
@@ -14,16 +15,16 @@ pub type Target = (Phase, usize, Quantity);
 ///
 /// # Errors
 /// An unknown phase or quantity, with the names understood.
-pub fn target(step: &LessonStep) -> Result<Target, String> {
+pub fn target(step: &LessonStep, lang: Lang) -> Result<Target, String> {
     let phase = match step.phase.as_str() {
         "init" => Phase::Init,
         "forward" => Phase::Forward,
         "backward" => Phase::Backward,
-        other => return Err(format!("unknown phase `{other}`: use init, forward or backward")),
+        other => return Err(Msg::UnknownPhase { phase: other }.text(lang)),
     };
     let quantity = Quantity::ALL.into_iter().find(|q| q.name() == step.quantity).ok_or_else(|| {
         let names: Vec<&str> = Quantity::ALL.iter().map(|q| q.name()).collect();
-        format!("unknown quantity `{}`: use {}", step.quantity, names.join(", "))
+        Msg::UnknownQuantity { quantity: &step.quantity, names: &names.join(", ") }.text(lang)
     })?;
     Ok((phase, step.link, quantity))
 }
@@ -33,7 +34,7 @@ pub fn target(step: &LessonStep) -> Result<Target, String> {
 ///
 /// # Errors
 /// A list of the wrong length or a value that does not read, naming which.
-pub fn state(step: &LessonStep, model: &RobotModel) -> Result<JointState<f64>, String> {
+pub fn state(step: &LessonStep, model: &RobotModel, lang: Lang) -> Result<JointState<f64>, String> {
     let mut state = model.default_state();
     let n = model.dof();
     for (name, given, into) in
@@ -41,17 +42,17 @@ pub fn state(step: &LessonStep, model: &RobotModel) -> Result<JointState<f64>, S
     {
         let Some(values) = given else { continue };
         if values.len() != n {
-            return Err(format!("{name} has {} values; {} has {n} joints", values.len(), model.id));
+            return Err(Msg::WrongLength { name, count: values.len(), robot: &model.id, n }.text(lang));
         }
         for (k, v) in values.iter().enumerate() {
             let text = match v {
                 toml::Value::String(s) => s.clone(),
                 toml::Value::Integer(_) | toml::Value::Float(_) => v.to_string(),
                 other => {
-                    return Err(format!("{name}[{}] = {other}: a number or an expression such as \"pi/4\"", k + 1));
+                    return Err(Msg::NotAValue { name, k: k + 1, value: &other.to_string() }.text(lang));
                 }
             };
-            into[k] = evaluate(&text, model).map_err(|e| format!("{name}[{}]: {e}", k + 1))?;
+            into[k] = evaluate(&text, model, lang).map_err(|e| format!("{name}[{}]: {e}", k + 1))?;
         }
     }
     Ok(state)

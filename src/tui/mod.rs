@@ -25,44 +25,89 @@ pub mod keys;
 pub mod lesson;
 pub mod render;
 pub mod substitute;
+pub mod theme;
 
 pub use app::{Action, App, Mode, update};
 pub use render::render;
+pub use theme::ThemeName;
 
 use crate::cli::StateArgs;
+use crate::i18n::{Lang, Msg};
 use crossterm::event::{self, DisableMouseCapture, EnableMouseCapture};
 use crossterm::execute;
 use ratatui::layout::Rect;
 use std::io::{self, IsTerminal};
 use std::process::ExitCode;
+use std::time::{Duration, Instant};
 
-/// `nelab [ROBOT…] [--lang pt|en] [STATE]`: loads the first robot, checks for a terminal, runs the stepper.
-/// Exit status 0 on quit; 2 on bad input or without a terminal (messages on stderr).
-pub fn main(robots: &[String], lang: Option<&str>, args: &StateArgs) -> ExitCode {
-    let app = match App::new(robots, args) {
-        Ok(app) => app.with_language(lang),
+/// How the stepper starts: `--lang`, `--theme`, `--play-seconds`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Options<'a> {
+    pub lang: Option<&'a str>,
+    pub theme: ThemeName,
+    /// Auto-play's interval in seconds (default [`app::PLAY_SECONDS`]).
+    pub play_seconds: Option<f64>,
+}
+
+/// `nelab [ROBOT…] [--lang pt|en] [--theme T] [--play-seconds S] [STATE]`: loads the first
+/// robot, checks for a terminal, runs the stepper; on exit writes the commands `x` printed to
+/// stdout. Exit status 0 on quit; 2 on bad input or without a terminal (messages on stderr).
+pub fn main(robots: &[String], options: Options, args: &StateArgs) -> ExitCode {
+    let lang = Lang::detect(options.lang);
+    let mut app = match App::new(robots, args) {
+        Ok(app) => app.with_lang(lang),
         Err(e) => {
             eprintln!("error: {e}");
             return ExitCode::from(2);
         }
     };
+    app.theme = options.theme;
+    if let Some(s) = options.play_seconds {
+        if !(app::PLAY_FASTEST..=app::PLAY_SLOWEST).contains(&s) {
+            eprintln!(
+                "error: --play-seconds {s} is out of range\n  hint: between {} and {} seconds a step",
+                app::PLAY_FASTEST,
+                app::PLAY_SLOWEST
+            );
+            return ExitCode::from(2);
+        }
+        app.play_seconds = s;
+    }
     if !(io::stdin().is_terminal() && io::stdout().is_terminal()) {
-        eprintln!(
-            "error: the stepper needs a terminal (stdin and stdout are not both a TTY)\n  hint: for the same steps as text, run `nelab trace {}` (add --format json for scripts)",
-            app.model.id
-        );
+        eprintln!("error: {}", Msg::NoTerminal { robot: &app.model.id }.text(lang));
         return ExitCode::from(2);
     }
-    match run(app) {
+    let mut commands = Vec::new();
+    let result = run_collecting(app, &mut commands);
+    for c in &commands {
+        println!("{c}");
+    }
+    match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: the terminal failed: {e}");
+            eprintln!("error: {}", Msg::TerminalFailed { why: &e.to_string() }.text(lang));
             ExitCode::from(2)
         }
     }
 }
 
+/// [`run`], keeping the commands `x` printed (they go to stdout once the screen is restored).
+fn run_collecting(app: App, commands: &mut Vec<String>) -> io::Result<()> {
+    let mut app = app;
+    let result = run_app(&mut app);
+    commands.append(&mut app.commands);
+    result
+}
+
 /// Runs the stepper in the terminal until the user quits.
+///
+/// # Errors
+/// The terminal cannot be set up, drawn on or read from.
+pub fn run(mut app: App) -> io::Result<()> {
+    run_app(&mut app)
+}
+
+/// The terminal's set-up and restore around the event loop.
 ///
 /// `ratatui::try_init` enters raw mode and the alternate screen and installs a panic hook that
 /// restores them; the hook installed before it also turns the mouse capture off. Ctrl-C
@@ -70,7 +115,7 @@ pub fn main(robots: &[String], lang: Option<&str>, args: &StateArgs) -> ExitCode
 ///
 /// # Errors
 /// The terminal cannot be set up, drawn on or read from.
-pub fn run(mut app: App) -> io::Result<()> {
+fn run_app(app: &mut App) -> io::Result<()> {
     let previous = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
         let _ = execute!(io::stdout(), DisableMouseCapture);
@@ -83,15 +128,30 @@ pub fn run(mut app: App) -> io::Result<()> {
             return Err(e);
         }
     };
-    let result = execute!(io::stdout(), EnableMouseCapture).and_then(|()| event_loop(&mut terminal, &mut app));
+    let result = execute!(io::stdout(), EnableMouseCapture).and_then(|()| event_loop(&mut terminal, app));
     let _ = execute!(io::stdout(), DisableMouseCapture);
     ratatui::restore();
     result
 }
 
+/// Draw, wait for an event (while auto-play runs, at most until its next tick), update.
 fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut App) -> io::Result<()> {
+    let mut next_tick = Instant::now();
     while app.running {
         terminal.draw(|frame| render(app, frame))?;
+        if app.playing {
+            let interval = Duration::from_secs_f64(app.play_seconds);
+            // Never further than one interval ahead (it may have shortened), never behind.
+            let now = Instant::now();
+            next_tick = next_tick.clamp(now, now + interval);
+            if !event::poll(next_tick.saturating_duration_since(Instant::now()))? {
+                next_tick += interval;
+                update(app, Action::Tick);
+                continue;
+            }
+        } else {
+            next_tick = Instant::now() + Duration::from_secs_f64(app.play_seconds);
+        }
         let event = event::read()?;
         let size = terminal.size()?;
         if let Some(action) = keys::action(app, &event, Rect::new(0, 0, size.width, size.height)) {

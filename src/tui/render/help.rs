@@ -3,33 +3,14 @@
 
 use super::super::app::{App, Editor};
 use super::super::format;
+use super::overlay_block;
+use crate::i18n::{HelpKey, Msg};
 use crate::report::pad;
 use ratatui::Frame;
 use ratatui::layout::Rect;
-use ratatui::style::{Color, Modifier, Style};
+use ratatui::style::Modifier;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Clear, Paragraph};
-
-/// The keys, as the `?` overlay lists them.
-pub const HELP: &[(&str, &str)] = &[
-    ("→  l", "next step"),
-    ("←  h", "previous step"),
-    ("PgDn", "next iteration (a whole link)"),
-    ("PgUp", "start of this iteration, then the previous one"),
-    ("Home  End", "first step, last step"),
-    ("↑ ↓  k j", "scroll the step pane (the mouse wheel scrolls the pane under it)"),
-    ("e", "edit q, q̇, q̈ and the parameters (Enter applies, Esc closes)"),
-    ("r", "pick a robot (bundled ones and files named on the command line)"),
-    ("s", "numeric ↔ symbolic: closed forms as on the board (up to 3 links)"),
-    ("L", "lessons: Enter opens one beside the step; the stepper follows it"),
-    ("n p  ] [", "in a lesson: its next / previous step (robot, state); J K scroll it"),
-    ("L  Esc", "in a lesson: close it (the stepper stays where it is)"),
-    ("g", "gravity on/off (off: v̇₀ = 0, as in the notes)"),
-    ("v", "turn the view: ←→ azimuth, ↑↓ elevation, v or Esc when done"),
-    ("1 2 3  0", "view the XY, XZ, YZ plane of {0}; 0: the 3-D view"),
-    ("?", "this help"),
-    ("q  Esc", "quit (Ctrl-C too)"),
-];
+use ratatui::widgets::{Clear, Paragraph};
 
 /// The keys' column of the help, in display columns.
 const KEY_COLUMN: usize = 12;
@@ -45,35 +26,40 @@ fn lines_u16(n: usize) -> u16 {
 }
 
 pub(super) fn render_help(app: &App, frame: &mut Frame, area: Rect) {
-    let key = Style::new().fg(Color::Yellow).add_modifier(Modifier::BOLD);
+    let theme = app.colors();
+    let key = theme.accent().add_modifier(Modifier::BOLD);
     let box_width = area.width.min(84);
     // The descriptions wrap under themselves, right of the keys' column.
     let room = usize::from(box_width.saturating_sub(2)).saturating_sub(KEY_COLUMN);
     let mut lines: Vec<Line> = Vec::new();
-    for (k, what) in HELP {
-        for (j, chunk) in super::step::wrap(what, room, 0).into_iter().enumerate() {
+    for h in HelpKey::ALL {
+        let (k, what) = (h.keys(), app.text(&Msg::HelpKey(h)));
+        for (j, chunk) in super::step::wrap(&what, room, 0).into_iter().enumerate() {
             let lead = if j == 0 { format!(" {}", pad(k, KEY_COLUMN - 1)) } else { " ".repeat(KEY_COLUMN) };
             lines.push(Line::from(vec![Span::styled(lead, key), Span::raw(chunk)]));
         }
     }
     lines.push(Line::default());
-    let note = "The table fills in as you step; the current cell is highlighted. In the backward iterations \
-                the arm shows f (magenta) and n (cyan, with a curved arrow about its axis) at the joint.";
-    let gray = Style::new().fg(Color::Gray);
+    let gray = theme.dim();
     let inner = usize::from(box_width.saturating_sub(3));
-    lines.extend(super::step::wrap(note, inner, 0).into_iter().map(|l| Line::styled(format!(" {l}"), gray)));
+    for note in [Msg::HelpNumbers, Msg::HelpNote] {
+        lines.extend(
+            super::step::wrap(&app.text(&note), inner, 0).into_iter().map(|l| Line::styled(format!(" {l}"), gray)),
+        );
+    }
     let more = lines.len() + 2 > usize::from(area.height);
     let box_area = centred(area, box_width, lines_u16(lines.len() + 2));
     let last = lines_u16(lines.len().saturating_sub(1));
-    let mut block = Block::bordered().title(" Keys — ? or Esc closes ").border_style(Style::new().fg(Color::Yellow));
+    let mut block = overlay_block(&theme, app.text(&Msg::HelpTitle));
     if more {
-        block = block.title_bottom(" ↑↓ or wheel scrolls ");
+        block = block.title_bottom(app.text(&Msg::HelpScrolls));
     }
     frame.render_widget(Clear, box_area);
     frame.render_widget(Paragraph::new(lines).block(block).scroll((app.scroll_overlay.min(last), 0)), box_area);
 }
 
 pub(super) fn render_picker(app: &App, selected: usize, error: Option<&str>, frame: &mut Frame, area: Rect) {
+    let theme = app.colors();
     let width = app.entries.iter().map(|e| e.source.len()).max().unwrap_or(8).clamp(8, 40);
     let mut lines: Vec<Line> = app
         .entries
@@ -82,29 +68,24 @@ pub(super) fn render_picker(app: &App, selected: usize, error: Option<&str>, fra
         .map(|(k, e)| {
             let mark = if k == app.current { "●" } else { " " };
             let text = format!("{mark} {}{}", pad(&e.source, width + 1), e.label);
-            if k == selected {
-                Line::styled(text, Style::new().fg(Color::Black).bg(Color::Yellow))
-            } else {
-                Line::from(text)
-            }
+            if k == selected { Line::styled(text, theme.highlight()) } else { Line::from(text) }
         })
         .collect();
     if let Some(why) = error {
         lines.push(Line::default());
-        lines.extend(why.lines().map(|l| Line::styled(l.to_string(), Style::new().fg(Color::Red))));
+        lines.extend(why.lines().map(|l| Line::styled(l.to_string(), theme.fg(theme.error))));
     }
     let height = lines_u16(lines.len() + 2);
     let box_area = centred(area, 96, height);
     let rows = usize::from(box_area.height.saturating_sub(2)).max(1);
     let top = lines_u16(selected.saturating_sub(rows - 1));
-    let block = Block::bordered()
-        .title(" Robot — ↑↓ choose, Enter loads, Esc closes ")
-        .border_style(Style::new().fg(Color::Yellow));
+    let block = overlay_block(&theme, app.text(&Msg::PickerTitle));
     frame.render_widget(Clear, box_area);
     frame.render_widget(Paragraph::new(lines).block(block).scroll((top, 0)), box_area);
 }
 
 pub(super) fn render_lessons(app: &App, selected: usize, frame: &mut Frame, area: Rect) {
+    let theme = app.colors();
     let id_width = app.lessons.iter().map(|l| l.id.len()).max().unwrap_or(4).clamp(4, 24);
     let section_width = app.lessons.iter().map(|l| l.section.len() + 1).max().unwrap_or(2).clamp(2, 10);
     let open = app.lesson.map(|l| l.index);
@@ -116,8 +97,7 @@ pub(super) fn render_lessons(app: &App, selected: usize, frame: &mut Frame, area
             let mark = if Some(k) == open { "●" } else { " " };
             let steps = match l.steps.len() {
                 0 => String::new(),
-                1 => " · 1 step".into(),
-                n => format!(" · {n} steps"),
+                n => app.text(&Msg::Steps { n }),
             };
             let text = format!(
                 "{mark} {}{}{} ({}{steps})",
@@ -126,43 +106,38 @@ pub(super) fn render_lessons(app: &App, selected: usize, frame: &mut Frame, area
                 l.title,
                 l.robot
             );
-            if k == selected {
-                Line::styled(text, Style::new().fg(Color::Black).bg(Color::Yellow))
-            } else {
-                Line::from(text)
-            }
+            if k == selected { Line::styled(text, theme.highlight()) } else { Line::from(text) }
         })
         .collect();
     let width = lines.iter().map(Line::width).max().unwrap_or(40) + 4;
     let box_area = centred(area, u16::try_from(width.max(50)).unwrap_or(u16::MAX), lines_u16(lines.len() + 2));
     let rows = usize::from(box_area.height.saturating_sub(2)).max(1);
     let top = lines_u16(selected.saturating_sub(rows - 1));
-    let block = Block::bordered()
-        .title(" Lessons — ↑↓ choose, Enter opens, Esc closes ")
-        .border_style(Style::new().fg(Color::Yellow));
+    let block = overlay_block(&theme, app.text(&Msg::LessonsTitle));
     frame.render_widget(Clear, box_area);
     frame.render_widget(Paragraph::new(lines).block(block).scroll((top, 0)), box_area);
 }
 
 pub(super) fn render_editor(app: &App, editor: &Editor, frame: &mut Frame, area: Rect) {
+    let theme = app.colors();
     let fields = app.fields();
     let names: Vec<String> = fields.iter().map(|&f| app.field_name(f)).collect();
     let width = names.iter().map(|n| crate::report::display_width(n)).max().unwrap_or(2);
     let text_width = usize::from(area.width.saturating_sub(4));
-    let mut lines = vec![Line::styled("Enter applies · Tab ↑↓ move · Ctrl-U clears", Style::new().fg(Color::DarkGray))];
+    let mut lines = vec![Line::styled(app.text(&Msg::EditorHint), theme.dim())];
     let mut at = 0;
     for (k, (&field, name)) in fields.iter().zip(&names).enumerate() {
         let value = format::number(app.field_value(field));
         if k == editor.selected {
             at = lines.len();
             lines.push(Line::from(vec![
-                Span::styled(format!("▸ {}", pad(name, width + 1)), Style::new().fg(Color::Yellow)),
+                Span::styled(format!("▸ {}", pad(name, width + 1)), theme.accent()),
                 Span::raw(format!("{} ", pad(&value, 9))),
-                Span::styled(format!("← {}▏", editor.input), Style::new().fg(Color::Black).bg(Color::Yellow)),
+                Span::styled(format!("← {}▏", editor.input), theme.highlight()),
             ]));
             if let Some(why) = &editor.error {
-                lines.push(Line::styled("  refused:", Style::new().fg(Color::Red).add_modifier(Modifier::BOLD)));
-                let red = Style::new().fg(Color::Red);
+                let red = theme.fg(theme.error);
+                lines.push(Line::styled(app.text(&Msg::Refused), red.add_modifier(Modifier::BOLD)));
                 for l in why.lines() {
                     lines.extend(
                         super::step::wrap(&format!("  {l}"), text_width, 4).into_iter().map(|l| Line::styled(l, red)),
@@ -179,10 +154,9 @@ pub(super) fn render_editor(app: &App, editor: &Editor, frame: &mut Frame, area:
     let mut shown: Vec<Line> = lines.into_iter().skip(usize::from(top)).take(rows).collect();
     shown.push(Line::styled(
         format!("τ = {}", format::list(&app.trace.tau)),
-        Style::new().fg(Color::Green).add_modifier(Modifier::BOLD),
+        theme.fg(theme.result).add_modifier(Modifier::BOLD),
     ));
-    let block =
-        Block::bordered().title(" Edit q, q̇, q̈, parameters · Esc closes ").border_style(Style::new().fg(Color::Yellow));
+    let block = overlay_block(&theme, app.text(&Msg::EditorTitle));
     frame.render_widget(Clear, area);
     frame.render_widget(Paragraph::new(shown).block(block), area);
 }

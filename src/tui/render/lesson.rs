@@ -7,56 +7,34 @@ use super::super::lesson;
 use super::block;
 use super::step::{wrap, wrap_formula};
 use crate::dynamics::Phase;
+use crate::i18n::{Lang, Msg};
 use crate::report::display_width;
 use crate::teach::lesson::{Lesson, LessonStep};
 use ratatui::Frame;
 use ratatui::layout::Rect;
-use ratatui::style::{Color, Modifier, Style};
+use ratatui::style::{Modifier, Style};
 use ratatui::text::Line;
 use ratatui::widgets::Paragraph;
 
-/// The few words of the pane that are the lesson's, not the stepper's.
-struct Words {
-    step: &'static str,
-    phases: [&'static str; 3],
-    exercises: &'static str,
-    moved: &'static str,
-    no_steps: &'static str,
-}
-
-fn words(lang: &str) -> Words {
-    if lang == "pt" {
-        Words {
-            step: "Passo",
-            phases: ["inicialização", "direta", "reversa"],
-            exercises: "Exercícios",
-            moved: "(o stepper saiu deste passo: n / p voltam aos passos da lição)",
-            no_steps: "(esta lição não tem passos no stepper)",
-        }
-    } else {
-        Words {
-            step: "Step",
-            phases: ["initialization", "forward", "backward"],
-            exercises: "Exercises",
-            moved: "(the stepper has moved off this step: n / p return to the lesson's steps)",
-            no_steps: "(this lesson has no steps in the stepper)",
-        }
-    }
+/// The lesson's language (its own words follow it, as its text does).
+fn lang_of(l: &Lesson) -> Lang {
+    Lang::from_locale(&l.lang)
 }
 
 pub(super) fn render_lesson(app: &App, frame: &mut Frame, area: Rect) {
     let Some((l, open)) = app.open_lesson() else { return };
-    let title = format!(" Lesson §{} · {} ", l.section, l.title);
-    let mut b = block(title, true);
+    let theme = app.colors();
+    let title = Msg::LessonTitle { section: &l.section, title: &l.title }.text(lang_of(l));
+    let mut b = block(&theme, title, true);
     let inner = b.inner(area);
     let lines = lesson_lines(app, inner.width);
     let last = u16::try_from(lines.len().saturating_sub(1)).unwrap_or(u16::MAX);
     let scroll = open.scroll.min(last).min(super::full_page(lines.len(), inner.height));
     let below = lines.len().saturating_sub(usize::from(scroll) + usize::from(inner.height));
     if below > 0 {
-        b = b.title_bottom(Line::styled(format!(" ↓ {below} more (J or wheel) "), Style::new().fg(Color::Yellow)));
+        b = b.title_bottom(Line::styled(app.text(&Msg::MoreBelow { lines: below, key: "J" }), theme.accent()));
     } else if scroll > 0 {
-        b = b.title_bottom(Line::styled(" ↑ more (K) ", Style::new().fg(Color::Yellow)));
+        b = b.title_bottom(Line::styled(app.text(&Msg::MoreAbove { key: "K" }), theme.accent()));
     }
     frame.render_widget(Paragraph::new(lines).block(b).scroll((scroll, 0)), area);
 }
@@ -65,50 +43,52 @@ pub(super) fn render_lesson(app: &App, frame: &mut Frame, area: Rect) {
 pub fn lesson_lines(app: &App, width: u16) -> Vec<Line<'static>> {
     let Some((l, open)) = app.open_lesson() else { return Vec::new() };
     let width = usize::from(width).max(20);
-    let w = words(&l.lang);
-    let bold = Style::new().add_modifier(Modifier::BOLD);
-    let gray = Style::new().fg(Color::Gray);
+    let lang = lang_of(l);
+    let theme = app.colors();
+    let bold = theme.base().add_modifier(Modifier::BOLD);
+    let gray = theme.dim();
     let mut lines = Vec::new();
     match l.steps.get(open.step) {
         Some(step) => {
-            let head = format!("{} {}/{} · {}", w.step, open.step + 1, l.steps.len(), place(app, l, step, &w));
-            lines.extend(wrap(&head, width, 2).into_iter().map(|t| Line::styled(t, bold.fg(Color::Yellow))));
+            let what = Msg::LessonStep.text(lang);
+            let head = format!("{what} {}/{} · {}", open.step + 1, l.steps.len(), place(app, l, step, lang));
+            lines.extend(wrap(&head, width, 2).into_iter().map(|t| Line::styled(t, theme.current())));
             lines.extend(wrap(step.text.trim(), width, 0).into_iter().map(Line::from));
             if !on_step(app, l, step) {
-                lines.extend(wrap(w.moved, width, 1).into_iter().map(|t| Line::styled(t, gray)));
+                lines.extend(wrap(&Msg::LessonMoved.text(lang), width, 1).into_iter().map(|t| Line::styled(t, gray)));
             }
         }
-        None => lines.push(Line::styled(w.no_steps, gray)),
+        None => lines.push(Line::styled(Msg::LessonNoStepsPane.text(lang), gray)),
     }
     lines.push(Line::default());
-    lines.extend(markdown(&l.body, width));
+    lines.extend(markdown(&l.body, width, theme.fg(theme.code), gray));
     if !l.exercises.is_empty() {
         lines.push(Line::default());
-        lines.push(Line::styled(w.exercises, bold));
+        lines.push(Line::styled(Msg::Exercises.text(lang), bold));
         for e in &l.exercises {
             let prompt = format!("({}) {}", e.id, e.prompt.trim());
             lines.extend(wrap(&prompt, width, 2).into_iter().map(Line::from));
             let robot = e.robot.as_deref().unwrap_or(&l.robot);
             let command = format!("  nelab check {robot} --quantity {} '…'", e.quantity);
-            lines.push(Line::styled(command, Style::new().fg(Color::Cyan)));
+            lines.push(Line::styled(command, theme.fg(theme.code)));
         }
     }
     lines
 }
 
 /// `²ω₂ (forward, i = 2)`: where the step takes the stepper (the status bar names the robot).
-fn place(app: &App, l: &Lesson, step: &LessonStep, w: &Words) -> String {
+fn place(app: &App, l: &Lesson, step: &LessonStep, lang: Lang) -> String {
     let robot = step.robot.as_deref().unwrap_or(&l.robot);
-    match lesson::target(step) {
+    match lesson::target(step, lang) {
         Ok((phase, link, quantity)) => {
             let notation = lesson::find(&app.trace, (phase, link, quantity))
                 .filter(|_| same_robot(app, robot))
                 .and_then(|k| app.trace.steps.get(k))
                 .map_or_else(|| quantity.symbol().to_string(), crate::dynamics::Step::notation);
+            let word = Msg::Phase(phase).text(lang);
             match phase {
-                Phase::Init => format!("{notation} ({})", w.phases[0]),
-                Phase::Forward => format!("{notation} ({}, i = {link})", w.phases[1]),
-                Phase::Backward => format!("{notation} ({}, i = {link})", w.phases[2]),
+                Phase::Init => format!("{notation} ({word})"),
+                Phase::Forward | Phase::Backward => format!("{notation} ({word}, i = {link})"),
             }
         }
         Err(why) => why,
@@ -122,17 +102,17 @@ fn same_robot(app: &App, robot: &str) -> bool {
 /// Whether the stepper stands on the step the lesson step names.
 fn on_step(app: &App, l: &Lesson, step: &LessonStep) -> bool {
     let robot = step.robot.as_deref().unwrap_or(&l.robot);
-    same_robot(app, robot) && lesson::target(step).ok().and_then(|t| lesson::find(&app.trace, t)) == Some(app.cursor)
+    same_robot(app, robot)
+        && lesson::target(step, app.lang).ok().and_then(|t| lesson::find(&app.trace, t)) == Some(app.cursor)
 }
 
 /// A lesson's Markdown, lightly: headings bold, paragraphs joined and wrapped, list items and
 /// table rows with a hanging indent, quotes behind a bar, code as it is (a line too wide for
 /// the pane wrapped like a formula), `**` dropped.
-fn markdown(body: &str, width: usize) -> Vec<Line<'static>> {
+fn markdown(body: &str, width: usize, cyan: Style, gray: Style) -> Vec<Line<'static>> {
     let mut out = Vec::new();
     let mut paragraph: Vec<&str> = Vec::new();
     let mut code = false;
-    let cyan = Style::new().fg(Color::Cyan);
     for raw in body.lines() {
         let line = raw.trim_end();
         let trimmed = line.trim_start();
@@ -166,7 +146,6 @@ fn markdown(body: &str, width: usize) -> Vec<Line<'static>> {
         } else if let Some(quote) = trimmed.strip_prefix('>') {
             flush(&mut paragraph, width, &mut out);
             let text = quote.trim().replace("**", "");
-            let gray = Style::new().fg(Color::Gray);
             out.extend(
                 wrap(&text, width.saturating_sub(2), 0).into_iter().map(|t| Line::styled(format!("▎ {t}"), gray)),
             );
@@ -212,9 +191,13 @@ fn code_lines(line: &str, width: usize) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::markdown;
+    use ratatui::style::Style;
 
     fn text(body: &str, width: usize) -> Vec<String> {
-        markdown(body, width).iter().map(|l| l.spans.iter().map(|s| s.content.as_ref()).collect()).collect()
+        markdown(body, width, Style::new(), Style::new())
+            .iter()
+            .map(|l| l.spans.iter().map(|s| s.content.as_ref()).collect())
+            .collect()
     }
 
     #[test]

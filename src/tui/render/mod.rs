@@ -12,13 +12,17 @@
 //!  q q̇ q̈
 //!  keys (or the last action's notice)
 //! ```
-//! The arm is left out below [`ARM_WIDTH`] columns; an open lesson takes the arm's place
-//! (below [`ARM_WIDTH`], the table's: the step pane stays whole either way); below
-//! [`MIN_WIDTH`]×[`MIN_HEIGHT`] the screen says how large a terminal it needs.
+//! From [`ARM_WIDTH`] columns the arm takes 2/5 of the width, from [`SMALL_ARM_WIDTH`] a
+//! narrower strip, below it none; an open lesson takes the arm's place (on a narrow screen
+//! the table's: the step pane stays whole either way). The table gets at most 2/5 of the
+//! height left by the status bar and keeps the current row in sight. `a` gives the arm the
+//! whole screen above the status bar. Below [`MIN_WIDTH`]×[`MIN_HEIGHT`] the screen says how
+//! large a terminal it needs. Every colour comes from the app's [`Theme`].
 
 mod arm;
 mod help;
 mod lesson;
+mod pose;
 mod status;
 mod step;
 mod table;
@@ -28,17 +32,22 @@ pub use step::step_lines;
 pub use table::{Grid, grid};
 
 use super::app::{App, Overlay};
+use super::theme::Theme;
+use crate::i18n::Msg;
 use ratatui::Frame;
 use ratatui::layout::{Alignment, Rect};
-use ratatui::style::{Color, Modifier, Style};
+use ratatui::style::Modifier;
 use ratatui::text::Line;
 use ratatui::widgets::{Block, Paragraph, Wrap};
 
 /// The smallest screen the stepper draws on.
 pub const MIN_WIDTH: u16 = 60;
 pub const MIN_HEIGHT: u16 = 16;
-/// From this width on, the arm is drawn beside the step.
+/// From this width on, the arm takes 2/5 of the width beside the step.
 pub const ARM_WIDTH: u16 = 90;
+/// From this width on, a narrower arm ([`SMALL_ARM`] columns) is drawn beside the step.
+pub const SMALL_ARM_WIDTH: u16 = 80;
+pub const SMALL_ARM: u16 = 26;
 /// The table: a header, nine quantities, two borders.
 pub const TABLE_HEIGHT: u16 = 12;
 
@@ -61,18 +70,26 @@ pub fn regions(app: &App, area: Rect) -> Option<Regions> {
         return None;
     }
     let (x, y, w, h) = (area.x, area.y, area.width, area.height);
-    let status_h = status::height(app, w);
+    let status_h = status::height(app, w).min(h / 2);
+    let status = Rect::new(x, y + h - status_h, w, status_h);
+    if app.arm_only {
+        let arm = Rect::new(x, y, w, h - status_h);
+        return Some(Regions { arm: Some(arm), right: Rect::new(x, y, 0, 0), lesson: None, table: None, status });
+    }
     // The step pane has the first claim on height: the table takes at most half of what is left.
     let table_h = TABLE_HEIGHT.min((h.saturating_sub(status_h) / 2).max(4));
     let top_h = h.saturating_sub(status_h + table_h);
-    let status = Rect::new(x, y + h - status_h, w, status_h);
     let table = Rect::new(x, y + top_h, w, table_h);
     let lesson = app.lesson.is_some();
-    let (left, right) = if w >= ARM_WIDTH {
-        let arm_w = w * 2 / 5;
-        (Some(Rect::new(x, y, arm_w, top_h)), Rect::new(x + arm_w, y, w - arm_w, top_h))
-    } else {
-        (None, Rect::new(x, y, w, top_h))
+    let arm_w = match w {
+        w if w >= ARM_WIDTH => Some(w * 2 / 5),
+        // A lesson needs more than the narrow strip: it takes the table's place instead.
+        w if w >= SMALL_ARM_WIDTH && !lesson => Some(SMALL_ARM),
+        _ => None,
+    };
+    let (left, right) = match arm_w {
+        Some(arm_w) => (Some(Rect::new(x, y, arm_w, top_h)), Rect::new(x + arm_w, y, w - arm_w, top_h)),
+        None => (None, Rect::new(x, y, w, top_h)),
     };
     let (arm, lesson, table) = match (left, lesson) {
         (left, false) => (left, None, Some(table)),
@@ -85,8 +102,10 @@ pub fn regions(app: &App, area: Rect) -> Option<Regions> {
 /// Draws the whole screen.
 pub fn render(app: &App, frame: &mut Frame) {
     let area = frame.area();
+    let theme = app.colors();
+    frame.render_widget(Block::new().style(theme.base()), area);
     let Some(r) = regions(app, area) else {
-        render_too_small(frame, area);
+        render_too_small(app, frame, area);
         return;
     };
     if let Some(arm) = r.arm {
@@ -95,7 +114,9 @@ pub fn render(app: &App, frame: &mut Frame) {
     if let Some(l) = r.lesson {
         lesson::render_lesson(app, frame, l);
     }
-    step::render_step(app, frame, r.right);
+    if r.right.width > 0 {
+        step::render_step(app, frame, r.right);
+    }
     if let Some(t) = r.table {
         table::render_table(app, frame, t);
     }
@@ -106,15 +127,21 @@ pub fn render(app: &App, frame: &mut Frame) {
         Overlay::Picker { selected, error } => help::render_picker(app, *selected, error.as_deref(), frame, area),
         Overlay::Editor(editor) => help::render_editor(app, editor, frame, r.arm.or(r.lesson).unwrap_or(r.right)),
         Overlay::Lessons { selected } => help::render_lessons(app, *selected, frame, area),
+        Overlay::Pose { selected } => {
+            let place = if r.right.width > 0 { r.right } else { r.arm.unwrap_or(area) };
+            pose::render_pose(app, *selected, frame, place);
+        }
     }
 }
 
 /// What a too small screen shows instead of a cramped stepper.
-fn render_too_small(frame: &mut Frame, area: Rect) {
+fn render_too_small(app: &App, frame: &mut Frame, area: Rect) {
+    let theme = app.colors();
+    let (width, height) = (area.width, area.height);
     let text = vec![
-        Line::styled("nelab needs a larger terminal", Style::new().add_modifier(Modifier::BOLD)),
-        Line::from(format!("at least {MIN_WIDTH}×{MIN_HEIGHT}, this one is {}×{}", area.width, area.height)),
-        Line::styled("(the arm appears from 90 columns; q quits)", Style::new().fg(Color::DarkGray)),
+        Line::styled(app.text(&Msg::TooSmall), theme.base().add_modifier(Modifier::BOLD)),
+        Line::from(app.text(&Msg::AtLeast { w: MIN_WIDTH, h: MIN_HEIGHT, width, height })),
+        Line::styled(app.text(&Msg::ArmFrom { columns: SMALL_ARM_WIDTH }), theme.dim()),
     ];
     let lines = u16::try_from(text.len()).unwrap_or(u16::MAX);
     let top = area.height.saturating_sub(lines) / 2;
@@ -128,7 +155,12 @@ pub(crate) fn full_page(lines: usize, height: u16) -> u16 {
 }
 
 /// A bordered block whose title is highlighted when `active`.
-pub(crate) fn block(title: String, active: bool) -> Block<'static> {
-    let style = if active { Style::new().fg(Color::Yellow) } else { Style::new() };
-    Block::bordered().title(title).border_style(style)
+pub(crate) fn block(theme: &Theme, title: String, active: bool) -> Block<'static> {
+    let style = if active { theme.accent() } else { theme.dim() };
+    Block::bordered().title(title).border_style(style).title_style(theme.fg(theme.text))
+}
+
+/// An overlay's box: cleared, in the theme's colours, its border in the accent colour.
+pub(crate) fn overlay_block(theme: &Theme, title: String) -> Block<'static> {
+    Block::bordered().title(title).border_style(theme.accent()).style(theme.base())
 }

@@ -10,144 +10,220 @@ use super::super::format::{self, Notation, Show};
 use super::super::substitute::{Operand, Sheet, Shown, substitute};
 use super::block;
 use crate::dynamics::{Convention, Craig, Equation, Phase, Quantity, Step};
+use crate::i18n::{Lang, Load, Msg};
 use crate::report::display_width;
 use ratatui::Frame;
 use ratatui::layout::Rect;
-use ratatui::style::{Color, Modifier, Style};
+use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
 pub(super) fn render_step(app: &App, frame: &mut Frame, area: Rect) {
-    let title = format!(" Step {}/{} ", app.cursor + 1, app.trace.steps.len());
-    let mut b = block(title, false);
+    let theme = app.colors();
+    let title = app.text(&Msg::StepTitle { k: app.cursor + 1, n: app.trace.steps.len() });
+    let mut b = block(&theme, title, false);
     let inner = b.inner(area);
-    let lines = step_lines(app, inner.width);
+    let lines = fit(step_sections(app, inner.width), inner.height);
     let last = u16::try_from(lines.len().saturating_sub(1)).unwrap_or(u16::MAX);
     let scroll = app.scroll_step.min(last).min(super::full_page(lines.len(), inner.height));
     let below = lines.len().saturating_sub(usize::from(scroll) + usize::from(inner.height));
     if below > 0 {
-        b = b.title_bottom(Line::styled(format!(" ↓ {below} more (↓ or wheel) "), Style::new().fg(Color::Yellow)));
+        b = b.title_bottom(Line::styled(app.text(&Msg::MoreBelow { lines: below, key: "↓" }), theme.accent()));
     } else if scroll > 0 {
-        b = b.title_bottom(Line::styled(" ↑ more ", Style::new().fg(Color::Yellow)));
+        b = b.title_bottom(Line::styled(app.text(&Msg::MoreAbove { key: "↑" }), theme.accent()));
     }
     frame.render_widget(Paragraph::new(lines).block(b).scroll((scroll, 0)), area);
 }
 
-/// `forward · i = 2 · eq. (11)`.
-pub fn heading<T>(step: &Step<T>) -> String {
+/// `forward · i = 2 · eq. (11)`, in the stepper's language.
+pub fn heading<T>(step: &Step<T>, lang: Lang) -> String {
     let eq = match step.equation {
         Equation::Notes(_) => format!("eq. {}", step.equation.label()),
         other => other.label(),
     };
+    let phase = Msg::Phase(step.phase).text(lang);
     match step.phase {
-        Phase::Init => format!("initialization · {eq}"),
-        phase => format!("{} · i = {} · {eq}", phase.word(), step.link),
+        Phase::Init => format!("{phase} · {eq}"),
+        _ => format!("{phase} · i = {} · {eq}", step.link),
     }
 }
 
 /// What a step computes, in words: `angular velocity of link 2, in frame {2}`.
-pub fn describe<T>(step: &Step<T>, convention: Convention) -> String {
+pub fn describe<T>(step: &Step<T>, convention: Convention, lang: Lang) -> String {
     let (i, k) = (step.link, step.frame);
-    let at_joint = |what: &str| match (step.phase, convention) {
-        (Phase::Init, Convention::Standard) => {
-            format!("{what} the hand exerts on the environment, about the origin of {{{k}}}, in {{{k}}}")
-        }
-        (Phase::Init, Convention::Modified) => {
-            format!("{what} the hand exerts on the environment, in {{{k}}} (parallel to {{{}}}, at the tip)", k - 1)
-        }
-        _ if i <= 1 => format!("{what} the base exerts on link 1 at joint 1, in frame {{{k}}}"),
-        _ => format!("{what} link {} exerts on link {i} at joint {i}, in frame {{{k}}}", i - 1),
+    let at_joint = |load: Load| match (step.phase, convention) {
+        (Phase::Init, Convention::Standard) => Msg::HandLoad { load, k },
+        (Phase::Init, Convention::Modified) => Msg::HandLoadCraig { load, k },
+        _ if i <= 1 => Msg::BaseLoad { load, k },
+        _ => Msg::JointLoad { load, i, k },
     };
-    match (step.phase, step.quantity) {
-        (Phase::Init, Quantity::Omega) => "the base does not rotate".into(),
-        (Phase::Init, Quantity::OmegaDot) => "nor does it accelerate angularly".into(),
-        (Phase::Init, Quantity::VDot) => {
-            "the base accelerates upward by g: gravity enters every link through v̇ (g toggles it)".into()
-        }
-        (_, Quantity::Omega) => format!("angular velocity of link {i}, in frame {{{k}}}"),
-        (_, Quantity::OmegaDot) => format!("angular acceleration of link {i}, in frame {{{k}}}"),
-        (_, Quantity::VDot) => format!("linear acceleration of the origin of frame {{{k}}}"),
-        (_, Quantity::VcDot) => format!("linear acceleration of link {i}'s centre of mass, in frame {{{k}}}"),
-        (_, Quantity::F) => format!("inertial force of link {i} (Newton), in frame {{{k}}}"),
-        (_, Quantity::N) => format!("inertial moment of link {i} about its centre of mass (Euler), in frame {{{k}}}"),
-        (_, Quantity::f) => at_joint("the force"),
-        (_, Quantity::n) => at_joint("the moment"),
+    let msg = match (step.phase, step.quantity) {
+        (Phase::Init, Quantity::Omega) => Msg::BaseStill,
+        (Phase::Init, Quantity::OmegaDot) => Msg::BaseNoAngular,
+        (Phase::Init, Quantity::VDot) => Msg::BaseGravity,
+        (_, Quantity::Omega) => Msg::Omega { i, k },
+        (_, Quantity::OmegaDot) => Msg::OmegaDot { i, k },
+        (_, Quantity::VDot) => Msg::VDot { k },
+        (_, Quantity::VcDot) => Msg::VcDot { i, k },
+        (_, Quantity::F) => Msg::Inertial { i, k },
+        (_, Quantity::N) => Msg::EulerMoment { i, k },
+        (_, Quantity::f) => at_joint(Load::Force),
+        (_, Quantity::n) => at_joint(Load::Moment),
         (_, Quantity::Tau) => match step.equation {
-            Equation::Notes(23) | Equation::Craig(Craig::TauPrismatic) => {
-                format!("force of joint {i}: the component of f along the joint axis")
-            }
-            _ => format!("torque of joint {i}: the component of n along the joint axis"),
+            Equation::Notes(23) | Equation::Craig(Craig::TauPrismatic) => Msg::TauForce { i },
+            _ => Msg::TauTorque { i },
         },
-    }
+    };
+    msg.text(lang)
+}
+
+/// The step pane in parts, so that a low pane can leave some out: heading, description,
+/// formula, the numbers put in, the result, the operands.
+pub struct Sections {
+    pub heading: Vec<Line<'static>>,
+    pub about: Vec<Line<'static>>,
+    pub formula: Vec<Line<'static>>,
+    pub put_in: Vec<Line<'static>>,
+    pub result: Vec<Line<'static>>,
+    pub operands: Vec<Line<'static>>,
 }
 
 /// The pane's lines for a pane `width` columns wide.
 pub fn step_lines(app: &App, width: u16) -> Vec<Line<'static>> {
-    let Some(step) = app.step() else { return vec![Line::from("no steps")] };
-    let n = app.dof();
-    let mut lines = vec![Line::styled(heading(step), Style::new().add_modifier(Modifier::BOLD))];
-    let about = describe(step, app.robot.convention);
-    let gray = Style::new().fg(Color::Gray);
-    lines.extend(wrap(&about, usize::from(width).max(20), 0).into_iter().map(|l| Line::styled(l, gray)));
-    lines.push(Line::default());
-    let formula = step.equation.formula_unicode(step.link, n);
-    let indent = formula.find(" = ").map_or(2, |k| display_width(&formula[..k]) + 1);
-    let width = usize::from(width).max(20);
-    lines.extend(wrap_formula(&formula, width, indent + 2).into_iter().map(Line::from));
-    match (app.mode, &app.symbolic) {
-        (Mode::Symbolic, Some(s)) => {
-            let sheet = Sheet { robot: &s.robot, state: &s.state, trace: &s.trace, notation: &s.notation };
-            worked_lines(&sheet, app.cursor, indent, width, true, &mut lines);
+    fit(step_sections(app, width), u16::MAX)
+}
+
+/// The sections joined. When the result would fall below a pane of `height` lines, the blank
+/// lines go first, then the description, then the numbers put in: the equation and the result
+/// stay in sight (80×24 included).
+fn fit(s: Sections, height: u16) -> Vec<Line<'static>> {
+    let room = usize::from(height);
+    let upto = |about: bool, blanks: bool, put_in: bool| {
+        s.heading.len()
+            + if about { s.about.len() } else { 0 }
+            + usize::from(blanks)
+            + s.formula.len()
+            + if put_in { s.put_in.len() } else { 0 }
+            + s.result.len()
+    };
+    let (about, blanks, put_in) =
+        [(true, true, true), (true, false, true), (false, false, true), (false, false, false)]
+            .into_iter()
+            .find(|&(a, b, p)| upto(a, b, p) <= room)
+            .unwrap_or((false, false, false));
+    let mut lines = s.heading;
+    if about {
+        lines.extend(s.about);
+    }
+    if blanks {
+        lines.push(Line::default());
+    }
+    lines.extend(s.formula);
+    if put_in {
+        lines.extend(s.put_in);
+    }
+    lines.extend(s.result);
+    if !s.operands.is_empty() {
+        if blanks {
+            lines.push(Line::default());
         }
-        _ => {
-            let plain = Notation::default();
-            let sheet = Sheet { robot: &app.robot, state: &app.state, trace: &app.trace, notation: &plain };
-            worked_lines(&sheet, app.cursor, indent, width, false, &mut lines);
-        }
+        lines.extend(s.operands);
     }
     lines
 }
 
+/// The step pane's sections for a pane `width` columns wide.
+pub fn step_sections(app: &App, width: u16) -> Sections {
+    let theme = app.colors();
+    let mut s = Sections {
+        heading: Vec::new(),
+        about: Vec::new(),
+        formula: Vec::new(),
+        put_in: Vec::new(),
+        result: Vec::new(),
+        operands: Vec::new(),
+    };
+    let Some(step) = app.step() else {
+        s.heading.push(Line::from(app.text(&Msg::NoSteps)));
+        return s;
+    };
+    let n = app.dof();
+    s.heading.push(Line::styled(heading(step, app.lang), theme.base().add_modifier(Modifier::BOLD)));
+    let about = describe(step, app.robot.convention, app.lang);
+    s.about.extend(wrap(&about, usize::from(width).max(20), 0).into_iter().map(|l| Line::styled(l, theme.dim())));
+    let formula = step.equation.formula_unicode(step.link, n);
+    let indent = formula.find(" = ").map_or(2, |k| display_width(&formula[..k]) + 1);
+    let width = usize::from(width).max(20);
+    s.formula.extend(wrap_formula(&formula, width, indent + 2).into_iter().map(Line::from));
+    if app.hidden() {
+        let text = format!("{}{}", " ".repeat(indent), app.text(&Msg::QuizHidden));
+        s.result.extend(wrap(&text, width, indent + 2).into_iter().map(|l| Line::styled(l, theme.current())));
+        return s;
+    }
+    let styles = Styles { result: theme.fg(theme.result).add_modifier(Modifier::BOLD), dim: theme.dim() };
+    match (app.mode, &app.symbolic) {
+        (Mode::Symbolic, Some(sym)) => {
+            let sheet = Sheet { robot: &sym.robot, state: &sym.state, trace: &sym.trace, notation: &sym.notation };
+            worked_lines(&sheet, app.cursor, indent, width, true, app.lang, styles, &mut s);
+        }
+        _ => {
+            let plain = Notation::default();
+            let sheet = Sheet { robot: &app.robot, state: &app.state, trace: &app.trace, notation: &plain };
+            worked_lines(&sheet, app.cursor, indent, width, false, app.lang, styles, &mut s);
+        }
+    }
+    s
+}
+
+/// The result's style and the operands'.
+#[derive(Clone, Copy)]
+struct Styles {
+    result: Style,
+    dim: Style,
+}
+
 /// The substituted formula, the result, and the named operands (generic: the symbolic trace
 /// renders through the same lines). `closed_form`: the result first, named (see the module docs).
+#[allow(clippy::too_many_arguments)]
 fn worked_lines<T: crate::dynamics::Scalar + Show>(
     sheet: &Sheet<T>,
     k: usize,
     indent: usize,
     width: usize,
     closed_form: bool,
-    lines: &mut Vec<Line<'static>>,
+    lang: Lang,
+    styles: Styles,
+    s: &mut Sections,
 ) {
     let Some(step) = sheet.trace.steps.get(k) else { return };
     let worked = substitute(sheet, k).unwrap_or_default();
     let pad = " ".repeat(indent);
     let value = format::value(&step.value, sheet.notation);
-    let style = Style::new().fg(Color::Green).add_modifier(Modifier::BOLD);
+    let style = styles.result;
     if closed_form {
         let result = format!("{} = {value}", step.notation());
-        lines.extend(wrap_formula(&result, width, indent + 2).into_iter().map(|l| Line::styled(l, style)));
+        s.result.extend(wrap_formula(&result, width, indent + 2).into_iter().map(|l| Line::styled(l, style)));
         if let Some(put_in) = worked.substituted.strip_prefix("= ") {
-            lines.push(Line::default());
-            let text = format!("from  {put_in}");
-            lines.extend(wrap_formula(&text, width, 8).into_iter().map(Line::from));
+            s.operands.push(Line::default());
+            let text = format!("{}{put_in}", Msg::From.text(lang));
+            s.operands.extend(wrap_formula(&text, width, 8).into_iter().map(Line::from));
         }
     } else {
         if !worked.substituted.is_empty() {
             let text = format!("{pad}{}", worked.substituted);
-            lines.extend(wrap_formula(&text, width, indent + 2).into_iter().map(Line::from));
+            s.put_in.extend(wrap_formula(&text, width, indent + 2).into_iter().map(Line::from));
         }
         let result = format!("{pad}= {value}");
-        lines.extend(wrap_formula(&result, width, indent + 2).into_iter().map(|l| Line::styled(l, style)));
+        s.result.extend(wrap_formula(&result, width, indent + 2).into_iter().map(|l| Line::styled(l, style)));
     }
-    lines.push(Line::default());
+    let lead = Msg::Where.text(lang);
+    let blank = " ".repeat(display_width(&lead));
     for (j, op) in worked.operands.iter().enumerate() {
-        let lead = if j == 0 { "where " } else { "      " };
-        operand_lines(lead, op, width, lines);
+        operand_lines(if j == 0 { &lead } else { &blank }, op, width, styles.dim, &mut s.operands);
     }
 }
 
-fn operand_lines(lead: &str, op: &Operand, width: usize, lines: &mut Vec<Line<'static>>) {
-    let dim = Style::new().fg(Color::Gray);
+fn operand_lines(lead: &str, op: &Operand, width: usize, dim: Style, lines: &mut Vec<Line<'static>>) {
     match &op.value {
         Shown::Text(t) => {
             let text = format!("{lead}{} = {t}", op.name);

@@ -1,18 +1,22 @@
 //! The table of every quantity: rows ω, ω̇, v̇, v̇c, F, N, f, n, τ; one column per frame
 //! {0} … {n} (Craig's tip frame {n+1} too). A value sits in the column of the frame it is
-//! expressed in; τᵢ sits under link i. Cells fill in as the stepper advances; the current
+//! expressed in; τᵢ sits where it is read from, under ⁱ⁻¹nᵢ₋₁ (the notes; Craig: under ⁱnᵢ),
+//! and is written `τᵢ = …`, so reading down a column never pairs the wrong n with τ. Cells fill
+//! in as the stepper advances (in the quiz, the current one shows `?` until revealed); the current
 //! one is highlighted. Columns scroll sideways to keep the current cell in sight. In symbolic
 //! mode a cell holds the closed form, cut with `…` so that every frame's column fits (the step
 //! pane shows the current one whole).
 
 use super::super::app::{App, Mode};
 use super::super::format::{self, Notation, Show};
+use super::super::theme::Theme;
 use super::block;
 use crate::dynamics::{Quantity, Step, Trace};
+use crate::i18n::Msg;
 use crate::report::{display_width, pad};
 use ratatui::Frame;
 use ratatui::layout::Rect;
-use ratatui::style::{Color, Modifier, Style};
+use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
@@ -23,9 +27,20 @@ pub struct Grid {
     pub cells: Vec<Vec<Option<usize>>>,
 }
 
-/// The column of a step: its frame, or its link for τ.
+/// The column of a step: the frame it is expressed in (for τᵢ, the frame of the n it is read from).
 pub fn column<T>(step: &Step<T>) -> usize {
-    if step.quantity == Quantity::Tau { step.link } else { step.frame }
+    step.frame
+}
+
+/// A cell's text: the value, `τᵢ = value` for a torque (its column is not its joint's number).
+fn cell_text<T: Show + nalgebra::Scalar>(step: &Step<T>, notation: &Notation, cap: usize) -> String {
+    if step.quantity == Quantity::Tau {
+        let label = format!("τ{} = ", format::sub(step.link));
+        let value = format::cell(&step.value, notation, cap.saturating_sub(display_width(&label)));
+        format!("{label}{value}")
+    } else {
+        format::cell(&step.value, notation, cap)
+    }
 }
 
 fn row(q: Quantity) -> usize {
@@ -50,31 +65,44 @@ const GAP: usize = 2;
 const MIN_CELL: usize = 12;
 
 pub(super) fn render_table(app: &App, frame: &mut Frame, area: Rect) {
-    let b = block(" Quantities ".into(), false);
+    let theme = app.colors();
+    let b = block(&theme, app.text(&Msg::Quantities), false);
     let inner = b.inner(area);
+    let view = TableView {
+        cursor: app.cursor,
+        scroll: app.scroll_table,
+        width: inner.width,
+        height: inner.height,
+        hidden: app.hidden(),
+        theme,
+    };
     let (lines, shown) = match (app.mode, &app.symbolic) {
         (Mode::Symbolic, Some(s)) => {
             // Every column gets an equal share of the width.
             let columns = grid(&s.trace).columns.max(1);
             let share = usize::from(inner.width).saturating_sub(LABEL) / columns;
             let cap = share.saturating_sub(GAP).max(MIN_CELL);
-            table_lines(&s.trace, &s.notation, cap, app.cursor, app.scroll_table, inner.width, inner.height)
+            table_lines(&s.trace, &s.notation, cap, &view)
         }
-        _ => table_lines(
-            &app.trace,
-            &Notation::default(),
-            usize::MAX,
-            app.cursor,
-            app.scroll_table,
-            inner.width,
-            inner.height,
-        ),
+        _ => table_lines(&app.trace, &Notation::default(), usize::MAX, &view),
     };
     let title = match shown {
-        Some((a, b, last)) => format!(" Quantities · frames {{{a}}}…{{{b}}} of {{0}}…{{{last}}} (wheel scrolls) "),
-        None => " Quantities ".into(),
+        Some((a, b, last)) => app.text(&Msg::QuantitiesScrolled { a, b, last }),
+        None => app.text(&Msg::Quantities),
     };
-    frame.render_widget(Paragraph::new(lines).block(block(title, false)), area);
+    frame.render_widget(Paragraph::new(lines).block(block(&theme, title, false)), area);
+}
+
+/// Where the table stands and how it looks: the current step, the sideways scroll, the box,
+/// whether the current cell is hidden (quiz), the colours.
+#[derive(Clone, Copy, Debug)]
+pub struct TableView {
+    pub cursor: usize,
+    pub scroll: i32,
+    pub width: u16,
+    pub height: u16,
+    pub hidden: bool,
+    pub theme: Theme,
 }
 
 /// The table's lines in a `width`×`height` box, each cell at most `cap` columns, and — when
@@ -83,13 +111,14 @@ pub fn table_lines<T: Show + nalgebra::Scalar>(
     trace: &Trace<T>,
     notation: &Notation,
     cap: usize,
-    cursor: usize,
-    scroll: i32,
-    width: u16,
-    height: u16,
+    view: &TableView,
 ) -> (Vec<Line<'static>>, Option<(usize, usize, usize)>) {
+    let TableView { cursor, scroll, width, height, hidden, theme } = *view;
     let g = grid(trace);
-    let texts: Vec<String> = trace.steps.iter().map(|s| format::cell(&s.value, notation, cap)).collect();
+    let mut texts: Vec<String> = trace.steps.iter().map(|s| cell_text(s, notation, cap)).collect();
+    if hidden && let Some(t) = texts.get_mut(cursor) {
+        *t = "?".into();
+    }
     let widths: Vec<usize> = (0..g.columns)
         .map(|c| {
             let cells = g.cells.iter().filter_map(|r| r[c]).map(|k| display_width(&texts[k]));
@@ -114,7 +143,7 @@ pub fn table_lines<T: Show + nalgebra::Scalar>(
     }
     let shown = (first > 0 || end < g.columns).then(|| (first, end - 1, last_col));
 
-    let dim = Style::new().fg(Color::DarkGray);
+    let dim = theme.dim();
     let mut header = vec![Span::raw(" ".repeat(LABEL))];
     header.extend((first..end).map(|c| Span::styled(pad(&format!("{{{c}}}"), widths[c]), dim)));
     // Rows scroll when the box is too low for all nine.
@@ -122,14 +151,12 @@ pub fn table_lines<T: Show + nalgebra::Scalar>(
     let top = cur_row.saturating_sub(rows - 1).min(Quantity::ALL.len().saturating_sub(rows));
     let mut lines = vec![Line::from(header)];
     for (r, q) in Quantity::ALL.iter().enumerate().skip(top).take(rows) {
-        let label_style = if r == cur_row { Style::new().fg(Color::Yellow).add_modifier(Modifier::BOLD) } else { dim };
+        let label_style = if r == cur_row { theme.current() } else { dim };
         let mut spans = vec![Span::styled(pad(q.symbol(), LABEL), label_style)];
         for (cell, width) in g.cells[r][first..end].iter().zip(&widths[first..end]) {
             let (text, style) = match *cell {
-                Some(k) if k == cursor => {
-                    (texts[k].clone(), Style::new().fg(Color::Black).bg(Color::Yellow).add_modifier(Modifier::BOLD))
-                }
-                Some(k) if k < cursor => (texts[k].clone(), Style::new()),
+                Some(k) if k == cursor => (texts[k].clone(), theme.highlight()),
+                Some(k) if k < cursor => (texts[k].clone(), theme.fg(theme.text)),
                 Some(_) => (String::new(), Style::new()),
                 None => ("·".into(), dim),
             };

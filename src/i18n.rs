@@ -1,0 +1,901 @@
+//! The words of the user interface, in Portuguese (pt-BR, the notes' language) and English:
+//! one catalogue for the stepper and the command line.
+//!
+//! [`Lang`] is chosen as POSIX chooses the language of messages: the `--lang` flag, then the
+//! first of `LC_ALL`, `LC_MESSAGES`, `LANG` that is set and not empty (`pt`, `pt_BR.UTF-8` →
+//! Portuguese; anything else, `C` included → English). Numbers keep the decimal point in both
+//! languages (`0.5`, as the expression syntax reads them).
+//!
+//! Every message is a [`Msg`]; [`Msg::both`] is one `match` whose every arm gives the pair
+//! `[pt, en]`, so a message without one of its translations does not compile.
+//!
+//! # Adding a message
+//! Add a variant to [`Msg`] (its data as fields), add its arm to [`Msg::both`] with both texts,
+//! and call `Msg::Variant { … }.text(lang)` where it is shown. A message that is a constant
+//! `&'static str` pair goes in [`Msg::both`] like any other. The tests of the stepper walk its
+//! screens in both languages and fail on English words left on a Portuguese screen
+//! (`tests/i18n.rs`): add a screen there when you add one.
+
+use crate::dynamics::{Convention, JointKind, Phase};
+use std::fmt;
+
+/// The language of the interface.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Lang {
+    Pt,
+    #[default]
+    En,
+}
+
+impl Lang {
+    pub const ALL: [Lang; 2] = [Lang::Pt, Lang::En];
+
+    /// `pt` or `en`: the folder of the lessons.
+    pub fn code(self) -> &'static str {
+        match self {
+            Lang::Pt => "pt",
+            Lang::En => "en",
+        }
+    }
+
+    /// A locale or a code (`pt`, `pt_BR.UTF-8`, `en_US`, `C`): Portuguese when it starts with `pt`.
+    pub fn from_locale(locale: &str) -> Lang {
+        if locale.trim().to_ascii_lowercase().starts_with("pt") { Lang::Pt } else { Lang::En }
+    }
+
+    /// The flag, else the environment in POSIX order (`LC_ALL`, `LC_MESSAGES`, `LANG`).
+    pub fn detect(flag: Option<&str>) -> Lang {
+        Lang::choose(flag, |name| std::env::var(name).ok())
+    }
+
+    /// [`Lang::detect`] with the environment read through `env` (for tests).
+    pub fn choose(flag: Option<&str>, env: impl Fn(&str) -> Option<String>) -> Lang {
+        if let Some(f) = flag {
+            return Lang::from_locale(f);
+        }
+        ["LC_ALL", "LC_MESSAGES", "LANG"]
+            .iter()
+            .find_map(|name| env(name).filter(|v| !v.is_empty()))
+            .map_or(Lang::En, |v| Lang::from_locale(&v))
+    }
+}
+
+impl fmt::Display for Lang {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.code())
+    }
+}
+
+/// Which of the two loads at a joint a sentence speaks of.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Load {
+    Force,
+    Moment,
+}
+
+/// Every message of the interface. Fields are what the text puts in; numbers come formatted.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Msg<'a> {
+    // ---- words --------------------------------------------------------------------------
+    Phase(Phase),
+    Convention(Convention),
+    /// `standard DH`, `DH padrão`.
+    Dh(Convention),
+    Joint(JointKind),
+    Numeric,
+    Symbolic,
+    // ---- the step pane ------------------------------------------------------------------
+    StepTitle {
+        k: usize,
+        n: usize,
+    },
+    NoSteps,
+    MoreBelow {
+        lines: usize,
+        key: &'a str,
+    },
+    MoreAbove {
+        key: &'a str,
+    },
+    Where,
+    From,
+    BaseStill,
+    BaseNoAngular,
+    BaseGravity,
+    Omega {
+        i: usize,
+        k: usize,
+    },
+    OmegaDot {
+        i: usize,
+        k: usize,
+    },
+    VDot {
+        k: usize,
+    },
+    VcDot {
+        i: usize,
+        k: usize,
+    },
+    Inertial {
+        i: usize,
+        k: usize,
+    },
+    EulerMoment {
+        i: usize,
+        k: usize,
+    },
+    HandLoad {
+        load: Load,
+        k: usize,
+    },
+    HandLoadCraig {
+        load: Load,
+        k: usize,
+    },
+    BaseLoad {
+        load: Load,
+        k: usize,
+    },
+    JointLoad {
+        load: Load,
+        i: usize,
+        k: usize,
+    },
+    TauForce {
+        i: usize,
+    },
+    TauTorque {
+        i: usize,
+    },
+    /// Quiz mode: the numbers come with the next key press.
+    QuizHidden,
+    // ---- the status bar -----------------------------------------------------------------
+    GravityOn {
+        g: &'a str,
+    },
+    GravityOff,
+    ViewMode,
+    StepOf {
+        k: usize,
+        n: usize,
+    },
+    Keys,
+    ShortKeys,
+    LessonKeys,
+    WideLessonKeys,
+    PoseKeys,
+    ArmKeys,
+    Changed {
+        list: &'a str,
+    },
+    OutsideLimits {
+        joint: &'a str,
+        value: &'a str,
+        lo: &'a str,
+        hi: &'a str,
+    },
+    Playing {
+        seconds: &'a str,
+    },
+    QuizOn,
+    // ---- notices ------------------------------------------------------------------------
+    SymbolicOn,
+    SymbolicRefused {
+        max: usize,
+        robot: &'a str,
+        links: usize,
+        source: &'a str,
+    },
+    LessonsDoNotLoad {
+        why: &'a str,
+    },
+    NoLessons,
+    LessonNoSteps,
+    LessonNoStepsRead,
+    LessonLast {
+        count: usize,
+    },
+    LessonFirst,
+    GravityToggled {
+        on: bool,
+        tau: &'a str,
+    },
+    Loaded {
+        robot: &'a str,
+    },
+    LoadedNumeric {
+        robot: &'a str,
+        why: &'a str,
+    },
+    StepOnRobot {
+        name: &'a str,
+        robot: &'a str,
+    },
+    LessonRobot {
+        robot: &'a str,
+        why: &'a str,
+    },
+    LessonStepFailed {
+        k: usize,
+        n: usize,
+        why: &'a str,
+    },
+    NoSuchStep {
+        robot: &'a str,
+        phase: Phase,
+        i: usize,
+        quantity: &'a str,
+    },
+    RobotFailed {
+        robot: &'a str,
+        why: &'a str,
+    },
+    Applied {
+        name: &'a str,
+        value: &'a str,
+        tau: &'a str,
+    },
+    LinkRefused {
+        link: usize,
+        why: &'a str,
+    },
+    NotFinite {
+        text: &'a str,
+        value: &'a str,
+    },
+    SyntaxAt {
+        at: usize,
+    },
+    Command {
+        command: &'a str,
+    },
+    Theme {
+        name: &'a str,
+    },
+    PlayStarted {
+        seconds: &'a str,
+    },
+    PlayStopped,
+    PlaySpeed {
+        seconds: &'a str,
+    },
+    QuizToggled {
+        on: bool,
+    },
+    NothingToClose,
+    JointOutside {
+        joint: usize,
+        value: &'a str,
+        lo: &'a str,
+        hi: &'a str,
+    },
+    UnknownPhase {
+        phase: &'a str,
+    },
+    UnknownQuantity {
+        quantity: &'a str,
+        names: &'a str,
+    },
+    WrongLength {
+        name: &'a str,
+        count: usize,
+        robot: &'a str,
+        n: usize,
+    },
+    NotAValue {
+        name: &'a str,
+        k: usize,
+        value: &'a str,
+    },
+    NoTerminal {
+        robot: &'a str,
+    },
+    TerminalFailed {
+        why: &'a str,
+    },
+    // ---- overlays -----------------------------------------------------------------------
+    HelpTitle,
+    HelpScrolls,
+    HelpNote,
+    HelpNumbers,
+    HelpKey(HelpKey),
+    PickerTitle,
+    DoesNotLoad {
+        why: &'a str,
+    },
+    LessonsTitle,
+    Steps {
+        n: usize,
+    },
+    EditorHint,
+    EditorTitle,
+    Refused,
+    PoseTitle,
+    PoseHint,
+    PoseOutside,
+    // ---- panes --------------------------------------------------------------------------
+    TooSmall,
+    AtLeast {
+        w: u16,
+        h: u16,
+        width: u16,
+        height: u16,
+    },
+    ArmFrom {
+        columns: u16,
+    },
+    Quantities,
+    QuantitiesScrolled {
+        a: usize,
+        b: usize,
+        last: usize,
+    },
+    ArmTitle {
+        view: &'a str,
+    },
+    ViewName {
+        preset: &'a str,
+    },
+    ViewAngles {
+        azimuth: &'a str,
+        elevation: &'a str,
+    },
+    Axes,
+    CurrentLink,
+    LongestArrow {
+        f: &'a str,
+        n: &'a str,
+    },
+    LessonTitle {
+        section: &'a str,
+        title: &'a str,
+    },
+    LessonStep,
+    LessonMoved,
+    LessonNoStepsPane,
+    Exercises,
+    StepsInStepper {
+        robot: &'a str,
+    },
+    LessonsList {
+        lang: Lang,
+    },
+    NoLesson {
+        id: &'a str,
+    },
+    Check,
+}
+
+/// The rows of the key overlay (`?`), in order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum HelpKey {
+    Next,
+    Previous,
+    NextLink,
+    PreviousLink,
+    Ends,
+    Scroll,
+    Edit,
+    Pose,
+    Robot,
+    Symbolic,
+    Lessons,
+    LessonSteps,
+    LessonClose,
+    Gravity,
+    Turn,
+    Presets,
+    ArmOnly,
+    Theme,
+    Play,
+    Speed,
+    Command,
+    Quiz,
+    Help,
+    Quit,
+}
+
+impl HelpKey {
+    pub const ALL: [HelpKey; 24] = [
+        HelpKey::Next,
+        HelpKey::Previous,
+        HelpKey::NextLink,
+        HelpKey::PreviousLink,
+        HelpKey::Ends,
+        HelpKey::Scroll,
+        HelpKey::Edit,
+        HelpKey::Pose,
+        HelpKey::Robot,
+        HelpKey::Symbolic,
+        HelpKey::Lessons,
+        HelpKey::LessonSteps,
+        HelpKey::LessonClose,
+        HelpKey::Gravity,
+        HelpKey::Turn,
+        HelpKey::Presets,
+        HelpKey::ArmOnly,
+        HelpKey::Theme,
+        HelpKey::Play,
+        HelpKey::Speed,
+        HelpKey::Command,
+        HelpKey::Quiz,
+        HelpKey::Help,
+        HelpKey::Quit,
+    ];
+
+    /// The keys, as the overlay's left column shows them (the same in both languages).
+    pub fn keys(self) -> &'static str {
+        match self {
+            HelpKey::Next => "→  l",
+            HelpKey::Previous => "←  h",
+            HelpKey::NextLink => "PgDn",
+            HelpKey::PreviousLink => "PgUp",
+            HelpKey::Ends => "Home  End",
+            HelpKey::Scroll => "↑ ↓  k j",
+            HelpKey::Edit => "e",
+            HelpKey::Pose => "m",
+            HelpKey::Robot => "r",
+            HelpKey::Symbolic => "s",
+            HelpKey::Lessons => "L",
+            HelpKey::LessonSteps => "n p  ] [",
+            HelpKey::LessonClose => "L  Esc",
+            HelpKey::Gravity => "g",
+            HelpKey::Turn => "v",
+            HelpKey::Presets => "1 2 3  0",
+            HelpKey::ArmOnly => "a",
+            HelpKey::Theme => "c",
+            HelpKey::Play => "Space",
+            HelpKey::Speed => "+  -",
+            HelpKey::Command => "x",
+            HelpKey::Quiz => "f",
+            HelpKey::Help => "?",
+            HelpKey::Quit => "q  Ctrl-C",
+        }
+    }
+}
+
+fn load_pt(load: Load) -> &'static str {
+    match load {
+        Load::Force => "a força",
+        Load::Moment => "o momento",
+    }
+}
+
+fn load_en(load: Load) -> &'static str {
+    match load {
+        Load::Force => "the force",
+        Load::Moment => "the moment",
+    }
+}
+
+impl Msg<'_> {
+    /// The message in `lang`.
+    pub fn text(&self, lang: Lang) -> String {
+        let [pt, en] = self.both();
+        match lang {
+            Lang::Pt => pt,
+            Lang::En => en,
+        }
+    }
+
+    /// `[pt, en]`: every arm gives both, so a missing translation does not compile.
+    #[allow(clippy::too_many_lines)]
+    pub fn both(&self) -> [String; 2] {
+        let s = |pt: &str, en: &str| [pt.to_string(), en.to_string()];
+        match *self {
+            Msg::Phase(Phase::Init) => s("inicialização", "initialization"),
+            Msg::Phase(Phase::Forward) => s("iteração direta", "forward"),
+            Msg::Phase(Phase::Backward) => s("iteração reversa", "backward"),
+            Msg::Convention(Convention::Standard) => s("padrão", "standard"),
+            Msg::Convention(Convention::Modified) => s("modificada", "modified"),
+            Msg::Dh(Convention::Standard) => s("DH padrão", "standard DH"),
+            Msg::Dh(Convention::Modified) => s("DH modificada", "modified DH"),
+            Msg::Joint(JointKind::Revolute) => s("rotacional", "revolute"),
+            Msg::Joint(JointKind::Prismatic) => s("prismática", "prismatic"),
+            Msg::Numeric => s("numérico", "numeric"),
+            Msg::Symbolic => s("simbólico", "symbolic"),
+
+            Msg::StepTitle { k, n } => [format!(" Passo {k}/{n} "), format!(" Step {k}/{n} ")],
+            Msg::NoSteps => s("sem passos", "no steps"),
+            Msg::MoreBelow { lines, key } => {
+                [format!(" ↓ mais {lines} ({key} ou roda) "), format!(" ↓ {lines} more ({key} or wheel) ")]
+            }
+            Msg::MoreAbove { key } => [format!(" ↑ mais ({key}) "), format!(" ↑ more ({key}) ")],
+            Msg::Where => s("onde ", "where "),
+            Msg::From => s("de  ", "from  "),
+            Msg::BaseStill => s("a base não gira", "the base does not rotate"),
+            Msg::BaseNoAngular => s("nem tem aceleração angular", "nor does it accelerate angularly"),
+            Msg::BaseGravity => s(
+                "a base acelera para cima com g: a gravidade entra em cada elo por v̇ (g liga e desliga)",
+                "the base accelerates upward by g: gravity enters every link through v̇ (g toggles it)",
+            ),
+            Msg::Omega { i, k } => [
+                format!("velocidade angular do elo {i}, no sistema {{{k}}}"),
+                format!("angular velocity of link {i}, in frame {{{k}}}"),
+            ],
+            Msg::OmegaDot { i, k } => [
+                format!("aceleração angular do elo {i}, no sistema {{{k}}}"),
+                format!("angular acceleration of link {i}, in frame {{{k}}}"),
+            ],
+            Msg::VDot { k } => [
+                format!("aceleração linear da origem do sistema {{{k}}}"),
+                format!("linear acceleration of the origin of frame {{{k}}}"),
+            ],
+            Msg::VcDot { i, k } => [
+                format!("aceleração linear do centro de massa do elo {i}, no sistema {{{k}}}"),
+                format!("linear acceleration of link {i}'s centre of mass, in frame {{{k}}}"),
+            ],
+            Msg::Inertial { i, k } => [
+                format!("força inercial do elo {i} (Newton), no sistema {{{k}}}"),
+                format!("inertial force of link {i} (Newton), in frame {{{k}}}"),
+            ],
+            Msg::EulerMoment { i, k } => [
+                format!("momento inercial do elo {i} em torno do centro de massa (Euler), no sistema {{{k}}}"),
+                format!("inertial moment of link {i} about its centre of mass (Euler), in frame {{{k}}}"),
+            ],
+            Msg::HandLoad { load, k } => [
+                format!("{} que a garra exerce no ambiente, em torno da origem de {{{k}}}, em {{{k}}}", load_pt(load)),
+                format!(
+                    "{} the hand exerts on the environment, about the origin of {{{k}}}, in {{{k}}}",
+                    load_en(load)
+                ),
+            ],
+            Msg::HandLoadCraig { load, k } => [
+                format!(
+                    "{} que a garra exerce no ambiente, em {{{k}}} (paralelo a {{{}}}, na ponta)",
+                    load_pt(load),
+                    k.saturating_sub(1)
+                ),
+                format!(
+                    "{} the hand exerts on the environment, in {{{k}}} (parallel to {{{}}}, at the tip)",
+                    load_en(load),
+                    k.saturating_sub(1)
+                ),
+            ],
+            Msg::BaseLoad { load, k } => [
+                format!("{} que a base exerce no elo 1 na junta 1, no sistema {{{k}}}", load_pt(load)),
+                format!("{} the base exerts on link 1 at joint 1, in frame {{{k}}}", load_en(load)),
+            ],
+            Msg::JointLoad { load, i, k } => [
+                format!("{} que o elo {} exerce no elo {i} na junta {i}, no sistema {{{k}}}", load_pt(load), i - 1),
+                format!("{} link {} exerts on link {i} at joint {i}, in frame {{{k}}}", load_en(load), i - 1),
+            ],
+            Msg::TauForce { i } => [
+                format!("força da junta {i}: a componente de f ao longo do eixo da junta"),
+                format!("force of joint {i}: the component of f along the joint axis"),
+            ],
+            Msg::TauTorque { i } => [
+                format!("torque da junta {i}: a componente de n ao longo do eixo da junta"),
+                format!("torque of joint {i}: the component of n along the joint axis"),
+            ],
+            Msg::QuizHidden => s(
+                "= ?   (modo quiz: qual é o resultado? → mostra os números)",
+                "= ?   (quiz mode: what is the result? → shows the numbers)",
+            ),
+
+            Msg::GravityOn { g } => [format!("gravidade ligada {g}"), format!("gravity on {g}")],
+            Msg::GravityOff => s("gravidade DESLIGADA (v̇₀ = 0)", "gravity OFF (v̇₀ = 0)"),
+            Msg::ViewMode => s(" · VISTA: ←→↑↓ gira, v termina", " · VIEW: ←→↑↓ turn, v done"),
+            Msg::StepOf { k, n } => [format!("passo {k}/{n} "), format!("step {k}/{n} ")],
+            Msg::Keys => s(
+                "←/→ passo  PgUp/PgDn elo  e editar  m pose  r robô  s simbólico  g gravidade  a braço  c cores  Espaço tocar  ? ajuda  q sair",
+                "←/→ step  PgUp/PgDn link  e edit  m pose  r robot  s symbolic  g gravity  a arm  c colours  Space play  ? help  q quit",
+            ),
+            Msg::ShortKeys => s(
+                "←/→ passo  e editar  m pose  a braço  ? ajuda  q sair",
+                "←/→ step  e edit  m pose  a arm  ? help  q quit",
+            ),
+            Msg::LessonKeys => s(
+                "n/p passo da lição  J/K rola  ←/→ passo  L/Esc fecha  ? ajuda",
+                "n/p lesson step  J/K scroll it  ←/→ step  L/Esc close lesson  ? help",
+            ),
+            Msg::WideLessonKeys => s(
+                "n/p (ou ]/[) passo da lição  J/K rola a lição  ←/→ passo  s simbólico  e editar  L/Esc fecha a lição  ? ajuda  q sair",
+                "n/p (or ]/[) lesson step  J/K scroll lesson  ←/→ step  s symbolic  e edit  L/Esc close lesson  ? help  q quit",
+            ),
+            Msg::PoseKeys => s(
+                "↑↓ escolhe  ←/→ move  Shift fino  Home/End limites  m/Esc fecha",
+                "↑↓ choose  ←/→ move  Shift fine  Home/End limits  m/Esc close",
+            ),
+            Msg::ArmKeys => s(
+                "a/Esc volta  ←/→ passo  v gira  1 2 3 0 vistas  c cores  ? ajuda",
+                "a/Esc back  ←/→ step  v turn  1 2 3 0 views  c colours  ? help",
+            ),
+            Msg::Changed { list } => [format!("alterado: {list}"), format!("changed: {list}")],
+            Msg::OutsideLimits { joint, value, lo, hi } => [
+                format!("⚠ {joint} = {value} fora de qlim [{lo}, {hi}]"),
+                format!("⚠ {joint} = {value} outside qlim [{lo}, {hi}]"),
+            ],
+            Msg::Playing { seconds } => [format!("▶ {seconds} s/passo"), format!("▶ {seconds} s/step")],
+            Msg::QuizOn => s("quiz", "quiz"),
+
+            Msg::SymbolicOn => s(
+                "simbólico: os parâmetros e q, q̇, q̈ ficam símbolos, como no quadro — s: números",
+                "symbolic: the parameters and q, q̇, q̈ stay symbols, as on the board — s: numbers",
+            ),
+            Msg::SymbolicRefused { max, robot, links, source } => [
+                format!(
+                    "o modo simbólico é para braços de até {max} elos ({robot} tem {links}); experimente `nelab derive {source} --form trace`"
+                ),
+                format!(
+                    "symbolic mode is for arms of up to {max} links ({robot} has {links}); try `nelab derive {source} --form trace`"
+                ),
+            ],
+            Msg::LessonsDoNotLoad { why } => {
+                [format!("as lições não carregam: {why}"), format!("the lessons do not load: {why}")]
+            }
+            Msg::NoLessons => s(
+                "nenhuma lição incluída ainda (elas vão em lessons/pt e lessons/en)",
+                "no lessons are bundled yet (they go in lessons/pt and lessons/en)",
+            ),
+            Msg::LessonNoSteps => s("esta lição não tem passos no stepper", "this lesson has no steps in the stepper"),
+            Msg::LessonNoStepsRead => s(
+                "esta lição não tem passos no stepper: leia-a no painel",
+                "this lesson has no steps in the stepper: read it in the pane",
+            ),
+            Msg::LessonLast { count } => [
+                format!("esse foi o último passo da lição ({count}/{count}); L a fecha"),
+                format!("that was the lesson's last step ({count}/{count}); L closes it"),
+            ],
+            Msg::LessonFirst => s("este é o primeiro passo da lição", "this is the lesson's first step"),
+            Msg::GravityToggled { on: true, tau } => {
+                [format!("gravidade ligada → τ = {tau}"), format!("gravity on → τ = {tau}")]
+            }
+            Msg::GravityToggled { on: false, tau } => [
+                format!("gravidade desligada: v̇₀ = 0, como nas notas → τ = {tau}"),
+                format!("gravity off: v̇₀ = 0, as in the notes → τ = {tau}"),
+            ],
+            Msg::Loaded { robot } => [format!("{robot} carregado"), format!("{robot} loaded")],
+            Msg::LoadedNumeric { robot, why } => {
+                [format!("{robot} carregado, em números: {why}"), format!("{robot} loaded, in numbers: {why}")]
+            }
+            Msg::StepOnRobot { name, robot } => [
+                format!("este passo é do {name}: {robot} carregado"),
+                format!("this step is on {name}: {robot} loaded"),
+            ],
+            Msg::LessonRobot { robot, why } => {
+                [format!("robô da lição `{robot}`: {why}"), format!("lesson robot `{robot}`: {why}")]
+            }
+            Msg::LessonStepFailed { k, n, why } => {
+                [format!("passo {k}/{n} da lição: {why}"), format!("lesson step {k}/{n}: {why}")]
+            }
+            Msg::NoSuchStep { robot, phase, i, quantity } => [
+                format!("{robot} não tem o passo ({}, i = {i}, {quantity})", Msg::Phase(phase).text(Lang::Pt)),
+                format!("{robot} has no step ({}, i = {i}, {quantity})", Msg::Phase(phase).text(Lang::En)),
+            ],
+            Msg::RobotFailed { robot, why } => [format!("robô `{robot}`: {why}"), format!("robot `{robot}`: {why}")],
+            Msg::Applied { name, value, tau } => {
+                [format!("{name} = {value} → τ = {tau}"), format!("{name} = {value} → τ = {tau}")]
+            }
+            Msg::LinkRefused { link, why } => [format!("elo {link}: {why}"), format!("link {link}: {why}")],
+            Msg::NotFinite { text, value } => [
+                format!("`{text}` dá {value}, não um número finito"),
+                format!("`{text}` is {value}, not a finite number"),
+            ],
+            Msg::SyntaxAt { at } => [
+                format!("a expressão não é lida a partir do caractere {at}:"),
+                format!("the expression does not read from character {at}:"),
+            ],
+            Msg::Command { command } => [format!("para reproduzir: {command}"), format!("to reproduce: {command}")],
+            Msg::Theme { name } => [format!("tema {name}"), format!("theme {name}")],
+            Msg::PlayStarted { seconds } => [
+                format!("reprodução: um passo a cada {seconds} s (Espaço para, + − muda)"),
+                format!("playing: one step every {seconds} s (Space stops, + − change it)"),
+            ],
+            Msg::PlayStopped => s("reprodução parada", "playing stopped"),
+            Msg::PlaySpeed { seconds } => {
+                [format!("um passo a cada {seconds} s"), format!("one step every {seconds} s")]
+            }
+            Msg::QuizToggled { on: true } => s(
+                "quiz: cada passo mostra a fórmula antes dos números (→ revela)",
+                "quiz: each step shows its formula before its numbers (→ reveals)",
+            ),
+            Msg::QuizToggled { on: false } => s("quiz desligado", "quiz off"),
+            Msg::NothingToClose => s("Esc: nada aberto para fechar — q sai", "Esc: nothing open to close — q quits"),
+            Msg::JointOutside { joint, value, lo, hi } => [
+                format!("a junta {joint} está fora do seu qlim: q{joint} = {value}, o intervalo é [{lo}, {hi}]"),
+                format!("joint {joint} is outside its qlim: q{joint} = {value}, the range is [{lo}, {hi}]"),
+            ],
+            Msg::UnknownPhase { phase } => [
+                format!("fase desconhecida `{phase}`: use init, forward ou backward"),
+                format!("unknown phase `{phase}`: use init, forward or backward"),
+            ],
+            Msg::UnknownQuantity { quantity, names } => [
+                format!("grandeza desconhecida `{quantity}`: use {names}"),
+                format!("unknown quantity `{quantity}`: use {names}"),
+            ],
+            Msg::WrongLength { name, count, robot, n } => [
+                format!("{name} tem {count} valores; {robot} tem {n} juntas"),
+                format!("{name} has {count} values; {robot} has {n} joints"),
+            ],
+            Msg::NotAValue { name, k, value } => [
+                format!("{name}[{k}] = {value}: um número ou uma expressão como \"pi/4\""),
+                format!("{name}[{k}] = {value}: a number or an expression such as \"pi/4\""),
+            ],
+            Msg::NoTerminal { robot } => [
+                format!(
+                    "o stepper precisa de um terminal (stdin e stdout não são ambos TTY)\n  dica: para os mesmos passos em texto, rode `nelab trace {robot}` (--format json para scripts)"
+                ),
+                format!(
+                    "the stepper needs a terminal (stdin and stdout are not both a TTY)\n  hint: for the same steps as text, run `nelab trace {robot}` (add --format json for scripts)"
+                ),
+            ],
+            Msg::TerminalFailed { why } => [format!("o terminal falhou: {why}"), format!("the terminal failed: {why}")],
+
+            Msg::HelpTitle => s(" Teclas — ? ou Esc fecha ", " Keys — ? or Esc closes "),
+            Msg::HelpScrolls => s(" ↑↓ ou roda rola ", " ↑↓ or wheel scrolls "),
+            Msg::HelpNote => s(
+                "A tabela se preenche a cada passo; a célula atual fica destacada; τᵢ fica na coluna de ⁱ⁻¹nᵢ₋₁, de onde sai. Nas iterações reversas o braço mostra f e n (com uma seta curva em torno do eixo) na junta.",
+                "The table fills in as you step; the current cell is highlighted; τᵢ sits in the column of ⁱ⁻¹nᵢ₋₁, which it is read from. In the backward iterations the arm shows f and n (with a curved arrow about its axis) at the joint.",
+            ),
+            Msg::HelpNumbers => s(
+                "Números com ponto decimal (0.5), como na sintaxe das expressões; listas separadas por vírgulas.",
+                "Numbers use the decimal point (0.5), as the expression syntax does; lists are separated by commas.",
+            ),
+            Msg::HelpKey(key) => help_text(key),
+            Msg::PickerTitle => {
+                s(" Robô — ↑↓ escolhe, Enter carrega, Esc fecha ", " Robot — ↑↓ choose, Enter loads, Esc closes ")
+            }
+            Msg::DoesNotLoad { why } => [format!("não carrega: {why}"), format!("does not load: {why}")],
+            Msg::LessonsTitle => {
+                s(" Lições — ↑↓ escolhe, Enter abre, Esc fecha ", " Lessons — ↑↓ choose, Enter opens, Esc closes ")
+            }
+            Msg::Steps { n: 1 } => s(" · 1 passo", " · 1 step"),
+            Msg::Steps { n } => [format!(" · {n} passos"), format!(" · {n} steps")],
+            Msg::EditorHint => {
+                s("Enter aplica · Tab ↑↓ move · Ctrl-U limpa", "Enter applies · Tab ↑↓ move · Ctrl-U clears")
+            }
+            Msg::EditorTitle => {
+                s(" Editar q, q̇, q̈, parâmetros · Esc fecha ", " Edit q, q̇, q̈, parameters · Esc closes ")
+            }
+            Msg::Refused => s("  recusado (Tab de novo descarta):", "  refused (Tab again drops it):"),
+            Msg::PoseTitle => {
+                s(" Pose — controles deslizantes por junta ", " Pose — sliders per joint, as on a teach pendant ")
+            }
+            Msg::PoseHint => s(
+                "↑↓ escolhe · ←/→ move · Shift+←/→ fino · Home/End limites",
+                "↑↓ choose · ←/→ move · Shift+←/→ fine · Home/End limits",
+            ),
+            Msg::PoseOutside => s("fora de qlim", "outside qlim"),
+
+            Msg::TooSmall => s("o nelab precisa de um terminal maior", "nelab needs a larger terminal"),
+            Msg::AtLeast { w, h, width, height } => [
+                format!("pelo menos {w}×{h}, este tem {width}×{height}"),
+                format!("at least {w}×{h}, this one is {width}×{height}"),
+            ],
+            Msg::ArmFrom { columns } => [
+                format!("(o braço aparece a partir de {columns} colunas; q sai)"),
+                format!("(the arm appears from {columns} columns; q quits)"),
+            ],
+            Msg::Quantities => s(" Grandezas ", " Quantities "),
+            Msg::QuantitiesScrolled { a, b, last } => [
+                format!(" Grandezas · sistemas {{{a}}}…{{{b}}} de {{0}}…{{{last}}} (a roda rola) "),
+                format!(" Quantities · frames {{{a}}}…{{{b}}} of {{0}}…{{{last}}} (wheel scrolls) "),
+            ],
+            Msg::ArmTitle { view } => [format!(" Braço · {view} "), format!(" Arm · {view} ")],
+            Msg::ViewName { preset } => [format!("vista {preset}"), format!("{preset} view")],
+            Msg::ViewAngles { azimuth, elevation } => {
+                [format!("az {azimuth}° el {elevation}°"), format!("az {azimuth}° el {elevation}°")]
+            }
+            Msg::Axes => s(" eixos · ", " axes · "),
+            Msg::CurrentLink => s("elo atual", "current link"),
+            Msg::LongestArrow { f, n } => {
+                [format!("maior seta: |f| {f}, |n| {n}"), format!("longest arrow: |f| {f}, |n| {n}")]
+            }
+            Msg::LessonTitle { section, title } => {
+                [format!(" Lição §{section} · {title} "), format!(" Lesson §{section} · {title} ")]
+            }
+            Msg::LessonStep => s("Passo", "Step"),
+            Msg::LessonMoved => s(
+                "(o stepper saiu deste passo: n / p voltam aos passos da lição)",
+                "(the stepper has moved off this step: n / p return to the lesson's steps)",
+            ),
+            Msg::LessonNoStepsPane => {
+                s("(esta lição não tem passos no stepper)", "(this lesson has no steps in the stepper)")
+            }
+            Msg::Exercises => s("Exercícios", "Exercises"),
+            Msg::StepsInStepper { robot } => [
+                format!("Passos no stepper (nelab {robot}, tecla L)"),
+                format!("Steps in the stepper (nelab {robot}, key L)"),
+            ],
+            Msg::LessonsList { lang } => [
+                format!("lições ({lang}); leia uma com `nelab lesson ID`:"),
+                format!("lessons ({lang}); read one with `nelab lesson ID`:"),
+            ],
+            Msg::NoLesson { id } => [format!("não há lição `{id}`"), format!("no lesson `{id}`")],
+            Msg::Check => s("conferir", "check"),
+        }
+    }
+}
+
+fn help_text(key: HelpKey) -> [String; 2] {
+    let (pt, en) = match key {
+        HelpKey::Next => ("próximo passo (no quiz: primeiro os números)", "next step (in the quiz: the numbers first)"),
+        HelpKey::Previous => ("passo anterior", "previous step"),
+        HelpKey::NextLink => ("próxima iteração (um elo inteiro)", "next iteration (a whole link)"),
+        HelpKey::PreviousLink => {
+            ("início desta iteração, depois a anterior", "start of this iteration, then the previous one")
+        }
+        HelpKey::Ends => ("primeiro passo, último passo", "first step, last step"),
+        HelpKey::Scroll => (
+            "rola o painel do passo (a roda do mouse rola o painel sob ela)",
+            "scroll the step pane (the mouse wheel scrolls the pane under it)",
+        ),
+        HelpKey::Edit => (
+            "edita q, q̇, q̈ e os parâmetros (Enter aplica, Esc fecha)",
+            "edit q, q̇, q̈ and the parameters (Enter applies, Esc closes)",
+        ),
+        HelpKey::Pose => (
+            "pose com controles deslizantes: ↑↓ junta, ←/→ move dentro de qlim, Shift fino",
+            "pose with sliders: ↑↓ joint, ←/→ moves within qlim, Shift fine",
+        ),
+        HelpKey::Robot => (
+            "escolhe um robô (os incluídos e os arquivos da linha de comando)",
+            "pick a robot (bundled ones and files named on the command line)",
+        ),
+        HelpKey::Symbolic => (
+            "numérico ↔ simbólico: formas fechadas como no quadro (até 3 elos)",
+            "numeric ↔ symbolic: closed forms as on the board (up to 3 links)",
+        ),
+        HelpKey::Lessons => (
+            "lições: Enter abre uma ao lado do passo; o stepper a acompanha",
+            "lessons: Enter opens one beside the step; the stepper follows it",
+        ),
+        HelpKey::LessonSteps => (
+            "numa lição: próximo / anterior passo (robô, estado); J K a rolam",
+            "in a lesson: its next / previous step (robot, state); J K scroll it",
+        ),
+        HelpKey::LessonClose => {
+            ("numa lição: fecha-a (o stepper fica onde está)", "in a lesson: close it (the stepper stays where it is)")
+        }
+        HelpKey::Gravity => (
+            "gravidade liga/desliga (desligada: v̇₀ = 0, como nas notas)",
+            "gravity on/off (off: v̇₀ = 0, as in the notes)",
+        ),
+        HelpKey::Turn => (
+            "gira a vista: ←→ azimute, ↑↓ elevação, v ou Esc ao terminar",
+            "turn the view: ←→ azimuth, ↑↓ elevation, v or Esc when done",
+        ),
+        HelpKey::Presets => {
+            ("vê o plano XY, XZ, YZ de {0}; 0: a vista 3-D", "view the XY, XZ, YZ plane of {0}; 0: the 3-D view")
+        }
+        HelpKey::ArmOnly => (
+            "só o braço, na tela inteira (para projetor); a ou Esc volta",
+            "the arm alone, on the whole screen (for a projector); a or Esc back",
+        ),
+        HelpKey::Theme => ("cores: escuro → claro → alto contraste", "colours: dark → light → high contrast"),
+        HelpKey::Play => ("reprodução automática: um passo por intervalo", "auto-play: one step per interval"),
+        HelpKey::Speed => ("reprodução mais rápida / mais lenta", "play faster / slower"),
+        HelpKey::Command => (
+            "o comando `nelab trace …` que reproduz este robô e estado (também impresso ao sair)",
+            "the `nelab trace …` command that reproduces this robot and state (printed on exit too)",
+        ),
+        HelpKey::Quiz => (
+            "quiz: a fórmula de cada passo antes dos números, para perguntar à turma",
+            "quiz: each step's formula before its numbers, to ask the class",
+        ),
+        HelpKey::Help => ("esta ajuda", "this help"),
+        HelpKey::Quit => ("sair (Esc só fecha o que está aberto)", "quit (Esc only closes what is open)"),
+    };
+    [pt.to_string(), en.to_string()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Lang;
+
+    #[test]
+    fn the_language_follows_the_flag_then_lc_all_lc_messages_lang() {
+        let env = |vars: &'static [(&'static str, &'static str)]| {
+            move |name: &str| vars.iter().find(|(k, _)| *k == name).map(|(_, v)| (*v).to_string())
+        };
+        assert_eq!(Lang::choose(Some("pt"), env(&[("LC_ALL", "en_US.UTF-8")])), Lang::Pt);
+        assert_eq!(Lang::choose(Some("en"), env(&[("LANG", "pt_BR.UTF-8")])), Lang::En);
+        assert_eq!(Lang::choose(None, env(&[("LC_ALL", "pt_BR.UTF-8"), ("LANG", "en_US")])), Lang::Pt);
+        assert_eq!(Lang::choose(None, env(&[("LC_ALL", "C"), ("LANG", "pt_BR")])), Lang::En);
+        assert_eq!(Lang::choose(None, env(&[("LC_ALL", ""), ("LC_MESSAGES", "pt_PT"), ("LANG", "en")])), Lang::Pt);
+        assert_eq!(Lang::choose(None, env(&[("LANG", "pt_BR.UTF-8")])), Lang::Pt);
+        assert_eq!(Lang::choose(None, env(&[])), Lang::En);
+    }
+}
