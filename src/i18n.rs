@@ -16,7 +16,7 @@
 //! screens in both languages and fail on English words left on a Portuguese screen
 //! (`tests/i18n.rs`): add a screen there when you add one.
 
-use crate::dynamics::{Convention, JointKind, Phase};
+use crate::dynamics::{Convention, Craig, JointKind, Phase};
 use std::fmt;
 
 /// The language of the interface.
@@ -79,6 +79,8 @@ pub enum Msg<'a> {
     // ---- words --------------------------------------------------------------------------
     Phase(Phase),
     Convention(Convention),
+    /// The name of one of Craig's steps (a modified-DH robot's equation label).
+    Craig(Craig),
     /// `standard DH`, `DH padrão`.
     Dh(Convention),
     Joint(JointKind),
@@ -147,6 +149,12 @@ pub enum Msg<'a> {
     },
     TauTorque {
         i: usize,
+    },
+    /// The operand g of v̇₀ = −g; Craig's tip frame.
+    GravityOperand,
+    TipFrame {
+        tip: usize,
+        last: usize,
     },
     /// Quiz mode: the numbers come with the next key press.
     QuizHidden,
@@ -236,7 +244,13 @@ pub enum Msg<'a> {
         value: &'a str,
         tau: &'a str,
     },
-    LinkRefused {
+    /// The physical refusals in the stepper's words: a mass below zero, an inertia that is not
+    /// a tensor (`why`: the check's own message, shown in English only).
+    NegativeMass {
+        link: usize,
+        mass: &'a str,
+    },
+    BadInertia {
         link: usize,
         why: &'a str,
     },
@@ -489,6 +503,7 @@ impl Msg<'_> {
             Msg::Phase(Phase::Backward) => s("iteração reversa", "backward"),
             Msg::Convention(Convention::Standard) => s("padrão", "standard"),
             Msg::Convention(Convention::Modified) => s("modificada", "modified"),
+            Msg::Craig(c) => craig(c),
             Msg::Dh(Convention::Standard) => s("DH padrão", "standard DH"),
             Msg::Dh(Convention::Modified) => s("DH modificada", "modified DH"),
             Msg::Joint(JointKind::Revolute) => s("rotacional", "revolute"),
@@ -568,6 +583,11 @@ impl Msg<'_> {
             Msg::TauTorque { i } => [
                 format!("torque da junta {i}: a componente de n ao longo do eixo da junta"),
                 format!("torque of joint {i}: the component of n along the joint axis"),
+            ],
+            Msg::GravityOperand => s("gravidade em {0} (g liga e desliga)", "gravity in {0} (g toggles it)"),
+            Msg::TipFrame { tip, last } => [
+                format!("I (o sistema {{{tip}}} é {{{last}}} levado à ponta)"),
+                format!("I (frame {{{tip}}} is {{{last}}} moved to the tip)"),
             ],
             Msg::QuizHidden => s(
                 "= ?   (modo quiz: qual é o resultado? → mostra os números)",
@@ -665,10 +685,19 @@ impl Msg<'_> {
                 format!("{robot} has no step ({}, i = {i}, {quantity})", Msg::Phase(phase).text(Lang::En)),
             ],
             Msg::RobotFailed { robot, why } => [format!("robô `{robot}`: {why}"), format!("robot `{robot}`: {why}")],
+            Msg::NegativeMass { link, mass } => [
+                format!("elo {link}: a massa {mass} é negativa; uma massa deve ser ≥ 0"),
+                format!("link {link}: mass {mass} is negative; a mass must be ≥ 0"),
+            ],
+            Msg::BadInertia { link, why } => [
+                format!(
+                    "elo {link}: o tensor de inércia não é positivo semidefinido (xx, yy, zz ≥ 0, xy² ≤ xx·yy, xz² ≤ xx·zz, yz² ≤ yy·zz, det ≥ 0)"
+                ),
+                format!("link {link}: {why}"),
+            ],
             Msg::Applied { name, value, tau } => {
                 [format!("{name} = {value} → τ = {tau}"), format!("{name} = {value} → τ = {tau}")]
             }
-            Msg::LinkRefused { link, why } => [format!("elo {link}: {why}"), format!("link {link}: {why}")],
             Msg::NotFinite { text, value } => [
                 format!("`{text}` dá {value}, não um número finito"),
                 format!("`{text}` is {value}, not a finite number"),
@@ -807,6 +836,26 @@ impl Msg<'_> {
             Msg::Check => s("conferir", "check"),
         }
     }
+}
+
+/// Craig's steps (§6.5): outward and inward iterations.
+fn craig(c: Craig) -> [String; 2] {
+    let (pt, en) = match c {
+        Craig::OmegaRevolute => ("ω para fora (rotacional)", "outward ω (revolute)"),
+        Craig::OmegaPrismatic => ("ω para fora (prismática)", "outward ω (prismatic)"),
+        Craig::OmegaDotRevolute => ("ω̇ para fora (rotacional)", "outward ω̇ (revolute)"),
+        Craig::OmegaDotPrismatic => ("ω̇ para fora (prismática)", "outward ω̇ (prismatic)"),
+        Craig::VDotRevolute => ("v̇ para fora (rotacional)", "outward v̇ (revolute)"),
+        Craig::VDotPrismatic => ("v̇ para fora (prismática)", "outward v̇ (prismatic)"),
+        Craig::VcDot => ("v̇c para fora", "outward v̇c"),
+        Craig::Force => ("F = m v̇c para fora", "outward F = m v̇c"),
+        Craig::Moment => ("N para fora (Euler)", "outward N (Euler)"),
+        Craig::ForceBalance => ("f para dentro", "inward f"),
+        Craig::MomentBalance => ("n para dentro", "inward n"),
+        Craig::TauRevolute => ("τ = nᵀẐ", "τ = nᵀẐ"),
+        Craig::TauPrismatic => ("τ = fᵀẐ", "τ = fᵀẐ"),
+    };
+    [pt.to_string(), en.to_string()]
 }
 
 fn help_text(key: HelpKey) -> [String; 2] {

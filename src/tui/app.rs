@@ -840,7 +840,14 @@ impl App {
                 let mut model = self.model.clone();
                 let pname = model.parameters[p].name.clone();
                 model.set_parameter(&pname, value)?;
-                model.check_physics().map_err(|(link, why)| self.text(&Msg::LinkRefused { link, why: &why }))?;
+                model.check_physics().map_err(|(link, why)| {
+                    let mass = model.numeric().links.get(link - 1).map_or(0.0, |l| l.mass);
+                    if mass.is_finite() && mass >= 0.0 {
+                        self.text(&Msg::BadInertia { link, why: &why })
+                    } else {
+                        self.text(&Msg::NegativeMass { link, mass: &format::number(mass) })
+                    }
+                })?;
                 self.model = model;
             }
         }

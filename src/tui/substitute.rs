@@ -13,6 +13,7 @@
 
 use super::format::{self, Notation, Show, sub, sup};
 use crate::dynamics::{Convention, Craig, Equation, Init, JointState, Quantity, Robot, Scalar, Step, Trace};
+use crate::i18n::{Lang, Msg};
 use nalgebra::{Matrix3, Vector3};
 
 /// What the recursion ran on and what it computed.
@@ -22,6 +23,8 @@ pub struct Sheet<'a, T> {
     pub trace: &'a Trace<T>,
     /// How its values read (joints, closed forms laid out once).
     pub notation: &'a Notation,
+    /// The language of the few words among the operands.
+    pub lang: Lang,
 }
 
 /// An operand's value as text.
@@ -137,7 +140,7 @@ fn initialization<T: Scalar + Show>(s: &Sheet<T>, init: Init) -> Worked {
         Init::Omega | Init::OmegaDot => Worked::default(),
         Init::VDot => worked(
             format!("= -{}", s.vector(&s.robot.gravity)),
-            vec![Operand { name: "g".into(), value: Shown::Text("gravity in {0} (g toggles it)".into()) }],
+            vec![Operand { name: "g".into(), value: Shown::Text(Msg::GravityOperand.text(s.lang)) }],
         ),
         Init::TipForce => worked(format!("= {}", s.vector(&tip.force)), vec![]),
         Init::TipMoment => match s.robot.convention {
@@ -243,7 +246,7 @@ fn next_frame<T: Scalar + Show>(s: &Sheet<T>, i: usize) -> (Operand, String) {
     match s.trace.geometry.get(i) {
         Some((r, p)) => (Operand { name, value: s.matrix(r) }, s.vector(p)),
         None => (
-            Operand { name, value: Shown::Text(format!("I (frame {{{}}} is {{{i}}} moved to the tip)", i + 1)) },
+            Operand { name, value: Shown::Text(Msg::TipFrame { tip: i + 1, last: i }.text(s.lang)) },
             s.vector(&s.robot.tip.position),
         ),
     }

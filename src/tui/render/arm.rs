@@ -395,8 +395,19 @@ pub(super) fn render_arm(app: &App, frame: &mut Frame, area: Rect) {
                 }
             }
             if app.arm_only {
+                // On a layer of their own, so a link under a digit does not blur it; each of the
+                // font's dots drawn 2×2 where there is room.
+                ctx.layer();
+                let scale: u8 = if canvas_area.width >= 60 { 2 } else { 1 };
                 for &(x, y, number, color) in &scene.joints {
-                    let coords = digits(number, (x + 3.0 * dot.0, y + dot.1), dot);
+                    let at = (x + 5.0 * dot.0, y + 2.0 * dot.1);
+                    let mut coords = Vec::new();
+                    for (px, py) in digits(number, (0.0, 0.0), dot) {
+                        for (sx, sy) in (0..scale).flat_map(|a| (0..scale).map(move |b| (a, b))) {
+                            let (sx, sy) = (f64::from(sx) * dot.0, f64::from(sy) * dot.1);
+                            coords.push((at.0 + px * f64::from(scale) + sx, at.1 + py * f64::from(scale) + sy));
+                        }
+                    }
                     ctx.draw(&Points { coords: &coords, color });
                 }
             }

@@ -39,6 +39,7 @@ pub(super) fn render_step(app: &App, frame: &mut Frame, area: Rect) {
 pub fn heading<T>(step: &Step<T>, lang: Lang) -> String {
     let eq = match step.equation {
         Equation::Notes(_) => format!("eq. {}", step.equation.label()),
+        Equation::Craig(c) => format!("Craig: {}", Msg::Craig(c).text(lang)),
         other => other.label(),
     };
     let phase = Msg::Phase(step.phase).text(lang);
@@ -163,12 +164,19 @@ pub fn step_sections(app: &App, width: u16) -> Sections {
     let styles = Styles { result: theme.fg(theme.result).add_modifier(Modifier::BOLD), dim: theme.dim() };
     match (app.mode, &app.symbolic) {
         (Mode::Symbolic, Some(sym)) => {
-            let sheet = Sheet { robot: &sym.robot, state: &sym.state, trace: &sym.trace, notation: &sym.notation };
+            let sheet = Sheet {
+                robot: &sym.robot,
+                state: &sym.state,
+                trace: &sym.trace,
+                notation: &sym.notation,
+                lang: app.lang,
+            };
             worked_lines(&sheet, app.cursor, indent, width, true, app.lang, styles, &mut s);
         }
         _ => {
             let plain = Notation::default();
-            let sheet = Sheet { robot: &app.robot, state: &app.state, trace: &app.trace, notation: &plain };
+            let sheet =
+                Sheet { robot: &app.robot, state: &app.state, trace: &app.trace, notation: &plain, lang: app.lang };
             worked_lines(&sheet, app.cursor, indent, width, false, app.lang, styles, &mut s);
         }
     }
