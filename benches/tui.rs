@@ -5,12 +5,14 @@
 //! - planar3r, symbolic, ¹n₁ (the longest closed forms: the step pane wraps a page of them, every
 //!   cell of the table is a cut closed form) — the textbook text is laid out once per trace, so
 //!   this measures the drawing, not the algebra;
+//! - puma560 in each theme, and in the arm-only view (half-block canvas, thick links, big digits);
+//! - stanford with the sliders open;
 //! - and, for scale, what the `s` key costs once: planar3r's symbolic trace and its layout.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use nelab::cli::StateArgs;
 use nelab::tui::app::{Overrides, Symbolic};
-use nelab::tui::{Action, App, render, update};
+use nelab::tui::{Action, App, ThemeName, render, update};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use std::hint::black_box;
@@ -31,6 +33,40 @@ fn bench(c: &mut Criterion) {
     c.bench_function("tui/render/puma560/120x40", |b| {
         b.iter(|| {
             terminal.draw(|frame| render(black_box(&puma), frame)).expect("drawing on a test backend never fails");
+        })
+    });
+
+    for theme in ThemeName::ALL {
+        let mut themed = puma.clone();
+        themed.theme = theme;
+        c.bench_function(&format!("tui/render/puma560-{}/120x40", theme.word()), |b| {
+            b.iter(|| {
+                terminal
+                    .draw(|frame| render(black_box(&themed), frame))
+                    .expect("drawing on a test backend never fails");
+            })
+        });
+        let mut arm = themed.clone();
+        update(&mut arm, Action::ToggleArmOnly);
+        c.bench_function(&format!("tui/render/puma560-arm-only-{}/120x40", theme.word()), |b| {
+            b.iter(|| {
+                terminal.draw(|frame| render(black_box(&arm), frame)).expect("drawing on a test backend never fails");
+            })
+        });
+    }
+    let mut pose = app("stanford", &[Action::Pose, Action::Down, Action::Down]);
+    c.bench_function("tui/render/stanford-sliders/120x40", |b| {
+        b.iter(|| {
+            terminal.draw(|frame| render(black_box(&pose), frame)).expect("drawing on a test backend never fails");
+        })
+    });
+    // One slider step: the recursion, the poses and a full render, as the class sees it.
+    c.bench_function("tui/slide-and-render/stanford/120x40", |b| {
+        let mut direction = 1;
+        b.iter(|| {
+            direction = -direction;
+            update(&mut pose, Action::Slide { direction, fine: false });
+            terminal.draw(|frame| render(black_box(&pose), frame)).expect("drawing on a test backend never fails");
         })
     });
 

@@ -1,6 +1,8 @@
 //! The real binary in a real terminal: tmux runs a shell at 120×40, the stepper is started in
 //! it, keys are sent, the screen is read back with `capture-pane`. After `q` (and Ctrl-C) the
-//! process has ended and the shell reads lines again: the terminal was restored.
+//! process has ended and the shell reads lines again: the terminal was restored. In
+//! Portuguese no English word of the interface shows; the sliders keep q within qlim and the
+//! τ they show is `nelab trace --format json`'s for the command `x` prints on exit.
 //!
 //! Skipped, with a notice, where tmux is not installed (CI installs it).
 
@@ -20,11 +22,16 @@ struct Tmux {
 
 impl Tmux {
     fn start(name: &str) -> Option<Tmux> {
+        Tmux::sized(name, 120, 40)
+    }
+
+    fn sized(name: &str, width: u16, height: u16) -> Option<Tmux> {
         if !common::tool("tmux") {
             return None;
         }
         let tmux = Tmux { socket: format!("nelab-e2e-{name}-{}", std::process::id()) };
-        let out = tmux.run(&["new-session", "-d", "-s", "e2e", "-x", "120", "-y", "40", "env PS1='e2e$ ' sh"]);
+        let (w, h) = (width.to_string(), height.to_string());
+        let out = tmux.run(&["new-session", "-d", "-s", "e2e", "-x", &w, "-y", &h, "env PS1='e2e$ ' sh"]);
         assert!(out.status.success(), "tmux new-session: {}", String::from_utf8_lossy(&out.stderr));
         Some(tmux)
     }
@@ -157,4 +164,64 @@ fn resizing_the_terminal_keeps_it_running() {
     tmux.wait("the stepper again", |s| s.contains("Step 1/23"));
     tmux.keys(&["q"]);
     assert_restored(&tmux);
+}
+
+/// `--lang pt` at 80×24 and 120×40: the main view, the help, the sliders, the arm alone; no
+/// English word of the interface on any of them.
+#[test]
+fn portuguese_screens_have_no_english_words() {
+    for (w, h) in [(80, 24), (120, 40)] {
+        let Some(tmux) = Tmux::sized(&format!("pt-{w}"), w, h) else { return };
+        tmux.wait("the shell prompt", |s| s.contains("e2e$"));
+        tmux.line(&format!("{} planar2r --lang pt; echo rc=$?", env!("CARGO_BIN_EXE_nelab")));
+        tmux.wait("the first step", |s| s.contains("Passo 1/23") && s.contains("inicialização"));
+        let mut seen = Vec::new();
+        tmux.keys(&["End"]);
+        seen.push(tmux.wait("the last step", |s| s.contains("Passo 23/23")));
+        tmux.keys(&["?"]);
+        seen.push(tmux.wait("the help", |s| s.contains("Teclas")));
+        tmux.keys(&["Escape", "m"]);
+        seen.push(tmux.wait("the sliders", |s| s.contains("Pose —")));
+        tmux.keys(&["Escape", "a"]);
+        seen.push(tmux.wait("the arm alone", |s| s.contains("a/Esc volta")));
+        tmux.keys(&["Escape", "Escape"]);
+        seen.push(tmux.wait("Esc never quits", |s| s.contains("nada aberto") && s.contains("Grandezas")));
+        for screen in &seen {
+            let english = common::foreign(screen, nelab::i18n::Lang::Pt);
+            assert!(english.is_empty(), "{w}×{h}: {english:?} on\n{screen}");
+        }
+        tmux.keys(&["q"]);
+        assert_restored(&tmux);
+    }
+}
+
+/// The sliders in a terminal: d₃ of the Stanford arm pushed past the end of its qlim stops at
+/// 1.27 m; the τ on screen is `nelab trace … --format json`'s for the command `x` printed.
+#[test]
+fn sliders_stay_within_qlim_and_the_torques_match_trace_json() {
+    let Some(tmux) = Tmux::start("sliders") else { return };
+    tmux.wait("the shell prompt", |s| s.contains("e2e$"));
+    tmux.line(&format!("{} stanford --lang en; echo rc=$?", env!("CARGO_BIN_EXE_nelab")));
+    tmux.wait("the first step", |s| s.contains("Step 1/59"));
+    tmux.keys(&["m", "Down", "Down"]);
+    tmux.keys(&["Right"; 45]);
+    let screen = tmux.wait("q₃ at the top of its range", |s| s.contains("1.27") && s.contains("▸ q₃"));
+    let shown =
+        screen.lines().find_map(|l| l.trim_matches(|c| c == '│' || c == ' ').strip_prefix("τ = ").map(str::to_string));
+    let shown = shown.unwrap_or_else(|| panic!("τ on the sliders' pane:\n{screen}"));
+    tmux.keys(&["Escape", "x", "q"]);
+    tmux.wait("the stepper to exit", |s| s.contains("rc=0"));
+    // Written to stdout once the terminal is restored: the shell's screen, wrapped lines joined.
+    let joined = tmux.run(&["capture-pane", "-p", "-J", "-t", "e2e"]).stdout;
+    let printed = String::from_utf8_lossy(&joined).into_owned();
+    let command =
+        printed.lines().find(|l| l.starts_with("nelab trace ")).unwrap_or_else(|| panic!("printed: {printed}"));
+    let args: Vec<&str> = command.split_whitespace().skip(1).collect();
+    let q = args.iter().position(|a| *a == "--q").map(|k| args[k + 1]).expect("--q");
+    let q3: f64 = q.split(',').nth(2).and_then(|v| v.parse().ok()).expect("q3");
+    assert_eq!(q3, 1.27, "held at the top of qlim = [0.3048, 1.27]");
+    let out = Command::new(env!("CARGO_BIN_EXE_nelab")).args(&args).args(["--format", "json"]).output().expect("runs");
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    let tau: Vec<f64> = json["tau"].as_array().expect("tau").iter().filter_map(serde_json::Value::as_f64).collect();
+    assert_eq!(shown.trim(), format::list(&tau), "the τ shown is trace's for {command}");
 }
