@@ -14,7 +14,7 @@
 //! and call `Msg::Variant { … }.text(lang)` where it is shown. A message that is a constant
 //! `&'static str` pair goes in [`Msg::both`] like any other. The tests of the stepper walk its
 //! screens in both languages and fail on English words left on a Portuguese screen
-//! (`tests/i18n.rs`): add a screen there when you add one.
+//! (`tests/tui_present.rs`, `screens`): add a screen there when you add one.
 
 use crate::dynamics::{Convention, Craig, JointKind, Phase};
 use std::fmt;
