@@ -438,8 +438,8 @@ impl HelpKey {
         HelpKey::Quit,
     ];
 
-    /// The keys, as the overlay's left column shows them (the same in both languages).
-    pub fn keys(self) -> &'static str {
+    /// The keys, as the overlay's left column shows them (named keys in `lang`).
+    pub fn keys(self, lang: Lang) -> &'static str {
         match self {
             HelpKey::Next => "→  l",
             HelpKey::Previous => "←  h",
@@ -459,6 +459,7 @@ impl HelpKey {
             HelpKey::Presets => "1 2 3  0",
             HelpKey::ArmOnly => "a",
             HelpKey::Theme => "c",
+            HelpKey::Play if lang == Lang::Pt => "Espaço",
             HelpKey::Play => "Space",
             HelpKey::Speed => "+  -",
             HelpKey::Command => "x",

@@ -125,7 +125,12 @@ pub fn render(app: &App, frame: &mut Frame) {
         Overlay::None => {}
         Overlay::Help => help::render_help(app, frame, area),
         Overlay::Picker { selected, error } => help::render_picker(app, *selected, error.as_deref(), frame, area),
-        Overlay::Editor(editor) => help::render_editor(app, editor, frame, r.arm.or(r.lesson).unwrap_or(r.right)),
+        Overlay::Editor(editor) => {
+            // Over the arm (or the lesson) when that is wide enough to type in, else over the step.
+            let left = r.arm.or(r.lesson).filter(|l| l.width >= 40);
+            let place = left.unwrap_or(if r.right.width > 0 { r.right } else { area });
+            help::render_editor(app, editor, frame, place);
+        }
         Overlay::Lessons { selected } => help::render_lessons(app, *selected, frame, area),
         Overlay::Pose { selected } => {
             let place = if r.right.width > 0 { r.right } else { r.arm.unwrap_or(area) };
