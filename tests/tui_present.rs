@@ -480,12 +480,34 @@ fn every_theme_colour_contrasts_with_its_background() {
         let t = a.colors();
         let terminal = draw(&a, 120, 40);
         for cell in terminal.backend().buffer().content() {
+            assert!(
+                cell.bg == t.background || cell.bg == t.highlight_bg,
+                "{}: a cell on {:?}, not the theme's background",
+                name.word(),
+                cell.bg
+            );
             if !cell.symbol().trim().is_empty() && cell.bg == t.background {
                 let ratio = contrast(cell.fg, cell.bg).unwrap_or(0.0);
                 assert!(ratio >= 4.5, "{}: `{}` in {:?} is {ratio:.2}:1", name.word(), cell.symbol(), cell.fg);
             }
         }
     }
+}
+
+#[test]
+fn without_colours_the_highlights_keep_reverse_video() {
+    use ratatui::style::Modifier;
+    for name in ThemeName::ALL {
+        let t = Theme::of(name, true);
+        assert!(t.highlight().add_modifier.contains(Modifier::REVERSED | Modifier::BOLD), "{}", name.word());
+        assert!(t.current().add_modifier.contains(Modifier::UNDERLINED | Modifier::BOLD), "{}", name.word());
+    }
+    let mut a = app("planar2r", Lang::En);
+    a.no_color = true;
+    act(&mut a, &[Action::Next]);
+    let terminal = draw(&a, 100, 30);
+    let reversed = terminal.backend().buffer().content().iter().filter(|c| c.modifier.contains(Modifier::REVERSED)).count();
+    assert!(reversed >= 9, "the current cell `[0, 0, 0]` is in reverse video ({reversed} cells)");
 }
 
 #[test]
