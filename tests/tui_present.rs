@@ -506,7 +506,8 @@ fn without_colours_the_highlights_keep_reverse_video() {
     a.no_color = true;
     act(&mut a, &[Action::Next]);
     let terminal = draw(&a, 100, 30);
-    let reversed = terminal.backend().buffer().content().iter().filter(|c| c.modifier.contains(Modifier::REVERSED)).count();
+    let reversed =
+        terminal.backend().buffer().content().iter().filter(|c| c.modifier.contains(Modifier::REVERSED)).count();
     assert!(reversed >= 9, "the current cell `[0, 0, 0]` is in reverse video ({reversed} cells)");
 }
 

@@ -124,8 +124,3 @@ pub fn lessons_in(lang: &str) -> Result<Vec<Lesson>, String> {
     }
     Ok(chosen)
 }
-
-/// The language to use: `--lang`, else from `LANG` (`pt_BR.UTF-8` → pt), else English.
-pub fn language(flag: Option<&str>) -> String {
-    crate::i18n::Lang::detect(flag).code().to_string()
-}

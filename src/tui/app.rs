@@ -381,11 +381,6 @@ impl App {
         self
     }
 
-    /// The same stepper with `--lang` (else the locale's language, see [`Lang::detect`]).
-    pub fn with_language(self, lang: Option<&str>) -> App {
-        self.with_lang(Lang::detect(lang))
-    }
-
     /// The colours of the screen.
     pub fn colors(&self) -> Theme {
         Theme::of(self.theme, self.no_color)
