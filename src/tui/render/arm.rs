@@ -308,11 +308,12 @@ fn legend(app: &App, theme: &Theme, width: u16) -> Vec<Line<'static>> {
                 Line::from(spans)
             };
             let (top_f, top_n) = (format::number(scale(app, Quantity::f)), format::number(scale(app, Quantity::n)));
-            vec![
-                line(f, theme.force, "f"),
-                line(n, theme.moment, "n"),
-                Line::styled(app.text(&Msg::LongestArrow { f: &top_f, n: &top_n }), dim),
-            ]
+            let mut lines = vec![line(f, theme.force, "f"), line(n, theme.moment, "n")];
+            // The narrow arm (80 columns) keeps its height for the drawing.
+            if width >= 30 {
+                lines.push(Line::styled(app.text(&Msg::LongestArrow { f: &top_f, n: &top_n }), dim));
+            }
+            lines
         }
         None => vec![Line::from(vec![
             Span::styled("x", theme.fg(theme.axes[0])),
