@@ -44,12 +44,14 @@
 //! | [`teach`] | lessons, the homework checker, exercises |
 //! | [`suggest`] | "did you mean …?" by edit distance |
 //! | [`cli`] | the command line |
+//! | [`i18n`] | the words of the interface in pt-BR and en; the language from --lang, LC_ALL, LC_MESSAGES, LANG |
 //! | [`tui`] | the interactive stepper: app state, `update(Action)`, pure rendering |
 //! | [`words`] | counts that agree with their noun |
 
 pub mod cli;
 pub mod derive;
 pub mod dynamics;
+pub mod i18n;
 pub mod report;
 pub mod robot;
 pub mod suggest;

@@ -22,7 +22,12 @@ fn main() -> ExitCode {
                 eprintln!("error: {e}");
                 return ExitCode::from(2);
             }
-            return nelab::tui::main(&cli.robots, cli.lang.as_deref(), &cli.state);
+            let options = nelab::tui::Options {
+                lang: cli.lang.as_deref(),
+                theme: cli.theme,
+                play_seconds: Some(cli.play_seconds),
+            };
+            return nelab::tui::main(&cli.robots, options, &cli.state);
         }
     };
     let mut stdout = std::io::stdout().lock();

@@ -2,15 +2,16 @@
 
 use super::terminal_markdown::render;
 use super::{CliError, Failure};
-use crate::teach::lesson::{Lesson, language, lessons_in};
+use crate::i18n::{Lang, Msg};
+use crate::teach::lesson::{Lesson, lessons_in};
 use std::io::{IsTerminal, Write};
 use std::process::{Command, Stdio};
 
 pub(crate) fn run(id: Option<&str>, lang: Option<&str>, out: &mut dyn Write) -> Result<(), Failure> {
-    let lang = language(lang);
-    let all = lessons_in(&lang).map_err(CliError::new)?;
+    let lang = Lang::detect(lang);
+    let all = lessons_in(lang.code()).map_err(CliError::new)?;
     let Some(id) = id else {
-        writeln!(out, "lessons ({lang}); read one with `nelab lesson ID`:")?;
+        writeln!(out, "{}", Msg::LessonsList { lang }.text(lang))?;
         for l in &all {
             writeln!(out, "  {:<22} §{:<7} {}", l.id, l.section, l.title)?;
         }
@@ -21,11 +22,11 @@ pub(crate) fn run(id: Option<&str>, lang: Option<&str>, out: &mut dyn Write) -> 
         let near = crate::suggest::nearest(id, ids.iter().copied())
             .map(|n| format!("did you mean `{n}`? "))
             .unwrap_or_default();
-        return Err(CliError::new(format!("no lesson `{id}`"))
+        return Err(CliError::new(Msg::NoLesson { id }.text(lang))
             .hint(format!("{near}lessons: {}", ids.join(", ")))
             .into());
     };
-    let text = markdown(lesson, &lang);
+    let text = markdown(lesson, lang);
     let terminal = std::io::stdout().is_terminal();
     if !terminal {
         return Ok(out.write_all(text.as_bytes())?);
@@ -40,7 +41,7 @@ pub(crate) fn run(id: Option<&str>, lang: Option<&str>, out: &mut dyn Write) -> 
 }
 
 /// The lesson as Markdown: its text, the stepper steps it walks, its exercises.
-fn markdown(lesson: &Lesson, lang: &str) -> String {
+fn markdown(lesson: &Lesson, lang: Lang) -> String {
     let mut text = String::new();
     if !lesson.body.trim_start().starts_with("# ") {
         text += &format!("# {} (§{})\n\n", lesson.title, lesson.section);
@@ -48,19 +49,18 @@ fn markdown(lesson: &Lesson, lang: &str) -> String {
     text += lesson.body.trim_end();
     text.push('\n');
     if !lesson.steps.is_empty() {
-        let heading = if lang == "pt" { "Passos no stepper" } else { "Steps in the stepper" };
-        text += &format!("\n## {heading} (nelab {}, key L)\n\n", lesson.robot);
+        text += &format!("\n## {}\n\n", Msg::StepsInStepper { robot: &lesson.robot }.text(lang));
         for (k, s) in lesson.steps.iter().enumerate() {
             text += &format!("{}. [{} i = {}, {}] {}\n", k + 1, s.phase, s.link, s.quantity, s.text);
         }
     }
     if !lesson.exercises.is_empty() {
-        let heading = if lang == "pt" { "Exercícios" } else { "Exercises" };
-        text += &format!("\n## {heading}\n\n");
+        text += &format!("\n## {}\n\n", Msg::Exercises.text(lang));
         for e in &lesson.exercises {
             let robot = e.robot.as_deref().unwrap_or(&lesson.robot);
+            let check = Msg::Check.text(lang);
             text +=
-                &format!("- ({}) {}\n  check: `nelab check {robot} --quantity {} '…'`\n", e.id, e.prompt, e.quantity);
+                &format!("- ({}) {}\n  {check}: `nelab check {robot} --quantity {} '…'`\n", e.id, e.prompt, e.quantity);
         }
     }
     text
