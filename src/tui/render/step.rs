@@ -221,7 +221,8 @@ fn worked_lines<T: crate::dynamics::Scalar + Show>(
             let text = format!("{pad}{}", worked.substituted);
             s.put_in.extend(wrap_formula(&text, width, indent + 2).into_iter().map(Line::from));
         }
-        let result = format!("{pad}= {value}");
+        let unit = crate::report::unit(sheet.robot, step).unicode;
+        let result = format!("{pad}= {value} {unit}");
         s.result.extend(wrap_formula(&result, width, indent + 2).into_iter().map(|l| Line::styled(l, style)));
     }
     let lead = Msg::Where.text(lang);
