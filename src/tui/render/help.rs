@@ -60,14 +60,14 @@ pub(super) fn render_help(app: &App, frame: &mut Frame, area: Rect) {
 
 pub(super) fn render_picker(app: &App, selected: usize, error: Option<&str>, frame: &mut Frame, area: Rect) {
     let theme = app.colors();
-    let width = app.entries.iter().map(|e| e.source.len()).max().unwrap_or(8).clamp(8, 40);
+    let width = app.entries.iter().map(|e| crate::report::display_width(&e.source)).max().unwrap_or(8).clamp(8, 40);
     let mut lines: Vec<Line> = app
         .entries
         .iter()
         .enumerate()
         .map(|(k, e)| {
             let mark = if k == app.current { "●" } else { " " };
-            let text = format!("{mark} {}{}", pad(&e.source, width + 1), e.label);
+            let text = format!("{mark} {}{}", pad(&e.source, width + 2), e.label);
             if k == selected { Line::styled(text, theme.highlight()) } else { Line::from(text) }
         })
         .collect();
