@@ -6,6 +6,7 @@
 mod dh;
 mod equation;
 pub mod kinematics;
+mod mistake;
 mod model;
 mod newton_euler;
 mod scalar;
@@ -13,7 +14,8 @@ mod trace;
 
 pub use dh::{LinkFrame, link_transform};
 pub use equation::{Craig, Equation, Init, latex_to_unicode};
+pub use mistake::Mistake;
 pub use model::{Convention, JointKind, JointState, Link, Robot, Tip};
-pub use newton_euler::{Workspace, inverse_dynamics, tau, trace};
+pub use newton_euler::{Workspace, inverse_dynamics, inverse_dynamics_with, tau, tau_with, trace, trace_with};
 pub use scalar::Scalar;
 pub use trace::{Phase, Quantity, Recorder, Step, Trace, Value};

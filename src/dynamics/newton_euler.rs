@@ -6,10 +6,11 @@
 
 use super::dh::LinkFrame;
 use super::equation::{Craig, Init};
+use super::mistake::Mistake;
 use super::{
     Convention, Equation, JointKind, JointState, Phase, Quantity, Recorder, Robot, Scalar, Step, Trace, Value,
 };
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 
 /// What the forward iterations leave for the backward ones, per link.
 #[derive(Clone, Debug)]
@@ -68,29 +69,75 @@ pub fn inverse_dynamics<'w, T: Scalar, R: Recorder<T>>(
     ws: &'w mut Workspace<T>,
     rec: &mut R,
 ) -> &'w [T] {
+    run::<T, R, { Mistake::None as u8 }>(robot, state, ws, rec)
+}
+
+/// [`inverse_dynamics`] with `mistake` made on purpose (the checker names misconceptions
+/// by comparing an answer with these runs). `Mistake::None` is the right recursion.
+///
+/// # Panics
+/// As [`inverse_dynamics`].
+pub fn inverse_dynamics_with<'w, T: Scalar, R: Recorder<T>>(
+    robot: &Robot<T>,
+    state: &JointState<T>,
+    ws: &'w mut Workspace<T>,
+    rec: &mut R,
+    mistake: Mistake,
+) -> &'w [T] {
+    match mistake {
+        Mistake::None => run::<T, R, { Mistake::None as u8 }>(robot, state, ws, rec),
+        Mistake::BaseAxis => run::<T, R, { Mistake::BaseAxis as u8 }>(robot, state, ws, rec),
+        Mistake::MixedFrames => run::<T, R, { Mistake::MixedFrames as u8 }>(robot, state, ws, rec),
+        Mistake::OmegaZeroInEuler => run::<T, R, { Mistake::OmegaZeroInEuler as u8 }>(robot, state, ws, rec),
+        Mistake::TipSign => run::<T, R, { Mistake::TipSign as u8 }>(robot, state, ws, rec),
+        Mistake::NoPrismaticCoriolis => run::<T, R, { Mistake::NoPrismaticCoriolis as u8 }>(robot, state, ws, rec),
+        Mistake::GravitySign => run::<T, R, { Mistake::GravitySign as u8 }>(robot, state, ws, rec),
+        Mistake::NoGravity => run::<T, R, { Mistake::NoGravity as u8 }>(robot, state, ws, rec),
+        Mistake::ComFrame => run::<T, R, { Mistake::ComFrame as u8 }>(robot, state, ws, rec),
+        Mistake::InertiaAboutJoint => run::<T, R, { Mistake::InertiaAboutJoint as u8 }>(robot, state, ws, rec),
+    }
+}
+
+/// The recursion with the mistake whose code is `M` (`Mistake::None as u8`: none).
+fn run<'w, T: Scalar, R: Recorder<T>, const M: u8>(
+    robot: &Robot<T>,
+    state: &JointState<T>,
+    ws: &'w mut Workspace<T>,
+    rec: &mut R,
+) -> &'w [T] {
     let n = robot.dof();
     assert!(
         state.q.len() == n && state.qd.len() == n && state.qdd.len() == n && ws.links.len() == n,
         "state and workspace must have one entry per joint ({n})"
     );
     match robot.convention {
-        Convention::Standard => notes(robot, state, ws, rec),
-        Convention::Modified => craig(robot, state, ws, rec),
+        Convention::Standard => notes::<T, R, M>(robot, state, ws, rec),
+        Convention::Modified => craig::<T, R, M>(robot, state, ws, rec),
     }
     &ws.tau
 }
 
 /// τ with a fresh workspace.
 pub fn tau<T: Scalar>(robot: &Robot<T>, state: &JointState<T>) -> Vec<T> {
+    tau_with(robot, state, Mistake::None)
+}
+
+/// τ with a fresh workspace and `mistake` made.
+pub fn tau_with<T: Scalar>(robot: &Robot<T>, state: &JointState<T>, mistake: Mistake) -> Vec<T> {
     let mut ws = Workspace::new(robot.dof());
-    inverse_dynamics(robot, state, &mut ws, &mut ()).to_vec()
+    inverse_dynamics_with(robot, state, &mut ws, &mut (), mistake).to_vec()
 }
 
 /// τ and every step that led to it.
 pub fn trace<T: Scalar>(robot: &Robot<T>, state: &JointState<T>) -> Trace<T> {
+    trace_with(robot, state, Mistake::None)
+}
+
+/// τ and every step, with `mistake` made.
+pub fn trace_with<T: Scalar>(robot: &Robot<T>, state: &JointState<T>, mistake: Mistake) -> Trace<T> {
     let mut ws = Workspace::new(robot.dof());
     let mut trace = Trace::with_capacity(robot.dof());
-    trace.tau = inverse_dynamics(robot, state, &mut ws, &mut trace).to_vec();
+    trace.tau = inverse_dynamics_with(robot, state, &mut ws, &mut trace, mistake).to_vec();
     trace
 }
 
@@ -135,13 +182,21 @@ fn torque<T: Scalar>(link: usize, frame: usize, equation: Equation, tau: &T) -> 
 
 /// ω_0 = ω̇_0 = 0, v̇_0 = −g; the tip load (f, n) in frame `tip_frame`, as §4.4 lists them.
 #[allow(clippy::type_complexity)]
-fn initialize<T: Scalar, R: Recorder<T>>(
+fn initialize<T: Scalar, R: Recorder<T>, const M: u8>(
     robot: &Robot<T>,
     tip: (Vector3<T>, Vector3<T>),
     tip_frame: usize,
     rec: &mut R,
 ) -> ([Vector3<T>; 3], (Vector3<T>, Vector3<T>)) {
-    let (omega, omega_dot, v_dot) = (Vector3::zeros(), Vector3::zeros(), -robot.gravity.clone());
+    let v_dot = if Mistake::GravitySign.is(M) {
+        robot.gravity.clone()
+    } else if Mistake::NoGravity.is(M) {
+        Vector3::zeros()
+    } else {
+        -robot.gravity.clone()
+    };
+    let tip = if Mistake::TipSign.is(M) { (-tip.0, -tip.1) } else { tip };
+    let (omega, omega_dot) = (Vector3::zeros(), Vector3::zeros());
     let n = robot.dof();
     rec.record(vector(Phase::Init, 0, Quantity::Omega, 0, Equation::Init(Init::Omega), &omega));
     rec.record(vector(Phase::Init, 0, Quantity::OmegaDot, 0, Equation::Init(Init::OmegaDot), &omega_dot));
@@ -151,21 +206,62 @@ fn initialize<T: Scalar, R: Recorder<T>>(
     ([omega, omega_dot, v_dot], tip)
 }
 
+/// Mistaken runs only: the base axis ⁰Ẑ₀ carried into the frame of the joint.
+struct Slips<T> {
+    /// ⁰Ẑ₀ written in the current frame ({i−1} standard before link i, {i} modified after).
+    base_axis: Vector3<T>,
+}
+
+impl<T: Scalar> Slips<T> {
+    fn new() -> Self {
+        Slips { base_axis: z_times(&T::one()) }
+    }
+}
+
+/// ⁰Rᵢ v for a vector of {i}: through every frame of links i, i−1, …, 1.
+fn to_base<T: Scalar>(links: &[LinkKinematics<T>], last: &LinkFrame<T>, v: &Vector3<T>) -> Vector3<T> {
+    links.iter().rev().fold(last.to_parent(v), |acc, l| l.frame.to_parent(&acc))
+}
+
+/// c + m (r·r E − r rᵀ): an inertia about the centre of mass moved to a point at −r from it.
+fn parallel_axes<T: Scalar>(inertia: &Matrix3<T>, mass: &T, r: &Vector3<T>) -> Matrix3<T> {
+    let r2 = r.dot(r);
+    inertia + (Matrix3::identity() * r2 - r * r.transpose()) * mass.clone()
+}
+
+/// ω̇ × p_c + ω × (ω × p_c) for a centre of mass at `p_c`.
+fn com_acceleration_at<T: Scalar>(p_c: &Vector3<T>, omega: &Vector3<T>, omega_dot: &Vector3<T>) -> Vector3<T> {
+    omega_dot.cross(p_c) + omega.cross(&omega.cross(p_c))
+}
+
 /// The notes, §4.4: standard DH, eqs 11–23.
-fn notes<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mut Workspace<T>, rec: &mut R) {
+fn notes<T: Scalar, R: Recorder<T>, const M: u8>(
+    robot: &Robot<T>,
+    s: &JointState<T>,
+    ws: &mut Workspace<T>,
+    rec: &mut R,
+) {
     use Phase::{Backward, Forward};
     // ^n f_n, ^n n_n: what the last link exerts on the environment, about the origin of {n}.
     let tip = &robot.tip;
     let load = (tip.force.clone(), &tip.moment + tip.position.cross(&tip.force));
-    let ([mut omega, mut omega_dot, mut v_dot], (mut f, mut moment)) = initialize(robot, load, robot.dof(), rec);
+    let ([mut omega, mut omega_dot, mut v_dot], (mut f, mut moment)) =
+        initialize::<T, R, M>(robot, load, robot.dof(), rec);
+    let mut slips = (M != Mistake::None as u8).then(Slips::new);
     for (k, link) in robot.links.iter().enumerate() {
         let i = k + 1;
         let frame = LinkFrame::new(robot.convention, link, &s.q[k]);
         rec.geometry(i, || (frame.rotation(), frame.origin_in_parent()));
         // ^iR_{i-1} ^{i-1}P_i: the origin of {i} seen from {i-1}, in {i}.
         let p = frame.origin_in_child();
-        let (omega_i, omega_dot_i) = match link.joint {
-            JointKind::Revolute => {
+        let (omega_i, omega_dot_i) = match (link.joint, &mut slips) {
+            (JointKind::Revolute, Some(slips)) if Mistake::BaseAxis.is(M) => {
+                // θ̇ᵢ ⁰Ẑ₀ written in {i−1}: the slip of (11), (12).
+                let axis = slips.base_axis.clone();
+                let (rate, acceleration) = (&axis * s.qd[k].clone(), &axis * s.qdd[k].clone());
+                (frame.to_child(&(&omega + &rate)), frame.to_child(&(&omega_dot + acceleration + omega.cross(&rate))))
+            }
+            (JointKind::Revolute, _) => {
                 // θ̇ᵢ ⁱ⁻¹Ẑᵢ₋₁ and θ̈ᵢ ⁱ⁻¹Ẑᵢ₋₁ only touch z; ω × θ̇ Ẑ has no z.
                 let (rate, acceleration) = (&s.qd[k], &s.qdd[k]);
                 (
@@ -173,23 +269,39 @@ fn notes<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
                     frame.to_child(&(plus_z(&omega_dot, acceleration) + cross_z(&omega, rate))),
                 )
             }
-            JointKind::Prismatic => (frame.to_child(&omega), frame.to_child(&omega_dot)),
+            (JointKind::Prismatic, _) => (frame.to_child(&omega), frame.to_child(&omega_dot)),
         };
+        if let Some(slips) = &mut slips {
+            slips.base_axis = frame.to_child(&slips.base_axis);
+        }
         let (eq_w, eq_wd, eq_v) = match link.joint {
             JointKind::Revolute => (11, 12, 13),
             JointKind::Prismatic => (14, 15, 16),
         };
         rec.record(vector(Forward, i, Quantity::Omega, i, Equation::Notes(eq_w), &omega_i));
         rec.record(vector(Forward, i, Quantity::OmegaDot, i, Equation::Notes(eq_wd), &omega_dot_i));
-        let mut v_dot_i = frame.to_child(&v_dot) + omega_dot_i.cross(&p) + omega_i.cross(&omega_i.cross(&p));
+        let mut v_dot_i = if Mistake::MixedFrames.is(M) {
+            // ⁱ⁻¹ω̇ᵢ × ⁱRᵢ₋₁ ⁱ⁻¹Pᵢ + ⁱ⁻¹ωᵢ × (ⁱ⁻¹ωᵢ × ⁱRᵢ₋₁ ⁱ⁻¹Pᵢ), then into {i}.
+            let (w, wd) = (frame.to_parent(&omega_i), frame.to_parent(&omega_dot_i));
+            frame.to_child(&(&v_dot + com_acceleration_at(&p, &w, &wd)))
+        } else {
+            frame.to_child(&v_dot) + omega_dot_i.cross(&p) + omega_i.cross(&omega_i.cross(&p))
+        };
         if link.joint == JointKind::Prismatic {
             // ⁱRᵢ₋₁ ⁱ⁻¹Ẑᵢ₋₁, the joint axis seen from {i}.
             let axis = frame.to_child(&z_times(&T::one()));
-            let slide = &axis * s.qd[k].clone();
-            v_dot_i += omega_i.cross(&slide) * T::from_i32(2) + axis * s.qdd[k].clone();
+            if !Mistake::NoPrismaticCoriolis.is(M) {
+                let slide = &axis * s.qd[k].clone();
+                v_dot_i += omega_i.cross(&slide) * T::from_i32(2);
+            }
+            v_dot_i += axis * s.qdd[k].clone();
         }
         rec.record(vector(Forward, i, Quantity::VDot, i, Equation::Notes(eq_v), &v_dot_i));
-        let v_c_dot = &v_dot_i + link.com_acceleration(&omega_i, &omega_dot_i);
+        let v_c_dot = if Mistake::ComFrame.is(M) {
+            &v_dot_i + com_acceleration_at(&(&link.p_c + &p), &omega_i, &omega_dot_i)
+        } else {
+            &v_dot_i + link.com_acceleration(&omega_i, &omega_dot_i)
+        };
         rec.record(vector(Forward, i, Quantity::VcDot, i, Equation::Notes(17), &v_c_dot));
         let slot = &mut ws.links[k];
         slot.frame = frame;
@@ -204,13 +316,26 @@ fn notes<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
         let i = k + 1;
         let kin = &ws.links[k];
         let force = &kin.v_c_dot * link.mass.clone();
-        let moment_i = link.inertia_times(&kin.omega_dot) + kin.omega.cross(&link.inertia_times(&kin.omega));
+        let moment_i = if Mistake::OmegaZeroInEuler.is(M) {
+            let omega_0 = to_base(&ws.links[..k], &kin.frame, &kin.omega);
+            link.inertia_times(&kin.omega_dot) + omega_0.cross(&link.inertia_times(&kin.omega))
+        } else if Mistake::InertiaAboutJoint.is(M) {
+            let about_joint = parallel_axes(&link.inertia, &link.mass, &(&link.p_c + &kin.position));
+            &about_joint * &kin.omega_dot + kin.omega.cross(&(&about_joint * &kin.omega))
+        } else {
+            link.inertia_times(&kin.omega_dot) + kin.omega.cross(&link.inertia_times(&kin.omega))
+        };
         rec.record(vector(Backward, i, Quantity::F, i, Equation::Notes(18), &force));
         rec.record(vector(Backward, i, Quantity::N, i, Equation::Notes(19), &moment_i));
         // ^iR_{i-1} ^{i-1}f_{i-1} = ^iF_i + ^if_i by (20); ^iP_{i-1} = −position.
         let f_prev_in_i = force + &f;
         // (^iP_ci − ^iP_{i-1}) × f' − ^iP_ci × ^if_i, with ^iP_{i-1} = −position.
-        let levers = kin.position.cross(&f_prev_in_i) + link.com_cross(&(&f_prev_in_i - &f));
+        let com_lever = if Mistake::ComFrame.is(M) {
+            (&link.p_c + &kin.position).cross(&(&f_prev_in_i - &f))
+        } else {
+            link.com_cross(&(&f_prev_in_i - &f))
+        };
+        let levers = kin.position.cross(&f_prev_in_i) + com_lever;
         let n_prev_in_i = moment_i + &moment + levers;
         f = kin.frame.to_parent(&f_prev_in_i);
         moment = kin.frame.to_parent(&n_prev_in_i);
@@ -226,25 +351,41 @@ fn notes<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
 }
 
 /// Craig §6.5: modified DH, F and N outward, f and n inward.
-fn craig<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mut Workspace<T>, rec: &mut R) {
+fn craig<T: Scalar, R: Recorder<T>, const M: u8>(
+    robot: &Robot<T>,
+    s: &JointState<T>,
+    ws: &mut Workspace<T>,
+    rec: &mut R,
+) {
     use Phase::{Backward, Forward};
     // ^{n+1}f_{n+1}, ^{n+1}n_{n+1}: the tip load, in a frame {n+1} parallel to {n} at the tip position.
     let tip = &robot.tip;
     let load = (tip.force.clone(), tip.moment.clone());
-    let ([mut omega, mut omega_dot, mut v_dot], (mut f, mut moment)) = initialize(robot, load, robot.dof() + 1, rec);
+    let ([mut omega, mut omega_dot, mut v_dot], (mut f, mut moment)) =
+        initialize::<T, R, M>(robot, load, robot.dof() + 1, rec);
+    let mut slips = (M != Mistake::None as u8).then(Slips::new);
     for (k, link) in robot.links.iter().enumerate() {
         let i = k + 1;
         let frame = LinkFrame::new(robot.convention, link, &s.q[k]);
         let p = frame.origin_in_parent();
         rec.geometry(i, || (frame.rotation(), p.clone()));
         let carried = frame.to_child(&omega);
-        let (omega_i, omega_dot_i, eqs) = match link.joint {
-            JointKind::Revolute => {
+        if let Some(slips) = &mut slips {
+            slips.base_axis = frame.to_child(&slips.base_axis);
+        }
+        let (omega_i, omega_dot_i, eqs) = match (link.joint, &slips) {
+            (JointKind::Revolute, Some(slips)) if Mistake::BaseAxis.is(M) => {
+                // θ̇ᵢ ⁰Ẑ₀ written in {i} in place of θ̇ᵢ ⁱẐᵢ.
+                let rate = &slips.base_axis * s.qd[k].clone();
+                let wd = frame.to_child(&omega_dot) + carried.cross(&rate) + &slips.base_axis * s.qdd[k].clone();
+                (carried + rate, wd, [Craig::OmegaRevolute, Craig::OmegaDotRevolute, Craig::VDotRevolute])
+            }
+            (JointKind::Revolute, _) => {
                 let (rate, acceleration) = (&s.qd[k], &s.qdd[k]);
                 let wd = plus_z(&(frame.to_child(&omega_dot) + cross_z(&carried, rate)), acceleration);
                 (plus_z(&carried, rate), wd, [Craig::OmegaRevolute, Craig::OmegaDotRevolute, Craig::VDotRevolute])
             }
-            JointKind::Prismatic => (
+            (JointKind::Prismatic, _) => (
                 carried,
                 frame.to_child(&omega_dot),
                 [Craig::OmegaPrismatic, Craig::OmegaDotPrismatic, Craig::VDotPrismatic],
@@ -252,15 +393,40 @@ fn craig<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
         };
         rec.record(vector(Forward, i, Quantity::Omega, i, Equation::Craig(eqs[0]), &omega_i));
         rec.record(vector(Forward, i, Quantity::OmegaDot, i, Equation::Craig(eqs[1]), &omega_dot_i));
-        let mut v_dot_i = frame.to_child(&(omega_dot.cross(&p) + omega.cross(&omega.cross(&p)) + &v_dot));
+        // The lever ⁱ⁻¹Pᵢ, or (slip) its components in {i} read as if in {i−1}.
+        let lever = if Mistake::MixedFrames.is(M) { frame.to_child(&p) } else { p.clone() };
+        let mut v_dot_i = frame.to_child(&(omega_dot.cross(&lever) + omega.cross(&omega.cross(&lever)) + &v_dot));
         if link.joint == JointKind::Prismatic {
-            v_dot_i += cross_z(&omega_i, &s.qd[k]) * T::from_i32(2) + z_times(&s.qdd[k]);
+            if !Mistake::NoPrismaticCoriolis.is(M) {
+                v_dot_i += cross_z(&omega_i, &s.qd[k]) * T::from_i32(2);
+            }
+            v_dot_i += z_times(&s.qdd[k]);
         }
         rec.record(vector(Forward, i, Quantity::VDot, i, Equation::Craig(eqs[2]), &v_dot_i));
-        let v_c_dot = link.com_acceleration(&omega_i, &omega_dot_i) + &v_dot_i;
+        // The centre of mass, or (slip) measured from the next joint: ⁱP_ci − ⁱP_{i+1}.
+        let misplaced_com = || {
+            let next = robot.links.get(k + 1).map_or_else(
+                || robot.tip.position.clone(),
+                |l| LinkFrame::new(robot.convention, l, &s.q[k + 1]).origin_in_parent(),
+            );
+            &link.p_c - next
+        };
+        let v_c_dot = if Mistake::ComFrame.is(M) {
+            com_acceleration_at(&misplaced_com(), &omega_i, &omega_dot_i) + &v_dot_i
+        } else {
+            link.com_acceleration(&omega_i, &omega_dot_i) + &v_dot_i
+        };
         rec.record(vector(Forward, i, Quantity::VcDot, i, Equation::Craig(Craig::VcDot), &v_c_dot));
         let force = &v_c_dot * link.mass.clone();
-        let moment = link.inertia_times(&omega_dot_i) + omega_i.cross(&link.inertia_times(&omega_i));
+        let moment = if Mistake::OmegaZeroInEuler.is(M) {
+            let omega_0 = to_base(&ws.links[..k], &frame, &omega_i);
+            link.inertia_times(&omega_dot_i) + omega_0.cross(&link.inertia_times(&omega_i))
+        } else if Mistake::InertiaAboutJoint.is(M) {
+            let about_joint = parallel_axes(&link.inertia, &link.mass, &link.p_c);
+            &about_joint * &omega_dot_i + omega_i.cross(&(&about_joint * &omega_i))
+        } else {
+            link.inertia_times(&omega_dot_i) + omega_i.cross(&link.inertia_times(&omega_i))
+        };
         rec.record(vector(Forward, i, Quantity::F, i, Equation::Craig(Craig::Force), &force));
         rec.record(vector(Forward, i, Quantity::N, i, Equation::Craig(Craig::Moment), &moment));
         let slot = &mut ws.links[k];
@@ -281,7 +447,13 @@ fn craig<T: Scalar, R: Recorder<T>>(robot: &Robot<T>, s: &JointState<T>, ws: &mu
         };
         let kin = &ws.links[k];
         f = &f_next + &kin.force;
-        moment = &kin.moment + n_next + link.com_cross(&kin.force) + next_position.cross(&f_next);
+        // ⁱP_ci × ⁱFᵢ (slip: ⁱP_ci − ⁱP_{i+1}, the centre of mass measured from the next joint).
+        let com_lever = if Mistake::ComFrame.is(M) {
+            (&link.p_c - &next_position).cross(&kin.force)
+        } else {
+            link.com_cross(&kin.force)
+        };
+        moment = &kin.moment + n_next + com_lever + next_position.cross(&f_next);
         rec.record(vector(Backward, i, Quantity::f, i, Equation::Craig(Craig::ForceBalance), &f));
         rec.record(vector(Backward, i, Quantity::n, i, Equation::Craig(Craig::MomentBalance), &moment));
         let (tau, eq) = match link.joint {
