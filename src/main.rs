@@ -23,6 +23,7 @@ fn main() -> ExitCode {
     match run(&command, &mut stdout) {
         Ok(Status::Done) => ExitCode::SUCCESS,
         Ok(Status::Different) => ExitCode::from(1),
+        Ok(Status::Undecided) => ExitCode::from(3),
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::from(2)

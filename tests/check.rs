@@ -133,9 +133,10 @@ vd1 = "[g s1 - l1 qd1^2, l1 qdd1 + g c1, 0]"
     assert_eq!(o.status.code(), Some(0), "{:?}", text(&o));
     let broken = scratch("broken.toml", "robot = \"planar2r\"\n[answers]\nw2 = \"[0, 0, qd1 +]\"\n");
     let o = nelab(&["check", "-", "--answers", broken.to_str().expect("utf-8 path")]);
-    let (_, err) = text(&o);
+    let (out, err) = text(&o);
     assert_eq!(o.status.code(), Some(2));
-    assert!(err.contains("answers.w2") && err.contains('^'), "{err}");
+    assert!(out.contains("! answers.w2") && out.contains('^'), "{out}");
+    assert!(err.starts_with("error:"), "{err}");
 }
 
 #[test]

@@ -227,9 +227,10 @@ fn every_exercise_answer_is_graded_correct() {
             let target = target(&exercise.quantity).unwrap_or_else(|e| panic!("{place}: {e}"));
             let outcome = check(&model, target, &exercise.answer).unwrap_or_else(|e| panic!("{place}: {e}"));
             assert!(
-                outcome.equal,
+                outcome.equal(),
                 "{place}: the checker rejects the answer `{}`:\n{}",
-                exercise.answer, outcome.report
+                exercise.answer,
+                outcome.text()
             );
         }
     }

@@ -2,7 +2,9 @@
 
 use super::{CliError, Failure, Status, state::apply_overrides};
 use crate::robot::resolve;
-use crate::teach::check::{CheckError, check, grade_sheet, read_sheet, target};
+use crate::teach::check::{
+    CheckError, Kind, Options, Verdict, check_with, grade_sheet, read_assumptions, read_sheet, target,
+};
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -26,6 +28,33 @@ pub struct CheckArgs {
     /// Override a parameter: NAME=VALUE (repeatable).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
+    /// Decide at the robot's parameter values: numbers written for parameters are then equal.
+    #[arg(long)]
+    pub numeric: bool,
+    /// Relations put into both sides before comparing, e.g. lc2=l2/2,I2=m2*l2^2/12.
+    #[arg(long, value_name = "NAME=EXPR,…")]
+    pub assume: Vec<String>,
+    /// Say what is wrong (which part, which term) without printing the right answer.
+    #[arg(long)]
+    pub hide_answer: bool,
+    /// text (default) or json: the structured verdict, for autograders.
+    #[arg(long, value_enum, default_value = "text")]
+    pub format: CheckFormat,
+}
+
+/// How `check` writes its verdict.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CheckFormat {
+    Text,
+    Json,
+}
+
+fn status(kind: Kind) -> Status {
+    match kind {
+        Kind::Equal => Status::Done,
+        Kind::Different => Status::Different,
+        Kind::Undecided => Status::Undecided,
+    }
 }
 
 /// An answer that cannot be read: the caret display, and the names to use if it gave none.
@@ -51,31 +80,67 @@ pub(crate) fn run(args: &CheckArgs, out: &mut dyn Write) -> Result<Status, Failu
         (Some(s), "-") => s.robot.clone().ok_or_else(|| {
             CliError::new("the sheet names no robot").hint("add robot = \"planar2r\" to the sheet, or give the robot")
         })?,
-        (_, r) => r.to_string(),
+        (Some(s), r) => match &s.robot {
+            Some(named) if named != r => {
+                return Err(CliError::new(format!("the sheet is for `{named}`, but the command line says `{r}`"))
+                    .hint("give `-` to use the sheet's robot, or fix the sheet's robot = …")
+                    .into());
+            }
+            _ => r.to_string(),
+        },
+        (None, r) => r.to_string(),
     };
     let mut model = resolve(&robot)?;
     apply_overrides(&mut model, &args.set)?;
-    let outcome = match (&sheet, args.tau, &args.quantity) {
-        (Some(sheet), _, _) => grade_sheet(&model, sheet).map_err(syntax)?,
-        (None, tau, quantity) => {
-            let name = match (tau, quantity) {
-                (Some(i), _) => format!("tau{i}"),
-                (None, Some(q)) => q.clone(),
-                (None, None) => {
-                    return Err(CliError::new("say what to check: --tau N, --quantity NAME or --answers FILE")
-                        .hint("nelab check planar2r --tau 2 'm2 l1 l2 c2 qdd1 + …'")
-                        .into());
-                }
-            };
-            let Some(expr) = &args.expr else {
-                return Err(CliError::new(format!("give the expression to check for {name}"))
-                    .hint("put it in quotes after the flag")
-                    .into());
-            };
-            let t = target(&name).map_err(CliError::new)?;
-            check(&model, t, expr).map_err(syntax)?
+    let assume = read_assumptions(&model, &args.assume.join(","))
+        .map_err(|e| CliError::new(e).hint("for example --assume lc2=l2/2,I2=m2*l2^2/12"))?;
+    let options = Options { numeric: args.numeric, assume };
+    let json = args.format == CheckFormat::Json;
+    if let Some(sheet) = &sheet {
+        let graded = grade_sheet(&model, sheet, &options, args.hide_answer);
+        if json {
+            writeln!(out, "{}", serde_json::to_string_pretty(&graded).map_err(|e| CliError::new(e.to_string()))?)?;
+        } else {
+            out.write_all(graded.text().as_bytes())?;
+        }
+        if graded.has_errors() {
+            return Err(sheet_errors());
+        }
+        return Ok(if graded.first_wrong.is_some() {
+            Status::Different
+        } else if graded.undecided() {
+            Status::Undecided
+        } else {
+            Status::Done
+        });
+    }
+    let name = match (args.tau, &args.quantity) {
+        (Some(i), _) => format!("tau{i}"),
+        (None, Some(q)) => q.clone(),
+        (None, None) => {
+            return Err(CliError::new("say what to check: --tau N, --quantity NAME or --answers FILE")
+                .hint("nelab check planar2r --tau 2 'm2 l1 l2 c2 qdd1 + …'")
+                .into());
         }
     };
-    out.write_all(outcome.report.as_bytes())?;
-    Ok(if outcome.equal { Status::Done } else { Status::Different })
+    let Some(expr) = &args.expr else {
+        return Err(CliError::new(format!("give the expression to check for {name}"))
+            .hint("put it in quotes after the flag")
+            .into());
+    };
+    let t = target(&name).map_err(CliError::new)?;
+    let verdict: Verdict = check_with(&model, t, expr, &options, args.hide_answer).map_err(syntax)?;
+    if json {
+        writeln!(out, "{}", serde_json::to_string_pretty(&verdict).map_err(|e| CliError::new(e.to_string()))?)?;
+    } else {
+        out.write_all(verdict.text().as_bytes())?;
+    }
+    Ok(status(verdict.verdict))
+}
+
+/// A sheet with entries that could not be graded: exit 2 after the report.
+fn sheet_errors() -> Failure {
+    CliError::new("some answers could not be graded (marked ! above)")
+        .hint("fix those entries; every other entry was graded")
+        .into()
 }

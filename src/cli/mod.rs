@@ -79,6 +79,8 @@ pub enum Status {
     Done,
     /// Exit 1: `check` found the expressions different.
     Different,
+    /// Exit 3: `check` could not decide exactly, and the random states agree.
+    Undecided,
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]

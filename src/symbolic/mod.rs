@@ -15,6 +15,7 @@ mod print;
 mod rational;
 mod scalar;
 mod trig;
+mod zero_test;
 
 pub use calculus::Env;
 pub use expr::{EvalError, Expr, Func, Node, Symbol};
@@ -24,3 +25,4 @@ pub use parse::{MAX_EXPONENT, ParseContext, ParseError, parse, parse_list};
 pub use poly::{Term, terms};
 pub use print::{Form, Language, code, form};
 pub use rational::Rational;
+pub use zero_test::{Zero, zero_test};

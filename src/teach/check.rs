@@ -1,16 +1,24 @@
 //! The homework checker: is a student's expression the derived one?
 //!
-//! Decided exactly — the canonical difference (right − yours) is zero — and confirmed
-//! numerically at random states. When they differ, the report says where (a state and
-//! both values), what (each term missing, extra or with a wrong coefficient, in the
-//! textbook notation) and, for a torque, which part of τ = M q̈ + V + G is wrong.
+//! The verdict is a promise: never "different" for equal things. It is decided exactly where
+//! the canonical form can (the difference right − yours, cleared of the sums it divides by and
+//! with half angles made whole, is a canonical polynomial: zero or not), and otherwise by
+//! numbers at random states — with random parameter values too, so that `9.81` written for
+//! `g` is caught as "equal for this robot's numbers, not as formulas". When neither can tell,
+//! the verdict says so ([`Kind::Undecided`]). A wrong answer is also compared with the
+//! mistaken recursions ([`Mistake`]) and with the right quantity in the neighbouring frames,
+//! to name the misconception. The result is data ([`Verdict`]); the text report and JSON
+//! are rendered from it.
 
 use crate::derive::{factor_order, textbook};
-use crate::dynamics::{JointState, Quantity, Trace, Value, trace};
+use crate::dynamics::{JointKind, JointState, Mistake, Quantity, Trace, Value, trace, trace_with};
 use crate::robot::RobotModel;
 use crate::symbolic::{
-    Expr, ParseContext, ParseError, Rational, Symbol, Term, fold_angles, parse_list, term_form, terms,
+    Env, Expr, ParseContext, ParseError, Rational, Symbol, Term, Zero, fold_angles, parse, parse_list, term_form,
+    terms, zero_test,
 };
+use serde::Serialize;
+use std::collections::HashMap;
 use std::fmt::Write;
 
 /// What a student's answer is compared with.
@@ -22,20 +30,38 @@ pub enum Target {
     Quantity(Quantity, usize),
 }
 
-/// Reads `tau1`, `w2`, `wd2`, `vd1`, `vcd1`, `F2`, `N2`, `f1`, `n0` (also `omega2`, `omega_dot2`, …).
+/// `τ₂` → `τ2`: subscript and superscript digits read as digits.
+fn plain_digits(name: &str) -> String {
+    name.chars()
+        .map(|c| match c {
+            '₀'..='₉' => char::from(b'0' + (c as u32 - '₀' as u32) as u8),
+            '⁰' => '0',
+            '¹' => '1',
+            '²' => '2',
+            '³' => '3',
+            '⁴'..='⁹' => char::from(b'4' + (c as u32 - '⁴' as u32) as u8),
+            c => c,
+        })
+        .collect()
+}
+
+/// Reads `tau1`, `w2`, `wd2`, `vd1`, `vcd1`, `F2`, `N2`, `f1`, `n0`, and the spellings users
+/// try: `tau_2`, `τ2`, `τ₂`, `omega2`, `omega_dot2`, `v_dot1`, `v_c_dot1`.
 ///
 /// # Errors
 /// A message listing the names understood.
 pub fn target(name: &str) -> Result<Target, String> {
+    let name = plain_digits(name.trim());
     let split = name.find(|c: char| c.is_ascii_digit()).unwrap_or(name.len());
     let (stem, digits) = name.split_at(split);
+    let stem = stem.trim_end_matches(['_', ' ']);
     let index: usize = digits.parse().map_err(|_| format!("`{name}` needs a link number, e.g. `{stem}1`"))?;
     let quantity = match stem {
-        "tau" | "τ" => return Ok(Target::Tau(index)),
+        "tau" | "τ" | "t" => return Ok(Target::Tau(index)),
         "w" | "omega" | "ω" => Quantity::Omega,
-        "wd" | "omega_dot" => Quantity::OmegaDot,
-        "vd" | "v_dot" => Quantity::VDot,
-        "vcd" | "v_c_dot" => Quantity::VcDot,
+        "wd" | "omega_dot" | "omegadot" | "wdot" | "ω̇" => Quantity::OmegaDot,
+        "vd" | "v_dot" | "vdot" | "v̇" => Quantity::VDot,
+        "vcd" | "v_c_dot" | "vc_dot" | "vcdot" | "v̇c" => Quantity::VcDot,
         "F" => Quantity::F,
         "N" => Quantity::N,
         "f" => Quantity::f,
@@ -77,11 +103,260 @@ impl std::fmt::Display for CheckError {
     }
 }
 
-/// The checker's verdict, and its explanation for people.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Outcome {
-    pub equal: bool,
-    pub report: String,
+/// How the checker is to decide.
+#[derive(Debug, Clone, Default)]
+pub struct Options {
+    /// Decide at the robot's parameter values (numbers written for parameters are then equal).
+    pub numeric: bool,
+    /// Relations `name = expression` substituted into both sides first (`lc2 = l2/2`).
+    pub assume: Vec<(String, Expr)>,
+}
+
+/// Reads `--assume lc2=l2/2,I2=m2*l2^2/12` (also `;` between relations).
+///
+/// # Errors
+/// A relation without `=`, an unknown name, or a syntax error in its expression.
+pub fn read_assumptions(model: &RobotModel, text: &str) -> Result<Vec<(String, Expr)>, String> {
+    let context = context(model);
+    text.split([',', ';'])
+        .filter(|r| !r.trim().is_empty())
+        .map(|relation| {
+            let (name, value) = relation
+                .split_once('=')
+                .ok_or_else(|| format!("--assume `{relation}`: expected NAME=EXPR, e.g. lc2=l2/2"))?;
+            let name = name.trim();
+            if model.parameter(name).is_none() {
+                let names: Vec<&str> = model.parameters.iter().map(|p| p.name.as_str()).collect();
+                return Err(format!("--assume `{name}`: not a parameter of `{}` ({})", model.id, names.join(", ")));
+            }
+            let e = parse(value, &context).map_err(|e| format!("--assume {name}: {e}"))?;
+            if e.contains(&Symbol::param(name)) {
+                return Err(format!("--assume {name}: the relation uses {name} itself"));
+            }
+            Ok((name.to_string(), e))
+        })
+        .collect()
+}
+
+/// equal, different or undecided.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Kind {
+    Equal,
+    Different,
+    /// Not decided exactly, and equal at every random state tried.
+    Undecided,
+}
+
+/// How the verdict was reached.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Basis {
+    /// By the canonical form: true for every value of every symbol.
+    Exact,
+    /// By numbers at random states and parameter values.
+    RandomStates,
+    /// By numbers at the robot's own parameter values (`--numeric`).
+    RobotValues,
+}
+
+/// A state where the two sides were evaluated, and both values.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Witness {
+    pub q: Vec<f64>,
+    pub qd: Vec<f64>,
+    pub qdd: Vec<f64>,
+    pub parameters: Vec<(String, f64)>,
+    /// The derived value (left out of JSON and text with `--hide-answer`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub right: Option<Vec<f64>>,
+    pub yours: Vec<f64>,
+}
+
+/// How a term of the difference stands.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TermIs {
+    Missing,
+    Extra,
+    Wrong,
+}
+
+/// One term of right − yours.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TermDifference {
+    pub is: TermIs,
+    /// Your term (absent when missing).
+    pub yours: Option<String>,
+    /// The right term (absent when extra; hidden with `--hide-answer`).
+    pub right: Option<String>,
+    /// Its joint rates (`θ̇₁ θ̇₂`), what a hidden answer still tells.
+    pub rates: String,
+}
+
+/// One component (or the scalar) that differs.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Component {
+    /// `x`, `y`, `z`, or absent for a scalar.
+    pub axis: Option<&'static str>,
+    /// right − yours (hidden with `--hide-answer`).
+    pub difference: Option<String>,
+    pub terms: Vec<TermDifference>,
+    /// More terms than listed.
+    pub more: usize,
+    /// For a torque: which of M q̈, V, G the difference lies in.
+    pub parts: Vec<&'static str>,
+}
+
+/// The slip that explains a wrong answer.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Misconception {
+    /// `base-axis`, …, or `frame` for the right quantity in a neighbouring frame.
+    pub id: String,
+    pub message: String,
+}
+
+/// The checker's verdict as data; [`Verdict::text`] and JSON render it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Verdict {
+    /// `τ₂`, `²ω₂`.
+    pub target: String,
+    pub verdict: Kind,
+    pub basis: Basis,
+    /// Random states tried, and how many agreed numerically.
+    pub states: usize,
+    pub agreeing: usize,
+    /// Where they differ (or, when equal only for the robot's numbers, where that shows).
+    pub witness: Option<Witness>,
+    /// Equal at the robot's parameter values but not as formulas: the parameters that matter,
+    /// with their values (`g = 9.81`).
+    pub only_for_values_of: Vec<String>,
+    pub components: Vec<Component>,
+    pub misconception: Option<Misconception>,
+    /// The derived answer in Unicode (absent with `--hide-answer`).
+    pub right: Option<String>,
+}
+
+impl Verdict {
+    pub fn equal(&self) -> bool {
+        self.verdict == Kind::Equal
+    }
+
+    /// The report for people, rendered from the verdict alone.
+    pub fn text(&self) -> String {
+        let mut out = String::new();
+        let name = &self.target;
+        let how = |basis| match basis {
+            Basis::Exact => "exactly",
+            Basis::RandomStates => "numerically",
+            Basis::RobotValues => "at this robot's parameter values",
+        };
+        match self.verdict {
+            Kind::Equal => {
+                let _ = writeln!(
+                    out,
+                    "equal: your {name} is the derived one ({}; confirmed at {} of {} random states)",
+                    how(self.basis),
+                    self.agreeing,
+                    self.states
+                );
+            }
+            Kind::Undecided => {
+                let _ = writeln!(
+                    out,
+                    "undecided: could not decide exactly whether your {name} is the derived one; they are equal at all {} random states tried",
+                    self.states
+                );
+            }
+            Kind::Different if !self.only_for_values_of.is_empty() => {
+                let _ = writeln!(
+                    out,
+                    "different as formulas: your {name} equals the derived one for this robot's numbers ({}), not for other values of them",
+                    self.only_for_values_of.join(", ")
+                );
+                let _ = writeln!(
+                    out,
+                    "  a number stands where the derived form has a parameter (or a relation between parameters is assumed); write the parameter, pass --assume NAME=EXPR, or --numeric to compare numbers"
+                );
+            }
+            Kind::Different => {
+                let _ = writeln!(out, "different: your {name} is not the derived one");
+            }
+        }
+        if let Some(m) = &self.misconception {
+            let _ = writeln!(out, "  {}", m.message);
+        }
+        if let Some(w) = &self.witness {
+            let _ = writeln!(
+                out,
+                "  at q = {}, q̇ = {}, q̈ = {}, with {}:",
+                fmt(&w.q),
+                fmt(&w.qd),
+                fmt(&w.qdd),
+                if w.parameters.is_empty() {
+                    "no parameters".to_string()
+                } else {
+                    w.parameters
+                        .iter()
+                        .map(|(p, v)| format!("{p} = {}", crate::report::compact(*v)))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                }
+            );
+            let (r, y) = distinct_texts(w.right.as_deref(), &w.yours);
+            if let Some(r) = r {
+                let _ = writeln!(out, "    right: {r}");
+            }
+            let _ = writeln!(out, "    yours: {y}");
+        }
+        for c in &self.components {
+            let which = match c.axis {
+                Some(a) => format!("{name}, component {a}"),
+                None => name.clone(),
+            };
+            if let Some(d) = &c.difference {
+                let _ = writeln!(out, "  right − yours = {d}");
+            }
+            for t in &c.terms {
+                let line = match (t.is, &t.yours, &t.right) {
+                    (TermIs::Missing, _, Some(r)) => format!("your {which} is missing {r}"),
+                    (TermIs::Missing, _, None) => format!("your {which} is missing a term in {}", t.rates),
+                    (TermIs::Extra, Some(y), _) => format!("your {which} has an extra {y}"),
+                    (TermIs::Wrong, Some(y), Some(r)) => format!("your {which} has {y} where {r} is right"),
+                    (_, Some(y), None) => format!("your {which} has {y}, which is not right"),
+                    (_, None, _) => format!("your {which} has a wrong term in {}", t.rates),
+                };
+                let _ = writeln!(out, "  {line}");
+            }
+            if c.more > 0 {
+                let _ = writeln!(out, "  … and {} more terms", c.more);
+            }
+            if !c.parts.is_empty() {
+                let _ = writeln!(out, "  the mistake is in {}", c.parts.join(" and "));
+            }
+        }
+        out
+    }
+}
+
+fn fmt(v: &[f64]) -> String {
+    match v {
+        [x] => crate::report::fixed(*x),
+        v => crate::report::fixed_list(v),
+    }
+}
+
+/// Both value lists as text, with more digits when the short forms would read the same.
+fn distinct_texts(right: Option<&[f64]>, yours: &[f64]) -> (Option<String>, String) {
+    let full = |v: &[f64]| {
+        let items: Vec<String> = v.iter().map(|x| format!("{x:e}")).collect();
+        if items.len() == 1 { items[0].clone() } else { format!("[{}]", items.join(", ")) }
+    };
+    match right {
+        Some(r) if fmt(r) == fmt(yours) && r != yours => (Some(full(r)), full(yours)),
+        Some(r) => (Some(fmt(r)), fmt(yours)),
+        None => (None, fmt(yours)),
+    }
 }
 
 /// The parse context of a robot: its parameters and joints (so `c12`, `θ̇1`, `d3` work).
@@ -89,17 +364,18 @@ pub fn context(model: &RobotModel) -> ParseContext {
     ParseContext { parameters: model.parameters.iter().map(|p| p.name.clone()).collect(), joints: model.joint_kinds() }
 }
 
-/// The derived value of `target`: one expression (τ) or three (a vector, in its frame).
+/// The value of `target` in `symbolic`: one expression (τ) or three (a vector, in its frame).
 ///
 /// # Errors
 /// A target this robot does not have, with the ones it has.
 pub fn reference(model: &RobotModel, symbolic: &Trace<Expr>, target: Target) -> Result<Vec<Expr>, String> {
+    let n = model.dof();
     match target {
         Target::Tau(i) => symbolic
             .tau
             .get(i.wrapping_sub(1))
             .map(|t| vec![t.clone()])
-            .ok_or_else(|| format!("`{}` has {} joints: τ1 … τ{}", model.id, model.dof(), model.dof())),
+            .ok_or_else(|| format!("`{}` has {n} joints: τ1 … τ{n}", model.id)),
         Target::Quantity(q, frame) => {
             let step = symbolic.steps.iter().find(|s| s.quantity == q && s.frame == frame);
             match step.map(|s| &s.value) {
@@ -109,7 +385,7 @@ pub fn reference(model: &RobotModel, symbolic: &Trace<Expr>, target: Target) -> 
                     let frames: Vec<String> =
                         symbolic.steps.iter().filter(|s| s.quantity == q).map(|s| q.notation(s.frame)).collect();
                     Err(format!(
-                        "the trace of `{}` has no {}; it has {}",
+                        "`{}` has {n} links, and its trace has no {}; it has {}",
                         model.id,
                         q.notation(frame),
                         frames.join(", ")
@@ -124,73 +400,359 @@ pub fn reference(model: &RobotModel, symbolic: &Trace<Expr>, target: Target) -> 
 ///
 /// # Errors
 /// A syntax error in the answer, an unknown target, or a wrong number of components.
-pub fn check(model: &RobotModel, target: Target, answer: &str) -> Result<Outcome, CheckError> {
-    let symbolic = trace(&model.symbolic(), &model.symbolic_state());
-    check_against(model, &symbolic, target, answer)
+pub fn check(model: &RobotModel, target: Target, answer: &str) -> Result<Verdict, CheckError> {
+    check_with(model, target, answer, &Options::default(), false)
 }
 
-/// [`check`] with the symbolic trace already computed (a homework sheet checks many answers).
+/// [`check`] with options; `hide_answer` keeps the right answer out of the verdict.
 ///
 /// # Errors
 /// As [`check`].
-pub fn check_against(
+pub fn check_with(
     model: &RobotModel,
-    symbolic: &Trace<Expr>,
     target: Target,
     answer: &str,
-) -> Result<Outcome, CheckError> {
-    let right = reference(model, symbolic, target).map_err(CheckError::Usage)?;
-    let yours = parse_list(answer, &context(model)).map_err(CheckError::Syntax)?;
-    if yours.len() != right.len() {
-        let shape =
-            |n: usize| if n == 1 { "one value".to_string() } else { format!("a vector of {n} components [x, y, z]") };
-        return Err(CheckError::Usage(format!(
-            "{} is {}, but the answer is {}",
-            target.notation(),
-            shape(right.len()),
-            shape(yours.len())
-        )));
+    options: &Options,
+    hide_answer: bool,
+) -> Result<Verdict, CheckError> {
+    let mut checker = Checker::new(model, options);
+    checker.check(target, answer, hide_answer)
+}
+
+/// The symbolic traces a check needs, computed once (a sheet checks many answers).
+pub struct Checker<'m> {
+    model: &'m RobotModel,
+    options: &'m Options,
+    right: Trace<Expr>,
+    mistaken: Option<Vec<(Mistake, Trace<Expr>)>>,
+}
+
+impl<'m> Checker<'m> {
+    pub fn new(model: &'m RobotModel, options: &'m Options) -> Self {
+        let right = trace(&model.symbolic(), &model.symbolic_state());
+        Checker { model, options, right, mistaken: None }
     }
-    let differences: Vec<Expr> = right.iter().zip(&yours).map(|(r, y)| r.clone() - y.clone()).collect();
-    let equal = differences.iter().all(Expr::is_zero);
-    let mut report = String::new();
-    let name = target.notation();
-    if equal {
-        let confirmed = confirm_numerically(model, &right, &yours);
-        let _ =
-            writeln!(report, "equal: your {name} is the derived one (exactly; confirmed at {confirmed} random states)");
-        return Ok(Outcome { equal, report });
+
+    /// `e` with the assumed relations put in.
+    fn assumed(&self, e: &Expr) -> Expr {
+        if self.options.assume.is_empty() {
+            return e.clone();
+        }
+        let map: HashMap<&str, &Expr> = self.options.assume.iter().map(|(n, e)| (n.as_str(), e)).collect();
+        e.substitute(&|s| match s {
+            Symbol::Param(p) => map.get(&**p).map(|e| (*e).clone()),
+            _ => None,
+        })
     }
-    let _ = writeln!(report, "different: your {name} is not the derived one");
-    if let Some(point) = witness(model, &right, &yours) {
-        report.push_str(&point);
+
+    /// Checks one answer.
+    ///
+    /// # Errors
+    /// As [`check`].
+    pub fn check(&mut self, target: Target, answer: &str, hide_answer: bool) -> Result<Verdict, CheckError> {
+        let model = self.model;
+        let right = reference(model, &self.right, target).map_err(CheckError::Usage)?;
+        let yours = parse_list(answer, &context(model)).map_err(CheckError::Syntax)?;
+        if yours.len() != right.len() {
+            let shape = |n: usize| {
+                if n == 1 { "one value".to_string() } else { format!("a vector of {n} components [x, y, z]") }
+            };
+            return Err(CheckError::Usage(format!(
+                "{} is {}, but the answer is {}",
+                target.notation(),
+                shape(right.len()),
+                shape(yours.len())
+            )));
+        }
+        let right: Vec<Expr> = right.iter().map(|e| self.assumed(e)).collect();
+        let yours: Vec<Expr> = yours.iter().map(|e| self.assumed(e)).collect();
+        let joints = model.joint_kinds();
+        let mut verdict = decide(model, &right, &yours, self.options.numeric);
+        verdict.target = target.notation();
+        if !hide_answer {
+            verdict.right = Some(show_list(&right, &joints));
+        }
+        if verdict.verdict == Kind::Different {
+            if verdict.only_for_values_of.is_empty() {
+                verdict.components = components(&right, &yours, target, model.dof(), &joints, hide_answer);
+            }
+            verdict.misconception = self.misconception(target, &yours);
+        }
+        if hide_answer && let Some(w) = &mut verdict.witness {
+            w.right = None;
+        }
+        Ok(verdict)
     }
-    let joints = model.joint_kinds();
+
+    /// The mistaken recursion or the neighbouring frame whose value is exactly `yours`.
+    fn misconception(&mut self, target: Target, yours: &[Expr]) -> Option<Misconception> {
+        let model = self.model;
+        let same =
+            |a: &[Expr], b: &[Expr]| a.iter().zip(b).all(|(x, y)| zero_test(&(x.clone() - y.clone())) == Zero::Yes);
+        let name = target.notation();
+        if let Target::Quantity(q, frame) = target
+            && q != Quantity::Tau
+            && let Ok(v) = reference(model, &self.right, target)
+            && v.len() == 3
+        {
+            let v = nalgebra::Vector3::new(v[0].clone(), v[1].clone(), v[2].clone());
+            let sup = |k: usize| crate::dynamics::latex_to_unicode(&format!("^{{{k}}}"));
+            let sub = |k: usize| crate::dynamics::latex_to_unicode(&format!("_{{{k}}}"));
+            // ^{f-1}R_f v (written in {f−1}) and ^{f+1}R_f v = (^fR_{f+1})ᵀ v (written in {f+1}).
+            let mut neighbours = Vec::new();
+            if frame >= 1
+                && let Some((r, _)) = self.right.geometry.get(frame - 1)
+            {
+                neighbours.push((frame - 1, r * &v));
+            }
+            if let Some((r, _)) = self.right.geometry.get(frame) {
+                neighbours.push((frame + 1, r.transpose() * &v));
+            }
+            for (other, w) in neighbours {
+                let w: Vec<Expr> = w.iter().map(|e| self.assumed(e)).collect();
+                if same(&w, yours) {
+                    return Some(Misconception {
+                        id: "frame".into(),
+                        message: format!(
+                            "this is {name} written in {{{other}}}: multiply by {}R{} to write it in {{{frame}}}",
+                            sup(frame),
+                            sub(other)
+                        ),
+                    });
+                }
+            }
+        }
+        let mistaken = self.mistaken.get_or_insert_with(|| {
+            let (robot, state) = (model.symbolic(), model.symbolic_state());
+            Mistake::ALL.iter().map(|m| (*m, trace_with(&robot, &state, *m))).collect()
+        });
+        let found = mistaken.iter().find_map(|(m, t)| {
+            let v: Vec<Expr> = reference(model, t, target).ok()?;
+            let v: Vec<Expr> = v
+                .iter()
+                .map(|e| if self.options.assume.is_empty() { e.clone() } else { assumed_with(&self.options.assume, e) })
+                .collect();
+            same(&v, yours).then_some(*m)
+        })?;
+        let see = found.erratum().map_or_else(String::new, |k| format!(" — see erratum {k} (`nelab lesson errata`)"));
+        Some(Misconception { id: found.id().into(), message: format!("this is {name} with {}{see}", found.describe()) })
+    }
+}
+
+fn assumed_with(assume: &[(String, Expr)], e: &Expr) -> Expr {
+    e.substitute(&|s| match s {
+        Symbol::Param(p) => assume.iter().find(|(n, _)| **n == **p).map(|(_, e)| e.clone()),
+        _ => None,
+    })
+}
+
+fn show_list(v: &[Expr], joints: &[JointKind]) -> String {
+    let items: Vec<String> = v.iter().map(|e| textbook(e).unicode(joints)).collect();
+    if items.len() == 1 { items[0].clone() } else { format!("[{}]", items.join(", ")) }
+}
+
+/// The number of random states tried.
+const STATES: usize = 20;
+
+/// Where both sides were evaluated: a state, the parameter values, both values.
+struct Sample {
+    state: JointState<f64>,
+    parameters: Vec<(String, f64)>,
+    right: Vec<f64>,
+    yours: Vec<f64>,
+}
+
+impl Sample {
+    /// The largest gap relative to `scale`, per component.
+    fn gap(&self, scale: &[f64]) -> f64 {
+        self.right.iter().zip(&self.yours).zip(scale).map(|((a, b), s)| (a - b).abs() / s).fold(0.0, f64::max)
+    }
+
+    fn witness(&self) -> Witness {
+        Witness {
+            q: self.state.q.clone(),
+            qd: self.state.qd.clone(),
+            qdd: self.state.qdd.clone(),
+            parameters: self.parameters.clone(),
+            right: Some(self.right.clone()),
+            yours: self.yours.clone(),
+        }
+    }
+}
+
+/// The relative gap below which two values count as equal.
+const TOLERANCE: f64 = 1e-9;
+
+/// Equal, different or undecided, with the evidence (no terms or misconception yet).
+fn decide(model: &RobotModel, right: &[Expr], yours: &[Expr], numeric: bool) -> Verdict {
+    let exact: Vec<Zero> = right.iter().zip(yours).map(|(r, y)| zero_test(&(r.clone() - y.clone()))).collect();
+    let at_robot = samples(model, right, yours, false);
+    let at_random = samples(model, right, yours, true);
+    let scale = scales(&at_robot, &at_random, right.len());
+    let agree = |s: &[Sample]| s.iter().filter(|x| x.gap(&scale) <= TOLERANCE).count();
+    let worst = |s: &[Sample]| s.iter().max_by(|a, b| a.gap(&scale).total_cmp(&b.gap(&scale))).map(Sample::witness);
+    let mut v = Verdict {
+        target: String::new(),
+        verdict: Kind::Equal,
+        basis: Basis::Exact,
+        states: at_robot.len(),
+        agreeing: agree(&at_robot),
+        witness: None,
+        only_for_values_of: Vec::new(),
+        components: Vec::new(),
+        misconception: None,
+        right: None,
+    };
+    let robot_agree = v.agreeing == v.states;
+    if exact.iter().all(|z| *z == Zero::Yes) {
+        return v;
+    }
+    if numeric {
+        v.basis = Basis::RobotValues;
+        if !robot_agree {
+            v.verdict = Kind::Different;
+            v.witness = worst(&at_robot);
+        }
+        return v;
+    }
+    let random_agree = agree(&at_random) == at_random.len();
+    let decided_different = exact.contains(&Zero::No);
+    v.basis = if decided_different { Basis::Exact } else { Basis::RandomStates };
+    match (robot_agree, random_agree) {
+        (false, _) => {
+            v.verdict = Kind::Different;
+            v.witness = worst(&at_robot);
+        }
+        (true, false) => {
+            v.verdict = Kind::Different;
+            v.witness = worst(&at_random);
+            v.only_for_values_of = parameters_that_matter(model, right, yours, &scale);
+        }
+        (true, true) if decided_different => {
+            // Exactly different, by less than the numbers show: the witness prints every digit.
+            v.verdict = Kind::Different;
+            v.witness = worst(&at_robot);
+        }
+        (true, true) => v.verdict = Kind::Undecided,
+    }
+    v
+}
+
+/// Per component, the size of the values seen (so that a gap is relative to it).
+fn scales(a: &[Sample], b: &[Sample], n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|k| {
+            a.iter()
+                .chain(b)
+                .flat_map(|s| [s.right[k].abs(), s.yours[k].abs()])
+                .fold(0.0, f64::max)
+                .max(f64::MIN_POSITIVE)
+        })
+        .collect()
+}
+
+/// The parameters whose value alone makes the two sides agree.
+fn parameters_that_matter(model: &RobotModel, right: &[Expr], yours: &[Expr], scale: &[f64]) -> Vec<String> {
+    let states = sample_states(model, 6);
+    model
+        .parameters
+        .iter()
+        .filter(|p| {
+            let mut values: Vec<(String, f64)> = model.parameters.iter().map(|q| (q.name.clone(), q.value)).collect();
+            states.iter().enumerate().any(|(k, s)| {
+                for (name, value) in &mut values {
+                    if *name == p.name {
+                        #[allow(clippy::cast_precision_loss)]
+                        let nudge = 1.37 + 0.11 * k as f64;
+                        *value = p.value * nudge + 0.1 * nudge;
+                    }
+                }
+                let sample = evaluate(model, s, &values, right, yours);
+                sample.is_some_and(|x| x.gap(scale) > TOLERANCE)
+            })
+        })
+        .map(|p| format!("{} = {}", p.name, crate::report::compact(p.value)))
+        .collect()
+}
+
+fn evaluate(
+    model: &RobotModel,
+    state: &JointState<f64>,
+    parameters: &[(String, f64)],
+    right: &[Expr],
+    yours: &[Expr],
+) -> Option<Sample> {
+    let mut env: Env = model.env(state);
+    env.parameters = parameters.iter().cloned().collect();
+    let values =
+        |v: &[Expr]| -> Option<Vec<f64>> { v.iter().map(|e| e.eval_in(&env).ok().filter(|x| x.is_finite())).collect() };
+    Some(Sample { state: state.clone(), parameters: parameters.to_vec(), right: values(right)?, yours: values(yours)? })
+}
+
+/// Both sides at random states, with the robot's parameter values or random ones.
+fn samples(model: &RobotModel, right: &[Expr], yours: &[Expr], random_parameters: bool) -> Vec<Sample> {
+    let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+    sample_states(model, STATES)
+        .iter()
+        .filter_map(|s| {
+            let parameters: Vec<(String, f64)> = model
+                .parameters
+                .iter()
+                .map(|p| {
+                    let value = if random_parameters {
+                        seed ^= seed << 13;
+                        seed ^= seed >> 7;
+                        seed ^= seed << 17;
+                        #[allow(clippy::cast_precision_loss)]
+                        let u = (seed >> 11) as f64 / (1u64 << 53) as f64;
+                        p.value * (0.6 + 0.8 * u) + 0.3 * (u - 0.5)
+                    } else {
+                        p.value
+                    };
+                    (p.name.clone(), value)
+                })
+                .collect();
+            evaluate(model, s, &parameters, right, yours)
+        })
+        .collect()
+}
+
+/// The differing components: right − yours, term by term, and the part of τ.
+fn components(
+    right: &[Expr],
+    yours: &[Expr],
+    target: Target,
+    n: usize,
+    joints: &[JointKind],
+    hide_answer: bool,
+) -> Vec<Component> {
     let axes = ["x", "y", "z"];
-    for (k, d) in differences.iter().enumerate() {
-        if d.is_zero() {
-            continue;
-        }
-        let which = if right.len() == 3 { format!("{name}, component {}", axes[k]) } else { name.clone() };
-        let _ = writeln!(report, "  right − yours = {}", textbook(d).unicode(&joints));
-        for line in term_words(&which, &right[k], &yours[k], d, &joints) {
-            let _ = writeln!(report, "  {line}");
-        }
-        if let Target::Tau(_) = target {
-            let _ = writeln!(report, "  the mistake is in {}", part_of(d, model.dof()));
-        }
-    }
-    Ok(Outcome { equal, report })
+    (0..right.len())
+        .filter_map(|k| {
+            let d = right[k].clone() - yours[k].clone();
+            if zero_test(&d) == Zero::Yes {
+                return None;
+            }
+            let (terms, more) = term_differences(&right[k], &yours[k], &d, joints, hide_answer);
+            Some(Component {
+                axis: (right.len() == 3).then_some(axes[k]),
+                difference: (!hide_answer).then(|| textbook(&d).unicode(joints)),
+                terms,
+                more,
+                parts: if matches!(target, Target::Tau(_)) { part_of(&d, n) } else { Vec::new() },
+            })
+        })
+        .collect()
 }
 
 /// "your τ1 is missing −2 m₂ l₁ l₂ s₂ θ̇₁ θ̇₂", term by term of the difference (at most eight).
-fn term_words(
-    which: &str,
+fn term_differences(
     right: &Expr,
     yours: &Expr,
     difference: &Expr,
-    joints: &[crate::dynamics::JointKind],
-) -> Vec<String> {
+    joints: &[JointKind],
+    hide_answer: bool,
+) -> (Vec<TermDifference>, usize) {
     // Angle sums folded in all three, so a term reads c₁₂ as the student wrote it.
     let folded = |e: &Expr| fold_angles(terms(e));
     let (right, yours) = (folded(right), folded(yours));
@@ -199,43 +761,59 @@ fn term_words(
     let show = |k: Rational, t: &Term| {
         term_form(&Term { coefficient: k, factors: t.factors.clone() }, &factor_order).unicode(joints)
     };
+    let rates = |t: &Term| {
+        let factors: Vec<(Expr, i64)> = t
+            .factors
+            .iter()
+            .filter(|(b, _)| matches!(b.node(), crate::symbolic::Node::Sym(Symbol::Qd(_) | Symbol::Qdd(_))))
+            .cloned()
+            .collect();
+        if factors.is_empty() {
+            "no joint rate (a gravity or constant term)".to_string()
+        } else {
+            term_form(&Term { coefficient: Rational::ONE, factors }, &factor_order).unicode(joints)
+        }
+    };
     let all = folded(difference);
-    let mut lines: Vec<String> = all
+    let list = all
         .iter()
         .take(8)
         .map(|t| {
             let (r, y) = (coefficient(&right, t), coefficient(&yours, t));
-            if y.is_zero() {
-                format!("your {which} is missing {}", show(r, t))
+            let is = if y.is_zero() {
+                TermIs::Missing
             } else if r.is_zero() {
-                format!("your {which} has an extra {}", show(y, t))
+                TermIs::Extra
             } else {
-                format!("your {which} has {} where {} is right", show(y, t), show(r, t))
+                TermIs::Wrong
+            };
+            TermDifference {
+                is,
+                yours: (!y.is_zero()).then(|| show(y, t)),
+                right: (!r.is_zero() && !hide_answer).then(|| show(r, t)),
+                rates: rates(t),
             }
         })
         .collect();
-    if all.len() > 8 {
-        lines.push(format!("… and {} more terms", all.len() - 8));
-    }
-    lines
+    (list, all.len().saturating_sub(8))
 }
 
 /// Which of M q̈, V, G a torque difference lies in.
-fn part_of(d: &Expr, n: usize) -> String {
+fn part_of(d: &Expr, n: usize) -> Vec<&'static str> {
     let at_rest = d.substitute(&|s| matches!(s, Symbol::Qd(_) | Symbol::Qdd(_)).then(Expr::zero));
     let inertial = (1..=n).fold(Expr::zero(), |acc, j| acc + d.diff(&Symbol::Qdd(j)) * Expr::qdd(j));
     let velocity = d.clone() - inertial.clone() - at_rest.clone();
     let mut parts = Vec::new();
-    if !inertial.is_zero() {
+    if zero_test(&inertial) != Zero::Yes {
         parts.push("M(q) q̈ (the inertia terms)");
     }
-    if !velocity.is_zero() {
+    if zero_test(&velocity) != Zero::Yes {
         parts.push("V(q, q̇) (the Coriolis and centrifugal terms)");
     }
-    if !at_rest.is_zero() {
+    if zero_test(&at_rest) != Zero::Yes {
         parts.push("G(q) (the gravity terms)");
     }
-    parts.join(" and ")
+    parts
 }
 
 /// Deterministic pseudo-random states within the joints' ranges.
@@ -263,51 +841,6 @@ fn sample_states(model: &RobotModel, count: usize) -> Vec<JointState<f64>> {
         .collect()
 }
 
-fn values(model: &RobotModel, state: &JointState<f64>, exprs: &[Expr]) -> Option<Vec<f64>> {
-    let env = model.env(state);
-    exprs.iter().map(|e| e.eval_in(&env).ok()).collect()
-}
-
-/// How many random states agree numerically (all should, when the forms are equal).
-fn confirm_numerically(model: &RobotModel, right: &[Expr], yours: &[Expr]) -> usize {
-    sample_states(model, 20)
-        .iter()
-        .filter(|s| match (values(model, s, right), values(model, s, yours)) {
-            (Some(r), Some(y)) => r.iter().zip(&y).all(|(a, b)| (a - b).abs() <= 1e-9 * a.abs().max(1.0)),
-            _ => false,
-        })
-        .count()
-}
-
-/// The state (of 20 tried) where the answers differ most, with both values.
-fn witness(model: &RobotModel, right: &[Expr], yours: &[Expr]) -> Option<String> {
-    let fmt = |v: &[f64]| match v {
-        [x] => crate::report::fixed(*x),
-        v => crate::report::fixed_list(v),
-    };
-    let best = sample_states(model, 20)
-        .into_iter()
-        .filter_map(|s| {
-            let (r, y) = (values(model, &s, right)?, values(model, &s, yours)?);
-            let gap = r.iter().zip(&y).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-            Some((gap, s, r, y))
-        })
-        .max_by(|a, b| a.0.total_cmp(&b.0))?;
-    let (_, s, r, y) = best;
-    let values: Vec<String> =
-        model.parameters.iter().map(|p| format!("{} = {}", p.name, crate::report::compact(p.value))).collect();
-    let parameters = if values.is_empty() { "no parameters".to_string() } else { values.join(", ") };
-    Some(format!(
-        "  at q = {}, q̇ = {}, q̈ = {}, with {}:\n    right: {}\n    yours: {}\n",
-        fmt(&s.q),
-        fmt(&s.qd),
-        fmt(&s.qdd),
-        parameters,
-        fmt(&r),
-        fmt(&y)
-    ))
-}
-
 /// A homework sheet: a student's intermediate results, by name (`w1 = "[0, 0, qd1]"`).
 #[derive(Debug, Clone, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -331,60 +864,153 @@ pub fn read_sheet(file: &str, text: &str) -> Result<Sheet, String> {
     })
 }
 
-/// Checks every answer of a sheet in the order the recursion computes them and names the
-/// first wrong step: what it should be and the equation that produces it.
-///
-/// # Errors
-/// An unknown name or a syntax error in an answer (the first one met).
-pub fn grade_sheet(model: &RobotModel, sheet: &Sheet) -> Result<Outcome, CheckError> {
-    let symbolic = trace(&model.symbolic(), &model.symbolic_state());
-    let position = |t: Target| {
+/// One entry of a graded sheet: its key, where the recursion computes it, and its verdict
+/// (or why it could not be graded).
+#[derive(Clone, Debug, Serialize)]
+pub struct Entry {
+    pub key: String,
+    /// The step's equation label, e.g. `(13)`, when the key names a step.
+    pub equation: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub verdict: Option<Verdict>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+    /// For the first wrong step: what it should be (absent with `--hide-answer`) and its formula.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub formula: Option<String>,
+}
+
+/// A graded sheet: every entry, in the order the recursion computes them.
+#[derive(Clone, Debug, Serialize)]
+pub struct Graded {
+    pub robot: String,
+    pub entries: Vec<Entry>,
+    /// The key of the first wrong step, if any.
+    pub first_wrong: Option<String>,
+}
+
+impl Graded {
+    /// Every entry graded and right.
+    pub fn all_right(&self) -> bool {
+        self.entries.iter().all(|e| e.verdict.as_ref().is_some_and(Verdict::equal))
+    }
+
+    /// Some entry could not be graded (unknown key, syntax error).
+    pub fn has_errors(&self) -> bool {
+        self.entries.iter().any(|e| e.error.is_some())
+    }
+
+    /// Some entry is undecided and none is wrong.
+    pub fn undecided(&self) -> bool {
+        self.first_wrong.is_none()
+            && self.entries.iter().any(|e| e.verdict.as_ref().is_some_and(|v| v.verdict == Kind::Undecided))
+    }
+
+    /// The report for people: a mark per entry, then the first wrong step in detail.
+    pub fn text(&self) -> String {
+        let mut report = String::new();
+        for e in &self.entries {
+            let label = e.equation.as_deref().map_or_else(String::new, |l| format!("{l} "));
+            match (&e.verdict, &e.error) {
+                (Some(v), _) => {
+                    let mark = match v.verdict {
+                        Kind::Equal => "✓",
+                        Kind::Different => "✗",
+                        Kind::Undecided => "?",
+                    };
+                    let _ = writeln!(report, "{mark} {label}{}", v.target);
+                }
+                (None, Some(err)) => {
+                    let _ = writeln!(report, "! answers.{}: {err}", e.key);
+                }
+                (None, None) => {}
+            }
+        }
+        let graded = self.entries.iter().filter(|e| e.verdict.is_some()).count();
+        match self.entries.iter().find(|e| Some(&e.key) == self.first_wrong.as_ref()) {
+            None if self.all_right() => {
+                let _ = writeln!(report, "all {graded} answers are right");
+            }
+            None => {
+                let _ = writeln!(report, "no wrong answer among the {graded} graded");
+            }
+            Some(e) => {
+                let v = e.verdict.as_ref().expect("the first wrong entry has a verdict");
+                let _ = writeln!(
+                    report,
+                    "\nfirst wrong step: {}{}",
+                    e.equation.as_deref().map_or_else(String::new, |l| format!("{l} ")),
+                    v.target
+                );
+                if let Some(f) = &e.formula {
+                    let _ = writeln!(report, "  it comes from {f}");
+                }
+                if let Some(r) = &v.right {
+                    let _ = writeln!(report, "  it should be {} = {r}", v.target);
+                }
+                report.push_str(&v.text().lines().skip(1).map(|l| format!("{l}\n")).collect::<String>());
+            }
+        }
+        report
+    }
+}
+
+/// Checks every answer of a sheet in the order the recursion computes them; an unknown key or
+/// a syntax error is reported for its entry and the others are still graded.
+pub fn grade_sheet(model: &RobotModel, sheet: &Sheet, options: &Options, hide_answer: bool) -> Graded {
+    let mut checker = Checker::new(model, options);
+    let n = model.dof();
+    let position = |symbolic: &Trace<Expr>, t: Target| {
         symbolic.steps.iter().position(|s| match t {
             Target::Tau(i) => s.quantity == Quantity::Tau && s.link == i,
             Target::Quantity(q, frame) => s.quantity == q && s.frame == frame,
         })
     };
-    let mut entries = Vec::new();
-    for (name, answer) in &sheet.answers {
-        let t = target(name).map_err(|e| CheckError::Usage(format!("answers.{name}: {e}")))?;
-        let at = position(t).ok_or_else(|| {
-            CheckError::Usage(format!("answers.{name}: {}", reference(model, &symbolic, t).err().unwrap_or_default()))
-        })?;
-        entries.push((at, name, t, answer));
+    let mut graded: Vec<(usize, Entry)> = Vec::new();
+    for (key, answer) in &sheet.answers {
+        let located = target(key).and_then(|t| match position(&checker.right, t) {
+            Some(at) => Ok((t, at)),
+            None => Err(reference(model, &checker.right, t).err().unwrap_or_default()),
+        });
+        let entry = match located {
+            Err(error) => (
+                usize::MAX,
+                Entry { key: key.clone(), equation: None, verdict: None, error: Some(error), formula: None },
+            ),
+            Ok((t, at)) => {
+                let step = &checker.right.steps[at];
+                let (equation, formula) = (step.equation.label(), step.equation.formula_unicode(step.link, n));
+                match checker.check(t, answer, hide_answer) {
+                    Ok(v) => (
+                        at,
+                        Entry {
+                            key: key.clone(),
+                            equation: Some(equation),
+                            verdict: Some(v),
+                            error: None,
+                            formula: Some(formula),
+                        },
+                    ),
+                    Err(e) => (
+                        at,
+                        Entry {
+                            key: key.clone(),
+                            equation: Some(equation),
+                            verdict: None,
+                            error: Some(e.to_string()),
+                            formula: None,
+                        },
+                    ),
+                }
+            }
+        };
+        graded.push(entry);
     }
-    entries.sort_by_key(|e| e.0);
-    let joints = model.joint_kinds();
-    let mut report = String::new();
-    let mut first_wrong = None;
-    for (at, name, t, answer) in &entries {
-        let outcome = check_against(model, &symbolic, *t, answer).map_err(|e| match e {
-            CheckError::Syntax(p) => CheckError::Usage(format!("answers.{name}: {p}")),
-            other => other,
-        })?;
-        let step = &symbolic.steps[*at];
-        let mark = if outcome.equal { "✓" } else { "✗" };
-        let _ = writeln!(report, "{mark} {} {}", step.equation.label(), t.notation());
-        if !outcome.equal && first_wrong.is_none() {
-            first_wrong = Some((step, outcome));
-        }
-    }
-    let equal = first_wrong.is_none();
-    match first_wrong {
-        None => {
-            let _ = writeln!(report, "all {} answers are right", entries.len());
-        }
-        Some((step, outcome)) => {
-            let n = model.dof();
-            let right: Vec<String> = match &step.value {
-                Value::Vector(v) => v.iter().map(|e| textbook(e).unicode(&joints)).collect(),
-                Value::Scalar(x) => vec![textbook(x).unicode(&joints)],
-            };
-            let right = if right.len() == 1 { right[0].clone() } else { format!("[{}]", right.join(", ")) };
-            let _ = writeln!(report, "\nfirst wrong step: {} {}", step.equation.label(), step.notation());
-            let _ = writeln!(report, "  it comes from {}", step.equation.formula_unicode(step.link, n));
-            let _ = writeln!(report, "  it should be {} = {right}", step.notation());
-            report.push_str(&outcome.report.lines().skip(1).map(|l| format!("{l}\n")).collect::<String>());
-        }
-    }
-    Ok(Outcome { equal, report })
+    graded.sort_by_key(|e| e.0);
+    let entries: Vec<Entry> = graded.into_iter().map(|(_, e)| e).collect();
+    let first_wrong = entries
+        .iter()
+        .find(|e| e.verdict.as_ref().is_some_and(|v| v.verdict == Kind::Different))
+        .map(|e| e.key.clone());
+    Graded { robot: model.id.clone(), entries, first_wrong }
 }
