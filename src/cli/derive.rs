@@ -372,7 +372,12 @@ fn latex(
 }
 
 fn json(model: &RobotModel, args: &DeriveArgs, tau: &[Expr]) -> String {
-    let plain = |e: &Expr| serde_json::Value::String(textbook(e).plain());
+    // Each closed form in the three spellings that parse back (SPEC §2).
+    let joints = model.joint_kinds();
+    let plain = |e: &Expr| {
+        let form = textbook(e);
+        serde_json::json!({"plain": form.plain(), "unicode": form.unicode(&joints), "latex": form.latex(&joints)})
+    };
     let mut doc = serde_json::json!({
         "robot": model.id,
         "dof": model.dof(),

@@ -9,6 +9,7 @@ mod calculus;
 mod expr;
 mod factor;
 mod fold;
+mod input;
 mod parse;
 mod poly;
 mod print;

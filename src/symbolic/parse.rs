@@ -12,6 +12,7 @@
 //! (`q1`, `qd1`, `qdd1` and the aliases `theta1 th1 θ1`, `d3`, `dq1 thd1 θ̇1`,
 //! `ddq1 thdd1 θ̈1`), Craig's abbreviations (`c1`, `s12` = sin(q1+q2)).
 
+use super::input::{Plain, to_plain};
 use super::{Expr, Func, Node, Rational, Symbol, trig};
 use crate::dynamics::JointKind;
 use crate::suggest;
@@ -78,6 +79,16 @@ struct Token {
 /// A [`ParseError`] pointing at the first character that cannot be read, or at a
 /// name that is not known in `ctx` (with the known names and a near one).
 pub fn parse(input: &str, ctx: &ParseContext) -> Result<Expr, ParseError> {
+    let plain = to_plain(input);
+    parse_plain(&plain.text, ctx).map_err(|e| relocated(e, input, &plain))
+}
+
+/// A parse error in the plain spelling, pointed into what was typed.
+fn relocated(e: ParseError, input: &str, plain: &Plain) -> ParseError {
+    ParseError { input: input.to_string(), at: plain.input_index(e.at), ..e }
+}
+
+fn parse_plain(input: &str, ctx: &ParseContext) -> Result<Expr, ParseError> {
     let tokens = lex(input)?;
     let mut parser = Parser { input, tokens, pos: 0, ctx, depth: 0 };
     let expr = parser.sum()?;
@@ -88,24 +99,104 @@ pub fn parse(input: &str, ctx: &ParseContext) -> Result<Expr, ParseError> {
     }
 }
 
-/// Parses a vector `[a, b, c]` or a single expression `a` (a list of one).
+/// Parses a vector `[a, b, c]` or `(a, b, c)`, a scalar times a vector `m2 [a, b, c]`, or a
+/// single expression `a` (a list of one). A space-separated `[a b c]` is refused as ambiguous.
 ///
 /// # Errors
 /// As [`parse`], with the place counted in the whole input.
 pub fn parse_list(input: &str, ctx: &ParseContext) -> Result<Vec<Expr>, ParseError> {
+    let plain = to_plain(input);
+    parse_list_plain(&plain.text, ctx).map_err(|e| relocated(e, input, &plain))
+}
+
+/// Where a vector's brackets are: (open, close) of a top-level `[ … ]`, or of a `( … )` spanning
+/// the whole input with a comma inside.
+fn vector_brackets(chars: &[char], first: usize, last: usize) -> Option<(usize, usize)> {
+    if let Some(open) = top_level(chars, '[') {
+        return Some((open, last));
+    }
+    let (mut depth, mut comma) = (0i32, false);
+    for (k, c) in chars.iter().enumerate().take(last + 1).skip(first) {
+        match c {
+            '(' | '[' => depth += 1,
+            ')' | ']' => {
+                depth -= 1;
+                if depth == 0 && k != last {
+                    return None;
+                }
+            }
+            ',' if depth == 1 => comma = true,
+            _ => {}
+        }
+    }
+    (chars.get(first) == Some(&'(') && chars.get(last) == Some(&')') && comma).then_some((first, last))
+}
+
+/// The first `c` outside every parenthesis.
+fn top_level(chars: &[char], c: char) -> Option<usize> {
+    let mut depth = 0i32;
+    for (k, x) in chars.iter().enumerate() {
+        if *x == c && depth == 0 {
+            return Some(k);
+        }
+        match x {
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth -= 1,
+            _ => {}
+        }
+    }
+    None
+}
+
+/// `[0 0 qd1]`: two operands side by side at the top level of a vector without commas.
+fn space_separated(chars: &[char]) -> Option<usize> {
+    let operand_end = |c: char| c.is_alphanumeric() || c == ')' || c == '.' || ('\u{300}'..='\u{36f}').contains(&c);
+    let operand_start = |c: char| c.is_alphanumeric() || c == '(' || c == '.';
+    let mut depth = 0i32;
+    for k in 0..chars.len() {
+        match chars[k] {
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth -= 1,
+            ' ' if depth == 0 => {
+                let before = chars[..k].iter().rev().find(|c| !c.is_whitespace());
+                let after = chars[k..].iter().position(|c| !c.is_whitespace()).map(|j| k + j);
+                if let (Some(b), Some(a)) = (before, after)
+                    && operand_end(*b)
+                    && operand_start(chars[a])
+                {
+                    return Some(a);
+                }
+            }
+            _ => {}
+        }
+    }
+    None
+}
+
+fn parse_list_plain(input: &str, ctx: &ParseContext) -> Result<Vec<Expr>, ParseError> {
     let chars: Vec<char> = input.chars().collect();
     let first = chars.iter().position(|c| !c.is_whitespace()).unwrap_or(0);
     let last = chars.iter().rposition(|c| !c.is_whitespace()).unwrap_or(0);
-    let bracketed = chars.get(first) == Some(&'[');
-    if bracketed && chars.get(last) != Some(&']') {
+    let Some((open, close)) = vector_brackets(&chars, first, last) else {
+        return Ok(vec![parse_plain(input, ctx)?]);
+    };
+    if chars.get(open) == Some(&'[') && chars.get(close) != Some(&']') {
         return Err(error(
             input,
             chars.len(),
             "expected `]` to close the vector",
-            Some("write a vector as [x, y, z]".into()),
+            Some("write a vector as [x, y, z]; a scalar may stand before it: m2 [x, y, z]".into()),
         ));
     }
-    let (start, end) = if bracketed { (first + 1, last) } else { (0, chars.len()) };
+    // A scalar before the vector: `m2 [ … ]`, `m2 * [ … ]`.
+    let scalar: String = chars[..open].iter().collect();
+    let scalar = scalar.trim().trim_end_matches(['*', '·']).trim_end();
+    let factor = if scalar.is_empty() {
+        None
+    } else {
+        Some(parse_plain(scalar, ctx).map_err(|e| ParseError { input: input.to_string(), ..e })?)
+    };
+    let (start, end) = (open + 1, close);
     let mut pieces = Vec::new();
     let (mut depth, mut from) = (0i32, start);
     for (k, c) in chars.iter().enumerate().take(end).skip(start) {
@@ -120,11 +211,25 @@ pub fn parse_list(input: &str, ctx: &ParseContext) -> Result<Vec<Expr>, ParseErr
         }
     }
     pieces.push((from, end));
+    if pieces.len() == 1
+        && let Some(at) = space_separated(&chars[start..end])
+    {
+        return Err(error(
+            input,
+            start + at,
+            "a vector written with spaces, [a b c], is ambiguous: a space also multiplies",
+            Some("separate the components with commas: [a, b, c]".into()),
+        ));
+    }
     pieces
         .into_iter()
         .map(|(a, b)| {
             let piece: String = chars[a..b].iter().collect();
-            parse(&piece, ctx).map_err(|e| ParseError { input: input.to_string(), at: a + e.at, ..e })
+            let e = parse_plain(&piece, ctx).map_err(|e| ParseError { input: input.to_string(), at: a + e.at, ..e })?;
+            Ok(match &factor {
+                Some(k) => k.clone() * e,
+                None => e,
+            })
         })
         .collect()
 }
@@ -560,11 +665,17 @@ enum Role {
 
 /// Prefixes of joint-variable names: (prefix, role, only for this kind of joint).
 const JOINT_PREFIXES: &[(&str, Role, Option<JointKind>)] = &[
+    ("qddot", Role::Qdd, None),
+    ("qdotdot", Role::Qdd, None),
+    ("qdot", Role::Qd, None),
     ("qdd", Role::Qdd, None),
     ("qd", Role::Qd, None),
     ("q", Role::Q, None),
     ("ddq", Role::Qdd, None),
     ("dq", Role::Qd, None),
+    ("thetaddot", Role::Qdd, Some(JointKind::Revolute)),
+    ("thetadotdot", Role::Qdd, Some(JointKind::Revolute)),
+    ("thetadot", Role::Qd, Some(JointKind::Revolute)),
     ("thetadd", Role::Qdd, Some(JointKind::Revolute)),
     ("thetad", Role::Qd, Some(JointKind::Revolute)),
     ("theta", Role::Q, Some(JointKind::Revolute)),
@@ -595,6 +706,13 @@ fn resolve(name: &str, ctx: &ParseContext) -> Result<Expr, NameError> {
     }
     if let Some(abbreviation) = craig_abbreviation(name, ctx) {
         return Ok(abbreviation);
+    }
+    // `theta_1`, `q_1`, `qd_1`, `c_12`: the underscore of a subscript.
+    if name.contains('_') {
+        let joined: String = name.chars().filter(|c| *c != '_').collect();
+        if let Ok(e) = resolve(&joined, ctx) {
+            return Ok(e);
+        }
     }
     Err(unknown_name(name, ctx))
 }
@@ -627,9 +745,10 @@ fn joint_variable(name: &str, ctx: &ParseContext) -> Option<Result<Expr, NameErr
 
 /// Craig's `c1`, `s23`, `c123`: cos or sin of the sum of the named joint angles.
 fn craig_abbreviation(name: &str, ctx: &ParseContext) -> Option<Expr> {
+    // Paul's `C1 S12` as well (reached only when no parameter has that name).
     let (func, digits): (fn(&Expr) -> Expr, &str) = match name.split_at_checked(1)? {
-        ("c", rest) => (Expr::cos, rest),
-        ("s", rest) => (Expr::sin, rest),
+        ("c" | "C", rest) => (Expr::cos, rest),
+        ("s" | "S", rest) => (Expr::sin, rest),
         _ => return None,
     };
     if digits.is_empty() || ctx.joints.len() > 9 {

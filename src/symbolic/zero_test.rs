@@ -1,6 +1,6 @@
 //! Is an expression identically zero? Exactly, where the canonical form can tell.
 //!
-//! d = 0 ⇔ d · D = 0 for D = Π sⱼ^{kⱼ} the sums that d divides by (D ≠ 0 wherever d is
+//! d = 0 ⇔ d · D = 0 for D = Π sⱼ^{kⱼ} the factors that d divides by (D ≠ 0 wherever d is
 //! defined), and d(q) = 0 ⇔ d(k q) = 0 for a rescaling of a joint variable, which turns
 //! half angles sin(q₂/2) into whole ones. After both, a form built only from numbers, π,
 //! parameters, q, q̇, q̈, sin qⱼ and cos qⱼ (with sin² already rewritten 1 − cos²) is a
@@ -36,13 +36,13 @@ pub fn zero_test(d: &Expr) -> Zero {
     }
 }
 
-/// The sums that some monomial of `e` divides by, with their largest power.
+/// The factors (sums, sin, cos, symbols) that some monomial of `e` divides by, with their largest power.
 fn denominators(e: &Expr) -> Vec<(Expr, i64)> {
     let mut found: Vec<(Expr, i64)> = Vec::new();
     let mut note = |m: &Expr| {
         if let Node::Mul(factors) = m.node() {
             for (base, k) in factors {
-                if *k < 0 && matches!(base.node(), Node::Add(..)) {
+                if *k < 0 {
                     match found.iter_mut().find(|(b, _)| b == base) {
                         Some(entry) => entry.1 = entry.1.max(-k),
                         None => found.push((base.clone(), -k)),
@@ -58,7 +58,7 @@ fn denominators(e: &Expr) -> Vec<(Expr, i64)> {
     found
 }
 
-/// `e` times every sum it divides by, until no monomial divides by a sum (at most 8 rounds).
+/// `e` times every factor it divides by, until no monomial divides by one (at most 8 rounds).
 fn cleared(e: &Expr) -> Expr {
     let mut e = e.clone();
     for _ in 0..8 {
