@@ -11,14 +11,13 @@
 //! are rendered from it.
 
 use crate::derive::{factor_order, textbook};
-use crate::dynamics::{JointKind, JointState, Mistake, Quantity, Trace, Value, trace, trace_with};
+use crate::dynamics::{JointKind, JointState, Mistake, Quantity, Trace, Value, tau_with, trace, trace_with};
 use crate::robot::RobotModel;
 use crate::symbolic::{
     Env, Expr, ParseContext, ParseError, Rational, Symbol, Term, Zero, fold_angles, parse, parse_list, term_form,
     terms, zero_test,
 };
 use serde::Serialize;
-use std::collections::HashMap;
 use std::fmt::Write;
 
 /// What a student's answer is compared with.
@@ -424,25 +423,44 @@ pub struct Checker<'m> {
     model: &'m RobotModel,
     options: &'m Options,
     right: Trace<Expr>,
+    /// The mistaken runs, computed when first needed: τ only, or every step.
+    mistaken_tau: Option<Vec<(Mistake, Trace<Expr>)>>,
     mistaken: Option<Vec<(Mistake, Trace<Expr>)>>,
+}
+
+/// The mistakes that can change anything on `robot` (no 2ω×ḋ without a prismatic joint,
+/// no tip sign without a tip load), run with every step kept or for τ only.
+fn mistaken_runs(model: &RobotModel, steps: bool) -> Vec<(Mistake, Trace<Expr>)> {
+    let (robot, state) = (model.symbolic(), model.symbolic_state());
+    let prismatic = robot.links.iter().any(|l| l.joint == JointKind::Prismatic);
+    let tip = robot.tip.force.iter().chain(robot.tip.moment.iter()).any(|e| !e.is_zero());
+    Mistake::ALL
+        .iter()
+        .filter(|m| match m {
+            Mistake::NoPrismaticCoriolis => prismatic,
+            Mistake::TipSign => tip,
+            _ => true,
+        })
+        .map(|m| {
+            let run = if steps {
+                trace_with(&robot, &state, *m)
+            } else {
+                Trace { geometry: Vec::new(), steps: Vec::new(), tau: tau_with(&robot, &state, *m) }
+            };
+            (*m, run)
+        })
+        .collect()
 }
 
 impl<'m> Checker<'m> {
     pub fn new(model: &'m RobotModel, options: &'m Options) -> Self {
         let right = trace(&model.symbolic(), &model.symbolic_state());
-        Checker { model, options, right, mistaken: None }
+        Checker { model, options, right, mistaken_tau: None, mistaken: None }
     }
 
     /// `e` with the assumed relations put in.
     fn assumed(&self, e: &Expr) -> Expr {
-        if self.options.assume.is_empty() {
-            return e.clone();
-        }
-        let map: HashMap<&str, &Expr> = self.options.assume.iter().map(|(n, e)| (n.as_str(), e)).collect();
-        e.substitute(&|s| match s {
-            Symbol::Param(p) => map.get(&**p).map(|e| (*e).clone()),
-            _ => None,
-        })
+        assumed_with(&self.options.assume, e)
     }
 
     /// Checks one answer.
@@ -522,16 +540,14 @@ impl<'m> Checker<'m> {
                 }
             }
         }
-        let mistaken = self.mistaken.get_or_insert_with(|| {
-            let (robot, state) = (model.symbolic(), model.symbolic_state());
-            Mistake::ALL.iter().map(|m| (*m, trace_with(&robot, &state, *m))).collect()
-        });
+        let mistaken = match target {
+            Target::Tau(_) => self.mistaken_tau.get_or_insert_with(|| mistaken_runs(model, false)),
+            Target::Quantity(..) => self.mistaken.get_or_insert_with(|| mistaken_runs(model, true)),
+        };
+        let assume = &self.options.assume;
         let found = mistaken.iter().find_map(|(m, t)| {
             let v: Vec<Expr> = reference(model, t, target).ok()?;
-            let v: Vec<Expr> = v
-                .iter()
-                .map(|e| if self.options.assume.is_empty() { e.clone() } else { assumed_with(&self.options.assume, e) })
-                .collect();
+            let v: Vec<Expr> = v.iter().map(|e| assumed_with(assume, e)).collect();
             same(&v, yours).then_some(*m)
         })?;
         let see = found.erratum().map_or_else(String::new, |k| format!(" — see erratum {k} (`nelab lesson errata`)"));
@@ -539,7 +555,11 @@ impl<'m> Checker<'m> {
     }
 }
 
+/// `e` with the relations `name = expression` put in.
 fn assumed_with(assume: &[(String, Expr)], e: &Expr) -> Expr {
+    if assume.is_empty() {
+        return e.clone();
+    }
     e.substitute(&|s| match s {
         Symbol::Param(p) => assume.iter().find(|(n, _)| **n == **p).map(|(_, e)| e.clone()),
         _ => None,
