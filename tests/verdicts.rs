@@ -186,3 +186,21 @@ fn an_index_past_the_arm_says_how_many_links_it_has() {
     assert_eq!(code, Some(2));
     assert!(err.contains("has 2 links"), "{err}");
 }
+
+#[test]
+fn derive_json_gives_three_spellings_that_check_accepts() {
+    for robot in ["planar3r", "stanford-rrp"] {
+        let (code, out, _) = run(&["derive", robot, "--format", "json"]);
+        assert_eq!(code, Some(0));
+        let v: serde_json::Value = serde_json::from_str(&out).expect("json");
+        let tau = v["tau"].as_array().expect("tau");
+        assert_eq!(tau.len(), 3);
+        for (i, form) in tau.iter().enumerate() {
+            for spelling in ["plain", "unicode", "latex"] {
+                let text = form[spelling].as_str().unwrap_or_else(|| panic!("{robot} tau[{i}].{spelling}"));
+                let (code, out, err) = run(&["check", robot, "--tau", &(i + 1).to_string(), text]);
+                assert_eq!(code, Some(0), "{robot} τ{} {spelling}: {out}{err}", i + 1);
+            }
+        }
+    }
+}
