@@ -426,3 +426,18 @@ fn a_reader_that_stops_early_is_not_an_error() {
     }
     assert!(ok(&["trace", &arm, "--format", "table"]).len() > 1 << 17, "the long arm's trace outgrows a pipe");
 }
+
+#[test]
+fn numbers_typed_for_a_numeric_run_are_f64_as_written() {
+    // No exact rational is needed: 1e-39 and 17 significant digits are read as f64 and printed
+    // back unchanged (read as text: serde_json's default float parsing is not correctly rounded).
+    let out = ok(&["trace", "planar2r", "--q", "1e-39,1e-30", "--qd", "0.30929618394737326,0", "--format", "json"]);
+    let field = |name: &str| {
+        let from = out.find(&format!("\"{name}\": [")).unwrap_or_else(|| panic!("no {name} in {out}"));
+        let rest = &out[from..];
+        rest[..rest.find(']').expect("closed")].split_whitespace().collect::<String>()
+    };
+    assert_eq!(field("q"), "\"q\":[1e-39,1e-30", "{out}");
+    let qd: f64 = field("qd").trim_start_matches("\"qd\":[").split(',').next().unwrap().parse().unwrap();
+    assert_eq!(qd, "0.30929618394737326".parse::<f64>().unwrap());
+}

@@ -66,6 +66,13 @@ fn split_list(text: &str) -> Vec<(usize, &str)> {
 /// or an expression over pi and the parameters. A syntax error shows the whole list, with
 /// the caret under the character at fault.
 fn number_in(whole: &str, start: usize, text: &str, flag: &str, model: &RobotModel) -> Result<f64, CliError> {
+    // A number typed for a numeric run is an f64 as written (1e-39, 17 digits): no exact rational needed.
+    if let Ok(x) = text.trim().parse::<f64>()
+        && x.is_finite()
+        && text.trim().starts_with(|c: char| c.is_ascii_digit() || c == '-' || c == '+' || c == '.')
+    {
+        return Ok(x);
+    }
     let names: Vec<String> = model.parameters.iter().map(|p| p.name.clone()).collect();
     let ctx = ParseContext { parameters: names.clone(), joints: vec![] };
     let before = whole[..start].chars().count() + (text.chars().count() - text.trim_start().chars().count());
