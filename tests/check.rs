@@ -4,7 +4,8 @@
 
 mod common;
 
-use std::path::PathBuf;
+use common::scratch;
+
 use std::process::{Command, Output};
 
 fn nelab(args: &[&str]) -> Output {
@@ -97,14 +98,6 @@ fn bad_answers_are_usage_errors_with_a_caret() {
         assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
         assert!(err.starts_with("error:") && !err.contains("panicked"), "{args:?}: {err}");
     }
-}
-
-fn scratch(name: &str, contents: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("nelab-check-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let path = dir.join(name);
-    std::fs::write(&path, contents).expect("write");
-    path
 }
 
 #[test]

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{Rng, assert_close, bundled_cases, random_state, show_state};
+use common::{Rng, assert_close, bundled_cases, craig_example_6_6, random_state, show_state, spong_planar_elbow};
 use nalgebra::Vector3;
 use nelab::dynamics::kinematics::frames;
 use nelab::dynamics::{JointState, Mistake, Quantity, Robot, Trace, Value, tau, tau_with, trace, trace_with};
@@ -33,36 +33,15 @@ fn vector(trace: &Trace<f64>, q: Quantity, frame: usize) -> Vector3<f64> {
     }
 }
 
-/// Craig Ex. 6.6 (planar2r), written out here with the gravity constant `g` as given.
+/// Craig Ex. 6.6 with planar2r's data and the gravity constant `g` as given.
 fn craig_6_6(g: f64, s: &JointState<f64>) -> [f64; 2] {
-    let (l1, l2, m1, m2) = (1.0, 0.8, 2.0, 1.5);
-    let (q1, q2, qd1, qd2, qdd1, qdd2) = (s.q[0], s.q[1], s.qd[0], s.qd[1], s.qdd[0], s.qdd[1]);
-    let (c1, c2, s2, c12) = (q1.cos(), q2.cos(), q2.sin(), (q1 + q2).cos());
-    let tau1 = m2 * l2 * l2 * (qdd1 + qdd2) + m2 * l1 * l2 * c2 * (2.0 * qdd1 + qdd2) + (m1 + m2) * l1 * l1 * qdd1
-        - m2 * l1 * l2 * s2 * qd2 * qd2
-        - 2.0 * m2 * l1 * l2 * s2 * qd1 * qd2
-        + m2 * l2 * g * c12
-        + (m1 + m2) * l1 * g * c1;
-    let tau2 =
-        m2 * l1 * l2 * c2 * qdd1 + m2 * l1 * l2 * s2 * qd1 * qd1 + m2 * l2 * g * c12 + m2 * l2 * l2 * (qdd1 + qdd2);
-    [tau1, tau2]
+    craig_example_6_6(1.0, 0.8, 2.0, 1.5, g, s)
 }
 
-/// Spong's planar elbow arm, (l1, lc1, lc2, m1, m2, I1, I2) and g, as in `tests/physics.rs`.
+/// Spong's planar elbow arm, (l1, lc1, lc2, m1, m2, I1, I2) and g (l2 does not enter τ).
 fn spong(p: [f64; 7], g: f64, s: &JointState<f64>) -> [f64; 2] {
     let [l1, lc1, lc2, m1, m2, i1, i2] = p;
-    let (q1, q2, qd1, qd2, qdd1, qdd2) = (s.q[0], s.q[1], s.qd[0], s.qd[1], s.qdd[0], s.qdd[1]);
-    let (c1, c2, s2, c12) = (q1.cos(), q2.cos(), q2.sin(), (q1 + q2).cos());
-    let m11 = m1 * lc1 * lc1 + m2 * (l1 * l1 + lc2 * lc2 + 2.0 * l1 * lc2 * c2) + i1 + i2;
-    let m12 = m2 * (lc2 * lc2 + l1 * lc2 * c2) + i2;
-    let m22 = m2 * lc2 * lc2 + i2;
-    let h = -m2 * l1 * lc2 * s2;
-    let phi1 = (m1 * lc1 + m2 * l1) * g * c1 + m2 * lc2 * g * c12;
-    let phi2 = m2 * lc2 * g * c12;
-    [
-        m11 * qdd1 + m12 * qdd2 + h * qd2 * qd2 + 2.0 * h * qd1 * qd2 + phi1,
-        m12 * qdd1 + m22 * qdd2 - h * qd1 * qd1 + phi2,
-    ]
+    spong_planar_elbow(&[l1, 1.0, lc1, lc2, m1, m2, i1, i2], g, s)
 }
 
 /// planar2r-rods' defaults: l1 = l2 = 1, lc = 0.5, m = 1, I = 1/12.

@@ -20,8 +20,8 @@
 mod common;
 
 use common::{
-    Case, Rng, Worst, assert_close, assert_close_floor, bundled_cases, derivative, nudged, random_cases, random_q,
-    random_state, show_state, vee,
+    Case, Rng, Worst, assert_close, assert_close_floor, bundled_cases, craig_example_6_6, derivative, nudged,
+    random_cases, random_q, random_state, show_state, spong_planar_elbow, vee,
 };
 use nalgebra::{DVector, Matrix3, Vector3};
 use nelab::dynamics::kinematics::{
@@ -92,23 +92,6 @@ fn report(what: &str, count: usize, worst: Worst) {
 // 1, 2. Textbook closed forms
 // ---------------------------------------------------------------------------------------
 
-/// Craig, Introduction to Robotics, Example 6.6 (point masses at the distal ends,
-/// gravity along −Y0), written out here independently of the library.
-fn craig_example_6_6(l1: f64, l2: f64, m1: f64, m2: f64, g: f64, s: &JointState<f64>) -> [f64; 2] {
-    let (q1, q2) = (s.q[0], s.q[1]);
-    let (qd1, qd2) = (s.qd[0], s.qd[1]);
-    let (qdd1, qdd2) = (s.qdd[0], s.qdd[1]);
-    let (c1, c2, s2, c12) = (q1.cos(), q2.cos(), q2.sin(), (q1 + q2).cos());
-    let tau1 = m2 * l2 * l2 * (qdd1 + qdd2) + m2 * l1 * l2 * c2 * (2.0 * qdd1 + qdd2) + (m1 + m2) * l1 * l1 * qdd1
-        - m2 * l1 * l2 * s2 * qd2 * qd2
-        - 2.0 * m2 * l1 * l2 * s2 * qd1 * qd2
-        + m2 * l2 * g * c12
-        + (m1 + m2) * l1 * g * c1;
-    let tau2 =
-        m2 * l1 * l2 * c2 * qdd1 + m2 * l1 * l2 * s2 * qd1 * qd1 + m2 * l2 * g * c12 + m2 * l2 * l2 * (qdd1 + qdd2);
-    [tau1, tau2]
-}
-
 #[test]
 fn planar2r_matches_craig_example_6_6() {
     let mut rng = Rng::new(0x6_6);
@@ -139,25 +122,6 @@ fn planar2r_matches_craig_example_6_6() {
         }));
     }
     report("planar2r vs Craig 6.6", cases, worst);
-}
-
-/// Spong, Hutchinson & Vidyasagar, the planar elbow manipulator (ch. 7):
-/// τ = M q̈ + C q̇ + φ with the Christoffel symbols c121 = c211 = c221 = h, c112 = −h.
-fn spong_planar_elbow(p: &[f64; 8], g: f64, s: &JointState<f64>) -> [f64; 2] {
-    let [l1, _l2, lc1, lc2, m1, m2, i1, i2] = *p;
-    let (q1, q2) = (s.q[0], s.q[1]);
-    let (qd1, qd2) = (s.qd[0], s.qd[1]);
-    let (qdd1, qdd2) = (s.qdd[0], s.qdd[1]);
-    let (c1, c2, s2, c12) = (q1.cos(), q2.cos(), q2.sin(), (q1 + q2).cos());
-    let m11 = m1 * lc1 * lc1 + m2 * (l1 * l1 + lc2 * lc2 + 2.0 * l1 * lc2 * c2) + i1 + i2;
-    let m12 = m2 * (lc2 * lc2 + l1 * lc2 * c2) + i2;
-    let m22 = m2 * lc2 * lc2 + i2;
-    let h = -m2 * l1 * lc2 * s2;
-    let phi1 = (m1 * lc1 + m2 * l1) * g * c1 + m2 * lc2 * g * c12;
-    let phi2 = m2 * lc2 * g * c12;
-    let tau1 = m11 * qdd1 + m12 * qdd2 + h * qd2 * qd2 + 2.0 * h * qd1 * qd2 + phi1;
-    let tau2 = m12 * qdd1 + m22 * qdd2 - h * qd1 * qd1 + phi2;
-    [tau1, tau2]
 }
 
 #[test]

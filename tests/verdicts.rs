@@ -6,6 +6,8 @@
 
 mod common;
 
+use common::scratch;
+
 use std::process::{Command, Output};
 
 fn nelab(args: &[&str]) -> Output {
@@ -135,14 +137,6 @@ fn hide_answer_says_what_is_wrong_without_the_right_answer() {
     let (_, json, _) = run(&["check", "planar2r", "--tau", "2", "--hide-answer", "--format=json", answer]);
     let v: serde_json::Value = serde_json::from_str(&json).expect("json");
     assert!(v["right"].is_null() && v["witness"]["right"].is_null() && v["components"][0]["difference"].is_null());
-}
-
-fn scratch(name: &str, contents: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("nelab-verdicts-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let path = dir.join(name);
-    std::fs::write(&path, contents).expect("write");
-    path
 }
 
 #[test]

@@ -226,25 +226,13 @@ impl Writer<'_> {
 
     fn latex_command(&mut self, k: usize) -> usize {
         let (name, end) = self.command(k);
+        if let Some(text) = replacement(&name) {
+            self.emit(text, k);
+            return end;
+        }
         match name.as_str() {
             "left" | "right" | "big" | "Big" | "bigl" | "bigr" | "Bigl" | "Bigr" => {
                 if self.chars.get(end) == Some(&'.') { end + 1 } else { end }
-            }
-            "cdot" | "times" | "ast" => {
-                self.emit("*", k);
-                end
-            }
-            "," | ";" | ":" | "!" | " " | "quad" | "qquad" => {
-                self.emit(" ", k);
-                end
-            }
-            "\\" | "cr" => {
-                self.emit(",", k);
-                end
-            }
-            "{" | "}" => {
-                self.emit(if name == "{" { "(" } else { ")" }, k);
-                end
             }
             "frac" | "dfrac" | "tfrac" => {
                 let (a, oa, after_a) = self.argument(end);
@@ -264,14 +252,6 @@ impl Writer<'_> {
                 after
             }
             "sin" | "cos" | "tan" => self.function(&name, k, end),
-            "pi" => {
-                self.emit(" pi ", k);
-                end
-            }
-            "theta" | "vartheta" => {
-                self.emit("θ", k);
-                end
-            }
             "dot" | "ddot" => {
                 let (base, _, after) = self.argument(end);
                 let (base, digits) = split_index(&base);
@@ -349,6 +329,20 @@ impl Writer<'_> {
             name == "left" && self.chars.get(after) == Some(&'(')
         }
     }
+}
+
+/// The plain text of a command that stands for one symbol.
+fn replacement(name: &str) -> Option<&'static str> {
+    Some(match name {
+        "cdot" | "times" | "ast" => "*",
+        "," | ";" | ":" | "!" | " " | "quad" | "qquad" => " ",
+        "\\" | "cr" => ",",
+        "{" => "(",
+        "}" => ")",
+        "pi" => " pi ",
+        "theta" | "vartheta" => "θ",
+        _ => return None,
+    })
 }
 
 /// `θ1` → (`θ`, `1`): a name and its trailing index digits.
