@@ -198,3 +198,24 @@ fn derive_json_gives_three_spellings_that_check_accepts() {
         }
     }
 }
+
+#[test]
+fn constants_too_precise_for_exact_arithmetic_are_bad_input_never_different() {
+    // Constants of 17 significant digits overflow the exact products of τ (i128 rationals):
+    // the checker says so (exit 2) instead of judging a comparison it cannot make.
+    let digits = "0.30929618394737326";
+    let link = |a: &str| {
+        format!(
+            "[[links]]\njoint = \"revolute\"\ntheta = 0\nd = 0\na = {a}\nalpha = 0\nmass = 1.4761890547323838\ncom = [0.1234567890123456, 0, 0]\ninertia = {{ xx = 0, yy = 0.1, zz = {digits} }}\n"
+        )
+    };
+    let robot = format!(
+        "name = \"big\"\nsummary = \"17 digits\"\nsource = \"test\"\nconvention = \"standard\"\ngravity = [0, \"-g\", 0]\n[parameters]\ng = 9.81\n{}{}",
+        link(digits),
+        link("0.7654321098765432")
+    );
+    let path = scratch("big_digits.toml", &robot);
+    let (code, out, err) = run(&["check", path.to_str().expect("utf-8 path"), "--tau", "1", "qdd1"]);
+    assert_eq!(code, Some(2), "{out}{err}");
+    assert!(err.contains("cannot be held exactly") && !out.contains("different"), "{out}{err}");
+}

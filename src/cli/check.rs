@@ -59,9 +59,10 @@ fn status(kind: Kind) -> Status {
 
 /// An answer that cannot be read: the caret display, and the names to use if it gave none.
 fn syntax(e: CheckError) -> Failure {
-    let has_hint = matches!(&e, CheckError::Syntax(p) if p.hint.is_some());
+    // Only a syntax error without a hint of its own gets the list of names.
+    let needs_names = matches!(&e, CheckError::Syntax(p) if p.hint.is_none());
     let error = CliError::new(e.to_string());
-    if has_hint {
+    if !needs_names {
         return error.into();
     }
     error.hint("names: q1 qd1 qdd1 (θ1 θ̇1 θ̈1, d3 for a prismatic joint), c1 s12 …, the robot's parameters (`nelab show ROBOT`)").into()

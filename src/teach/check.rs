@@ -251,6 +251,9 @@ impl Verdict {
             Basis::RobotValues => "at this robot's parameter values",
         };
         match self.verdict {
+            Kind::Equal if self.states == 0 => {
+                let _ = writeln!(out, "equal: your {name} is the derived one (exactly)");
+            }
             Kind::Equal => {
                 let _ = writeln!(
                     out,
@@ -258,6 +261,12 @@ impl Verdict {
                     how(self.basis),
                     self.agreeing,
                     self.states
+                );
+            }
+            Kind::Undecided if self.states == 0 => {
+                let _ = writeln!(
+                    out,
+                    "undecided: could not decide exactly whether your {name} is the derived one, and neither side could be evaluated at any random state"
                 );
             }
             Kind::Undecided => {
@@ -484,6 +493,19 @@ impl<'m> Checker<'m> {
         }
         let right: Vec<Expr> = right.iter().map(|e| self.assumed(e)).collect();
         let yours: Vec<Expr> = yours.iter().map(|e| self.assumed(e)).collect();
+        if right.iter().any(Expr::is_undefined) {
+            return Err(CheckError::Usage(format!(
+                "the derived {} of `{}` cannot be held exactly: its constants have more digits than the exact arithmetic keeps; name them as parameters, or compare numbers with `nelab trace`",
+                target.notation(),
+                model.id
+            )));
+        }
+        if yours.iter().any(Expr::is_undefined) {
+            return Err(CheckError::Usage(format!(
+                "your {} is undefined (a division by zero, or a number too large to hold exactly)",
+                target.notation()
+            )));
+        }
         let joints = model.joint_kinds();
         let mut verdict = decide(model, &right, &yours, self.options.numeric);
         verdict.target = target.notation();
@@ -625,6 +647,11 @@ fn decide(model: &RobotModel, right: &[Expr], yours: &[Expr], numeric: bool) -> 
     };
     let robot_agree = v.agreeing == v.states;
     if exact.iter().all(|z| *z == Zero::Yes) {
+        return v;
+    }
+    if at_robot.is_empty() {
+        // No state could be evaluated: only the exact test speaks.
+        v.verdict = if exact.contains(&Zero::No) { Kind::Different } else { Kind::Undecided };
         return v;
     }
     if numeric {
