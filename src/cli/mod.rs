@@ -58,7 +58,7 @@ pub enum Command {
     },
     /// Closed-form quantities, symbolically: τ, M/V/G, or every step.
     Derive(DeriveArgs),
-    /// Is a student's expression equal to the derived one? (exit 0 equal, 1 different)
+    /// Is a student's expression equal to the derived one? (exit 0 equal, 1 different, 2 bad input, 3 undecided)
     Check(CheckArgs),
     /// A lesson of the course, as text (no ID: the list).
     Lesson {
