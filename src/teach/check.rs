@@ -747,11 +747,7 @@ fn samples(model: &RobotModel, right: &[Expr], yours: &[Expr], random_parameters
                 .iter()
                 .map(|p| {
                     let value = if random_parameters {
-                        seed ^= seed << 13;
-                        seed ^= seed >> 7;
-                        seed ^= seed << 17;
-                        #[allow(clippy::cast_precision_loss)]
-                        let u = (seed >> 11) as f64 / (1u64 << 53) as f64;
+                        let u = unit(&mut seed);
                         p.value * (0.6 + 0.8 * u) + 0.3 * (u - 0.5)
                     } else {
                         p.value
@@ -863,17 +859,20 @@ fn part_of(d: &Expr, n: usize) -> Vec<&'static str> {
     parts
 }
 
+/// A pseudo-random number in [0, 1) (xorshift64), deterministic so that verdicts repeat.
+fn unit(seed: &mut u64) -> f64 {
+    *seed ^= *seed << 13;
+    *seed ^= *seed >> 7;
+    *seed ^= *seed << 17;
+    #[allow(clippy::cast_precision_loss)]
+    let u = (*seed >> 11) as f64 / (1u64 << 53) as f64;
+    u
+}
+
 /// Deterministic pseudo-random states within the joints' ranges.
 fn sample_states(model: &RobotModel, count: usize) -> Vec<JointState<f64>> {
     let mut seed: u64 = 0x5eed_1234_abcd_ef01;
-    let mut next = move || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        #[allow(clippy::cast_precision_loss)]
-        let unit = (seed >> 11) as f64 / (1u64 << 53) as f64;
-        unit
-    };
+    let mut next = move || unit(&mut seed);
     (0..count)
         .map(|_| {
             let mut s = JointState::zeros(model.dof());
