@@ -231,3 +231,23 @@ fn modified_dh_com_and_inertia_slips_on_planar2r_mdh_are_spong_with_moved_masses
         assert_close(&tau_with(&robot, &s, Mistake::InertiaAboutJoint), &about_joint, REL, || show_state(&s));
     }
 }
+
+#[test]
+fn every_erratum_a_mistake_cites_is_that_section_of_the_errata_lesson() {
+    // The checker says "see erratum k (`nelab lesson errata`)": section k must be that slip.
+    let lesson = include_str!("../lessons/en/11-errata.md");
+    let expected = [
+        (Mistake::BaseAxis, "ⁱ⁻ⁱẐᵢ₋ᵢ"),
+        (Mistake::OmegaZeroInEuler, "⁰ωᵢ"),
+        (Mistake::TipSign, "sign"),
+        (Mistake::MixedFrames, "Mixed frames"),
+    ];
+    for (mistake, words) in expected {
+        let k = mistake.erratum().unwrap_or_else(|| panic!("{mistake:?} cites no erratum"));
+        let heading =
+            lesson.lines().find(|l| l.starts_with(&format!("## {k}. "))).unwrap_or_else(|| panic!("no section {k}"));
+        assert!(heading.contains(words), "{mistake:?} cites erratum {k}, which is “{heading}”");
+    }
+    let cited = Mistake::ALL.iter().filter(|m| m.erratum().is_some()).count();
+    assert_eq!(cited, expected.len(), "every mistake that cites an erratum is checked here");
+}
