@@ -4,7 +4,8 @@
 
 mod common;
 
-use std::path::PathBuf;
+use common::scratch;
+
 use std::process::{Command, Output};
 
 fn nelab(args: &[&str]) -> Output {
@@ -99,14 +100,6 @@ fn bad_answers_are_usage_errors_with_a_caret() {
     }
 }
 
-fn scratch(name: &str, contents: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("nelab-check-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let path = dir.join(name);
-    std::fs::write(&path, contents).expect("write");
-    path
-}
-
 #[test]
 fn a_sheet_reports_the_first_wrong_step_and_its_equation() {
     let sheet = scratch(
@@ -133,9 +126,10 @@ vd1 = "[g s1 - l1 qd1^2, l1 qdd1 + g c1, 0]"
     assert_eq!(o.status.code(), Some(0), "{:?}", text(&o));
     let broken = scratch("broken.toml", "robot = \"planar2r\"\n[answers]\nw2 = \"[0, 0, qd1 +]\"\n");
     let o = nelab(&["check", "-", "--answers", broken.to_str().expect("utf-8 path")]);
-    let (_, err) = text(&o);
+    let (out, err) = text(&o);
     assert_eq!(o.status.code(), Some(2));
-    assert!(err.contains("answers.w2") && err.contains('^'), "{err}");
+    assert!(out.contains("! answers.w2") && out.contains('^'), "{out}");
+    assert!(err.starts_with("error:"), "{err}");
 }
 
 #[test]
