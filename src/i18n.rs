@@ -736,8 +736,16 @@ impl Msg<'_> {
                 format!("unknown quantity `{quantity}`: use {names}"),
             ],
             Msg::WrongLength { name, count, robot, n } => [
-                format!("{name} tem {count} valores; {robot} tem {n} juntas"),
-                format!("{name} has {count} values; {robot} has {n} joints"),
+                format!(
+                    "{name} tem {}; {robot} tem {}",
+                    crate::words::count(count, "valor", "valores"),
+                    crate::words::count(n, "junta", "juntas")
+                ),
+                format!(
+                    "{name} has {}; {robot} has {}",
+                    crate::words::count(count, "value", "values"),
+                    crate::words::count(n, "joint", "joints")
+                ),
             ],
             Msg::NotAValue { name, k, value } => [
                 format!("{name}[{k}] = {value}: um número ou uma expressão como \"pi/4\""),

@@ -5,7 +5,13 @@
 /// `1 value`, `count(2, "termo", "termos")` is `2 termos`.
 #[must_use]
 pub fn count(n: usize, one: &str, many: &str) -> String {
-    format!("{n} {}", if n == 1 { one } else { many })
+    format!("{n} {}", noun(n, one, many))
+}
+
+/// The noun alone, in the form that agrees with `n`: `… and {n} more {noun(n, "term", "terms")}`.
+#[must_use]
+pub fn noun<'a>(n: usize, one: &'a str, many: &'a str) -> &'a str {
+    if n == 1 { one } else { many }
 }
 
 #[cfg(test)]
@@ -18,5 +24,6 @@ mod tests {
         assert_eq!(count(1, "value", "values"), "1 value");
         assert_eq!(count(2, "joint", "joints"), "2 joints");
         assert_eq!(count(1, "termo", "termos"), "1 termo");
+        assert_eq!(super::noun(1, "term", "terms"), "term");
     }
 }

@@ -81,6 +81,13 @@ fn counts_agree_with_their_noun() {
     assert!(one.contains("--q has 1 value, but it needs 2 values, one per joint"), "{one}");
     let three = String::from_utf8_lossy(&nelab(&["trace", "planar2r", "--q", "1,2,3"]).stderr).into_owned();
     assert!(three.contains("--q has 3 values, but it needs 2 values"), "{three}");
+    let two =
+        String::from_utf8_lossy(&nelab(&["check", "planar2r", "--quantity", "w2", "[0, qd1]"]).stderr).into_owned();
+    assert!(two.contains("is a vector of 3 components [x, y, z], but the answer is a list of 2 values"), "{two}");
+    let report = String::from_utf8_lossy(&nelab(&["check", "planar2r", "--tau", "1", "qd1"]).stdout).into_owned();
+    let more = report.lines().find(|l| l.contains("… and")).expect("a long list of differences is cut");
+    let n: usize = more.split_whitespace().nth(2).and_then(|w| w.parse().ok()).expect("a count");
+    assert!(more.ends_with(if n == 1 { "more term" } else { "more terms" }), "{more}");
 }
 
 /// τ is linear in the masses of a point-mass arm: with m₁ = m₂ = 10⁻⁶ it is 10⁻⁶ times τ with

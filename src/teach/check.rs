@@ -337,7 +337,7 @@ impl Verdict {
                 let _ = writeln!(out, "  {line}");
             }
             if c.more > 0 {
-                let _ = writeln!(out, "  … and {} more terms", c.more);
+                let _ = writeln!(out, "  … and {} more {}", c.more, crate::words::noun(c.more, "term", "terms"));
             }
             if !c.parts.is_empty() {
                 let _ = writeln!(out, "  the mistake is in {}", c.parts.join(" and "));
@@ -481,8 +481,10 @@ impl<'m> Checker<'m> {
         let right = reference(model, &self.right, target).map_err(CheckError::Usage)?;
         let yours = parse_list(answer, &context(model)).map_err(CheckError::Syntax)?;
         if yours.len() != right.len() {
-            let shape = |n: usize| {
-                if n == 1 { "one value".to_string() } else { format!("a vector of {n} components [x, y, z]") }
+            let shape = |n: usize| match n {
+                1 => "one value".to_string(),
+                3 => "a vector of 3 components [x, y, z]".to_string(),
+                n => format!("a list of {}", crate::words::count(n, "value", "values")),
             };
             return Err(CheckError::Usage(format!(
                 "{} is {}, but the answer is {}",
