@@ -14,10 +14,12 @@
 //! | [`dynamics`] | scalar trait, DH transforms, the recursion, trace, kinematics and energy |
 //! | [`symbolic`] | expressions: exact numbers, parser, printers, evaluation |
 //! | [`robot`] | robot files (TOML) → validated model; the bundled robots |
+//! | [`batch`] | the recursion over many rows (CSV / JSON lines), streaming and in parallel |
 //! | [`report`] | a trace as a table, JSON, Markdown, LaTeX |
 //! | [`cli`] | the command line |
 //! | [`tui`] | the interactive stepper: app state, `update(Action)`, pure rendering |
 
+pub mod batch;
 pub mod cli;
 pub mod derive;
 pub mod dynamics;

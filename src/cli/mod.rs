@@ -1,5 +1,6 @@
 //! The command line of SPEC §2: clap definitions and dispatch. One file per subcommand.
 
+mod batch;
 mod check;
 mod derive;
 mod exercise;
@@ -8,11 +9,14 @@ mod robots;
 mod show;
 mod state;
 mod trace;
+mod trajectory;
 
+pub use batch::{ArmArgs, BatchArgs};
 pub use check::CheckArgs;
 pub use derive::{DeriveArgs, DeriveForm, DeriveFormat, Method};
 pub use exercise::ExerciseArgs;
 pub use state::{Setup, StateArgs};
+pub use trajectory::{MoveArgs, RowFormat, TrajectoryArgs};
 
 use clap::{Parser, Subcommand};
 use std::fmt;
@@ -70,6 +74,10 @@ pub enum Command {
     },
     /// A new arm and state with its answer key, for homework that cannot be copied.
     Exercise(ExerciseArgs),
+    /// A quintic rest-to-rest trajectory: rows t, q, q̇, q̈ (CSV or JSON lines).
+    Trajectory(TrajectoryArgs),
+    /// τ for every row of a trajectory file (CSV or JSON lines), streaming and in parallel.
+    Batch(BatchArgs),
 }
 
 /// How a command ended.
@@ -137,6 +145,8 @@ pub fn run(command: &Command, out: &mut dyn std::io::Write) -> Result<Status, Cl
         Command::Check(args) => check::run(args, out),
         Command::Lesson { id, lang } => done(lesson::run(id.as_deref(), lang.as_deref(), out)),
         Command::Exercise(args) => done(exercise::run(args, out)),
+        Command::Trajectory(args) => done(trajectory::run(args, out)),
+        Command::Batch(args) => done(batch::run(args, out)),
     };
     match result {
         Ok(status) => Ok(status),

@@ -66,6 +66,13 @@ fn split_list(text: &str) -> Vec<(usize, &str)> {
 /// or an expression over pi and the parameters. A syntax error shows the whole list, with
 /// the caret under the character at fault.
 fn number_in(whole: &str, start: usize, text: &str, flag: &str, model: &RobotModel) -> Result<f64, CliError> {
+    // A plain decimal is read as the nearest double (as the rows of `batch` are), not through
+    // an exact fraction whose quotient may round differently.
+    if let Ok(v) = text.trim().parse::<f64>()
+        && v.is_finite()
+    {
+        return Ok(v);
+    }
     let names: Vec<String> = model.parameters.iter().map(|p| p.name.clone()).collect();
     let ctx = ParseContext { parameters: names.clone(), joints: vec![] };
     let before = whole[..start].chars().count() + (text.chars().count() - text.trim_start().chars().count());
@@ -90,7 +97,7 @@ fn number_in(whole: &str, start: usize, text: &str, flag: &str, model: &RobotMod
 }
 
 /// One value typed on the command line.
-fn number(text: &str, flag: &str, model: &RobotModel) -> Result<f64, CliError> {
+pub(crate) fn number(text: &str, flag: &str, model: &RobotModel) -> Result<f64, CliError> {
     number_in(text, 0, text, flag, model)
 }
 
@@ -130,24 +137,32 @@ impl StateArgs {
         if let Some(m) = &self.tip_moment {
             robot.tip.moment = vector(m, "--tip-moment", &model)?;
         }
-        let n = model.dof();
         let mut state = model.default_state();
         for (flag, text, slot) in
             [("--q", &self.q, &mut state.q), ("--qd", &self.qd, &mut state.qd), ("--qdd", &self.qdd, &mut state.qdd)]
         {
             if let Some(text) = text {
-                *slot = list(text, flag, n, &model)?;
-                if self.deg {
-                    for (v, kind) in slot.iter_mut().zip(model.joint_kinds()) {
-                        if kind == JointKind::Revolute {
-                            *v = v.to_radians();
-                        }
-                    }
-                }
+                *slot = joint_values(text, flag, &model, self.deg)?;
             }
         }
         Ok(Setup { model, robot, state })
     }
+}
+
+/// One value per joint from a flag such as `--q` or `--from`; revolute ones from degrees with `deg`.
+///
+/// # Errors
+/// A wrong count or a value that is not a finite number (the caret under it).
+pub(crate) fn joint_values(text: &str, flag: &str, model: &RobotModel, deg: bool) -> Result<Vec<f64>, CliError> {
+    let mut values = list(text, flag, model.dof(), model)?;
+    if deg {
+        for (v, kind) in values.iter_mut().zip(model.joint_kinds()) {
+            if kind == JointKind::Revolute {
+                *v = v.to_radians();
+            }
+        }
+    }
+    Ok(values)
 }
 
 /// `--set NAME=VALUE`, each in turn, then the physical checks again.

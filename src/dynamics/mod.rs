@@ -10,6 +10,7 @@ mod model;
 mod newton_euler;
 mod scalar;
 mod trace;
+mod trajectory;
 
 pub use dh::{LinkFrame, link_transform};
 pub use equation::{Craig, Equation, Init, latex_to_unicode};
@@ -17,3 +18,4 @@ pub use model::{Convention, JointKind, JointState, Link, Robot, Tip};
 pub use newton_euler::{Workspace, inverse_dynamics, tau, trace};
 pub use scalar::Scalar;
 pub use trace::{Phase, Quantity, Recorder, Step, Trace, Value};
+pub use trajectory::Quintic;

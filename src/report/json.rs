@@ -1,40 +1,14 @@
 //! `trace --format json`: the stable fields of SPEC §2, plus every step.
 
 use super::{Run, vec3, vector_values};
-use crate::dynamics::{Quantity, Value};
+use crate::dynamics::Value;
 use serde_json::{Map, Value as Json, json};
-
-fn vector_of(run: &Run, quantity: Quantity, link: usize) -> Json {
-    match run.trace.find(quantity, link).map(|s| &s.value) {
-        Some(Value::Vector(v)) => json!(vec3(v)),
-        Some(Value::Scalar(x)) => json!(x),
-        None => Json::Null,
-    }
-}
 
 /// The trace as JSON text (pretty-printed).
 pub fn json(run: &Run) -> String {
     let Run { model, robot, state, trace } = run;
     let parameters: Map<String, Json> = model.parameters.iter().map(|p| (p.name.clone(), json!(p.value))).collect();
-    let links: Vec<Json> = robot
-        .links
-        .iter()
-        .enumerate()
-        .map(|(k, link)| {
-            let i = k + 1;
-            let (r, p) = &trace.geometry[k];
-            let rows: Vec<[f64; 3]> = (0..3).map(|row| [r[(row, 0)], r[(row, 1)], r[(row, 2)]]).collect();
-            let mut entry = Map::new();
-            entry.insert("i".into(), json!(i));
-            entry.insert("joint".into(), json!(link.joint.word()));
-            entry.insert("R".into(), json!(rows));
-            entry.insert("p".into(), json!(vec3(p)));
-            for q in Quantity::ALL {
-                entry.insert(q.json_key().into(), vector_of(run, q, i));
-            }
-            Json::Object(entry)
-        })
-        .collect();
+    let links = crate::batch::links_json(robot, trace);
     let steps: Vec<Json> = trace
         .steps
         .iter()

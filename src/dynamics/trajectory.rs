@@ -1,0 +1,73 @@
+//! Quintic rest-to-rest trajectories: q(t) = q₀ + (q₁ − q₀) s(t/T) with
+//! s(u) = 10u³ − 15u⁴ + 6u⁵, so q̇ and q̈ are zero at both ends.
+//!
+//! ṡ = (30u² − 60u³ + 30u⁴)/T and s̈ = (60u − 180u² + 120u³)/T².
+
+use super::JointState;
+
+/// A quintic move from `from` to `to` in `duration` seconds, at rest at both ends.
+///
+/// # Examples
+/// ```
+/// use nelab::dynamics::Quintic;
+/// let path = Quintic::new(vec![0.0, 1.0], vec![1.0, -1.0], 2.0).unwrap();
+/// let middle = path.at(1.0);
+/// assert_eq!(middle.q, vec![0.5, 0.0]);
+/// assert_eq!(path.at(0.0).qd, vec![0.0, 0.0]);
+/// assert_eq!(path.samples(5).count(), 5);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Quintic {
+    from: Vec<f64>,
+    to: Vec<f64>,
+    duration: f64,
+}
+
+impl Quintic {
+    /// # Errors
+    /// `from` and `to` differ in length, a value is not finite, or `duration` is not a positive finite number.
+    pub fn new(from: Vec<f64>, to: Vec<f64>, duration: f64) -> Result<Quintic, String> {
+        if from.len() != to.len() {
+            return Err(format!("the start has {} joint values and the end {}", from.len(), to.len()));
+        }
+        if !(duration.is_finite() && duration > 0.0) {
+            return Err(format!("the duration is {duration}; it must be a positive number of seconds"));
+        }
+        if from.iter().chain(&to).any(|x| !x.is_finite()) {
+            return Err("every joint value must be a finite number".into());
+        }
+        Ok(Quintic { from, to, duration })
+    }
+
+    /// T, in seconds.
+    pub fn duration(&self) -> f64 {
+        self.duration
+    }
+
+    /// q, q̇, q̈ at time `t` (clamped to [0, T]).
+    pub fn at(&self, t: f64) -> JointState<f64> {
+        let big_t = self.duration;
+        let u = (t / big_t).clamp(0.0, 1.0);
+        let s = u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+        let sd = u * u * (30.0 + u * (-60.0 + 30.0 * u)) / big_t;
+        let sdd = u * (60.0 + u * (-180.0 + 120.0 * u)) / (big_t * big_t);
+        let delta = self.from.iter().zip(&self.to).map(|(a, b)| b - a);
+        let q = self.from.iter().zip(delta.clone()).map(|(a, d)| a + d * s).collect();
+        // `+ 0.0` turns the −0 of a backward move at rest into 0.
+        let qd = delta.clone().map(|d| d * sd + 0.0).collect();
+        JointState { q, qd, qdd: delta.map(|d| d * sdd + 0.0).collect() }
+    }
+
+    /// The time of sample k of `steps` evenly spaced ones from 0 to T (both ends included).
+    pub fn time(&self, k: usize, steps: usize) -> f64 {
+        if steps < 2 { 0.0 } else { self.duration * k as f64 / (steps - 1) as f64 }
+    }
+
+    /// `steps` samples (t, state) evenly spaced from t = 0 to t = T, both ends included.
+    pub fn samples(&self, steps: usize) -> impl Iterator<Item = (f64, JointState<f64>)> + '_ {
+        (0..steps).map(move |k| {
+            let t = self.time(k, steps);
+            (t, self.at(t))
+        })
+    }
+}
