@@ -154,7 +154,8 @@ pub fn csv_column(key: &str, link: usize, k: usize) -> String {
     }
 }
 
-fn components(key: &str) -> usize {
+/// How many numbers a link field holds: `R` 9, `tau` 1, the vectors 3.
+pub fn components(key: &str) -> usize {
     match key {
         "R" => 9,
         "tau" => 1,

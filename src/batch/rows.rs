@@ -45,7 +45,8 @@ impl RowError {
         RowError { line, column, message: message.into(), hint: None }
     }
 
-    fn hint(mut self, hint: impl Into<String>) -> RowError {
+    /// The same error with what would be right.
+    pub fn hint(mut self, hint: impl Into<String>) -> RowError {
         self.hint = Some(hint.into());
         self
     }
@@ -199,7 +200,7 @@ struct JsonRow {
 }
 
 /// serde_json's message without its own ` at line 1 column 7` (the row error says where).
-fn without_place(message: &str) -> &str {
+pub fn without_place(message: &str) -> &str {
     message.rfind(" at line ").map_or(message, |k| &message[..k])
 }
 

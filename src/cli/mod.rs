@@ -10,6 +10,7 @@ mod show;
 mod state;
 mod trace;
 mod trajectory;
+mod verify;
 
 pub use batch::{ArmArgs, BatchArgs};
 pub use check::CheckArgs;
@@ -17,6 +18,7 @@ pub use derive::{DeriveArgs, DeriveForm, DeriveFormat, Method};
 pub use exercise::ExerciseArgs;
 pub use state::{Setup, StateArgs};
 pub use trajectory::{MoveArgs, RowFormat, TrajectoryArgs};
+pub use verify::VerifyArgs;
 
 use clap::{Parser, Subcommand};
 use std::fmt;
@@ -78,6 +80,9 @@ pub enum Command {
     Trajectory(TrajectoryArgs),
     /// τ for every row of a trajectory file (CSV or JSON lines), streaming and in parallel.
     Batch(BatchArgs),
+    /// A student's own program's results against nelab's: the first differing quantity per
+    /// state, its equation and the misconception it matches (exit 0 all match, 1 a difference).
+    Verify(VerifyArgs),
 }
 
 /// How a command ended.
@@ -85,7 +90,7 @@ pub enum Command {
 pub enum Status {
     /// Exit 0.
     Done,
-    /// Exit 1: `check` found the expressions different.
+    /// Exit 1: `check` found the expressions different, or `verify` an answer.
     Different,
 }
 
@@ -147,6 +152,7 @@ pub fn run(command: &Command, out: &mut dyn std::io::Write) -> Result<Status, Cl
         Command::Exercise(args) => done(exercise::run(args, out)),
         Command::Trajectory(args) => done(trajectory::run(args, out)),
         Command::Batch(args) => done(batch::run(args, out)),
+        Command::Verify(args) => verify::run(args, out),
     };
     match result {
         Ok(status) => Ok(status),

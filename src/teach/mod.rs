@@ -3,3 +3,4 @@
 pub mod check;
 pub mod exercise;
 pub mod lesson;
+pub mod verify;

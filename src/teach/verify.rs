@@ -1,0 +1,343 @@
+//! Verifying a student's own implementation: the quantities their program printed for some
+//! states against the recursion's, in the order of the recursion, with the misconception
+//! (a [`Mistake`] of the one recursion) that explains the first difference.
+//!
+//! A field is one quantity of one link, named as in `trace --format json` (`w`, `wd`, `vd`,
+//! `vcd`, `F`, `N`, `f`, `n`, `tau`, and `R`, `p` for ^{i-1}T_i) or as a CSV column
+//! (`w2_x`, `R1_23`, `tau3`). A field differs when one of its given components is off by more
+//! than `tol · max(‖expected‖∞, 10⁻³ K)`, K = max(1, the largest ‖·‖∞ of that quantity over
+//! the links in that state): relative to its own size, with a small floor for what should be zero.
+
+use crate::batch::rows::{CsvLayout, Row, RowError, fields, number, without_place};
+use crate::batch::{LINK_FIELDS, components, csv_column, link_field};
+use crate::dynamics::{JointState, Mistake, Phase, Robot, Trace, trace, trace_with};
+use serde_json::Value as Json;
+
+/// One quantity of one link: its `trace --format json` key and the link i.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct Field {
+    pub key: &'static str,
+    pub link: usize,
+}
+
+impl Field {
+    /// `w2`, `tau1`, `R3`.
+    pub fn name(&self) -> String {
+        format!("{}{}", self.key, self.link)
+    }
+}
+
+/// What a student's program printed for one state: per field, the components it gave.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Answer {
+    /// The line of the file the state starts on.
+    pub line: usize,
+    pub state: JointState<f64>,
+    pub given: Vec<(Field, Vec<Option<f64>>)>,
+}
+
+/// The first field that differs, with both values and the equation that computes it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Difference {
+    pub field: Field,
+    /// `(11)`, `Craig 6.45`, `DH`.
+    pub equation: String,
+    /// The quantity as on the board: `²ω̇₂`, `⁰f₀`, `τ₁`.
+    pub notation: String,
+    pub expected: Vec<f64>,
+    pub given: Vec<Option<f64>>,
+    /// The mistaken recursions whose every given value up to this one matches the answer.
+    pub mistakes: Vec<Mistake>,
+}
+
+/// The verdict on one state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Verdict {
+    pub line: usize,
+    pub state: JointState<f64>,
+    /// How many fields were compared (up to the difference, if any).
+    pub compared: usize,
+    pub difference: Option<Difference>,
+}
+
+/// The order of the recursion: per link ^{i-1}T_i (`R`, `p`) before its forward step, then
+/// every step as the trace has it (the initialization left out).
+fn recursion_order(trace: &Trace<f64>) -> Vec<(Field, String, String)> {
+    let mut order = Vec::new();
+    let mut placed = 0;
+    for step in trace.steps.iter().filter(|s| s.phase != Phase::Init) {
+        if step.phase == Phase::Forward && step.link > placed {
+            placed = step.link;
+            for key in ["R", "p"] {
+                let notation = if key == "R" { "ⁱ⁻¹Rᵢ" } else { "ⁱ⁻¹Pᵢ" };
+                order.push((
+                    Field { key, link: step.link },
+                    "DH".to_string(),
+                    format!("{notation} (i = {})", step.link),
+                ));
+            }
+        }
+        let key = key_of(step.quantity.json_key());
+        order.push((Field { key, link: step.link }, step.equation.label(), step.notation()));
+    }
+    order
+}
+
+/// The `'static` key of a field name (one of [`LINK_FIELDS`] or `tau`).
+fn key_of(name: &str) -> &'static str {
+    LINK_FIELDS.into_iter().chain(["tau"]).find(|k| *k == name).unwrap_or("tau")
+}
+
+fn values(trace: &Trace<f64>, field: &Field) -> Vec<f64> {
+    link_field(trace, field.link, field.key).unwrap_or_default()
+}
+
+fn infinity_norm(v: &[f64]) -> f64 {
+    v.iter().fold(0.0, |m, x| m.max(x.abs()))
+}
+
+/// Whether `given` agrees with `expected` component by component (missing ones are not compared).
+fn agrees(expected: &[f64], given: &[Option<f64>], kind_scale: f64, tol: f64) -> bool {
+    let allowed = tol * infinity_norm(expected).max(1e-3 * kind_scale);
+    expected.iter().zip(given).all(|(e, g)| g.is_none_or(|g| (g - e).abs() <= allowed))
+}
+
+/// K of the module docs: max(1, the largest ‖·‖∞ of `key` over the links).
+fn kind_scale(trace: &Trace<f64>, key: &str, n: usize) -> f64 {
+    (1..=n).map(|i| infinity_norm(&link_field(trace, i, key).unwrap_or_default())).fold(1.0, f64::max)
+}
+
+/// The verdict on each answer: the first field, in the order of the recursion, that differs
+/// beyond `tol`, and the mistakes that explain it.
+///
+/// # Examples
+/// ```
+/// use nelab::dynamics::{JointState, Mistake, tau_with};
+/// use nelab::teach::verify::{Answer, Field, verify};
+/// let robot = nelab::robot::resolve("planar2r").unwrap().numeric();
+/// let state = JointState { q: vec![0.3, 0.5], qd: vec![1.0, -2.0], qdd: vec![0.5, 0.1] };
+/// // A student who wrote v̇₀ = +g:
+/// let wrong = tau_with(&robot, &state, Mistake::GravitySign);
+/// let given = (1..=2).map(|i| (Field { key: "tau", link: i }, vec![Some(wrong[i - 1])])).collect();
+/// let verdicts = verify(&robot, &[Answer { line: 2, state, given }], 1e-6);
+/// let difference = verdicts[0].difference.as_ref().unwrap();
+/// assert_eq!(difference.field, Field { key: "tau", link: 2 });
+/// assert_eq!(difference.mistakes, vec![Mistake::GravitySign]);
+/// ```
+pub fn verify(robot: &Robot<f64>, answers: &[Answer], tol: f64) -> Vec<Verdict> {
+    answers.iter().map(|answer| verify_one(robot, answer, tol)).collect()
+}
+
+fn verify_one(robot: &Robot<f64>, answer: &Answer, tol: f64) -> Verdict {
+    let n = robot.dof();
+    let right = trace(robot, &answer.state);
+    let given = |field: &Field| answer.given.iter().find(|(f, _)| f == field).map(|(_, v)| v);
+    let mut compared = 0;
+    let asked: Vec<_> = recursion_order(&right).into_iter().filter(|(f, ..)| given(f).is_some()).collect();
+    for (k, (field, equation, notation)) in asked.iter().enumerate() {
+        let given_values = given(field).cloned().unwrap_or_default();
+        let expected = values(&right, field);
+        compared += 1;
+        if agrees(&expected, &given_values, kind_scale(&right, field.key, n), tol) {
+            continue;
+        }
+        let explains = |mistake: &Mistake| {
+            let wrong = trace_with(robot, &answer.state, *mistake);
+            asked[..=k].iter().all(|(f, ..)| {
+                agrees(&values(&wrong, f), given(f).map_or(&[][..], |v| v), kind_scale(&wrong, f.key, n), tol)
+            })
+        };
+        let mistakes = Mistake::ALL.into_iter().filter(explains).collect();
+        let difference = Difference {
+            field: field.clone(),
+            equation: equation.clone(),
+            notation: notation.clone(),
+            expected,
+            given: given_values,
+            mistakes,
+        };
+        return Verdict { line: answer.line, state: answer.state.clone(), compared, difference: Some(difference) };
+    }
+    Verdict { line: answer.line, state: answer.state.clone(), compared, difference: None }
+}
+
+/// The answers in `text`: CSV with a header (q1…, qd1…, qdd1…, then any of `tau1`, `w2_x`, …),
+/// or JSON (one document, a list of them, or JSON lines) with `q`, `qd`, `qdd` and any of
+/// `tau` (a list) and `links` (objects with `i` and the fields of `trace --format json`).
+///
+/// # Errors
+/// A malformed line (line and column), an unknown column or key, a state of the wrong size,
+/// a value that is not a finite number, or no quantity to compare.
+pub fn read_answers(text: &str, n: usize) -> Result<Vec<Answer>, RowError> {
+    let start = text.find(|c: char| !c.is_whitespace());
+    let answers = match start.map(|k| &text[k..k + 1]) {
+        None => return Err(RowError::new(1, 1, "the file is empty: there is nothing to verify")),
+        Some("{" | "[") => read_json(text, n)?,
+        Some(_) => read_csv(text, n)?,
+    };
+    if let Some(a) = answers.iter().find(|a| a.given.is_empty()) {
+        return Err(RowError::new(a.line, 1, "this state gives no quantity to compare (q, q̇, q̈ only)"));
+    }
+    Ok(answers)
+}
+
+/// A CSV column that is not part of the state: `tau3`, `w2_x`, `R1_23`.
+fn quantity_column(name: &str, n: usize) -> Option<(Field, usize)> {
+    for i in 1..=n {
+        for key in LINK_FIELDS.into_iter().chain(["tau"]) {
+            if let Some(k) = (0..components(key)).find(|&k| csv_column(key, i, k) == name) {
+                return Some((Field { key, link: i }, k));
+            }
+        }
+    }
+    None
+}
+
+fn read_csv(text: &str, n: usize) -> Result<Vec<Answer>, RowError> {
+    let mut lines = text.lines().enumerate().map(|(k, l)| (k + 1, l)).filter(|(_, l)| !l.trim().is_empty());
+    let Some((header_line, header)) = lines.next() else { return Ok(Vec::new()) };
+    let state_names = crate::batch::rows::state_columns(n);
+    // The state columns, and per other column the field and component it fills.
+    let mut state_header = Vec::new();
+    let mut columns: Vec<Option<(Field, usize)>> = Vec::new();
+    for (column, name) in fields(header) {
+        let name = name.trim();
+        if name == "t" || state_names.iter().any(|s| s == name) {
+            state_header.push(name.to_string());
+            columns.push(None);
+        } else if let Some(slot) = quantity_column(name, n) {
+            if columns.iter().flatten().any(|c| *c == slot) {
+                return Err(RowError::new(header_line, column, format!("column `{name}` appears twice")));
+            }
+            columns.push(Some(slot));
+        } else {
+            return Err(RowError::new(header_line, column, format!("unknown column `{name}`")).hint(format!(
+                "columns are the state ({}) and quantities such as tau1, w2_x, wd1_z, vcd2_y, F1_x, n1_z, R1_23, p2_x",
+                state_names.join(",")
+            )));
+        }
+    }
+    let layout = CsvLayout::new(&state_header.join(","), header_line, n)?;
+    let mut answers = Vec::new();
+    for (line, text) in lines {
+        let all: Vec<(usize, &str)> = fields(text).collect();
+        if all.len() != columns.len() {
+            let column = all.get(columns.len()).map_or(text.chars().count() + 1, |f| f.0);
+            return Err(RowError::new(
+                line,
+                column,
+                format!("{} fields, but the header names {}", all.len(), columns.len()),
+            ));
+        }
+        let state_text: Vec<&str> = all.iter().zip(&columns).filter(|(_, c)| c.is_none()).map(|(f, _)| f.1).collect();
+        let Row { state, .. } = layout.row(&state_text.join(","), line).map_err(|mut e| {
+            // Point at the field in the whole line rather than in the state's columns.
+            let index = fields(&state_text.join(",")).position(|(c, _)| c == e.column).unwrap_or(0);
+            let state_columns: Vec<usize> =
+                all.iter().zip(&columns).filter(|(_, c)| c.is_none()).map(|(f, _)| f.0).collect();
+            e.column = state_columns.get(index).copied().unwrap_or(e.column);
+            e
+        })?;
+        let mut given: Vec<(Field, Vec<Option<f64>>)> = Vec::new();
+        for ((column, value), slot) in all.iter().zip(&columns) {
+            let Some((field, k)) = slot else { continue };
+            let x = number(value, line, *column, &csv_column(field.key, field.link, *k))?;
+            match given.iter_mut().find(|(f, _)| f == field) {
+                Some((_, v)) => v[*k] = Some(x),
+                None => {
+                    let mut v = vec![None; components(field.key)];
+                    v[*k] = Some(x);
+                    given.push((field.clone(), v));
+                }
+            }
+        }
+        answers.push(Answer { line, state, given });
+    }
+    Ok(answers)
+}
+
+fn read_json(text: &str, n: usize) -> Result<Vec<Answer>, RowError> {
+    let line_of = |offset: usize| text[..offset.min(text.len())].matches('\n').count() + 1;
+    let mut documents = Vec::new();
+    let mut stream = serde_json::Deserializer::from_str(text).into_iter::<Json>();
+    loop {
+        let before = stream.byte_offset();
+        let start = before + text[before..].len() - text[before..].trim_start().len();
+        match stream.next() {
+            None => break,
+            Some(Ok(Json::Array(items))) => documents.extend(items.into_iter().map(|d| (line_of(start), d))),
+            Some(Ok(d)) => documents.push((line_of(start), d)),
+            Some(Err(e)) => return Err(RowError::new(e.line(), e.column().max(1), without_place(&e.to_string()))),
+        }
+    }
+    documents.into_iter().map(|(line, d)| json_answer(&d, line, n)).collect()
+}
+
+fn json_numbers(v: &Json, count: usize, what: &str, line: usize) -> Result<Vec<Option<f64>>, RowError> {
+    let flat: Vec<&Json> = match v {
+        Json::Array(rows) if rows.iter().all(Json::is_array) => {
+            rows.iter().flat_map(|r| r.as_array().into_iter().flatten()).collect()
+        }
+        Json::Array(items) => items.iter().collect(),
+        single => vec![single],
+    };
+    if flat.len() != count {
+        return Err(RowError::new(line, 1, format!("`{what}` has {} numbers, it needs {count}", flat.len())));
+    }
+    flat.into_iter()
+        .map(|x| match x.as_f64() {
+            Some(x) if x.is_finite() => Ok(Some(x)),
+            _ => Err(RowError::new(line, 1, format!("`{what}` holds `{x}`, not a finite number"))),
+        })
+        .collect()
+}
+
+fn json_answer(d: &Json, line: usize, n: usize) -> Result<Answer, RowError> {
+    let Json::Object(object) = d else {
+        return Err(RowError::new(line, 1, "each state is a JSON object with q, qd, qdd and the quantities"));
+    };
+    let known = ["robot", "convention", "dof", "parameters", "gravity", "q", "qd", "qdd", "tau", "links", "steps", "t"];
+    if let Some(key) = object.keys().find(|k| !known.contains(&k.as_str())) {
+        return Err(RowError::new(line, 1, format!("unknown key `{key}`")).hint(
+            "the keys of `trace --format json`: q, qd, qdd, tau, links (with i, R, p, w, wd, vd, vcd, F, N, f, n, tau)",
+        ));
+    }
+    let list = |name: &str| -> Result<Vec<f64>, RowError> {
+        let v = object.get(name).ok_or_else(|| RowError::new(line, 1, format!("this state has no `{name}`")))?;
+        json_numbers(v, n, name, line).map(|v| v.into_iter().flatten().collect())
+    };
+    let state = JointState { q: list("q")?, qd: list("qd")?, qdd: list("qdd")? };
+    let mut given = Vec::new();
+    if let Some(tau) = object.get("tau") {
+        for (k, x) in json_numbers(tau, n, "tau", line)?.into_iter().enumerate() {
+            given.push((Field { key: "tau", link: k + 1 }, vec![x]));
+        }
+    }
+    for entry in object.get("links").and_then(Json::as_array).into_iter().flatten() {
+        let i =
+            entry.get("i").and_then(Json::as_u64).and_then(|i| usize::try_from(i).ok()).filter(|i| (1..=n).contains(i));
+        let i =
+            i.ok_or_else(|| RowError::new(line, 1, format!("every entry of `links` needs `i` between 1 and {n}")))?;
+        let Json::Object(fields) = entry else { continue };
+        for (key, value) in fields {
+            if matches!(key.as_str(), "i" | "joint") {
+                continue;
+            }
+            let Some(field) = LINK_FIELDS.into_iter().chain(["tau"]).find(|k| k == key) else {
+                return Err(RowError::new(line, 1, format!("links[i = {i}] has an unknown key `{key}`")).hint(
+                    format!("the link keys of `trace --format json`: i, joint, {}, tau", LINK_FIELDS.join(", ")),
+                ));
+            };
+            let field = Field { key: field, link: i };
+            let values = json_numbers(value, components(field.key), &field.name(), line)?;
+            match given.iter().find(|(f, _)| *f == field) {
+                Some((_, earlier)) if *earlier != values => {
+                    return Err(RowError::new(line, 1, format!("`tau[{i}]` and `links[i = {i}].tau` differ")));
+                }
+                Some(_) => {}
+                None => given.push((field, values)),
+            }
+        }
+    }
+    Ok(Answer { line, state, given })
+}

@@ -1,0 +1,192 @@
+//! `verify`: a student's dump against the recursion. A right dump passes; a dump written by
+//! each mistaken recursion is stopped at the quantity the slip first corrupts (by the slip's
+//! definition: the equation it changes) and named; a dump wrong in τ only names τ and the
+//! state; bad files exit 2 with their line.
+
+mod common;
+
+use nelab::batch::links_json;
+use nelab::dynamics::{JointState, Mistake, Robot, trace_with};
+use nelab::teach::verify::{read_answers, verify};
+use std::process::Command;
+
+fn robot(id: &str) -> Robot<f64> {
+    nelab::robot::resolve(id).unwrap().numeric()
+}
+
+fn state(n: usize) -> JointState<f64> {
+    let pick = |v: [f64; 6]| v[..n].to_vec();
+    JointState {
+        q: pick([0.3, -0.7, 0.9, 0.4, -1.1, 0.6]),
+        qd: pick([1.2, -0.8, 0.5, 1.5, -1.3, 0.7]),
+        qdd: pick([0.4, 1.1, -0.9, 0.6, 0.8, -1.4]),
+    }
+}
+
+/// What a student's program that makes `mistake` prints: `trace --format json`'s fields.
+fn dump(robot: &Robot<f64>, s: &JointState<f64>, mistake: Mistake) -> String {
+    let t = trace_with(robot, s, mistake);
+    serde_json::json!({"q": s.q, "qd": s.qd, "qdd": s.qdd, "tau": t.tau, "links": links_json(robot, &t)}).to_string()
+}
+
+/// Each slip, an arm where it shows, and where the notes' recursion first feels it.
+fn cases() -> Vec<(Mistake, &'static str, &'static str, &'static str)> {
+    vec![
+        // (11): ω of the first joint whose axis is not z₀ (PUMA joint 2, α₁ = π/2).
+        (Mistake::BaseAxis, "puma560", "w", "(11)"),
+        // (13): the levers in {i} crossed with ω, ω̇ in {i−1}.
+        (Mistake::MixedFrames, "puma560", "vd", "(13)"),
+        // (19): Euler's equation, first met at link n in the backward iterations.
+        (Mistake::OmegaZeroInEuler, "puma560", "N", "(19)"),
+        // (20): the tip load enters the force balance of link n.
+        (Mistake::TipSign, "puma560", "f", "(20)"),
+        // (16): v̇ of the Stanford arm's prismatic joint 3.
+        (Mistake::NoPrismaticCoriolis, "stanford", "vd", "(16)"),
+        // (13) at i = 1: v̇₀ = ±g enters the first link's acceleration.
+        (Mistake::GravitySign, "puma560", "vd", "(13)"),
+        (Mistake::NoGravity, "puma560", "vd", "(13)"),
+        // (17): the centre of mass's acceleration.
+        (Mistake::ComFrame, "puma560", "vcd", "(17)"),
+        // (19): N with the inertia about the joint, first at link n.
+        (Mistake::InertiaAboutJoint, "puma560", "N", "(19)"),
+    ]
+}
+
+fn arm(id: &str, mistake: Mistake) -> Robot<f64> {
+    let mut r = robot(id);
+    if mistake == Mistake::TipSign {
+        r.tip.force = nalgebra::Vector3::new(3.0, -2.0, 5.0);
+    }
+    r
+}
+
+#[test]
+fn a_right_dump_passes() {
+    for id in ["planar2r", "planar2r-mdh", "puma560", "puma560-mdh", "stanford", "cylindrical", "scara"] {
+        let r = robot(id);
+        let s = state(r.dof());
+        let answers = read_answers(&dump(&r, &s, Mistake::None), r.dof()).unwrap();
+        let v = verify(&r, &answers, 1e-6);
+        assert_eq!(v[0].difference, None, "{id}");
+        assert_eq!(v[0].compared, r.dof() * 11, "{id}: R, p, 8 quantities and τ per link");
+    }
+}
+
+#[test]
+fn each_mistaken_recursion_is_caught_where_it_first_shows_and_named() {
+    for (mistake, id, key, equation) in cases() {
+        let r = arm(id, mistake);
+        let s = state(r.dof());
+        let answers = read_answers(&dump(&r, &s, mistake), r.dof()).unwrap();
+        let v = verify(&r, &answers, 1e-6);
+        let d = v[0].difference.as_ref().unwrap_or_else(|| panic!("{mistake:?} on {id} passed"));
+        assert_eq!((d.field.key, d.equation.as_str()), (key, equation), "{mistake:?} on {id}: {d:?}");
+        assert_eq!(d.mistakes, vec![mistake], "{mistake:?} on {id}: {d:?}");
+        // The numbers shown are the ones compared: expected is the right recursion's.
+        let right = nelab::dynamics::trace(&r, &s);
+        assert_eq!(Some(d.expected.clone()), nelab::batch::link_field(&right, d.field.link, key));
+        assert_ne!(d.given.iter().map(|x| x.unwrap()).collect::<Vec<_>>(), d.expected);
+    }
+}
+
+#[test]
+fn the_slips_land_on_the_links_their_definitions_say() {
+    let link_of = |mistake| {
+        let (_, id, ..) = cases().into_iter().find(|c| c.0 == mistake).unwrap();
+        let r = arm(id, mistake);
+        let s = state(r.dof());
+        verify(&r, &read_answers(&dump(&r, &s, mistake), r.dof()).unwrap(), 1e-6)[0]
+            .difference
+            .as_ref()
+            .unwrap()
+            .field
+            .link
+    };
+    assert_eq!(link_of(Mistake::BaseAxis), 2, "joint 1 turns about z₀ anyway");
+    assert_eq!(link_of(Mistake::GravitySign), 1);
+    assert_eq!(link_of(Mistake::NoGravity), 1);
+    assert_eq!(link_of(Mistake::NoPrismaticCoriolis), 3, "the Stanford arm's prismatic joint");
+    assert_eq!(link_of(Mistake::TipSign), 6);
+    assert_eq!(link_of(Mistake::OmegaZeroInEuler), 6, "backward iterations start at n");
+}
+
+#[test]
+fn a_dump_wrong_in_tau_only_names_tau_and_the_state() {
+    let r = robot("planar2r");
+    let right = state(2);
+    let mut other = right.clone();
+    other.q = vec![1.0, -0.2];
+    let wrong = nelab::dynamics::tau_with(&r, &other, Mistake::GravitySign);
+    let good = nelab::dynamics::tau(&r, &right);
+    let row = |s: &JointState<f64>, tau: &[f64]| {
+        let all: Vec<String> = s.q.iter().chain(&s.qd).chain(&s.qdd).chain(tau).map(|x| format!("{x:?}")).collect();
+        all.join(",")
+    };
+    let file = format!("q1,q2,qd1,qd2,qdd1,qdd2,tau1,tau2\n{}\n{}\n", row(&right, &good), row(&other, &wrong));
+    let v = verify(&r, &read_answers(&file, 2).unwrap(), 1e-6);
+    assert_eq!(v[0].difference, None);
+    let d = v[1].difference.as_ref().unwrap();
+    assert_eq!(v[1].line, 3);
+    assert_eq!(v[1].state, other);
+    assert_eq!((d.field.key, d.field.link, d.equation.as_str()), ("tau", 2, "(22)"));
+    assert_eq!(d.mistakes, vec![Mistake::GravitySign]);
+
+    let path = std::env::temp_dir().join(format!("nelab-verify-{}.csv", std::process::id()));
+    std::fs::write(&path, &file).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_nelab")).args(["verify", "planar2r"]).arg(&path).output().unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(1), "{text}");
+    assert!(text.contains("state 2 (line 3): q = [1.0, -0.2]"), "{text}");
+    assert!(text.contains("differs at τ₂ (tau2, equation (22))"), "{text}");
+    assert!(text.contains("gravity with the wrong sign"), "{text}");
+    assert!(text.contains("1 of 2 states match"), "{text}");
+    std::fs::remove_file(&path).ok();
+}
+
+#[test]
+fn a_small_error_within_the_tolerance_passes_and_beyond_it_does_not() {
+    let r = robot("puma560");
+    let s = state(6);
+    let tau = nelab::dynamics::tau(&r, &s);
+    let answer = |scale: f64| {
+        let mut t = tau.clone();
+        t[1] *= scale;
+        let text = serde_json::json!({"q": s.q, "qd": s.qd, "qdd": s.qdd, "tau": t}).to_string();
+        verify(&r, &read_answers(&text, 6).unwrap(), 1e-6)[0].difference.clone()
+    };
+    assert_eq!(answer(1.0 + 5e-7), None);
+    let d = answer(1.0 + 5e-6).expect("5e-6 relative is beyond 1e-6");
+    assert_eq!(d.field.name(), "tau2");
+    assert_eq!(d.mistakes, vec![]);
+}
+
+#[test]
+fn bad_files_exit_2_with_the_line() {
+    let cases = [
+        ("q1,q2,qd1,qd2,qdd1,qdd2,tau1\n0,0,0,0,0,0,1\n0,0,0,0,0,0,nan\n", ":3:13:", "not a finite number"),
+        ("q1,q2,qd1,qd2,qdd1,qdd2,tau9\n", ":1:25:", "unknown column `tau9`"),
+        ("q1,q2,qd1,qd2,qdd1,qdd2\n0,0,0,0,0,0\n", ":2:1:", "no quantity to compare"),
+        ("q1,q2,qd1,qd2,qdd1,qdd2,tau1\n0,0,0,0,0,0\n", ":2:", "6 fields"),
+        (
+            "{\"q\":[0,0],\"qd\":[0,0],\"qdd\":[0,0],\"tau\":[1,2]}\n{\"q\":[0,0],\"qd\":[0],\"qdd\":[0,0],\"tau\":[1,2]}\n",
+            ":2:1:",
+            "`qd` has 1 numbers",
+        ),
+        ("{\"q\":[0,0],\"qd\":[0,0],\"qdd\":[0,0],\n\"tau\":[1,2],,}\n", ":2:13:", "key must be a string"),
+        ("{\"q\":[0,0],\"qd\":[0,0],\"qdd\":[0,0],\"torque\":[1,2]}\n", ":1:1:", "unknown key `torque`"),
+        ("", ":1:1:", "empty"),
+    ];
+    let path = std::env::temp_dir().join(format!("nelab-verify-bad-{}.txt", std::process::id()));
+    for (text, place, message) in cases {
+        std::fs::write(&path, text).unwrap();
+        let out = Command::new(env!("CARGO_BIN_EXE_nelab")).args(["verify", "planar2r"]).arg(&path).output().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{text}: {stderr}");
+        assert!(stderr.starts_with(&format!("error: {}{place}", path.display())), "{text}: {stderr}");
+        assert!(stderr.contains(message), "{text}: {stderr}");
+        assert!(!stderr.contains("panicked"));
+    }
+    std::fs::remove_file(&path).ok();
+    let out = Command::new(env!("CARGO_BIN_EXE_nelab")).args(["verify", "planar2r", "/dev/zero"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+}
