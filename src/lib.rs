@@ -15,6 +15,7 @@
 //! | [`symbolic`] | expressions: exact numbers, parser, printers, evaluation |
 //! | [`robot`] | robot files (TOML) → validated model; the bundled robots |
 //! | [`batch`] | the recursion over many rows (CSV / JSON lines), streaming and in parallel |
+//! | [`plot`] | τᵢ(t) and its M q̈ / V / G parts as an SVG or PNG figure |
 //! | [`report`] | a trace as a table, JSON, Markdown, LaTeX |
 //! | [`cli`] | the command line |
 //! | [`tui`] | the interactive stepper: app state, `update(Action)`, pure rendering |
@@ -23,6 +24,7 @@ pub mod batch;
 pub mod cli;
 pub mod derive;
 pub mod dynamics;
+pub mod plot;
 pub mod report;
 pub mod robot;
 pub mod suggest;

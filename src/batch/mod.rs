@@ -126,6 +126,38 @@ impl Splitter {
     }
 }
 
+/// τ and its parts at one instant of a trajectory.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sample {
+    pub t: f64,
+    pub tau: Vec<f64>,
+    pub parts: Parts,
+}
+
+/// τ(t) and its parts M q̈, V, G at `steps` evenly spaced instants of `path` (both ends included).
+///
+/// # Examples
+/// ```
+/// use nelab::batch::profile;
+/// use nelab::dynamics::Quintic;
+/// let robot = nelab::robot::resolve("planar2r").unwrap().numeric();
+/// let path = Quintic::new(vec![0.0, 0.0], vec![1.0, 0.5], 2.0).unwrap();
+/// let samples = profile(&robot, &path, 21);
+/// assert_eq!(samples.len(), 21);
+/// // At rest at both ends: τ is the gravity part alone.
+/// assert_eq!(samples[20].tau, samples[20].parts.g);
+/// ```
+pub fn profile(robot: &Robot<f64>, path: &crate::dynamics::Quintic, steps: usize) -> Vec<Sample> {
+    let splitter = Splitter::new(robot);
+    let mut ws = Workspace::new(robot.dof());
+    path.samples(steps)
+        .map(|(t, state)| {
+            let parts = splitter.split_with(&state, &mut ws);
+            Sample { t, tau: inverse_dynamics(robot, &state, &mut ws, &mut ()).to_vec(), parts }
+        })
+        .collect()
+}
+
 /// The per-link fields of `trace --format json`, in its order: `R`, `p`, then the quantities.
 pub const LINK_FIELDS: [&str; 10] = ["R", "p", "w", "wd", "vd", "vcd", "F", "N", "f", "n"];
 

@@ -5,6 +5,7 @@ mod check;
 mod derive;
 mod exercise;
 mod lesson;
+mod plot;
 mod robots;
 mod show;
 mod state;
@@ -16,6 +17,7 @@ pub use batch::{ArmArgs, BatchArgs};
 pub use check::CheckArgs;
 pub use derive::{DeriveArgs, DeriveForm, DeriveFormat, Method};
 pub use exercise::ExerciseArgs;
+pub use plot::PlotArgs;
 pub use state::{Setup, StateArgs};
 pub use trajectory::{MoveArgs, RowFormat, TrajectoryArgs};
 pub use verify::VerifyArgs;
@@ -83,6 +85,8 @@ pub enum Command {
     /// A student's own program's results against nelab's: the first differing quantity per
     /// state, its equation and the misconception it matches (exit 0 all match, 1 a difference).
     Verify(VerifyArgs),
+    /// τᵢ(t) along a quintic move with its M q̈ / V / G parts, as an SVG or PNG figure.
+    Plot(PlotArgs),
 }
 
 /// How a command ended.
@@ -153,6 +157,7 @@ pub fn run(command: &Command, out: &mut dyn std::io::Write) -> Result<Status, Cl
         Command::Trajectory(args) => done(trajectory::run(args, out)),
         Command::Batch(args) => done(batch::run(args, out)),
         Command::Verify(args) => verify::run(args, out),
+        Command::Plot(args) => done(plot::run(args, out)),
     };
     match result {
         Ok(status) => Ok(status),

@@ -28,19 +28,16 @@ pub struct MoveArgs {
     /// Read revolute-joint values of --from and --to in degrees.
     #[arg(long)]
     pub deg: bool,
-    /// Override a parameter: NAME=VALUE (repeatable).
-    #[arg(long = "set", value_name = "NAME=VALUE")]
-    pub set: Vec<String>,
 }
 
 impl MoveArgs {
-    /// The model (with `--set`) and the quintic move.
+    /// The model with the parameters of `set` (`--set NAME=VALUE`) and the quintic move.
     ///
     /// # Errors
     /// The robot does not load, or a flag is malformed.
-    pub fn path(&self) -> Result<(RobotModel, Quintic), CliError> {
+    pub fn path(&self, set: &[String]) -> Result<(RobotModel, Quintic), CliError> {
         let mut model = resolve(&self.robot)?;
-        super::state::apply_overrides(&mut model, &self.set)?;
+        super::state::apply_overrides(&mut model, set)?;
         let from = joint_values(&self.from, "--from", &model, self.deg)?;
         let to = joint_values(&self.to, "--to", &model, self.deg)?;
         let time = number(&self.time, "--time", &model)?;
@@ -58,6 +55,9 @@ impl MoveArgs {
 pub struct TrajectoryArgs {
     #[command(flatten)]
     pub motion: MoveArgs,
+    /// Override a parameter: NAME=VALUE (repeatable).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = RowFormat::Csv)]
     pub format: RowFormat,
@@ -80,7 +80,7 @@ impl From<RowFormat> for Format {
 }
 
 pub(crate) fn run(args: &TrajectoryArgs, out: &mut dyn Write) -> Result<(), Failure> {
-    let (model, path) = args.motion.path()?;
+    let (model, path) = args.motion.path(&args.set)?;
     let mut out = std::io::BufWriter::new(out);
     if args.format == RowFormat::Csv {
         writeln!(out, "t,{}", state_columns(model.dof()).join(","))?;

@@ -16,6 +16,7 @@ use nalgebra::Vector3;
 
 use super::format::{self, Notation};
 use super::lesson;
+use super::render::plot::{self, PlotView};
 
 /// Symbolic mode is for arms of up to this many links (beyond, the closed forms fill pages).
 pub const SYMBOLIC_LINKS: usize = 3;
@@ -178,6 +179,8 @@ pub enum Field {
     Qdd(usize),
     /// Index into the model's parameters.
     Parameter(usize),
+    /// The plot view's goal pose q*, joint k.
+    Goal(usize),
 }
 
 /// The editor of q, q̇, q̈ and the parameters: the selected field and what is typed there.
@@ -263,6 +266,12 @@ pub enum Action {
     ClearInput,
     /// The terminal changed size: nothing to update, the next frame lays out anew.
     Resize,
+    /// Opens or closes the plot view (`t`).
+    Plot,
+    /// Moves the plot's cursor by this many samples (the state follows).
+    PlotCursor(i32),
+    /// Shows the plot of another joint.
+    PlotJoint(i32),
     Quit,
 }
 
@@ -315,6 +324,10 @@ pub struct App {
     pub scroll_overlay: u16,
     /// A one-line message for the status bar, until the next action.
     pub notice: Option<String>,
+    /// The plot view (`t`), when open.
+    pub plot: Option<PlotView>,
+    /// The plot's goal pose q*, once set in the editor.
+    pub goal: Option<Vec<f64>>,
 }
 
 impl App {
@@ -375,6 +388,8 @@ impl App {
             scroll_table: 0,
             scroll_overlay: 0,
             notice: None,
+            plot: None,
+            goal: None,
         };
         app.recompute();
         app.view = default_view(&app.poses).view();
@@ -399,6 +414,7 @@ impl App {
             .chain((0..n).map(Field::Qd))
             .chain((0..n).map(Field::Qdd))
             .chain((0..self.model.parameters.len()).map(Field::Parameter))
+            .chain((0..n).map(Field::Goal))
             .collect()
     }
 
@@ -413,6 +429,7 @@ impl App {
             Field::Qd(k) => format!("q̇{}{}", format::sub(k + 1), unit(k)),
             Field::Qdd(k) => format!("q̈{}{}", format::sub(k + 1), unit(k)),
             Field::Parameter(p) => self.model.parameters.get(p).map(|p| p.name.clone()).unwrap_or_default(),
+            Field::Goal(k) => format!("q{}*{}", format::sub(k + 1), unit(k)),
         }
     }
 
@@ -428,6 +445,7 @@ impl App {
             Field::Qd(k) => shown(k, at(&self.state.qd, k)),
             Field::Qdd(k) => shown(k, at(&self.state.qdd, k)),
             Field::Parameter(p) => self.model.parameters.get(p).map_or(f64::NAN, |p| p.value),
+            Field::Goal(k) => shown(k, at(&self.goal.clone().unwrap_or_else(|| plot::default_goal(self)), k)),
         }
     }
 
@@ -455,6 +473,26 @@ impl App {
         self.poses = kinematics::frames(&robot, &self.state.q);
         self.robot = robot;
         self.cursor = self.cursor.min(self.trace.steps.len().saturating_sub(1));
+    }
+
+    /// Puts the arm in `state` and runs the recursion again.
+    pub(crate) fn set_state(&mut self, state: JointState<f64>) {
+        self.state = state;
+        self.recompute();
+    }
+
+    /// Samples the open plot view again (new goal, parameters or gravity), from the same start.
+    fn refresh_plot(&mut self) {
+        if let Some(view) = self.plot.take() {
+            self.plot = PlotView::from_start(self, view.path.at(0.0).q).map(|v| PlotView {
+                cursor: view.cursor,
+                joint: view.joint,
+                ..v
+            });
+            if let Some(v) = &self.plot {
+                self.set_state(v.path.at(v.time()));
+            }
+        }
     }
 
     /// (phase, link) of step k: the iteration it belongs to (all of the initialization is one).
@@ -496,6 +534,8 @@ impl App {
         self.gravity_on = true;
         self.current = entry;
         self.cursor = 0;
+        self.plot = None;
+        self.goal = None;
         self.recompute();
         self.view = default_view(&self.poses).view();
         self.go(0);
@@ -633,8 +673,14 @@ impl App {
                 model.check_physics().map_err(|(link, why)| format!("link {link}: {why}"))?;
                 self.model = model;
             }
+            Field::Goal(k) => {
+                let mut goal = self.goal.clone().unwrap_or_else(|| plot::default_goal(self));
+                goal[k] = radians(k, value);
+                self.goal = Some(goal);
+            }
         }
         self.recompute();
+        self.refresh_plot();
         self.notice = Some(format!("{name} = {} → τ = {}", format::number(value), format::list(&self.trace.tau)));
         Ok(())
     }
@@ -778,6 +824,7 @@ pub fn update(app: &mut App, action: Action) {
                 app.refresh_symbolic();
             }
             app.recompute();
+            app.refresh_plot();
             let state = if app.gravity_on { "on" } else { "off: v̇₀ = 0, as in the notes" };
             app.notice = Some(format!("gravity {state} → τ = {}", format::list(&app.trace.tau)));
         }
@@ -797,6 +844,7 @@ pub fn update(app: &mut App, action: Action) {
             }
         }
         Action::Quit => app.running = false,
+        Action::Plot | Action::PlotCursor(_) | Action::PlotJoint(_) => plot::update_plot(app, &action),
         Action::Scroll(Scroll::Overlay, _)
         | Action::Up
         | Action::Down

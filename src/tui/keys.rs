@@ -37,6 +37,11 @@ pub fn key_action(app: &App, key: &KeyEvent) -> Option<Action> {
     {
         return Some(a);
     }
+    if app.plot.is_some()
+        && let Some(a) = super::render::plot::key_action(key.code)
+    {
+        return Some(a);
+    }
     if app.lesson.is_some()
         && let Some(a) = lesson_key(key)
     {
@@ -58,6 +63,7 @@ pub fn key_action(app: &App, key: &KeyEvent) -> Option<Action> {
         KeyCode::Char('L') => Action::Lessons,
         KeyCode::Char('g') => Action::ToggleGravity,
         KeyCode::Char('v') => Action::ToggleViewMode,
+        KeyCode::Char('t') => Action::Plot,
         KeyCode::Char(c @ '0'..='3') => Action::Preset(preset(c)),
         KeyCode::Char('q') | KeyCode::Esc => Action::Quit,
         _ => return None,

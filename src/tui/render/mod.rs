@@ -19,6 +19,7 @@
 mod arm;
 mod help;
 mod lesson;
+pub mod plot;
 mod status;
 mod step;
 mod table;
@@ -98,6 +99,10 @@ pub fn render(app: &App, frame: &mut Frame) {
     step::render_step(app, frame, r.right);
     if let Some(t) = r.table {
         table::render_table(app, frame, t);
+    }
+    if app.plot.is_some() {
+        // The plot takes the table's place, so the arm and the step stay in view as it moves.
+        plot::render_plot(app, frame, r.table.or(r.lesson).or(r.arm).unwrap_or(r.right));
     }
     status::render_status(app, frame, r.status);
     match &app.overlay {

@@ -1,0 +1,33 @@
+//! `nelab plot ROBOT --from Q --to Q … -o FILE.svg|.png`: τᵢ(t) along a quintic move, with
+//! the M q̈ / V / G parts, for a handout.
+
+use super::batch::ArmArgs;
+use super::trajectory::MoveArgs;
+use super::{CliError, Failure};
+use crate::batch::profile;
+use crate::plot::draw;
+use std::io::Write;
+use std::path::PathBuf;
+
+#[derive(clap::Args, Debug, Clone, PartialEq)]
+pub struct PlotArgs {
+    #[command(flatten)]
+    pub motion: MoveArgs,
+    /// The figure: a .svg or .png file.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: PathBuf,
+    #[command(flatten)]
+    pub arm: ArmArgs,
+}
+
+pub(crate) fn run(args: &PlotArgs, out: &mut dyn Write) -> Result<(), Failure> {
+    let (model, path) = args.motion.path(&args.arm.set)?;
+    let setup = args.arm.state_args().setup(model)?;
+    let samples = profile(&setup.robot, &path, args.motion.steps);
+    let title = format!("{}: τ(t) = M q̈ + V + G along a quintic move of {} s", setup.model.name, path.duration());
+    draw(&samples, &setup.robot.joint_kinds(), &title, &args.output).map_err(|e| {
+        CliError::new(format!("cannot draw {}: {}", args.output.display(), e.0)).hint("give -o tau.svg or -o tau.png")
+    })?;
+    writeln!(out, "wrote {} ({} samples, {} joints)", args.output.display(), samples.len(), setup.robot.dof())?;
+    Ok(())
+}
