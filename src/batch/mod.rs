@@ -221,6 +221,15 @@ struct Outcome<'a> {
     trace: Option<Trace<f64>>,
 }
 
+/// x as the shortest decimal that reads back as the same double (`1e-5`, `0.5`).
+fn number(out: &mut Vec<u8>, x: f64) {
+    if x.is_finite() {
+        let _ = serde_json::to_writer(&mut *out, &x);
+    } else {
+        let _ = write!(out, "{x:?}");
+    }
+}
+
 /// The recursion with the reusable parts of a batch.
 struct Engine<'r> {
     robot: &'r Robot<f64>,
@@ -243,7 +252,7 @@ impl Engine<'_> {
                 out.push(b',');
             }
             first = false;
-            let _ = write!(out, "{x:?}");
+            number(out, x);
         };
         if let Some(t) = t {
             put(out, t);
@@ -375,7 +384,7 @@ impl Chunk {
 /// ```
 pub fn batch(
     robot: &Robot<f64>,
-    mut input: impl BufRead,
+    mut input: impl BufRead + Send,
     mut output: impl Write,
     options: &Options,
     progress: &mut dyn FnMut(usize),
@@ -416,55 +425,80 @@ pub fn batch(
         Some(Err(e)) => return Err(BatchError::Io(io::Error::other(e))),
         None => None,
     };
-    let mut rows = 0;
-    if !pending {
-        chunk.lines.clear();
-    }
-    loop {
-        if chunk.lines.is_empty() && more {
-            more = chunk.fill(&mut input, &mut line, CHUNK)?;
-        }
-        if chunk.lines.is_empty() {
-            return Ok(rows);
-        }
-        // Each task's output up to its first bad row, and that row's error.
-        let work = |lines: &[(usize, std::ops::Range<usize>)]| -> (Vec<u8>, Option<RowError>) {
-            let mut ws = Workspace::new(n);
-            let mut out = Vec::with_capacity(lines.len() * 16 * (n + 1));
-            for (number, range) in lines {
-                let row = match reader.row(&chunk.text[range.clone()], *number) {
-                    Ok(row) if row.t.is_some() == time => row,
-                    Ok(_) => {
-                        let message = if time {
-                            "this row has no `t`, the first one had"
-                        } else {
-                            "this row has a `t`, the first one had none"
-                        };
-                        return (out, Some(RowError::new(*number, 1, message)));
-                    }
-                    Err(e) => return (out, Some(e)),
-                };
-                let outcome = engine.compute(&row.state, &mut ws);
-                match out_format {
-                    Format::Csv => engine.write_csv(row.t, &outcome, &mut out),
-                    Format::JsonLines => engine.write_json(row.t, &outcome, &mut out),
+    // A reader thread fills the next chunk while this one is computed: at most three chunks
+    // are in memory (one computed, one in the channel, one being read).
+    let (sender, receiver) = std::sync::mpsc::sync_channel::<Result<Chunk, BatchError>>(1);
+    std::thread::scope(|scope| {
+        scope.spawn(move || {
+            let mut line = line;
+            while more {
+                let mut next = Chunk::default();
+                let filled = next.fill(&mut input, &mut line, CHUNK);
+                more = matches!(filled, Ok(true));
+                let message = filled.map(|_| next);
+                if sender.send(message).is_err() {
+                    return;
                 }
             }
-            (out, None)
-        };
-        let pieces: Vec<(Vec<u8>, Option<RowError>)> = match (&pool, options.jobs) {
-            (_, 1) => chunk.lines.chunks(TASK).map(work).collect(),
-            (Some(pool), _) => pool.install(|| chunk.lines.par_chunks(TASK).map(work).collect()),
-            (None, _) => chunk.lines.par_chunks(TASK).map(work).collect(),
-        };
-        for (piece, error) in pieces {
-            output.write_all(&piece)?;
-            if let Some(e) = error {
-                return Err(BatchError::Row(e));
+        });
+        let mut rows = 0;
+        if pending {
+            rows += compute_chunk(&engine, &reader, time, out_format, &pool, options.jobs, &chunk, &mut output)?;
+        }
+        for next in receiver {
+            let next = next?;
+            rows += compute_chunk(&engine, &reader, time, out_format, &pool, options.jobs, &next, &mut output)?;
+            progress(rows);
+        }
+        Ok(rows)
+    })
+}
+
+/// Computes one chunk across the pool and writes its rows in order; how many rows it had.
+#[allow(clippy::too_many_arguments)]
+fn compute_chunk(
+    engine: &Engine,
+    reader: &Reader,
+    time: bool,
+    out_format: Format,
+    pool: &Option<rayon::ThreadPool>,
+    jobs: usize,
+    chunk: &Chunk,
+    output: &mut impl Write,
+) -> Result<usize, BatchError> {
+    let n = engine.n;
+    // Each task's output up to its first bad row, and that row's error.
+    let work = |lines: &[(usize, std::ops::Range<usize>)]| -> (Vec<u8>, Option<RowError>) {
+        let mut ws = Workspace::new(n);
+        let mut out = Vec::with_capacity(lines.len() * 20 * (n + 1));
+        for (number, range) in lines {
+            let row = match reader.row(&chunk.text[range.clone()], *number) {
+                Ok(row) if row.t.is_some() == time => row,
+                Ok(_) => {
+                    let message =
+                        if time { "this row has no `t`, the first one had" } else { "this row has a `t`, the first one had none" };
+                    return (out, Some(RowError::new(*number, 1, message)));
+                }
+                Err(e) => return (out, Some(e)),
+            };
+            let outcome = engine.compute(&row.state, &mut ws);
+            match out_format {
+                Format::Csv => engine.write_csv(row.t, &outcome, &mut out),
+                Format::JsonLines => engine.write_json(row.t, &outcome, &mut out),
             }
         }
-        rows += chunk.lines.len();
-        progress(rows);
-        chunk.lines.clear();
+        (out, None)
+    };
+    let pieces: Vec<(Vec<u8>, Option<RowError>)> = match (pool, jobs) {
+        (_, 1) => chunk.lines.chunks(TASK).map(work).collect(),
+        (Some(pool), _) => pool.install(|| chunk.lines.par_chunks(TASK).map(work).collect()),
+        (None, _) => chunk.lines.par_chunks(TASK).map(work).collect(),
+    };
+    for (piece, error) in pieces {
+        output.write_all(&piece)?;
+        if let Some(e) = error {
+            return Err(BatchError::Row(e));
+        }
     }
+    Ok(chunk.lines.len())
 }

@@ -67,7 +67,7 @@ pub struct BatchArgs {
 ///
 /// # Errors
 /// The file cannot be opened, or it is not a regular file or a pipe.
-pub(crate) fn open_input(file: Option<&str>) -> Result<Box<dyn BufRead>, CliError> {
+pub(crate) fn open_input(file: Option<&str>) -> Result<Box<dyn BufRead + Send>, CliError> {
     let path = match file {
         None | Some("-") => return Ok(Box::new(BufReader::with_capacity(1 << 16, std::io::stdin()))),
         Some(path) => path,
