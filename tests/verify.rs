@@ -190,3 +190,36 @@ fn bad_files_exit_2_with_the_line() {
     let out = Command::new(env!("CARGO_BIN_EXE_nelab")).args(["verify", "planar2r", "/dev/zero"]).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
 }
+
+/// The shipped student program (examples/student_newton_euler.py, plain Python, written from
+/// the notes without nelab) passes on every quantity; with v̇₀ = +g it is named.
+#[test]
+fn the_python_example_passes_and_its_gravity_slip_is_named() {
+    if !common::tool("python3") {
+        return;
+    }
+    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/student_newton_euler.py");
+    let source = std::fs::read_to_string(script).unwrap();
+    let dir = std::env::temp_dir().join(format!("nelab-example-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (name, text, code, says) in [
+        ("right.py", source.clone(), 0, "3 of 3 states match"),
+        ("slip.py", source.replace("scale(-1.0, GRAVITY)  #", "GRAVITY  #"), 1, "gravity with the wrong sign"),
+    ] {
+        assert_ne!(text.len(), 0);
+        let path = dir.join(name);
+        std::fs::write(&path, &text).unwrap();
+        let dump = Command::new("python3").arg(&path).output().unwrap();
+        assert!(dump.status.success(), "{}", String::from_utf8_lossy(&dump.stderr));
+        let csv = dir.join(format!("{name}.csv"));
+        std::fs::write(&csv, &dump.stdout).unwrap();
+        let out = Command::new(env!("CARGO_BIN_EXE_nelab")).args(["verify", "puma560"]).arg(&csv).output().unwrap();
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert_eq!(out.status.code(), Some(code), "{name}: {text}");
+        assert!(text.contains(says), "{name}: {text}");
+        if code == 0 {
+            assert_eq!(text.matches("ok: the 54 quantities given match").count(), 3, "{text}");
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -475,8 +475,11 @@ fn compute_chunk(
             let row = match reader.row(&chunk.text[range.clone()], *number) {
                 Ok(row) if row.t.is_some() == time => row,
                 Ok(_) => {
-                    let message =
-                        if time { "this row has no `t`, the first one had" } else { "this row has a `t`, the first one had none" };
+                    let message = if time {
+                        "this row has no `t`, the first one had"
+                    } else {
+                        "this row has a `t`, the first one had none"
+                    };
                     return (out, Some(RowError::new(*number, 1, message)));
                 }
                 Err(e) => return (out, Some(e)),
