@@ -139,12 +139,17 @@ impl CsvLayout {
         let mut state = JointState::zeros(self.n);
         let mut t = None;
         let mut count = 0;
-        for (k, (column, field)) in fields(text).enumerate() {
+        // The fast path splits and parses; columns are counted only for an error's message.
+        let column = |k: usize| fields(text).nth(k).map_or(text.chars().count() + 1, |(c, _)| c);
+        for (k, field) in text.split(',').enumerate() {
             let Some(slot) = self.slots.get(k) else {
-                let message = format!("{} fields, but the header names {}", fields(text).count(), self.slots.len());
-                return Err(RowError::new(line, column, message));
+                let message = format!("{} fields, but the header names {}", text.split(',').count(), self.slots.len());
+                return Err(RowError::new(line, column(k), message));
             };
-            let value = number(field, line, column, &self.names[k])?;
+            let value = match field.trim().parse::<f64>() {
+                Ok(v) if v.is_finite() => v,
+                _ => number(field, line, column(k), &self.names[k])?,
+            };
             match *slot {
                 Slot::Time => t = Some(value),
                 Slot::Q(i) => state.q[i] = value,
