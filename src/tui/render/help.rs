@@ -27,6 +27,7 @@ pub const HELP: &[(&str, &str)] = &[
     ("g", "gravity on/off (off: v̇₀ = 0, as in the notes)"),
     ("v", "turn the view: ←→ azimuth, ↑↓ elevation, v or Esc when done"),
     ("1 2 3  0", "view the XY, XZ, YZ plane of {0}; 0: the 3-D view"),
+    ("t", "plot τ(t) to the goal q* (set with e): ←→ time, ↑↓ joint"),
     ("?", "this help"),
     ("q  Esc", "quit (Ctrl-C too)"),
 ];

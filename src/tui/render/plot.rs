@@ -83,16 +83,15 @@ impl PlotView {
     }
 }
 
-/// The plot view's keys: ← → (h l) the cursor, Home End its ends, ↑ ↓ (k j) the joint.
+/// The plot view's keys: ← → (h l) the cursor, < > ten samples, ↑ ↓ (k j) the joint; PgUp PgDn
+/// Home End still step the recursion.
 pub fn key_action(code: ratatui::crossterm::event::KeyCode) -> Option<Action> {
     use ratatui::crossterm::event::KeyCode;
     Some(match code {
         KeyCode::Right | KeyCode::Char('l') => Action::PlotCursor(1),
         KeyCode::Left | KeyCode::Char('h') => Action::PlotCursor(-1),
-        KeyCode::PageDown => Action::PlotCursor(10),
-        KeyCode::PageUp => Action::PlotCursor(-10),
-        KeyCode::Home => Action::PlotCursor(-(SAMPLES as i32)),
-        KeyCode::End => Action::PlotCursor(SAMPLES as i32),
+        KeyCode::Char('>') => Action::PlotCursor(10),
+        KeyCode::Char('<') => Action::PlotCursor(-10),
         KeyCode::Down | KeyCode::Char('j') => Action::PlotJoint(1),
         KeyCode::Up | KeyCode::Char('k') => Action::PlotJoint(-1),
         KeyCode::Char('t') | KeyCode::Esc => Action::Plot,
