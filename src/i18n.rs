@@ -379,6 +379,12 @@ pub enum Msg<'a> {
         id: &'a str,
     },
     Check,
+    /// The plot view (`t`).
+    PlotTitle,
+    PlotTime,
+    PlotJoint,
+    PlotKeys,
+    PlotOpened,
 }
 
 /// The rows of the key overlay (`?`), in order.
@@ -406,12 +412,13 @@ pub enum HelpKey {
     Speed,
     Command,
     Quiz,
+    Plot,
     Help,
     Quit,
 }
 
 impl HelpKey {
-    pub const ALL: [HelpKey; 24] = [
+    pub const ALL: [HelpKey; 25] = [
         HelpKey::Next,
         HelpKey::Previous,
         HelpKey::NextLink,
@@ -434,6 +441,7 @@ impl HelpKey {
         HelpKey::Speed,
         HelpKey::Command,
         HelpKey::Quiz,
+        HelpKey::Plot,
         HelpKey::Help,
         HelpKey::Quit,
     ];
@@ -464,6 +472,7 @@ impl HelpKey {
             HelpKey::Speed => "+  -",
             HelpKey::Command => "x",
             HelpKey::Quiz => "f",
+            HelpKey::Plot => "t",
             HelpKey::Help => "?",
             HelpKey::Quit => "q  Ctrl-C",
         }
@@ -843,6 +852,14 @@ impl Msg<'_> {
             ],
             Msg::NoLesson { id } => [format!("não há lição `{id}`"), format!("no lesson `{id}`")],
             Msg::Check => s("conferir", "check"),
+            Msg::PlotTitle => s("τ ao longo do movimento até q*", "τ along the move to q*"),
+            Msg::PlotTime => s("t (s)", "t (s)"),
+            Msg::PlotJoint => s("junta", "joint"),
+            Msg::PlotKeys => s("← → tempo · ↑ ↓ junta · e q* · t fecha", "← → time · ↑ ↓ joint · e q* · t close"),
+            Msg::PlotOpened => s(
+                "gráfico: ← → percorrem a trajetória, a recursão acompanha; a meta q* se define no editor (e)",
+                "plot: ← → move along the trajectory, the recursion follows; set the goal q* in the editor (e)",
+            ),
         }
     }
 }
@@ -932,6 +949,10 @@ fn help_text(key: HelpKey) -> [String; 2] {
         HelpKey::Quiz => (
             "quiz: a fórmula de cada passo antes dos números, para perguntar à turma",
             "quiz: each step's formula before its numbers, to ask the class",
+        ),
+        HelpKey::Plot => (
+            "τ(t) até a meta q* (definida com e): ←→ tempo, ↑↓ junta",
+            "plot τ(t) to the goal q* (set with e): ←→ time, ↑↓ joint",
         ),
         HelpKey::Help => ("esta ajuda", "this help"),
         HelpKey::Quit => ("sair (Esc só fecha o que está aberto)", "quit (Esc only closes what is open)"),

@@ -40,6 +40,8 @@
 //! | [`dynamics`] | scalar trait, DH transforms, the recursion, trace, kinematics and energy |
 //! | [`symbolic`] | expressions: exact numbers, parser, printers, evaluation |
 //! | [`robot`] | robot files (TOML) → validated model; the bundled robots |
+//! | [`batch`] | the recursion over many rows (CSV / JSON lines), streaming and in parallel |
+//! | [`plot`] | τᵢ(t) and its M q̈ / V / G parts as an SVG or PNG figure |
 //! | [`report`] | a trace as a table, JSON, Markdown, LaTeX |
 //! | [`teach`] | lessons, the homework checker, exercises |
 //! | [`suggest`] | "did you mean …?" by edit distance |
@@ -48,10 +50,12 @@
 //! | [`tui`] | the interactive stepper: app state, `update(Action)`, pure rendering |
 //! | [`words`] | counts that agree with their noun |
 
+pub mod batch;
 pub mod cli;
 pub mod derive;
 pub mod dynamics;
 pub mod i18n;
+pub mod plot;
 pub mod report;
 pub mod robot;
 pub mod suggest;

@@ -1,20 +1,28 @@
 //! The command line of SPEC §2: clap definitions and dispatch. One file per subcommand.
 
+mod batch;
 mod check;
 mod completions;
 mod derive;
 mod exercise;
 mod lesson;
+mod plot;
 mod robots;
 mod show;
 mod state;
 pub mod terminal_markdown;
 mod trace;
+mod trajectory;
+mod verify;
 
+pub use batch::{ArmArgs, BatchArgs};
 pub use check::CheckArgs;
 pub use derive::{DeriveArgs, DeriveForm, DeriveFormat, Method};
 pub use exercise::ExerciseArgs;
+pub use plot::PlotArgs;
 pub use state::{Setup, StateArgs};
+pub use trajectory::{MoveArgs, RowFormat, TrajectoryArgs};
+pub use verify::VerifyArgs;
 
 use clap::{Parser, Subcommand};
 use std::fmt;
@@ -78,6 +86,15 @@ pub enum Command {
     },
     /// A new arm and state with its answer key, for homework that cannot be copied.
     Exercise(ExerciseArgs),
+    /// A quintic rest-to-rest trajectory: rows t, q, q̇, q̈ (CSV or JSON lines).
+    Trajectory(TrajectoryArgs),
+    /// τ for every row of a trajectory file (CSV or JSON lines), streaming and in parallel.
+    Batch(BatchArgs),
+    /// A student's own program's results against nelab's: the first differing quantity per
+    /// state, its equation and the misconception it matches (exit 0 all match, 1 a difference).
+    Verify(VerifyArgs),
+    /// τᵢ(t) along a quintic move with its M q̈ / V / G parts, as an SVG or PNG figure.
+    Plot(PlotArgs),
     /// A shell completion script: `nelab completions bash > ~/.local/share/bash-completion/completions/nelab`.
     Completions {
         /// The shell.
@@ -118,7 +135,7 @@ pub fn mistyped_subcommand(word: &str) -> Option<CliError> {
 pub enum Status {
     /// Exit 0.
     Done,
-    /// Exit 1: `check` found the expressions different.
+    /// Exit 1: `check` found the expressions different, or `verify` an answer.
     Different,
     /// Exit 3: `check` could not decide exactly, and the random states agree.
     Undecided,
@@ -180,6 +197,10 @@ pub fn run(command: &Command, out: &mut dyn std::io::Write) -> Result<Status, Cl
         Command::Check(args) => check::run(args, out),
         Command::Lesson { id, lang } => done(lesson::run(id.as_deref(), lang.as_deref(), out)),
         Command::Exercise(args) => done(exercise::run(args, out)),
+        Command::Trajectory(args) => done(trajectory::run(args, out)),
+        Command::Batch(args) => done(batch::run(args, out)),
+        Command::Verify(args) => verify::run(args, out),
+        Command::Plot(args) => done(plot::run(args, out)),
         Command::Completions { shell } => done(completions::completions(*shell, out)),
         Command::Man { command, dir } => done(completions::man(command.as_deref(), dir.as_deref(), out)),
     };

@@ -11,6 +11,7 @@ mod model;
 mod newton_euler;
 mod scalar;
 mod trace;
+mod trajectory;
 
 pub use dh::{LinkFrame, link_transform};
 pub use equation::{Craig, Equation, Init, latex_to_unicode};
@@ -19,3 +20,4 @@ pub use model::{Convention, JointKind, JointState, Link, Robot, Tip};
 pub use newton_euler::{Workspace, inverse_dynamics, inverse_dynamics_with, tau, tau_with, trace, trace_with};
 pub use scalar::Scalar;
 pub use trace::{Phase, Quantity, Recorder, Step, Trace, Unit, Value};
+pub use trajectory::Quintic;

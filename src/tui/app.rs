@@ -17,6 +17,7 @@ use nalgebra::Vector3;
 
 use super::format::{self, Notation};
 use super::lesson;
+use super::render::plot::{self, PlotView};
 use super::theme::{Theme, ThemeName};
 
 /// Symbolic mode is for arms of up to this many links (beyond, the closed forms fill pages).
@@ -180,6 +181,8 @@ pub enum Field {
     Qdd(usize),
     /// Index into the model's parameters.
     Parameter(usize),
+    /// The plot view's goal pose q*, joint k.
+    Goal(usize),
 }
 
 /// The editor of q, q̇, q̈ and the parameters: the selected field and what is typed there.
@@ -289,6 +292,12 @@ pub enum Action {
     PrintCommand,
     /// The formula of each step before its numbers.
     ToggleQuiz,
+    /// Opens or closes the plot view (`t`).
+    Plot,
+    /// Moves the plot's cursor by this many samples (the state follows).
+    PlotCursor(i32),
+    /// Shows the plot of another joint.
+    PlotJoint(i32),
     Quit,
 }
 
@@ -365,6 +374,10 @@ pub struct App {
     pub file_parameters: Vec<(String, f64)>,
     /// The commands `x` printed, written to stdout when the stepper ends.
     pub commands: Vec<String>,
+    /// The plot view (`t`), when open.
+    pub plot: Option<PlotView>,
+    /// The plot's goal pose q*, once set in the editor.
+    pub goal: Option<Vec<f64>>,
 }
 
 impl App {
@@ -454,6 +467,8 @@ impl App {
             revealed: false,
             file_parameters,
             commands: Vec::new(),
+            plot: None,
+            goal: None,
         };
         app.recompute();
         app.view = default_view(&app.poses).view();
@@ -478,6 +493,7 @@ impl App {
             .chain((0..n).map(Field::Qd))
             .chain((0..n).map(Field::Qdd))
             .chain((0..self.model.parameters.len()).map(Field::Parameter))
+            .chain((0..n).map(Field::Goal))
             .collect()
     }
 
@@ -492,6 +508,7 @@ impl App {
             Field::Qd(k) => format!("q̇{}{}", format::sub(k + 1), unit(k)),
             Field::Qdd(k) => format!("q̈{}{}", format::sub(k + 1), unit(k)),
             Field::Parameter(p) => self.model.parameters.get(p).map(|p| p.name.clone()).unwrap_or_default(),
+            Field::Goal(k) => format!("q{}*{}", format::sub(k + 1), unit(k)),
         }
     }
 
@@ -507,6 +524,7 @@ impl App {
             Field::Qd(k) => shown(k, at(&self.state.qd, k)),
             Field::Qdd(k) => shown(k, at(&self.state.qdd, k)),
             Field::Parameter(p) => self.model.parameters.get(p).map_or(f64::NAN, |p| p.value),
+            Field::Goal(k) => shown(k, at(&self.goal.clone().unwrap_or_else(|| plot::default_goal(self)), k)),
         }
     }
 
@@ -534,6 +552,26 @@ impl App {
         self.poses = kinematics::frames(&robot, &self.state.q);
         self.robot = robot;
         self.cursor = self.cursor.min(self.trace.steps.len().saturating_sub(1));
+    }
+
+    /// Puts the arm in `state` and runs the recursion again.
+    pub(crate) fn set_state(&mut self, state: JointState<f64>) {
+        self.state = state;
+        self.recompute();
+    }
+
+    /// Samples the open plot view again (new goal, parameters or gravity), from the same start.
+    fn refresh_plot(&mut self) {
+        if let Some(view) = self.plot.take() {
+            self.plot = PlotView::from_start(self, view.path.at(0.0).q).map(|v| PlotView {
+                cursor: view.cursor,
+                joint: view.joint,
+                ..v
+            });
+            if let Some(v) = &self.plot {
+                self.set_state(v.path.at(v.time()));
+            }
+        }
     }
 
     /// (phase, link) of step k: the iteration it belongs to (all of the initialization is one).
@@ -580,6 +618,8 @@ impl App {
         self.gravity_on = true;
         self.current = entry;
         self.cursor = 0;
+        self.plot = None;
+        self.goal = None;
         self.recompute();
         self.view = default_view(&self.poses).view();
         self.go(0);
@@ -639,7 +679,7 @@ impl App {
             Field::Q(k) => self.model.links.get(k).and_then(|l| l.qlim).unwrap_or_else(|| sym(pi, 1.0, k)),
             Field::Qd(k) => sym(pi, 1.0, k),
             Field::Qdd(k) => sym(2.0 * pi, 2.0, k),
-            Field::Parameter(_) => (f64::NEG_INFINITY, f64::INFINITY),
+            Field::Parameter(_) | Field::Goal(_) => (f64::NEG_INFINITY, f64::INFINITY),
         }
     }
 
@@ -649,7 +689,7 @@ impl App {
             Field::Q(k) => self.state.q.get(k).copied(),
             Field::Qd(k) => self.state.qd.get(k).copied(),
             Field::Qdd(k) => self.state.qdd.get(k).copied(),
-            Field::Parameter(_) => None,
+            Field::Parameter(_) | Field::Goal(_) => None,
         }
     }
 
@@ -658,7 +698,7 @@ impl App {
             Field::Q(k) => self.state.q.get_mut(k),
             Field::Qd(k) => self.state.qd.get_mut(k),
             Field::Qdd(k) => self.state.qdd.get_mut(k),
-            Field::Parameter(_) => None,
+            Field::Parameter(_) | Field::Goal(_) => None,
         };
         if let Some(v) = slot {
             *v = value;
@@ -845,9 +885,15 @@ impl App {
                 })?;
                 self.model = model;
             }
+            Field::Goal(k) => {
+                let mut goal = self.goal.clone().unwrap_or_else(|| plot::default_goal(self));
+                goal[k] = radians(k, value);
+                self.goal = Some(goal);
+            }
         }
         self.recompute();
         let (value, tau) = (format::number(value), format::list(&self.trace.tau));
+        self.refresh_plot();
         self.notice = Some(self.text(&Msg::Applied { name: &name, value: &value, tau: &tau }));
         Ok(())
     }
@@ -1056,6 +1102,7 @@ pub fn update(app: &mut App, action: Action) {
             }
             app.recompute();
             let tau = format::list(&app.trace.tau);
+            app.refresh_plot();
             app.notice = Some(app.text(&Msg::GravityToggled { on: app.gravity_on, tau: &tau }));
         }
         Action::ToggleViewMode => app.view_mode = !app.view_mode,
@@ -1077,6 +1124,7 @@ pub fn update(app: &mut App, action: Action) {
             }
         }
         Action::Quit => app.running = false,
+        Action::Plot | Action::PlotCursor(_) | Action::PlotJoint(_) => plot::update_plot(app, &action),
         Action::Scroll(Scroll::Overlay, _)
         | Action::Up
         | Action::Down

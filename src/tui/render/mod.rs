@@ -22,6 +22,7 @@
 mod arm;
 mod help;
 mod lesson;
+pub mod plot;
 mod pose;
 mod status;
 mod step;
@@ -119,6 +120,10 @@ pub fn render(app: &App, frame: &mut Frame) {
     }
     if let Some(t) = r.table {
         table::render_table(app, frame, t);
+    }
+    if app.plot.is_some() {
+        // The plot takes the table's place, so the arm and the step stay in view as it moves.
+        plot::render_plot(app, frame, r.table.or(r.lesson).or(r.arm).unwrap_or(r.right));
     }
     status::render_status(app, frame, r.status);
     match &app.overlay {

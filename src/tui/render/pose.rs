@@ -45,7 +45,7 @@ pub(super) fn render_pose(app: &App, selected: usize, frame: &mut Frame, area: R
             Field::Q(j) => app.state.q.get(j).copied(),
             Field::Qd(j) => app.state.qd.get(j).copied(),
             Field::Qdd(j) => app.state.qdd.get(j).copied(),
-            Field::Parameter(_) => None,
+            Field::Parameter(_) | Field::Goal(_) => None,
         }
         .unwrap_or(f64::NAN);
         let mark = if k == selected { "▸ " } else { "  " };
