@@ -24,7 +24,7 @@ fn main() -> ExitCode {
         Ok(Status::Done) => ExitCode::SUCCESS,
         Ok(Status::Different) => ExitCode::from(1),
         Err(e) => {
-            eprintln!("error: {e}");
+            nelab::report::print_error(&e);
             ExitCode::from(2)
         }
     }

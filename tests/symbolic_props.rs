@@ -471,7 +471,7 @@ fn long_flat_input_is_fine() {
     assert_eq!(quick(&sum), Ok(Expr::int(10_001) * Expr::param("a")));
     let product = format!("{}a", "a*".repeat(10_000));
     assert_eq!(quick(&product), Ok(Expr::param("a").powi(10_001)));
-    assert!(quick(&"2 ".repeat(10_000)).unwrap().is_undefined()); // 2^10000 overflows: undefined
+    assert!(quick(&"2 ".repeat(10_000)).unwrap_err().contains("too large")); // 2^10000 overflows
     assert_eq!(quick("1/3 + ".repeat(3_000).trim_end_matches(" + ")), Ok(Expr::int(1_000)));
 }
 
@@ -483,7 +483,7 @@ fn huge_numbers_and_exponents_are_refused_quickly() {
     assert!(quick(&"9".repeat(100)).unwrap_err().contains("too large"));
     assert!(quick("1e-99999").is_err());
     assert!(quick("1e99999999999999999999").is_err());
-    assert!(quick("(10^30)^64").unwrap().is_undefined());
+    assert!(quick("(10^30)^64").unwrap_err().contains("too large"));
 }
 
 #[test]
@@ -494,7 +494,7 @@ fn expansions_too_large_to_build_are_refused_with_a_caret() {
         let start = Instant::now();
         let e = parse(input, &ctx).expect_err(input);
         assert!(start.elapsed() < Duration::from_millis(500), "{input} took {:?}", start.elapsed());
-        assert!(e.message.contains("expanding"), "{input}: {e}");
+        assert!(e.message.contains("too large to expand"), "{input}: {e}");
         assert_eq!(e.at, at, "{input}: {e}");
     };
     refused("(a+b+c+d)^64", 10);

@@ -158,3 +158,49 @@ fn resizing_the_terminal_keeps_it_running() {
     tmux.keys(&["q"]);
     assert_restored(&tmux);
 }
+
+/// The stepper's process id: the child of the pane's shell.
+fn stepper_pid(tmux: &Tmux) -> String {
+    let shell = tmux.run(&["list-panes", "-t", "e2e", "-F", "#{pane_pid}"]);
+    let shell = String::from_utf8_lossy(&shell.stdout).trim().to_string();
+    let children =
+        std::fs::read_to_string(format!("/proc/{shell}/task/{shell}/children")).expect("the shell's children");
+    children.split_whitespace().next().expect("the stepper runs").to_string()
+}
+
+/// The terminal is back as the shell left it: cooked mode with echo (`stty -a` in the pane),
+/// the alternate screen gone, the status `rc=…` printed.
+fn assert_given_back(tmux: &Tmux, status: &str) {
+    let screen = tmux.wait("the stepper to exit", |s| s.contains(&format!("rc={status}")));
+    assert!(!screen.contains("Quantities"), "the alternate screen is left:\n{screen}");
+    tmux.line(
+        "clear; echo mode-$((1+1)): $(stty -a | tr ' ' '\\n' | grep -x -e icanon -e -icanon -e echo -e -echo | sort | tr '\\n' ' ')",
+    );
+    let screen = tmux.wait("stty", |s| s.contains("mode-2:"));
+    assert!(screen.contains("mode-2: echo icanon"), "raw mode is left on:\n{screen}");
+}
+
+#[test]
+fn signals_from_outside_restore_the_terminal_and_exit_128_plus_the_signal() {
+    for (signal, status) in [("INT", "130"), ("TERM", "143"), ("HUP", "129"), ("QUIT", "131")] {
+        let Some(tmux) = Tmux::start(&format!("signal-{signal}")) else { return };
+        start_stepper(&tmux);
+        let pid = stepper_pid(&tmux);
+        let killed = Command::new("kill").args([&format!("-{signal}"), &pid]).status().expect("kill runs");
+        assert!(killed.success());
+        assert_given_back(&tmux, status);
+    }
+}
+
+#[test]
+fn a_panic_in_the_stepper_restores_the_terminal() {
+    let Some(tmux) = Tmux::start("panic") else { return };
+    tmux.wait("the shell prompt", |s| s.contains("e2e$"));
+    let line = format!(
+        "{}=1 {} planar2r 2>/dev/null; echo rc=$?",
+        nelab::tui::terminal::TEST_PANIC,
+        env!("CARGO_BIN_EXE_nelab")
+    );
+    tmux.line(&line);
+    assert_given_back(&tmux, "101");
+}

@@ -1,7 +1,7 @@
 //! `nelab check ROBOT --tau N 'EXPR' | --quantity NAME 'EXPR' | --answers FILE`.
 
-use super::{CliError, Failure, Status, state::apply_overrides};
-use crate::robot::resolve;
+use super::{CliError, Failure, Status, bounded, state::apply_overrides};
+use crate::robot::{read_text, resolve, resolve_from_sheet};
 use crate::teach::check::{CheckError, check, grade_sheet, read_sheet, target};
 use std::io::Write;
 use std::path::PathBuf;
@@ -41,22 +41,27 @@ fn syntax(e: CheckError) -> Failure {
 pub(crate) fn run(args: &CheckArgs, out: &mut dyn Write) -> Result<Status, Failure> {
     let sheet = match &args.answers {
         Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| CliError::new(format!("cannot read {}: {e}", path.display())))?;
+            let text =
+                read_text(path).map_err(|e| CliError::new(e).hint("give the sheet: a .toml file with [answers]"))?;
             Some(read_sheet(&path.display().to_string(), &text).map_err(CliError::new)?)
         }
         None => None,
     };
-    let robot = match (&sheet, args.robot.as_str()) {
-        (Some(s), "-") => s.robot.clone().ok_or_else(|| {
-            CliError::new("the sheet names no robot").hint("add robot = \"planar2r\" to the sheet, or give the robot")
-        })?,
-        (_, r) => r.to_string(),
+    let mut model = match (&sheet, &args.answers, args.robot.as_str()) {
+        (Some(s), Some(path), "-") => {
+            let robot = s.robot.as_deref().ok_or_else(|| {
+                CliError::new("the sheet names no robot")
+                    .hint("add robot = \"planar2r\" to the sheet, or give the robot")
+            })?;
+            resolve_from_sheet(robot, path)?
+        }
+        (_, _, r) => resolve(r)?,
     };
-    let mut model = resolve(&robot)?;
     apply_overrides(&mut model, &args.set)?;
+    let too_large = "comparing the answer with the derived one";
+    let hint = "the difference has too many terms to analyse: write the answer as a sum of fewer, simpler terms";
     let outcome = match (&sheet, args.tau, &args.quantity) {
-        (Some(sheet), _, _) => grade_sheet(&model, sheet).map_err(syntax)?,
+        (Some(sheet), _, _) => bounded(too_large, hint, || grade_sheet(&model, sheet).map_err(syntax))?,
         (None, tau, quantity) => {
             let name = match (tau, quantity) {
                 (Some(i), _) => format!("tau{i}"),
@@ -73,7 +78,7 @@ pub(crate) fn run(args: &CheckArgs, out: &mut dyn Write) -> Result<Status, Failu
                     .into());
             };
             let t = target(&name).map_err(CliError::new)?;
-            check(&model, t, expr).map_err(syntax)?
+            bounded(too_large, hint, || check(&model, t, expr).map_err(syntax))?
         }
     };
     out.write_all(outcome.report.as_bytes())?;

@@ -1,13 +1,13 @@
 //! `nelab derive ROBOT`: closed forms — τ, M/V/G, or every step — symbolically.
 
-use super::{CliError, Failure, state::apply_overrides};
+use super::{CliError, Failure, bounded, state::apply_overrides};
 use crate::derive::emit::record_tau;
 use crate::derive::{Mvg, christoffel, split, tau_lagrange, tau_newton_euler, textbook, with_parameter_values};
 use crate::dynamics::{JointKind, Step, Value, trace};
 use crate::report::latex::escape;
 use crate::report::substitute::{Operands, bmatrix, substitute};
 use crate::robot::{RobotModel, resolve};
-use crate::symbolic::{Expr, Form, Language, code};
+use crate::symbolic::{Expr, Form, Language, budget, code};
 use std::fmt::Write as _;
 use std::io::Write;
 
@@ -207,29 +207,85 @@ pub(crate) fn run(args: &DeriveArgs, out: &mut dyn Write) -> Result<(), Failure>
             .hint("nelab derive ROBOT --form mvg --christoffel")
             .into());
     }
-    let tau = match args.method {
-        Method::NewtonEuler => tau_newton_euler(&model),
-        Method::Lagrange => tau_lagrange(&model),
+    if args.form == DeriveForm::Trace && args.method == Method::Lagrange {
+        return Err(CliError::new("--form trace shows the steps of the Newton–Euler recursion")
+            .hint("drop --method lagrange")
+            .into());
+    }
+    let language = match args.format {
+        DeriveFormat::Rust => Some(Language::Rust),
+        DeriveFormat::C => Some(Language::C),
+        DeriveFormat::Python => Some(Language::Python),
+        _ => None,
     };
-    let tau: Vec<Expr> =
-        if args.numeric { tau.iter().map(|t| with_parameter_values(&model, t)).collect() } else { tau };
+    if let Some(language) = language
+        && args.form == DeriveForm::Tau
+        && args.method == Method::NewtonEuler
+    {
+        // τ for machines: straight-line code recorded from the recursion itself (numbers,
+        // nothing expanded, so any number of links).
+        let program = record_tau(&model, args.numeric);
+        let function = format!("{}_tau", model.id);
+        let body = match language {
+            Language::Rust => program.to_rust(&function),
+            Language::C => program.to_c(&function),
+            Language::Python => program.to_python(&function),
+        };
+        out.write_all(body.as_bytes())?;
+        return Ok(());
+    }
+    let what = format!("the closed form of `{}` ({} links)", model.id, model.dof());
+    let hint = "symbolic closed forms grow fast with the links and the digits of the data: `nelab trace` works out any arm numerically, and `derive --format rust|c|python` writes τ as code without expanding it";
+    let text = bounded(&what, hint, || derive_text(&model, args, language))?;
+    out.write_all(text.as_bytes())?;
+    Ok(())
+}
+
+/// The closed forms asked for, as text.
+fn derive_text(model: &RobotModel, args: &DeriveArgs, language: Option<Language>) -> Result<String, Failure> {
+    let tau = match args.method {
+        Method::NewtonEuler => tau_newton_euler(model),
+        Method::Lagrange => tau_lagrange(model),
+    };
+    if budget::exhausted() {
+        return Ok(String::new());
+    }
+    if tau.iter().any(Expr::is_undefined) {
+        return Err(CliError::new(format!(
+            "the closed form of `{}` is undefined: an exact number grew too large to hold",
+            model.id
+        ))
+        .hint(
+            "values with many digits multiply into numbers beyond the exact arithmetic: round the robot file's values",
+        )
+        .into());
+    }
+    let tau: Vec<Expr> = if args.numeric { tau.iter().map(|t| with_parameter_values(model, t)).collect() } else { tau };
     let items = match args.form {
         DeriveForm::Tau => tau_items(&tau),
         DeriveForm::Mvg => mvg_items(&split(&tau), args.christoffel),
-        DeriveForm::Trace => {
-            if args.method == Method::Lagrange {
-                return Err(CliError::new("--form trace shows the steps of the Newton–Euler recursion")
-                    .hint("drop --method lagrange")
-                    .into());
-            }
-            trace_items(&model, args.numeric)
-        }
+        DeriveForm::Trace => trace_items(model, args.numeric),
     };
+    if budget::exhausted() {
+        return Ok(String::new());
+    }
     let joints = model.joint_kinds();
     let layout = |e: &Expr| if args.numeric { textbook(e).with_decimals() } else { textbook(e) };
-    let text = match args.format {
-        DeriveFormat::Unicode => unicode(&model, args, &items, &joints, &layout),
-        DeriveFormat::Plain => items
+    let result = match (args.format, language) {
+        (_, Some(language)) => {
+            let forms: Vec<Form> = items.iter().flat_map(|i| i.values.iter().map(layout)).collect();
+            let parameters: Vec<String> =
+                if args.numeric { vec![] } else { model.parameters.iter().map(|p| p.name.clone()).collect() };
+            let outputs: Vec<&str> = items.iter().map(|i| i.plain.as_str()).collect();
+            let mut text = format!("{} outputs: {}\n", comment(language), outputs.join(", "));
+            let function = format!("{}_{}", model.id, form_word(args.form));
+            text.push_str(&code(&function, &forms, &parameters, &joints, language));
+            text
+        }
+        (DeriveFormat::Unicode, _) => unicode(model, args, &items, &joints, &layout),
+        (DeriveFormat::Latex, _) => latex(model, args, &items, &joints, &layout),
+        (DeriveFormat::Json, _) => json(model, args, &tau),
+        _ => items
             .iter()
             .map(|i| {
                 format!(
@@ -239,46 +295,8 @@ pub(crate) fn run(args: &DeriveArgs, out: &mut dyn Write) -> Result<(), Failure>
                 )
             })
             .collect(),
-        DeriveFormat::Latex => latex(&model, args, &items, &joints, &layout),
-        DeriveFormat::Json => json(&model, args, &tau),
-        DeriveFormat::Rust | DeriveFormat::C | DeriveFormat::Python => {
-            let language = match args.format {
-                DeriveFormat::Rust => Language::Rust,
-                DeriveFormat::C => Language::C,
-                _ => Language::Python,
-            };
-            let name = model.id.replace(['-', '.'], "_");
-            if args.form == DeriveForm::Tau && args.method == Method::NewtonEuler {
-                // τ for machines: straight-line code recorded from the recursion itself.
-                let program = record_tau(&model, args.numeric);
-                let function = format!("{name}_tau");
-                let body = match language {
-                    Language::Rust => program.to_rust(&function),
-                    Language::C => program.to_c(&function),
-                    Language::Python => program.to_python(&function),
-                };
-                let count = program.operation_count();
-                out.write_all(
-                    format!("{} τ of {} from the Newton–Euler recursion: {count}\n{body}", comment(language), model.id)
-                        .as_bytes(),
-                )?;
-                return Ok(());
-            }
-            let forms: Vec<Form> = items.iter().flat_map(|i| i.values.iter().map(layout)).collect();
-            let parameters: Vec<String> =
-                if args.numeric { vec![] } else { model.parameters.iter().map(|p| p.name.clone()).collect() };
-            let name = model.id.replace(['-', '.'], "_");
-            let mut text = format!(
-                "{} outputs: {}\n",
-                comment(language),
-                items.iter().map(|i| i.plain.as_str()).collect::<Vec<_>>().join(", ")
-            );
-            text.push_str(&code(&format!("{name}_{}", form_word(args.form)), &forms, &parameters, &joints, language));
-            text
-        }
     };
-    out.write_all(text.as_bytes())?;
-    Ok(())
+    Ok(result)
 }
 
 fn comment(language: Language) -> &'static str {

@@ -14,6 +14,7 @@ pub use derive::{DeriveArgs, DeriveForm, DeriveFormat, Method};
 pub use exercise::ExerciseArgs;
 pub use state::{Setup, StateArgs};
 
+use crate::symbolic::budget::{self, Limits};
 use clap::{Parser, Subcommand};
 use std::fmt;
 
@@ -145,6 +146,14 @@ pub fn run(command: &Command, out: &mut dyn std::io::Write) -> Result<Status, Cl
         Err(Failure::Io(e)) => Err(CliError::new(format!("cannot write the output: {e}"))),
         Err(Failure::Input(e)) => Err(e),
     }
+}
+
+/// Runs a command's symbolic work within [`Limits::COMMAND`] (about 2 s and 500 MB); when the
+/// budget runs out, the error says what was too large (`what`) and what to do instead (`hint`).
+pub(crate) fn bounded<T>(what: &str, hint: &str, f: impl FnOnce() -> Result<T, Failure>) -> Result<T, Failure> {
+    budget::within(Limits::COMMAND, f).unwrap_or_else(|stop| {
+        Err(CliError::new(format!("{what} is too large to work out symbolically: {stop}")).hint(hint).into())
+    })
 }
 
 /// Either bad input or a broken output stream.

@@ -13,7 +13,10 @@ fn with_value(model: &RobotModel, e: &Expr) -> String {
         crate::report::fixed(model.evaluate(e)).trim_end_matches('0').trim_end_matches('.').to_string()
     } else {
         let v = crate::report::fixed(model.evaluate(e));
-        format!("{e} (= {})", v.trim_end_matches('0').trim_end_matches('.'))
+        let v = v.trim_end_matches('0').trim_end_matches('.');
+        // A deeply nested value (tan(tan(…))) is small as a graph but huge written out.
+        let size = e.tree_size();
+        if size > 2000 { format!("(an expression of {size} nodes written out) = {v}") } else { format!("{e} (= {v})") }
     }
 }
 
@@ -21,9 +24,12 @@ fn triple(model: &RobotModel, v: &[Expr; 3]) -> String {
     format!("[{}]", v.iter().map(|e| with_value(model, e)).collect::<Vec<_>>().join(", "))
 }
 
-pub(crate) fn run(name: &str, set: &[String], out: &mut dyn Write) -> Result<(), Failure> {
+pub(crate) fn run(name: &str, set: &[String], sink: &mut dyn Write) -> Result<(), Failure> {
     let mut model = resolve(name)?;
     apply_overrides(&mut model, set)?;
+    // Names, sources and warnings come from the file: shown, never obeyed by the terminal.
+    let mut text: Vec<u8> = Vec::new();
+    let out = &mut text;
     writeln!(out, "{} — {}", model.id, model.name)?;
     if !model.summary.is_empty() {
         writeln!(out, "{}", model.summary)?;
@@ -109,5 +115,6 @@ pub(crate) fn run(name: &str, set: &[String], out: &mut dyn Write) -> Result<(),
     for w in warnings {
         writeln!(out, "  warning: {w}")?;
     }
+    sink.write_all(crate::report::terminal_safe(&String::from_utf8_lossy(&text)).as_bytes())?;
     Ok(())
 }

@@ -32,7 +32,7 @@
 
 use crate::dynamics::{JointState, Robot, Scalar, Workspace, inverse_dynamics};
 use crate::robot::{Parameter, RobotModel};
-use crate::symbolic::{Expr, Func, Language, Node as ExprNode, Symbol};
+use crate::symbolic::{Expr, Func, Language, Node as ExprNode, Symbol, comment, identifier, parameter_identifiers};
 use num_traits::{One, Zero};
 use std::cell::RefCell;
 use std::collections::HashMap;
@@ -545,10 +545,17 @@ fn constant(model: &RobotModel, numeric_parameters: bool, e: &Expr) -> Tape {
     if numeric_parameters { Tape::number(model.evaluate(e)) } else { expression(e, &model.parameters) }
 }
 
-/// The operations of `e`, with `parameters` as inputs (in their order).
+/// The operations of `e`, with `parameters` as inputs (in their order); each shared node once.
 fn expression(e: &Expr, parameters: &[Parameter]) -> Tape {
-    let sub = |x: &Expr| expression(x, parameters);
-    match e.node() {
+    expression_memo(e, parameters, &mut HashMap::new())
+}
+
+fn expression_memo(e: &Expr, parameters: &[Parameter], memo: &mut HashMap<u64, Tape>) -> Tape {
+    if let Some(done) = memo.get(&e.id()) {
+        return *done;
+    }
+    let mut sub = |x: &Expr| expression_memo(x, parameters, memo);
+    let value = match e.node() {
         ExprNode::Num(r) => Tape::number(r.to_f64()),
         ExprNode::Pi => Tape::number(std::f64::consts::PI),
         ExprNode::Sym(s) => symbol(s, parameters),
@@ -560,7 +567,9 @@ fn expression(e: &Expr, parameters: &[Parameter]) -> Tape {
         ExprNode::Func(Func::Cos, x) => sub(x).sin_cos().1,
         ExprNode::Func(Func::Sqrt, x) => sub(x).sqrt(),
         ExprNode::Undefined => Tape::number(f64::NAN),
-    }
+    };
+    memo.insert(e.id(), value);
+    value
 }
 
 /// A symbol of a robot constant as an input (joint symbols never occur there; they are
@@ -747,13 +756,14 @@ impl Program {
 
     /// The function `name` in `language`: one temporary per operation, then τ.
     pub fn to_code(&self, name: &str, language: Language) -> String {
-        let listing = Listing { program: self, language, names: self.temporaries() };
+        let parameters = parameter_identifiers(&self.parameters, language);
+        let listing = Listing { program: self, language, names: self.temporaries(&parameters), parameters };
         listing.function(name)
     }
 
     /// Each operation's temporary: `s1`, `c1` for sin q₁, cos q₁, else `x0`, `x1`, …;
     /// prefixed with `_` as often as needed to differ from every parameter's name.
-    fn temporaries(&self) -> Vec<Option<String>> {
+    fn temporaries(&self, parameters: &[String]) -> Vec<Option<String>> {
         let mut next = 0;
         let mut fresh = || {
             next += 1;
@@ -771,7 +781,7 @@ impl Program {
                 _ => Some(fresh()),
             })
             .collect();
-        while names.iter().flatten().any(|n| self.parameters.contains(n)) {
+        while names.iter().flatten().any(|n| parameters.contains(n)) {
             names.iter_mut().flatten().for_each(|n| n.insert(0, '_'));
         }
         names
@@ -784,6 +794,8 @@ struct Listing<'a> {
     language: Language,
     /// Each node's temporary (operations only).
     names: Vec<Option<String>>,
+    /// The parameters' identifiers in this language.
+    parameters: Vec<String>,
 }
 
 impl Listing<'_> {
@@ -808,7 +820,7 @@ impl Listing<'_> {
             Node::Input(Input::Q(k)) => format!("q[{k}]"),
             Node::Input(Input::Qd(k)) => format!("qd[{k}]"),
             Node::Input(Input::Qdd(k)) => format!("qdd[{k}]"),
-            Node::Input(Input::Parameter(k)) => self.program.parameters[k].clone(),
+            Node::Input(Input::Parameter(k)) => self.parameters[k].clone(),
             Node::Unary(..) | Node::Binary(..) => self.names[a as usize].clone().unwrap_or_default(),
         }
     }
@@ -855,20 +867,22 @@ impl Listing<'_> {
         ];
         let mut unused: Vec<String> = joints.iter().filter(|(_, r)| !r).map(|(name, _)| (*name).to_string()).collect();
         let parameter_read = |k: usize| p.nodes.contains(&Node::Input(Input::Parameter(k)));
-        unused
-            .extend(p.parameters.iter().enumerate().filter(|(k, _)| !parameter_read(*k)).map(|(_, name)| name.clone()));
+        unused.extend(
+            self.parameters.iter().enumerate().filter(|(k, _)| !parameter_read(*k)).map(|(_, name)| name.clone()),
+        );
         unused
     }
 
     fn function(&self, name: &str) -> String {
+        let name = identifier(name, self.language);
         let p = self.program;
         let n = p.dof;
         let results: Vec<String> = p.outputs.iter().map(|&o| self.operand(o)).collect();
-        let about = format!("τ of `{}` from the Newton–Euler recursion; {}", p.robot, p.operation_count());
+        let about = comment(&format!("τ of `{}` from the Newton–Euler recursion; {}", p.robot, p.operation_count()));
         let mut out = String::new();
         match self.language {
             Language::Rust => {
-                let params: String = p.parameters.iter().map(|x| format!(", {x}: f64")).collect();
+                let params: String = self.parameters.iter().map(|x| format!(", {x}: f64")).collect();
                 let _ = writeln!(out, "/// Generated by nelab: {about}.");
                 let _ = writeln!(out, "#[allow(unused_variables, unused_parens, non_snake_case, clippy::all)]");
                 let _ = writeln!(
@@ -881,7 +895,7 @@ impl Listing<'_> {
                 let _ = writeln!(out, "    [{}]\n}}", results.join(", "));
             }
             Language::C => {
-                let params: String = p.parameters.iter().map(|x| format!(", double {x}")).collect();
+                let params: String = self.parameters.iter().map(|x| format!(", double {x}")).collect();
                 let _ = writeln!(out, "/* Generated by nelab: {about}. */\n#include <math.h>");
                 let _ = writeln!(
                     out,
@@ -899,7 +913,7 @@ impl Listing<'_> {
                 let _ = writeln!(out, "}}");
             }
             Language::Python => {
-                let params: String = p.parameters.iter().map(|x| format!(", {x}")).collect();
+                let params: String = self.parameters.iter().map(|x| format!(", {x}")).collect();
                 let _ = writeln!(out, "# Generated by nelab: {about}.\nimport math\n");
                 let _ = writeln!(out, "def {name}(q, qd, qdd{params}):");
                 for (v, e) in self.assignments() {

@@ -7,7 +7,7 @@
 //! same rates and the same sin/cos are merged and their static parts factored, (m₁ + m₂) l₁².
 //! Acceleration terms come first, then velocity products, then gravity.
 
-use crate::symbolic::{Expr, Form, Node, Rational, Symbol, Term, factor, fold_angles, term_form, terms};
+use crate::symbolic::{Expr, Form, Node, Rational, Symbol, Term, budget, factor, fold_angles, term_form, terms};
 use std::collections::BTreeMap;
 
 /// Display order inside a product: numbers, masses, other parameters, g, sin/cos, q̇, q̈.
@@ -85,6 +85,9 @@ type RatesAndStatics = (Vec<Term>, Vec<Term>);
 
 /// The textbook form of a closed-form torque (or any expression).
 pub fn textbook(e: &Expr) -> Form {
+    if budget::exhausted() {
+        return Form::Undefined;
+    }
     // Group terms by their static part: static key → (static factors, rate terms).
     let mut by_static: BTreeMap<Key, (Factors, Vec<Term>)> = BTreeMap::new();
     for t in fold_angles(terms(e)) {
@@ -150,6 +153,10 @@ fn attach(statics: Form, rates: Form) -> Form {
 /// A sum whose terms share a parenthesized factor S: A·S + B·S → (A + B)·S, repeatedly.
 pub fn merge_shared_sums(f: Form) -> Form {
     let Form::Sum(terms) = f else { return f };
+    // Each pass compares every factor with every term's.
+    if !budget::charge((terms.len() * terms.len()) as u64) {
+        return Form::Sum(terms);
+    }
     let factors_of = |t: &Form| -> (bool, Vec<Form>) {
         match t {
             Form::Neg(inner) => match &**inner {

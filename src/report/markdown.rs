@@ -1,7 +1,7 @@
 //! `trace --format markdown`: a worked solution to hand out, one table per iteration.
 
 use super::substitute::{Operands, inline, substitute};
-use super::{Run, compact, compact_list, convention_words, vector_values};
+use super::{Run, compact, compact_list, convention_words, html_safe, vector_values};
 use crate::dynamics::Phase;
 use crate::dynamics::latex_to_unicode;
 use std::fmt::Write;
@@ -18,10 +18,10 @@ fn heading(phase: Phase, link: usize) -> String {
 pub fn markdown(run: &Run) -> String {
     let Run { model, robot, state, trace } = run;
     let mut out = String::new();
-    let _ = writeln!(out, "# Newton–Euler: {} — {}\n", model.id, model.name);
+    let _ = writeln!(out, "# Newton–Euler: {} — {}\n", html_safe(&model.id), html_safe(&model.name));
     let _ = writeln!(out, "- convention: {}", convention_words(robot.convention));
     if !model.source.is_empty() {
-        let _ = writeln!(out, "- source: {}", model.source);
+        let _ = writeln!(out, "- source: {}", html_safe(&model.source));
     }
     let parameters: Vec<String> = model.parameters.iter().map(|p| format!("{} = {}", p.name, p.value)).collect();
     let _ =

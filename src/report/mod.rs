@@ -1,11 +1,14 @@
 //! A trace as text: a table for the terminal, JSON for scripts, Markdown and LaTeX worked
 //! solutions. Every renderer reads a [`Trace`]; none recomputes dynamics.
 
+mod escape;
 mod json;
 pub mod latex;
 mod markdown;
 pub mod substitute;
 mod table;
+
+pub use escape::{html_safe, print_error, terminal_safe};
 
 pub use json::json;
 pub use latex::latex;

@@ -16,7 +16,7 @@ fn short_label(equation: Equation, quantity: Quantity) -> String {
 pub fn table(run: &Run) -> String {
     let Run { model, robot, state, trace } = run;
     let mut out = String::new();
-    let _ = writeln!(out, "{} — {}", model.id, model.name);
+    let _ = writeln!(out, "{} — {}", super::terminal_safe(&model.id), super::terminal_safe(&model.name));
     let _ = writeln!(out, "{} joints {}, {}", robot.dof(), robot.joints(), convention_words(robot.convention));
     let _ = writeln!(out, "q   = {}", fixed_list(&state.q));
     let _ = writeln!(out, "q̇   = {}", fixed_list(&state.qd));

@@ -5,11 +5,13 @@ mod error;
 mod load;
 mod model;
 mod raw;
+mod read;
 
 pub use bundled::{BUNDLED, DEFAULT};
 pub use error::{Place, RobotError, Warning};
 pub use load::load;
 pub use model::{LinkModel, Parameter, RobotModel, StateModel, TipModel};
+pub use read::{MAX_FILE_BYTES, read_text};
 
 use std::path::Path;
 
@@ -23,10 +25,10 @@ pub fn resolve(name: &str) -> Result<RobotModel, RobotError> {
     }
     let path = Path::new(name);
     if path.extension().is_some_and(|e| e == "toml") || path.exists() {
-        let text = std::fs::read_to_string(path).map_err(|e| RobotError {
+        let text = read_text(path).map_err(|message| RobotError {
             place: None,
             key: String::new(),
-            message: format!("cannot read {name}: {e}"),
+            message,
             hint: Some("give a bundled robot id (see `nelab robots`) or the path of a .toml file".into()),
         })?;
         let id = path.file_stem().map_or_else(|| name.to_string(), |s| s.to_string_lossy().into_owned());
@@ -39,5 +41,42 @@ pub fn resolve(name: &str) -> Result<RobotModel, RobotError> {
         key: String::new(),
         message: format!("no bundled robot `{name}` and no such file"),
         hint: Some(format!("{near}bundled robots: {}", ids.collect::<Vec<_>>().join(", "))),
+    })
+}
+
+/// The robot a homework sheet names: a bundled id, or a `.toml` file relative to the sheet's
+/// folder. Nothing else is read, and an error never shows a line of the file (an autograder
+/// may hand the message back to students).
+///
+/// # Errors
+/// Anything but a bundled id or a `.toml` path, or the file's first problem (without its text).
+pub fn resolve_from_sheet(name: &str, sheet: &Path) -> Result<RobotModel, RobotError> {
+    if BUNDLED.iter().any(|(id, _)| *id == name) {
+        return resolve(name);
+    }
+    let refused = |message: String| RobotError {
+        place: None,
+        key: "robot".into(),
+        message,
+        hint: Some(
+            "a sheet names a bundled robot (`robot = \"planar2r\"`, see `nelab robots`) or a .toml file beside it"
+                .into(),
+        ),
+    };
+    if Path::new(name).extension().is_none_or(|e| e != "toml") {
+        return Err(refused(format!(
+            "`{}` is neither a bundled robot nor a .toml file",
+            crate::report::terminal_safe(name)
+        )));
+    }
+    let path = sheet.parent().unwrap_or(Path::new("")).join(name);
+    let text = read_text(&path).map_err(refused)?;
+    let id = path.file_stem().map_or_else(|| name.to_string(), |s| s.to_string_lossy().into_owned());
+    load(&id, &path.display().to_string(), &text).map_err(|e| match e.place {
+        // The place, not the line: the file may be anything that happens to end in .toml.
+        Some(p) => {
+            RobotError { place: None, message: format!("{}:{}:{}: {}", p.file, p.line, p.column, e.message), ..e }
+        }
+        None => e,
     })
 }

@@ -2,7 +2,7 @@
 //! and the reductions sin²x → 1 − cos²x and (√x)² → x keep monomials canonical.
 
 use super::expr::{FxMap, Node};
-use super::{Expr, Func, Rational, trig};
+use super::{Expr, Func, Rational, budget, trig};
 use std::borrow::Cow;
 use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 
@@ -90,6 +90,9 @@ pub fn add(a: &Expr, b: &Expr) -> Expr {
         return a.clone();
     }
     let ((ca, ta), (cb, tb)) = (parts(a), parts(b));
+    if !budget::charge((ta.len() + tb.len()) as u64) {
+        return Expr::undefined();
+    }
     let Some(constant) = ca.checked_add(cb) else { return Expr::undefined() };
     let mut terms = Vec::with_capacity(ta.len() + tb.len());
     let (mut i, mut j) = (0, 0);
@@ -126,6 +129,9 @@ pub fn scale(e: &Expr, k: Rational) -> Expr {
         Node::Undefined => e.clone(),
         Node::Num(r) => r.checked_mul(k).map_or_else(Expr::undefined, Expr::num),
         Node::Add(c, terms) => {
+            if !budget::charge(terms.len() as u64) {
+                return Expr::undefined();
+            }
             let Some(c) = c.checked_mul(k) else { return Expr::undefined() };
             let mut scaled = Vec::with_capacity(terms.len());
             for (m, coefficient) in terms {
@@ -181,6 +187,9 @@ fn monomial(merged: Vec<(Expr, i64)>) -> Expr {
 /// The product of two monomials (non-numeric, non-sum expressions).
 fn monomial_mul(a: &Expr, b: &Expr) -> Expr {
     let (fa, fb) = (factors(a), factors(b));
+    if !budget::charge((fa.len() + fb.len()) as u64) {
+        return Expr::undefined();
+    }
     let mut merged = Vec::with_capacity(fa.len() + fb.len());
     let (mut i, mut j) = (0, 0);
     while i < fa.len() || j < fb.len() {
@@ -234,6 +243,10 @@ pub fn mul(a: &Expr, b: &Expr) -> Expr {
     if ca.is_zero() && cb.is_zero() && ta.len() == 1 && tb.len() == 1 {
         let Some(k) = ta[0].1.checked_mul(tb[0].1) else { return Expr::undefined() };
         return scale(&monomial_mul(&ta[0].0, &tb[0].0), k);
+    }
+    // Every product of a term of a by a term of b, and each term alone.
+    if !budget::charge(((ta.len() + 1) * (tb.len() + 1)) as u64) {
+        return Expr::undefined();
     }
     let mut sum = SumBuilder::default();
     let product = |x: Rational, y: Rational| x.checked_mul(y);

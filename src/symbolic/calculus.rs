@@ -1,7 +1,7 @@
 //! Substitution, partial derivatives and the time derivative along q → q̇ → q̈.
 
 use super::expr::{FxMap, Node};
-use super::{Expr, Func, Rational, Symbol, arith, trig};
+use super::{Expr, Func, Rational, Symbol, arith, budget, trig};
 use std::collections::HashMap;
 
 /// Values for evaluation: parameters by name, and the joint state.
@@ -70,6 +70,9 @@ fn substitute(e: &Expr, f: &dyn Fn(&Symbol) -> Option<Expr>, memo: &mut FxMap<u6
     if let Some(done) = memo.get(&e.id()) {
         return done.clone();
     }
+    if budget::exhausted() {
+        return Expr::undefined();
+    }
     let result = match e.node() {
         Node::Sym(s) => f(s).unwrap_or_else(|| e.clone()),
         Node::Num(_) | Node::Pi | Node::Undefined => e.clone(),
@@ -100,6 +103,9 @@ fn diff(e: &Expr, s: &Symbol, memo: &mut FxMap<u64, Expr>) -> Expr {
     if let Some(done) = memo.get(&e.id()) {
         return done.clone();
     }
+    if budget::exhausted() {
+        return Expr::undefined();
+    }
     let result = match e.node() {
         Node::Undefined => e.clone(),
         Node::Num(_) | Node::Pi => Expr::zero(),
@@ -110,7 +116,6 @@ fn diff(e: &Expr, s: &Symbol, memo: &mut FxMap<u64, Expr>) -> Expr {
                 Expr::zero()
             }
         }
-        _ if !e.contains(s) => Expr::zero(),
         Node::Func(func, u) => {
             let du = diff(u, s, memo);
             let outer = match func {

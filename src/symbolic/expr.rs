@@ -165,6 +165,14 @@ thread_local! {
 }
 
 fn intern(node: Node) -> Expr {
+    // Hashing and comparing a node reads all its operands: work for the budget (the next
+    // operation sees a stop).
+    let operands = match &node {
+        Node::Add(_, terms) => terms.len(),
+        Node::Mul(factors) => factors.len(),
+        _ => 0,
+    };
+    super::budget::charge(operands as u64);
     let mut hasher = FxHasher::default();
     node.hash(&mut hasher);
     let hash = hasher.finish();
@@ -179,6 +187,8 @@ fn intern(node: Node) -> Expr {
                 }
             }
         }
+        // A new node is memory (a few hundred bytes with its place in the table): 16 units.
+        super::budget::charge(16);
         let id = t.next_id;
         t.next_id += 1;
         let rc = Rc::new(Inner { id, node });
@@ -288,26 +298,35 @@ impl Expr {
         matches!(self.node(), Node::Undefined)
     }
 
-    /// The value, with `env` giving each symbol's.
+    /// The value, with `env` giving each symbol's; each shared node is evaluated once, so
+    /// the work is linear in the graph (`tan(tan(…(q1)))` has a node per level, not 2ⁿ).
     ///
     /// # Errors
     /// The first symbol `env` has no value for, or an undefined expression.
     pub fn eval(&self, env: &dyn Fn(&Symbol) -> Option<f64>) -> Result<f64, EvalError> {
-        Ok(match self.node() {
+        let mut memo = FxMap::default();
+        self.eval_memo(env, &mut memo)
+    }
+
+    fn eval_memo(&self, env: &dyn Fn(&Symbol) -> Option<f64>, memo: &mut FxMap<u64, f64>) -> Result<f64, EvalError> {
+        if let Some(x) = memo.get(&self.id()) {
+            return Ok(*x);
+        }
+        let value = match self.node() {
             Node::Num(r) => r.to_f64(),
             Node::Pi => std::f64::consts::PI,
             Node::Sym(s) => env(s).ok_or_else(|| EvalError::Unbound(s.clone()))?,
             Node::Add(c, terms) => {
                 let mut sum = c.to_f64();
                 for (m, k) in terms {
-                    sum += k.to_f64() * m.eval(env)?;
+                    sum += k.to_f64() * m.eval_memo(env, memo)?;
                 }
                 sum
             }
             Node::Mul(factors) => {
                 let mut product = 1.0;
                 for (b, e) in factors {
-                    let x = b.eval(env)?;
+                    let x = b.eval_memo(env, memo)?;
                     product *= match i32::try_from(*e) {
                         Ok(n) => x.powi(n),
                         // |x|^e with the sign of an odd power (e as f64 may round to an even number).
@@ -317,9 +336,11 @@ impl Expr {
                 }
                 product
             }
-            Node::Func(f, arg) => f.apply(arg.eval(env)?),
+            Node::Func(f, arg) => f.apply(arg.eval_memo(env, memo)?),
             Node::Undefined => return Err(EvalError::Undefined),
-        })
+        };
+        memo.insert(self.id(), value);
+        Ok(value)
     }
 
     /// Every symbol the expression depends on, each once, in order of first appearance.
@@ -335,46 +356,75 @@ impl Expr {
         found
     }
 
-    /// Calls `f` on every node, children first.
+    /// Calls `f` once on every distinct node, children first.
     pub fn visit(&self, f: &mut dyn FnMut(&Expr)) {
-        match self.node() {
-            Node::Add(_, terms) => terms.iter().for_each(|(m, _)| m.visit(f)),
-            Node::Mul(factors) => factors.iter().for_each(|(b, _)| b.visit(f)),
-            Node::Func(_, arg) => arg.visit(f),
-            _ => {}
+        let mut seen = std::collections::HashSet::with_hasher(FxBuild::default());
+        self.visit_once(f, &mut seen);
+    }
+
+    fn visit_once(&self, f: &mut dyn FnMut(&Expr), seen: &mut std::collections::HashSet<u64, FxBuild>) {
+        if !seen.insert(self.id()) {
+            return;
+        }
+        for child in self.children() {
+            child.visit_once(f, seen);
         }
         f(self);
     }
 
-    /// Whether `s` occurs in the expression.
-    pub fn contains(&self, s: &Symbol) -> bool {
+    /// The node's operands.
+    fn children(&self) -> Vec<&Expr> {
         match self.node() {
-            Node::Sym(x) => x == s,
-            Node::Add(_, terms) => terms.iter().any(|(m, _)| m.contains(s)),
-            Node::Mul(factors) => factors.iter().any(|(b, _)| b.contains(s)),
-            Node::Func(_, arg) => arg.contains(s),
-            _ => false,
+            Node::Add(_, terms) => terms.iter().map(|(m, _)| m).collect(),
+            Node::Mul(factors) => factors.iter().map(|(b, _)| b).collect(),
+            Node::Func(_, arg) => vec![arg],
+            _ => vec![],
         }
     }
 
-    /// The number of operations (+, −, ×, ÷, ^, function calls) as written out flat.
-    pub fn operation_count(&self) -> usize {
-        match self.node() {
-            Node::Num(_) | Node::Sym(_) | Node::Pi | Node::Undefined => 0,
-            Node::Func(_, arg) => 1 + arg.operation_count(),
-            Node::Add(c, terms) => {
-                let joins = terms.len() - usize::from(c.is_zero());
-                let products: usize = terms
-                    .iter()
-                    .map(|(m, k)| m.operation_count() + usize::from(!k.is_one() && *k != Rational::MINUS_ONE))
-                    .sum();
-                joins + products
+    /// Whether `s` occurs in the expression.
+    pub fn contains(&self, s: &Symbol) -> bool {
+        fn search(e: &Expr, s: &Symbol, seen: &mut std::collections::HashSet<u64, FxBuild>) -> bool {
+            if let Node::Sym(x) = e.node() {
+                return x == s;
             }
-            Node::Mul(factors) => {
-                factors.len() - 1
-                    + factors.iter().map(|(b, e)| b.operation_count() + usize::from(*e != 1)).sum::<usize>()
-            }
+            seen.insert(e.id()) && e.children().into_iter().any(|c| search(c, s, seen))
         }
+        search(self, s, &mut std::collections::HashSet::with_hasher(FxBuild::default()))
+    }
+
+    /// The number of operations (+, −, ×, ÷, ^, function calls) as written out flat
+    /// (saturating: a deep shared graph can stand for more than fits).
+    pub fn operation_count(&self) -> usize {
+        let mut count: FxMap<u64, usize> = FxMap::default();
+        self.visit(&mut |e| {
+            let of = |x: &Expr| count.get(&x.id()).copied().unwrap_or(0);
+            let n = match e.node() {
+                Node::Num(_) | Node::Sym(_) | Node::Pi | Node::Undefined => 0,
+                Node::Func(_, arg) => of(arg).saturating_add(1),
+                Node::Add(c, terms) => {
+                    let joins = terms.len() - usize::from(c.is_zero());
+                    terms.iter().fold(joins, |n, (m, k)| {
+                        n.saturating_add(of(m)).saturating_add(usize::from(!k.is_one() && *k != Rational::MINUS_ONE))
+                    })
+                }
+                Node::Mul(factors) => factors
+                    .iter()
+                    .fold(factors.len() - 1, |n, (b, e)| n.saturating_add(of(b)).saturating_add(usize::from(*e != 1))),
+            };
+            count.insert(e.id(), n);
+        });
+        count.get(&self.id()).copied().unwrap_or(0)
+    }
+
+    /// The number of nodes as written out flat, a tree (saturating): what printing costs.
+    pub fn tree_size(&self) -> u64 {
+        let mut size: FxMap<u64, u64> = FxMap::default();
+        self.visit(&mut |e| {
+            let n = e.children().iter().fold(1u64, |n, c| n.saturating_add(size.get(&c.id()).copied().unwrap_or(1)));
+            size.insert(e.id(), n);
+        });
+        size.get(&self.id()).copied().unwrap_or(1)
     }
 }
 

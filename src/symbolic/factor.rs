@@ -4,7 +4,7 @@
 
 use super::poly::Term;
 use super::print::{Form, form};
-use super::{Expr, Rational};
+use super::{Expr, Rational, budget};
 
 /// How factors are ordered inside a product (and which factor wins a tie): lowest key first.
 pub type FactorOrder<'a> = &'a dyn Fn(&Expr) -> String;
@@ -75,6 +75,9 @@ pub fn factor(terms: &[Term], order: FactorOrder) -> Form {
 }
 
 fn factor_sum(terms: &[Term], order: FactorOrder) -> Form {
+    if !budget::charge(terms.iter().map(|t| 1 + t.factors.len() as u64).sum()) {
+        return Form::Undefined;
+    }
     let k = content(terms);
     let common = common_factors(terms);
     if !k.is_one() || !common.is_empty() {

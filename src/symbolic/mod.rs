@@ -5,6 +5,7 @@
 //! that computes numbers computes closed forms.
 
 mod arith;
+pub mod budget;
 mod calculus;
 mod expr;
 mod factor;
@@ -22,5 +23,5 @@ pub use factor::{FactorOrder, factor, term_form};
 pub use fold::fold_angles;
 pub use parse::{MAX_EXPONENT, ParseContext, ParseError, parse, parse_list};
 pub use poly::{Term, terms};
-pub use print::{Form, Language, code, form};
+pub use print::{Form, Language, code, comment, form, identifier, parameter_identifiers};
 pub use rational::Rational;

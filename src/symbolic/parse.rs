@@ -12,7 +12,8 @@
 //! (`q1`, `qd1`, `qdd1` and the aliases `theta1 th1 θ1`, `d3`, `dq1 thd1 θ̇1`,
 //! `ddq1 thdd1 θ̈1`), Craig's abbreviations (`c1`, `s12` = sin(q1+q2)).
 
-use super::{Expr, Func, Node, Rational, Symbol, trig};
+use super::budget::{self, Limits};
+use super::{Expr, Rational, Symbol};
 use crate::dynamics::JointKind;
 use crate::suggest;
 use std::fmt;
@@ -54,9 +55,6 @@ impl fmt::Display for ParseError {
 const MAX_DEPTH: usize = 200;
 /// Larger integer exponents are refused: nothing in robot dynamics needs them.
 pub const MAX_EXPONENT: i64 = 64;
-/// Expansions that need more products of terms than this are refused: every product of
-/// sums is expanded, and `(a+b+c+d+e)^60` would take minutes (here about 0.1 s at most).
-const MAX_WORK: u128 = 100_000;
 
 #[derive(Clone, Debug, PartialEq)]
 enum Tok {
@@ -80,7 +78,11 @@ struct Token {
 pub fn parse(input: &str, ctx: &ParseContext) -> Result<Expr, ParseError> {
     let tokens = lex(input)?;
     let mut parser = Parser { input, tokens, pos: 0, ctx, depth: 0 };
-    let expr = parser.sum()?;
+    // Every product, power and sine of a sum is expanded as it is read: that work is bounded.
+    let expr = match budget::within(Limits::PARSE, || parser.sum()) {
+        Ok(result) => result?,
+        Err(stop) => return Err(too_large(input, parser.peek().at, stop)),
+    };
     match parser.peek().tok {
         Tok::End => Ok(expr),
         Tok::Op(')') => Err(parser.error_here("unmatched `)`", None)),
@@ -133,6 +135,13 @@ fn error(input: &str, at: usize, message: impl Into<String>, hint: Option<String
     ParseError { input: input.to_string(), at, message: message.into(), hint }
 }
 
+/// The algebra's budget ran out at `at`.
+fn too_large(input: &str, at: usize, stop: budget::Stop) -> ParseError {
+    let message = format!("this is too large to expand ({stop})");
+    let hint = Some("every product, power and sine of a sum is expanded: use fewer terms or a lower power".into());
+    error(input, at, message, hint)
+}
+
 fn is_name_char(c: char) -> bool {
     c.is_alphanumeric() || c == '_' || ('\u{300}'..='\u{36f}').contains(&c)
 }
@@ -156,6 +165,14 @@ fn lex(input: &str) -> Result<Vec<Token>, ParseError> {
             k += 1;
         } else if c.is_ascii_digit() || (c == '.' && chars.get(k + 1).is_some_and(char::is_ascii_digit)) {
             k = scan_number(&chars, k);
+            if chars.get(k) == Some(&'.') {
+                return Err(error(
+                    input,
+                    k,
+                    "a number has at most one decimal point",
+                    Some("write decimals as 0.25".into()),
+                ));
+            }
             let text: String = chars[start..k].iter().collect();
             let value = Rational::from_decimal(&text).ok_or_else(|| {
                 error(input, start, format!("the number `{text}` is too large or too precise to hold exactly"), None)
@@ -247,8 +264,9 @@ impl Parser<'_> {
         let mut acc = self.product()?;
         while let Tok::Op(op @ ('+' | '-')) = self.peek().tok {
             self.advance();
+            let at = self.peek().at;
             let rhs = self.product()?;
-            acc = if op == '+' { acc + rhs } else { acc - rhs };
+            acc = self.defined(if op == '+' { acc + rhs } else { acc - rhs }, at, Undefined::Overflow)?;
         }
         self.depth -= 1;
         Ok(acc)
@@ -273,9 +291,7 @@ impl Parser<'_> {
                     if divisor.is_zero() {
                         return Err(error(self.input, at, "division by zero", None));
                     }
-                    let (size, work) = expansion(&divisor, -1);
-                    self.check_work(work.saturating_add(terms(&acc).saturating_mul(size)), at)?;
-                    acc = acc / divisor;
+                    acc = self.defined(acc / divisor, at, Undefined::Overflow)?;
                 }
                 _ if self.starts_atom() => acc = self.times(acc)?,
                 _ => return Ok(acc),
@@ -283,12 +299,28 @@ impl Parser<'_> {
         }
     }
 
-    /// `acc` times the next factor (refused when expanding the product would take too long).
+    /// `acc` times the next factor.
     fn times(&mut self, acc: Expr) -> Result<Expr, ParseError> {
         let at = self.peek().at;
         let factor = self.unary()?;
-        self.check_work(terms(&acc).saturating_mul(terms(&factor)), at)?;
-        Ok(acc * factor)
+        self.defined(acc * factor, at, Undefined::Overflow)
+    }
+
+    /// `value`, or the error at `at` that says why it is undefined (or too large to expand).
+    fn defined(&self, value: Expr, at: usize, why: Undefined) -> Result<Expr, ParseError> {
+        if budget::exhausted() {
+            let stop = budget::Stop::Work(Limits::PARSE.work);
+            return Err(too_large(self.input, at, stop));
+        }
+        if !value.is_undefined() {
+            return Ok(value);
+        }
+        let (message, hint) = match why {
+            Undefined::Overflow => ("this value is too large to hold exactly", "use smaller numbers"),
+            Undefined::Root => ("the square root of a negative number is undefined", "check the sign under sqrt(…)"),
+            Undefined::Tangent => ("tan is undefined here: its cosine is zero", "tan(x) = sin(x)/cos(x)"),
+        };
+        Err(error(self.input, at, message, Some(hint.into())))
     }
 
     fn unary(&mut self) -> Result<Expr, ParseError> {
@@ -296,9 +328,10 @@ impl Parser<'_> {
             Tok::Op('-') => {
                 self.advance();
                 self.enter()?;
+                let at = self.peek().at;
                 let operand = self.unary()?;
                 self.depth -= 1;
-                Ok(-operand)
+                self.defined(-operand, at, Undefined::Overflow)
             }
             Tok::Op('+') => {
                 self.advance();
@@ -325,16 +358,17 @@ impl Parser<'_> {
         let Some(n) = exponent.as_num() else {
             return Err(fault(format!("the exponent `{exponent}` must be a number")));
         };
-        let k = i64::try_from(n.numer()).unwrap_or(i64::MAX);
+        let k = i64::try_from(n.numer()).ok().filter(|k| k.unsigned_abs() <= MAX_EXPONENT.unsigned_abs());
+        let Some(k) = k else {
+            return Err(fault(format!("the exponent {n} is too large (at most {MAX_EXPONENT})")));
+        };
         let base = match n.denom() {
             1 => base,
-            2 => base.sqrt(),
+            2 => self.defined(base.sqrt(), at, Undefined::Root)?,
             _ => return Err(fault(format!("the exponent {n} must be a whole number or a half"))),
         };
-        if k.abs() <= MAX_EXPONENT {
-            self.check_work(expansion(&base, k).1, at)?;
-        }
-        power_of(&base, k).map_err(fault)
+        let value = power_of(&base, k).map_err(fault)?;
+        self.defined(value, at, Undefined::Overflow)
     }
 
     fn atom(&mut self) -> Result<Expr, ParseError> {
@@ -350,7 +384,9 @@ impl Parser<'_> {
                 if let Some(func) = function(&name) {
                     return self.call(&name, func, token.at);
                 }
-                resolve(&name, self.ctx).map_err(|(message, hint)| error(self.input, token.at, message, hint))
+                let value =
+                    resolve(&name, self.ctx).map_err(|(message, hint)| error(self.input, token.at, message, hint))?;
+                self.defined(value, token.at, Undefined::Overflow)
             }
             Tok::End => {
                 self.pos -= 1;
@@ -371,21 +407,12 @@ impl Parser<'_> {
         let open = self.advance().at;
         let arg = self.sum()?;
         self.expect_close(open)?;
-        if name != "sqrt" {
-            self.check_work(angle_sum_work(&arg), at)?;
-        }
-        Ok(func(&arg))
-    }
-
-    /// Refuses, at `at`, an operation whose expansion needs more than [`MAX_WORK`] products of terms.
-    fn check_work(&self, work: u128, at: usize) -> Result<(), ParseError> {
-        if work <= MAX_WORK {
-            return Ok(());
-        }
-        let about = if work == u128::MAX { "astronomically many".to_string() } else { format!("about {work}") };
-        let message = format!("expanding this would take {about} products of terms (at most {MAX_WORK})");
-        let hint = Some("every product, power and sine of a sum is expanded: use fewer terms or a lower power".into());
-        Err(error(self.input, at, message, hint))
+        let why = match name {
+            "sqrt" => Undefined::Root,
+            "tan" => Undefined::Tangent,
+            _ => Undefined::Overflow,
+        };
+        self.defined(func(&arg), at, why)
     }
 
     fn expect_close(&mut self, open: usize) -> Result<(), ParseError> {
@@ -398,142 +425,18 @@ impl Parser<'_> {
     }
 }
 
-/// The number of terms of `e` as a sum (a constant counts as one), 1 for anything else.
-fn terms(e: &Expr) -> u128 {
-    match e.node() {
-        Node::Add(c, ts) => ts.len() as u128 + u128::from(!c.is_zero()),
-        _ => 1,
-    }
-}
-
-/// C(n + k − 1, k − 1), the number of monomials of degree n in k variables (saturating).
-fn monomials(k: u128, n: u128) -> u128 {
-    let m = n.min(k.saturating_sub(1));
-    let top = n.saturating_add(k).saturating_sub(1);
-    let mut c: u128 = 1;
-    for j in 1..=m {
-        // c = C(top − m + j, j) at every step, an integer that only grows.
-        match c.checked_mul(top - m + j) {
-            Some(x) => c = x / j,
-            None => return u128::MAX,
-        }
-    }
-    c
-}
-
-/// Upper bounds on (terms of eⁿ, products of terms that expanding it takes), following
-/// `pow` in arith.rs: positive powers of sums by repeated squaring, sin²x as 1 − cos²x,
-/// (√x)² as x, the factors of a product one after the other.
-fn expansion(e: &Expr, n: i64) -> (u128, u128) {
-    match e.node() {
-        // k·m, a monomial with a coefficient: (k·m)ⁿ = kⁿ·mⁿ
-        Node::Add(c, ts) if c.is_zero() && ts.len() == 1 => expansion(&ts[0].0, n),
-        Node::Add(..) if n > 0 => sum_power(|p| power_size(e, p), u128::from(n.unsigned_abs())),
-        Node::Mul(fs) => fs.iter().fold((1, 0), |(size, work), (b, k)| {
-            let (s, w) = expansion(b, k.saturating_mul(n));
-            (size.saturating_mul(s), work.saturating_add(w).saturating_add(size.saturating_mul(s)))
-        }),
-        // sinⁿx = sin^(n mod 2)x · (1 − cos²x)^(n/2)
-        Node::Func(Func::Sin, _) if n >= 2 => sum_power(|p| p + 1, u128::from(n.unsigned_abs() / 2)),
-        Node::Func(Func::Sqrt, x) if n.abs() >= 2 => expansion(x, n / 2),
-        _ => (1, 0),
-    }
-}
-
-/// (terms, products of terms) of sⁿ for a sum s expanded by repeated squaring, where
-/// `size(p)` bounds the terms of sᵖ.
-fn sum_power(size: impl Fn(u128) -> u128, n: u128) -> (u128, u128) {
-    let (mut done, mut work, mut square, mut rest) = (0u128, 0u128, 1u128, n);
-    while rest > 0 {
-        if rest & 1 == 1 {
-            if done > 0 {
-                work = work.saturating_add(size(done).saturating_mul(size(square)));
-            }
-            done = done.saturating_add(square);
-        }
-        rest >>= 1;
-        if rest > 0 {
-            let terms = size(square);
-            work = work.saturating_add(terms.saturating_mul(terms));
-            square = square.saturating_mul(2);
-        }
-    }
-    (size(n), work)
-}
-
-/// A bound on the terms of sᵖ for a sum s of k terms: the multinomial count C(p + k − 1, k − 1),
-/// times what rewriting sin^j x as 1 − cos² x can make of each (j/2 + 1 terms); and at most
-/// the number of exponent combinations its factors can reach (for sin x and cos x: sin to
-/// the power 0 or 1, cos up to p times both their exponents).
-fn power_size(sum: &Expr, p: u128) -> u128 {
-    let Node::Add(_, terms_of) = sum.node() else { return 1 };
-    // Per base: (lowest, highest exponent) over the terms, 0 included; trig bases by angle.
-    let mut ranges: Vec<(Expr, i64, i64)> = Vec::new();
-    let mut angles: Vec<(Expr, [i64; 4])> = Vec::new(); // sin min, sin max, cos min, cos max
-    for (m, _) in terms_of {
-        let factors = match m.node() {
-            Node::Mul(fs) => fs.clone(),
-            _ => vec![(m.clone(), 1)],
-        };
-        for (b, e) in factors {
-            let (angle, slot) = match b.node() {
-                Node::Func(Func::Sin, x) => (x.clone(), 0),
-                Node::Func(Func::Cos, x) => (x.clone(), 2),
-                _ => {
-                    match ranges.iter_mut().find(|(x, ..)| *x == b) {
-                        Some(r) => (r.1, r.2) = (r.1.min(e), r.2.max(e)),
-                        None => ranges.push((b, e.min(0), e.max(0))),
-                    }
-                    continue;
-                }
-            };
-            let index = angles.iter().position(|(x, _)| *x == angle).unwrap_or_else(|| {
-                angles.push((angle, [0; 4]));
-                angles.len() - 1
-            });
-            let r = &mut angles[index].1;
-            (r[slot], r[slot + 1]) = (r[slot].min(e), r[slot + 1].max(e));
-        }
-    }
-    let span = |lo: i64, hi: i64| p.saturating_mul(u128::from(hi.abs_diff(lo))).saturating_add(1);
-    let plain = ranges.iter().fold(1u128, |acc, (_, lo, hi)| acc.saturating_mul(span(*lo, *hi)));
-    let (mut combinations, mut rewritten) = (plain, 1u128);
-    for (_, [s_lo, s_hi, c_lo, c_hi]) in &angles {
-        let sin_states = span(*s_lo, 0).saturating_add(u128::from(*s_hi > 0));
-        combinations = combinations.saturating_mul(sin_states).saturating_mul(span(*c_lo, c_hi + s_hi));
-        let highest_sin = p.saturating_mul(u128::from(s_hi.unsigned_abs()));
-        rewritten = rewritten.saturating_mul(highest_sin / 2 + 1);
-    }
-    combinations.min(monomials(terms(sum), p).saturating_mul(rewritten))
-}
-
-/// Products of terms that expanding sin or cos of `angle` takes, following trig.rs: the
-/// angle's pieces one after the other by sin(a + b) = sa cb + ca sb (four products), a
-/// whole multiple k·x ≤ 64 first by k − 1 such steps (about k + 1 terms).
-fn angle_sum_work(angle: &Expr) -> u128 {
-    let piece = |m: &Expr, k: Rational| match m.node() {
-        Node::Pi => 1,
-        _ if k.is_integer() && k.numer().abs() <= trig::MAX_MULTIPLE => k.numer().unsigned_abs() + 1,
-        _ => 2,
-    };
-    let pieces: Vec<u128> = match angle.node() {
-        Node::Add(c, ts) => ts.iter().map(|(m, k)| piece(m, *k)).chain((!c.is_zero()).then_some(2)).collect(),
-        Node::Num(_) => vec![2],
-        _ => vec![piece(angle, Rational::ONE)],
-    };
-    let (mut size, mut work) = (1u128, 0u128);
-    for p in pieces {
-        let multiple = 4 * p * p; // sin(k·x), cos(k·x) step by step
-        work = work.saturating_add(multiple).saturating_add(size.saturating_mul(4 * p));
-        size = size.saturating_mul(p);
-    }
-    work
+/// Why an operation's value may be undefined.
+#[derive(Clone, Copy)]
+enum Undefined {
+    /// An exact number too large to hold.
+    Overflow,
+    /// √ of a negative number.
+    Root,
+    /// tan where cos is zero.
+    Tangent,
 }
 
 fn power_of(base: &Expr, n: i64) -> Result<Expr, String> {
-    if n.abs() > MAX_EXPONENT {
-        return Err(format!("the exponent {n} is too large (at most {MAX_EXPONENT})"));
-    }
     if base.is_zero() && n < 0 {
         return Err("zero to a negative power".into());
     }

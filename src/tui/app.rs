@@ -529,11 +529,20 @@ impl App {
 
     /// Why symbolic mode is refused for this arm, and what to run instead.
     pub fn symbolic_refusal(&self) -> String {
+        let source = self.entries.get(self.current).map_or(self.model.id.as_str(), |e| e.source.as_str());
+        // `derive` stays within its budget up to about 7 links of ordinary data; past that only numbers.
+        let instead = if self.dof() <= 7 {
+            format!("try `nelab derive {source} --form trace`")
+        } else {
+            format!(
+                "closed forms of {} links are too large: `nelab trace {source}` gives every step in numbers",
+                self.dof()
+            )
+        };
         format!(
-            "symbolic mode is for arms of up to {SYMBOLIC_LINKS} links ({} has {}); try `nelab derive {} --form trace`",
+            "symbolic mode is for arms of up to {SYMBOLIC_LINKS} links ({} has {}); {instead}",
             self.model.id,
-            self.dof(),
-            self.entries.get(self.current).map_or(self.model.id.as_str(), |e| e.source.as_str())
+            self.dof()
         )
     }
 

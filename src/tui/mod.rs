@@ -25,13 +25,13 @@ pub mod keys;
 pub mod lesson;
 pub mod render;
 pub mod substitute;
+pub mod terminal;
 
 pub use app::{Action, App, Mode, update};
 pub use render::render;
 
 use crate::cli::StateArgs;
-use crossterm::event::{self, DisableMouseCapture, EnableMouseCapture};
-use crossterm::execute;
+use crossterm::event;
 use ratatui::layout::Rect;
 use std::io::{self, IsTerminal};
 use std::process::ExitCode;
@@ -42,56 +42,43 @@ pub fn main(robots: &[String], lang: Option<&str>, args: &StateArgs) -> ExitCode
     let app = match App::new(robots, args) {
         Ok(app) => app.with_language(lang),
         Err(e) => {
-            eprintln!("error: {e}");
+            crate::report::print_error(&e);
             return ExitCode::from(2);
         }
     };
     if !(io::stdin().is_terminal() && io::stdout().is_terminal()) {
-        eprintln!(
-            "error: the stepper needs a terminal (stdin and stdout are not both a TTY)\n  hint: for the same steps as text, run `nelab trace {}` (add --format json for scripts)",
+        crate::report::print_error(&format!(
+            "the stepper needs a terminal (stdin and stdout are not both a TTY)\n  hint: for the same steps as text, run `nelab trace {}` (add --format json for scripts)",
             app.model.id
-        );
+        ));
         return ExitCode::from(2);
     }
     match run(app) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: the terminal failed: {e}");
+            crate::report::print_error(&format!("the terminal failed: {e}"));
             ExitCode::from(2)
         }
     }
 }
 
-/// Runs the stepper in the terminal until the user quits.
-///
-/// `ratatui::try_init` enters raw mode and the alternate screen and installs a panic hook that
-/// restores them; the hook installed before it also turns the mouse capture off. Ctrl-C
-/// arrives as a key in raw mode and quits like `q`.
+/// Runs the stepper in the terminal until the user quits; the terminal always comes back
+/// (see `terminal.rs`). Ctrl-C arrives as a key in raw mode and quits like `q`.
 ///
 /// # Errors
 /// The terminal cannot be set up, drawn on or read from.
 pub fn run(mut app: App) -> io::Result<()> {
-    let previous = std::panic::take_hook();
-    std::panic::set_hook(Box::new(move |info| {
-        let _ = execute!(io::stdout(), DisableMouseCapture);
-        previous(info);
-    }));
-    let mut terminal = match ratatui::try_init() {
-        Ok(t) => t,
-        Err(e) => {
-            ratatui::restore();
-            return Err(e);
-        }
-    };
-    let result = execute!(io::stdout(), EnableMouseCapture).and_then(|()| event_loop(&mut terminal, &mut app));
-    let _ = execute!(io::stdout(), DisableMouseCapture);
-    ratatui::restore();
+    let mut terminal = terminal::enter()?;
+    let result = event_loop(&mut terminal, &mut app);
+    terminal::restore();
     result
 }
 
 fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut App) -> io::Result<()> {
+    let test_panic = std::env::var_os(terminal::TEST_PANIC).is_some_and(|v| v == "1");
     while app.running {
         terminal.draw(|frame| render(app, frame))?;
+        assert!(!test_panic, "{} is set: the stepper panics after its first frame", terminal::TEST_PANIC);
         let event = event::read()?;
         let size = terminal.size()?;
         if let Some(action) = keys::action(app, &event, Rect::new(0, 0, size.width, size.height)) {

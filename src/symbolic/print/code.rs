@@ -2,7 +2,7 @@
 //! common subexpressions computed once (every repeated sum, product, power or call
 //! becomes a temporary; every sin/cos becomes one named like Craig's s₁, c₁₂).
 
-use super::{Form, abbreviation};
+use super::{Form, abbreviation, identifier, parameter_identifiers};
 use crate::dynamics::JointKind;
 use crate::symbolic::{Func, Rational, Symbol};
 use std::collections::HashMap;
@@ -19,6 +19,8 @@ pub enum Language {
 struct Emitter<'a> {
     language: Language,
     joints: &'a [JointKind],
+    /// A parameter's name → its identifier in the code.
+    parameters: HashMap<String, String>,
     /// Plain text of a subtree → how often it occurs.
     uses: HashMap<String, usize>,
     /// Plain text of a subtree → its temporary's name.
@@ -55,7 +57,7 @@ impl Emitter<'_> {
 
     fn symbol(&self, s: &Symbol) -> String {
         match s {
-            Symbol::Param(p) => p.to_string(),
+            Symbol::Param(p) => self.parameters.get(&**p).cloned().unwrap_or_else(|| identifier(p, self.language)),
             Symbol::Q(i) => format!("q[{}]", i - 1),
             Symbol::Qd(i) => format!("qd[{}]", i - 1),
             Symbol::Qdd(i) => format!("qdd[{}]", i - 1),
@@ -159,7 +161,11 @@ impl Emitter<'_> {
 pub fn code(name: &str, outputs: &[Form], parameters: &[String], joints: &[JointKind], language: Language) -> String {
     let mut uses = HashMap::new();
     outputs.iter().for_each(|f| count(f, &mut uses));
-    let mut emitter = Emitter { language, joints, uses, names: HashMap::new(), lines: Vec::new() };
+    let name = identifier(name, language);
+    let safe = parameter_identifiers(parameters, language);
+    let map = parameters.iter().cloned().zip(safe.iter().cloned()).collect();
+    let parameters: &[String] = &safe;
+    let mut emitter = Emitter { language, joints, parameters: map, uses, names: HashMap::new(), lines: Vec::new() };
     let results: Vec<String> = outputs.iter().map(|f| emitter.emit(f)).collect();
     let n = joints.len();
     let mut out = String::new();

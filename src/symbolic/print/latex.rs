@@ -35,6 +35,10 @@ pub fn symbol(s: &Symbol, joints: &[JointKind]) -> String {
 }
 
 fn write(out: &mut String, f: &Form, joints: &[JointKind]) {
+    // Printing draws on the algebra's budget like the layout it prints (nothing once it is out).
+    if !crate::symbolic::budget::charge(1) {
+        return;
+    }
     match f {
         Form::Num(r) if r.is_integer() => out.push_str(&r.to_string()),
         Form::Num(r) => out.push_str(&format!(r"\frac{{{}}}{{{}}}", r.numer(), r.denom())),

@@ -4,14 +4,16 @@
 //! (`\dot{\theta}_{1}`, `c_{12}`). Closed forms in textbook layout are `Form`s too.
 
 mod code;
+mod identifier;
 mod latex;
 mod plain;
 mod unicode;
 
 pub use code::{Language, code};
+pub use identifier::{comment, identifier, parameter_identifiers};
 
-use super::expr::Node;
-use super::{Expr, Func, Rational, Symbol};
+use super::expr::{FxMap, Node};
+use super::{Expr, Func, Rational, Symbol, budget};
 use crate::dynamics::JointKind;
 
 /// An expression laid out for printing. Unlike `Expr` it is not canonical: a textbook
@@ -164,59 +166,102 @@ fn decimal(r: Rational) -> Option<String> {
 
 /// The layout of a canonical expression: terms and factors in a stable order for people
 /// (accelerations, then velocities, then the rest; by name within each).
+///
+/// A `Form` is a tree, so a deeply shared graph lays out to something large: each node laid
+/// out draws on the [`budget`](crate::symbolic::budget) (once it runs out the rest is
+/// `Undefined`); the sort keys are computed once per shared node.
 pub fn form(e: &Expr) -> Form {
-    match e.node() {
-        Node::Num(r) if r.is_negative() => Form::Num(r.checked_neg().unwrap_or(*r)).negate(),
-        Node::Num(r) => Form::Num(*r),
-        Node::Sym(s) => Form::Sym(s.clone()),
-        Node::Pi => Form::Pi,
-        Node::Undefined => Form::Undefined,
-        Node::Func(f, arg) => Form::Call(*f, Box::new(form(arg))),
-        Node::Mul(factors) => {
-            let mut fs: Vec<(Form, String)> = factors
-                .iter()
-                .map(|(b, e)| {
-                    let base = form(b);
-                    let key = sort_key(b);
-                    (if *e == 1 { base } else { Form::Power(Box::new(base), *e) }, key)
-                })
-                .collect();
-            fs.sort_by(|a, b| a.1.cmp(&b.1));
-            Form::product(fs.into_iter().map(|(f, _)| f).collect())
-        }
-        Node::Add(c, terms) => {
-            let mut ts: Vec<(Form, String)> =
-                terms.iter().map(|(m, k)| (Form::scaled(*k, form(m)), sort_key(m))).collect();
-            ts.sort_by(|a, b| a.1.cmp(&b.1));
-            let mut out: Vec<Form> = ts.into_iter().map(|(f, _)| f).collect();
-            if !c.is_zero() {
-                out.push(Form::scaled(*c, Form::Num(Rational::ONE)));
-            }
-            Form::sum(out)
-        }
-    }
+    Layout::default().form(e)
 }
 
-/// Orders factors and terms: q̈ before q̇ before q before parameters before functions.
-fn sort_key(e: &Expr) -> String {
-    let rank = |s: &Symbol| match s {
-        Symbol::Qdd(i) => format!("0{i:03}"),
-        Symbol::Qd(i) => format!("1{i:03}"),
-        Symbol::Q(i) => format!("2{i:03}"),
-        Symbol::Param(p) => format!("3{p}"),
-    };
-    match e.node() {
-        Node::Sym(s) => rank(s),
-        Node::Pi => "4pi".into(),
-        Node::Func(f, arg) => format!("5{}{}", f.name(), sort_key(arg)),
-        Node::Mul(factors) => {
-            let mut keys: Vec<String> = factors.iter().map(|(b, e)| format!("{}^{e}", sort_key(b))).collect();
-            keys.sort();
-            keys.join("*")
+/// The longest sort key kept, in bytes.
+const MAX_KEY: usize = 240;
+
+/// Sort keys already computed, by node id.
+#[derive(Default)]
+struct Layout {
+    keys: FxMap<u64, std::rc::Rc<str>>,
+}
+
+impl Layout {
+    fn form(&mut self, e: &Expr) -> Form {
+        // A laid-out node is memory until it is printed: eight units.
+        if !budget::charge(8) {
+            return Form::Undefined;
         }
-        Node::Add(..) => format!("6{}", plain::print(&form(e))),
-        Node::Num(r) => format!("7{r}"),
-        Node::Undefined => "8".into(),
+        match e.node() {
+            Node::Num(r) if r.is_negative() => Form::Num(r.checked_neg().unwrap_or(*r)).negate(),
+            Node::Num(r) => Form::Num(*r),
+            Node::Sym(s) => Form::Sym(s.clone()),
+            Node::Pi => Form::Pi,
+            Node::Undefined => Form::Undefined,
+            Node::Func(f, arg) => Form::Call(*f, Box::new(self.form(arg))),
+            Node::Mul(factors) => {
+                let mut fs: Vec<(Form, std::rc::Rc<str>)> = factors
+                    .iter()
+                    .map(|(b, e)| {
+                        let base = self.form(b);
+                        let key = self.sort_key(b);
+                        (if *e == 1 { base } else { Form::Power(Box::new(base), *e) }, key)
+                    })
+                    .collect();
+                fs.sort_by(|a, b| a.1.cmp(&b.1));
+                Form::product(fs.into_iter().map(|(f, _)| f).collect())
+            }
+            Node::Add(c, terms) => {
+                let mut ts: Vec<(Form, std::rc::Rc<str>)> =
+                    terms.iter().map(|(m, k)| (Form::scaled(*k, self.form(m)), self.sort_key(m))).collect();
+                ts.sort_by(|a, b| a.1.cmp(&b.1));
+                let mut out: Vec<Form> = ts.into_iter().map(|(f, _)| f).collect();
+                if !c.is_zero() {
+                    out.push(Form::scaled(*c, Form::Num(Rational::ONE)));
+                }
+                Form::sum(out)
+            }
+        }
+    }
+
+    /// Orders factors and terms: q̈ before q̇ before q before parameters before functions.
+    fn sort_key(&mut self, e: &Expr) -> std::rc::Rc<str> {
+        if let Some(key) = self.keys.get(&e.id()) {
+            return key.clone();
+        }
+        let rank = |s: &Symbol| match s {
+            Symbol::Qdd(i) => format!("0{i:03}"),
+            Symbol::Qd(i) => format!("1{i:03}"),
+            Symbol::Q(i) => format!("2{i:03}"),
+            Symbol::Param(p) => format!("3{p}"),
+        };
+        let key = match e.node() {
+            Node::Sym(s) => rank(s),
+            Node::Pi => "4pi".into(),
+            Node::Func(f, arg) => format!("5{}{}", f.name(), self.sort_key(arg)),
+            Node::Mul(factors) => {
+                let mut keys: Vec<String> = factors.iter().map(|(b, e)| format!("{}^{e}", self.sort_key(b))).collect();
+                keys.sort();
+                keys.join("*")
+            }
+            Node::Add(..) => {
+                let laid_out = self.form(e);
+                format!("6{}", plain::print(&laid_out))
+            }
+            Node::Num(r) => format!("7{r}"),
+            Node::Undefined => "8".into(),
+        };
+        // A key is text as long as the subtree: each byte is work; what is kept is its start
+        // (enough to order what people compare, and memory stays linear in the graph).
+        budget::charge(key.len() as u64 / 16);
+        let mut key = key;
+        if key.len() > MAX_KEY {
+            let mut end = MAX_KEY;
+            while !key.is_char_boundary(end) {
+                end -= 1;
+            }
+            key.truncate(end);
+        }
+        let key: std::rc::Rc<str> = key.into();
+        self.keys.insert(e.id(), key.clone());
+        key
     }
 }
 

@@ -10,6 +10,10 @@ pub fn print(f: &Form) -> String {
 }
 
 fn write(out: &mut String, f: &Form) {
+    // Printing draws on the algebra's budget like the layout it prints (nothing once it is out).
+    if !crate::symbolic::budget::charge(1) {
+        return;
+    }
     match f {
         Form::Num(r) => write_num(out, *r),
         Form::Sym(s) => out.push_str(&s.to_string()),

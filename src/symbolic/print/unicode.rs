@@ -51,6 +51,10 @@ pub fn symbol(s: &Symbol, joints: &[JointKind]) -> String {
 }
 
 fn write(out: &mut String, f: &Form, joints: &[JointKind]) {
+    // Printing draws on the algebra's budget like the layout it prints (nothing once it is out).
+    if !crate::symbolic::budget::charge(1) {
+        return;
+    }
     match f {
         Form::Num(r) => out.push_str(&r.to_string()),
         Form::Sym(s) => out.push_str(&symbol(s, joints)),
