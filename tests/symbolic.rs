@@ -36,7 +36,7 @@ fn ctx() -> ParseContext {
 
 /// An undefined value (√−1, tan(π/2), an exact number too large to hold) is an input error.
 #[track_caller]
-fn refused(input: &str) -> bool {
+fn undefined_input(input: &str) -> bool {
     parse(input, &ctx()).is_err_and(|e| e.message.contains("undefined") || e.message.contains("too large"))
 }
 
@@ -217,7 +217,7 @@ fn square_roots() {
     check("sqrt(a + b)^2", "a + b");
     // √(a²) is |a|, not a.
     check_ne("sqrt(a^2)", "a");
-    assert!(refused("sqrt(-1)"));
+    assert!(undefined_input("sqrt(-1)"));
 }
 
 // ---------------------------------------------------------------------------------------
@@ -436,8 +436,8 @@ fn wrong_spellings_are_refused_with_a_caret() {
 #[test]
 fn overflow_is_undefined_never_wrong() {
     // Built by multiplication: 2^186 does not fit an i128.
-    assert!(refused("2^62 * 2^62 * 2^62"));
-    assert!(refused("a 2^62 * 2^62 * 2^62"));
+    assert!(undefined_input("2^62 * 2^62 * 2^62"));
+    assert!(undefined_input("a 2^62 * 2^62 * 2^62"));
     let big = Expr::int(2).powi(62);
     let mut product = big.clone();
     for _ in 0..3 {
@@ -448,11 +448,11 @@ fn overflow_is_undefined_never_wrong() {
     let edge = Expr::int(1 << 62) * Expr::int(1 << 62) * Expr::int(4);
     assert_eq!(edge.as_num(), Rational::new(1 << 126, 1));
     assert!((edge.clone() * Expr::int(2)).is_undefined());
-    assert!(refused("(2^63)^2 a + (2^63)^2 a"));
-    assert!(refused("170141183460469231731687303715884105727 + 1"));
+    assert!(undefined_input("(2^63)^2 a + (2^63)^2 a"));
+    assert!(undefined_input("170141183460469231731687303715884105727 + 1"));
     // −2^127 fits an i128 but cannot be negated: an overflow too (this used to panic).
-    assert!(refused("-(2^64) * 2^63"));
-    assert!(refused("-(2^64) * 2^63 * a"));
+    assert!(undefined_input("-(2^64) * 2^63"));
+    assert!(undefined_input("-(2^64) * 2^63 * a"));
     // A product of huge rationals.
     let huge = |n: i128, d: i128| Expr::num(Rational::new(n, d).unwrap());
     let r = huge(10i128.pow(30) + 1, 10i128.pow(30) + 7);
@@ -467,8 +467,8 @@ fn overflow_is_undefined_never_wrong() {
     assert_eq!(undefined.eval(&|_| Some(1.0)), Err(EvalError::Undefined));
     assert_eq!(undefined.to_string(), "undefined");
     // A hidden division by zero is undefined too, not a huge number.
-    assert!(refused("tan(pi/2)"));
-    assert!(refused("(9^32)^2")); // 9^64 ≈ 1.2e61
+    assert!(undefined_input("tan(pi/2)"));
+    assert!(undefined_input("(9^32)^2")); // 9^64 ≈ 1.2e61
 }
 
 #[test]
@@ -478,8 +478,8 @@ fn exponents_overflow_to_undefined_and_evaluate_with_the_right_sign() {
     let nested = |levels: usize| format!("{}q1{}", "(".repeat(levels), "^64)".repeat(levels));
     let e60 = p(&nested(10));
     assert_eq!(e60, Expr::q(1).powi(1 << 60));
-    assert!(refused(&nested(11)));
-    assert!(refused(&format!("{} * q1", nested(11))));
+    assert!(undefined_input(&nested(11)));
+    assert!(undefined_input(&format!("{} * q1", nested(11))));
     assert!(Expr::q(1).powi(i64::MAX).powi(2).is_undefined());
     // −2^63 is refused like −2^127 for rationals: every exponent must have an opposite.
     assert!(Expr::q(1).powi(i64::MIN).is_undefined());

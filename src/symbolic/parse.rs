@@ -79,9 +79,15 @@ pub fn parse(input: &str, ctx: &ParseContext) -> Result<Expr, ParseError> {
     let tokens = lex(input)?;
     let mut parser = Parser { input, tokens, pos: 0, ctx, depth: 0 };
     // Every product, power and sine of a sum is expanded as it is read: that work is bounded.
-    let expr = match budget::within(Limits::PARSE, || parser.sum()) {
-        Ok(result) => result?,
-        Err(stop) => return Err(too_large(input, parser.peek().at, stop)),
+    // An error placed where the budget ran out comes first; else a stop is placed at the end.
+    let mut parsed = None;
+    let stop = budget::within(Limits::PARSE, || parsed = Some(parser.sum())).err();
+    let expr = match (parsed, stop) {
+        (Some(Err(e)), _) => return Err(e),
+        (Some(Ok(expr)), None) => expr,
+        (_, stop) => {
+            return Err(too_large(input, parser.peek().at, stop.unwrap_or(budget::Stop::Work(Limits::PARSE.work))));
+        }
     };
     match parser.peek().tok {
         Tok::End => Ok(expr),
