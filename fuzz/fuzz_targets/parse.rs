@@ -17,8 +17,12 @@ fuzz_target!(|data: &[u8]| {
             let _ = (e.unicode(&ctx.joints), e.latex(&ctx.joints));
             if !e.is_undefined() {
                 let printed = e.to_string();
-                let back = parse(&printed, &ctx)
-                    .unwrap_or_else(|err| panic!("`{printed}` (from `{text}`) does not parse:\n{err}"));
+                // Reading back may expand more than building did (Craig's c4323… is one
+                // node, its plain text a long sum): within the parser's budget or refused.
+                let back = match parse(&printed, &ctx) {
+                    Err(err) if err.message.contains("too large to expand") => return,
+                    back => back.unwrap_or_else(|err| panic!("`{printed}` (from `{text}`) does not parse:\n{err}")),
+                };
                 assert!(back == e, "`{text}` prints as `{printed}`, which parses to `{back}`");
             }
         }
