@@ -36,7 +36,7 @@ fn main() -> ExitCode {
         Ok(Status::Different) => ExitCode::from(1),
         Ok(Status::Undecided) => ExitCode::from(3),
         Err(e) => {
-            eprintln!("error: {e}");
+            nelab::report::print_error(&e);
             ExitCode::from(2)
         }
     }

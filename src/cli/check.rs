@@ -1,7 +1,7 @@
 //! `nelab check ROBOT --tau N 'EXPR' | --quantity NAME 'EXPR' | --answers FILE`.
 
-use super::{CliError, Failure, Status, state::apply_overrides};
-use crate::robot::resolve;
+use super::{CliError, Failure, Status, bounded, state::apply_overrides};
+use crate::robot::{read_text, resolve, resolve_from_sheet};
 use crate::teach::check::{
     CheckError, Kind, Options, Verdict, check_with, grade_sheet, read_assumptions, read_sheet, target,
 };
@@ -68,37 +68,46 @@ fn syntax(e: CheckError) -> Failure {
     error.hint("names: q1 qd1 qdd1 (θ1 θ̇1 θ̈1, d3 for a prismatic joint), c1 s12 …, the robot's parameters (`nelab show ROBOT`)").into()
 }
 
+/// What the work budget's refusal says (the algebra of the comparison is bounded: `cli::bounded`).
+const TOO_LARGE: &str = "comparing the answer with the derived one";
+const TOO_LARGE_HINT: &str =
+    "the difference has too many terms to analyse: write the answer as a sum of fewer, simpler terms";
+
 pub(crate) fn run(args: &CheckArgs, out: &mut dyn Write) -> Result<Status, Failure> {
     let sheet = match &args.answers {
         Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| CliError::new(format!("cannot read {}: {e}", path.display())))?;
+            let text =
+                read_text(path).map_err(|e| CliError::new(e).hint("give the sheet: a .toml file with [answers]"))?;
             Some(read_sheet(&path.display().to_string(), &text).map_err(CliError::new)?)
         }
         None => None,
     };
-    let robot = match (&sheet, args.robot.as_str()) {
-        (Some(s), "-") => s.robot.clone().ok_or_else(|| {
-            CliError::new("the sheet names no robot").hint("add robot = \"planar2r\" to the sheet, or give the robot")
-        })?,
-        (Some(s), r) => match &s.robot {
+    let mut model = match (&sheet, &args.answers, args.robot.as_str()) {
+        // A sheet's own robot is a bundled id or a .toml file beside the sheet.
+        (Some(s), Some(path), "-") => {
+            let robot = s.robot.as_deref().ok_or_else(|| {
+                CliError::new("the sheet names no robot")
+                    .hint("add robot = \"planar2r\" to the sheet, or give the robot")
+            })?;
+            resolve_from_sheet(robot, path)?
+        }
+        (Some(s), _, r) => match &s.robot {
             Some(named) if named != r => {
                 return Err(CliError::new(format!("the sheet is for `{named}`, but the command line says `{r}`"))
                     .hint("give `-` to use the sheet's robot, or fix the sheet's robot = …")
                     .into());
             }
-            _ => r.to_string(),
+            _ => resolve(r)?,
         },
-        (None, r) => r.to_string(),
+        (None, _, r) => resolve(r)?,
     };
-    let mut model = resolve(&robot)?;
     apply_overrides(&mut model, &args.set)?;
     let assume = read_assumptions(&model, &args.assume.join(","))
         .map_err(|e| CliError::new(e).hint("for example --assume lc2=l2/2,I2=m2*l2^2/12"))?;
     let options = Options { numeric: args.numeric, assume };
     let json = args.format == CheckFormat::Json;
     if let Some(sheet) = &sheet {
-        let graded = grade_sheet(&model, sheet, &options, args.hide_answer);
+        let graded = bounded(TOO_LARGE, TOO_LARGE_HINT, || Ok(grade_sheet(&model, sheet, &options, args.hide_answer)))?;
         if json {
             writeln!(out, "{}", serde_json::to_string_pretty(&graded).map_err(|e| CliError::new(e.to_string()))?)?;
         } else {
@@ -130,7 +139,8 @@ pub(crate) fn run(args: &CheckArgs, out: &mut dyn Write) -> Result<Status, Failu
             .into());
     };
     let t = target(&name).map_err(CliError::new)?;
-    let verdict: Verdict = check_with(&model, t, expr, &options, args.hide_answer).map_err(syntax)?;
+    let verdict: Verdict =
+        bounded(TOO_LARGE, TOO_LARGE_HINT, || check_with(&model, t, expr, &options, args.hide_answer).map_err(syntax))?;
     if json {
         writeln!(out, "{}", serde_json::to_string_pretty(&verdict).map_err(|e| CliError::new(e.to_string()))?)?;
     } else {

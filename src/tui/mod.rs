@@ -25,6 +25,7 @@ pub mod keys;
 pub mod lesson;
 pub mod render;
 pub mod substitute;
+pub mod terminal;
 pub mod theme;
 
 pub use app::{Action, App, Mode, update};
@@ -33,10 +34,9 @@ pub use theme::ThemeName;
 
 use crate::cli::StateArgs;
 use crate::i18n::{Lang, Msg};
-use crossterm::event::{self, DisableMouseCapture, EnableMouseCapture};
-use crossterm::execute;
+use crossterm::event;
 use ratatui::layout::Rect;
-use std::io::{self, IsTerminal};
+use std::io::{self, IsTerminal, Write};
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
@@ -57,35 +57,37 @@ pub fn main(robots: &[String], options: Options, args: &StateArgs) -> ExitCode {
     let mut app = match App::new(robots, args) {
         Ok(app) => app.with_lang(lang),
         Err(e) => {
-            eprintln!("error: {e}");
+            crate::report::print_error(&e);
             return ExitCode::from(2);
         }
     };
     app.theme = options.theme;
     if let Some(s) = options.play_seconds {
         if !(app::PLAY_FASTEST..=app::PLAY_SLOWEST).contains(&s) {
-            eprintln!(
-                "error: --play-seconds {s} is out of range\n  hint: between {} and {} seconds a step",
+            crate::report::print_error(&format!(
+                "--play-seconds {s} is out of range\n  hint: between {} and {} seconds a step",
                 app::PLAY_FASTEST,
                 app::PLAY_SLOWEST
-            );
+            ));
             return ExitCode::from(2);
         }
         app.play_seconds = s;
     }
     if !(io::stdin().is_terminal() && io::stdout().is_terminal()) {
-        eprintln!("error: {}", Msg::NoTerminal { robot: &app.model.id }.text(lang));
+        crate::report::print_error(&Msg::NoTerminal { robot: &app.model.id }.text(lang));
         return ExitCode::from(2);
     }
     let mut commands = Vec::new();
     let result = run_collecting(app, &mut commands);
+    let mut stdout = io::stdout();
     for c in &commands {
-        println!("{c}");
+        // A closed or full stdout loses the command, never the terminal or the exit status.
+        let _ = writeln!(stdout, "{c}");
     }
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {}", Msg::TerminalFailed { why: &e.to_string() }.text(lang));
+            crate::report::print_error(&Msg::TerminalFailed { why: &e.to_string() }.text(lang));
             ExitCode::from(2)
         }
     }
@@ -107,38 +109,26 @@ pub fn run(mut app: App) -> io::Result<()> {
     run_app(&mut app)
 }
 
-/// The terminal's set-up and restore around the event loop.
-///
-/// `ratatui::try_init` enters raw mode and the alternate screen and installs a panic hook that
-/// restores them; the hook installed before it also turns the mouse capture off. Ctrl-C
-/// arrives as a key in raw mode and quits like `q`.
+/// The event loop between the terminal's set-up and its restore: the terminal always comes
+/// back, on quit, on an error, on a panic or a signal (see `terminal.rs`). Ctrl-C arrives as a
+/// key in raw mode and quits like `q`.
 ///
 /// # Errors
 /// The terminal cannot be set up, drawn on or read from.
 fn run_app(app: &mut App) -> io::Result<()> {
-    let previous = std::panic::take_hook();
-    std::panic::set_hook(Box::new(move |info| {
-        let _ = execute!(io::stdout(), DisableMouseCapture);
-        previous(info);
-    }));
-    let mut terminal = match ratatui::try_init() {
-        Ok(t) => t,
-        Err(e) => {
-            ratatui::restore();
-            return Err(e);
-        }
-    };
-    let result = execute!(io::stdout(), EnableMouseCapture).and_then(|()| event_loop(&mut terminal, app));
-    let _ = execute!(io::stdout(), DisableMouseCapture);
-    ratatui::restore();
+    let mut terminal = terminal::enter()?;
+    let result = event_loop(&mut terminal, app);
+    terminal::restore();
     result
 }
 
 /// Draw, wait for an event (while auto-play runs, at most until its next tick), update.
 fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut App) -> io::Result<()> {
+    let test_panic = std::env::var_os(terminal::TEST_PANIC).is_some_and(|v| v == "1");
     let mut next_tick = Instant::now();
     while app.running {
         terminal.draw(|frame| render(app, frame))?;
+        assert!(!test_panic, "{} is set: the stepper panics after its first frame", terminal::TEST_PANIC);
         if app.playing {
             let interval = Duration::from_secs_f64(app.play_seconds);
             // Never further than one interval ahead (it may have shortened), never behind.
