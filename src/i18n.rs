@@ -644,12 +644,21 @@ impl Msg<'_> {
                 "simbólico: os parâmetros e q, q̇, q̈ ficam símbolos, como no quadro — s: números",
                 "symbolic: the parameters and q, q̇, q̈ stay symbols, as on the board — s: numbers",
             ),
-            Msg::SymbolicRefused { max, robot, links, source } => [
+            // `derive` stays within its work budget up to about 7 links of ordinary data; past that only numbers.
+            Msg::SymbolicRefused { max, robot, links, source } if links <= 7 => [
                 format!(
                     "o modo simbólico é para braços de até {max} elos ({robot} tem {links}); experimente `nelab derive {source} --form trace`"
                 ),
                 format!(
                     "symbolic mode is for arms of up to {max} links ({robot} has {links}); try `nelab derive {source} --form trace`"
+                ),
+            ],
+            Msg::SymbolicRefused { max, robot, links, source } => [
+                format!(
+                    "o modo simbólico é para braços de até {max} elos ({robot} tem {links}); formas fechadas de {links} elos são grandes demais: `nelab trace {source}` dá cada passo em números"
+                ),
+                format!(
+                    "symbolic mode is for arms of up to {max} links ({robot} has {links}); closed forms of {links} links are too large: `nelab trace {source}` gives every step in numbers"
                 ),
             ],
             Msg::LessonsDoNotLoad { why } => {

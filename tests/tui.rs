@@ -868,3 +868,24 @@ fn every_step_of_every_bundled_lesson_can_be_selected_in_the_stepper() {
         }
     }
 }
+
+/// Past about 7 links even `derive` runs out of its work budget: the refusal points to the
+/// numbers (`nelab trace`), not to a derivation that would be refused too.
+#[test]
+fn symbolic_mode_on_a_long_arm_points_to_the_numbers() {
+    let mut file = String::from("name = \"nine\"\nconvention = \"standard\"\ngravity = [0, 0, -9.81]\n");
+    for k in 0..9 {
+        file.push_str(&format!(
+            "[[links]]\njoint = \"revolute\"\ntheta = 0\nd = 0.{}\na = 0.2\nalpha = \"pi/2\"\nmass = 1\ncom = [0, 0, 0]\ninertia = {{ xx = 0.1, yy = 0.1, zz = 0.1 }}\n",
+            k + 1
+        ));
+    }
+    let path = std::env::temp_dir().join(format!("nelab-nine-{}.toml", std::process::id()));
+    std::fs::write(&path, file).expect("written");
+    let mut a = app(path.to_str().expect("utf-8"));
+    act(&mut a, &[Action::ToggleMode]);
+    let notice = a.notice.clone().expect("a notice");
+    let _ = std::fs::remove_file(&path);
+    assert!(notice.contains("closed forms of 9 links are too large") && notice.contains("nelab trace"), "{notice}");
+    assert!(!notice.contains("nelab derive"), "{notice}");
+}

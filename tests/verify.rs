@@ -223,3 +223,36 @@ fn the_python_example_passes_and_its_gravity_slip_is_named() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The shipped Octave/MATLAB program (examples/student_newton_euler.m), run by Octave, passes
+/// on every quantity; with v̇₀ = +g it is named.
+#[test]
+fn the_octave_example_passes_and_its_gravity_slip_is_named() {
+    if !common::tool("octave") {
+        return;
+    }
+    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/student_newton_euler.m");
+    let source = std::fs::read_to_string(script).unwrap();
+    let slip = source.replace("vd = -g;", "vd = g;");
+    assert_ne!(slip, source, "the program sets v̇₀ = −g where the test expects it");
+    for (name, text, code, says) in
+        [("right", source.clone(), 0, "3 of 3 states match"), ("slip", slip, 1, "gravity with the wrong sign")]
+    {
+        let dir = std::env::temp_dir().join(format!("nelab-octave-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("student_newton_euler.m"), &text).unwrap();
+        let dump = Command::new("octave")
+            .args(["--no-gui", "--no-window-system", "--quiet", "--eval", "student_newton_euler"])
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert!(dump.status.success(), "{}", String::from_utf8_lossy(&dump.stderr));
+        let csv = dir.join("mine.csv");
+        std::fs::write(&csv, &dump.stdout).unwrap();
+        let out = Command::new(env!("CARGO_BIN_EXE_nelab")).args(["verify", "puma560"]).arg(&csv).output().unwrap();
+        let report = String::from_utf8_lossy(&out.stdout);
+        assert_eq!(out.status.code(), Some(code), "{name}: {report}");
+        assert!(report.contains(says), "{name}: {report}");
+        std::fs::remove_dir_all(&dir).ok();
+    }
+}
