@@ -3,6 +3,8 @@
 //! `nelab trace --format json`, the closed forms of symbolic mode against `nelab::derive`,
 //! lessons driving the stepper, and the binary's behaviour without a TTY.
 
+mod common;
+
 use nelab::cli::StateArgs;
 use nelab::derive::{tau_newton_euler, textbook};
 use nelab::dynamics::{Equation, Phase, Quantity, tau};
@@ -47,12 +49,9 @@ fn screen(app: &App, width: u16, height: u16) -> String {
         .join("\n")
 }
 
-/// Every snapshot goes through here: the files live in the top-level `snapshots/`.
+/// A screen as a named snapshot, through the one snapshot helper (`snapshots/tui__NAME.snap`).
 fn snapshot(name: &str, app: &App, width: u16, height: u16) {
-    let text = screen(app, width, height);
-    let mut settings = insta::Settings::clone_current();
-    settings.set_snapshot_path("../snapshots");
-    settings.bind(|| insta::assert_snapshot!(name, text));
+    common::snapshot(&format!("tui__{name}"), &screen(app, width, height));
 }
 
 /// τ by the recursion's fast path for `planar2r` with these flags.
