@@ -191,6 +191,20 @@ fn bad_files_exit_2_with_the_line() {
     assert_eq!(out.status.code(), Some(2));
 }
 
+/// Writes a student program's dump to `csv` and runs `nelab verify puma560` on it: the exit
+/// `code` and a report that `says` so; when it passes, every one of the 3 states matches all 54
+/// quantities.
+fn verify_dump(csv: &std::path::Path, dump: &[u8], code: i32, says: &str) {
+    std::fs::write(csv, dump).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_nelab")).args(["verify", "puma560"]).arg(csv).output().unwrap();
+    let report = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(code), "{}: {report}", csv.display());
+    assert!(report.contains(says), "{}: {report}", csv.display());
+    if code == 0 {
+        assert_eq!(report.matches("ok: the 54 quantities given match").count(), 3, "{report}");
+    }
+}
+
 /// The shipped student program (examples/student_newton_euler.py, plain Python, written from
 /// the notes without nelab) passes on every quantity; with v̇₀ = +g it is named.
 #[test]
@@ -211,15 +225,7 @@ fn the_python_example_passes_and_its_gravity_slip_is_named() {
         std::fs::write(&path, &text).unwrap();
         let dump = Command::new("python3").arg(&path).output().unwrap();
         assert!(dump.status.success(), "{}", String::from_utf8_lossy(&dump.stderr));
-        let csv = dir.join(format!("{name}.csv"));
-        std::fs::write(&csv, &dump.stdout).unwrap();
-        let out = Command::new(env!("CARGO_BIN_EXE_nelab")).args(["verify", "puma560"]).arg(&csv).output().unwrap();
-        let text = String::from_utf8_lossy(&out.stdout);
-        assert_eq!(out.status.code(), Some(code), "{name}: {text}");
-        assert!(text.contains(says), "{name}: {text}");
-        if code == 0 {
-            assert_eq!(text.matches("ok: the 54 quantities given match").count(), 3, "{text}");
-        }
+        verify_dump(&dir.join(format!("{name}.csv")), &dump.stdout, code, says);
     }
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -247,12 +253,7 @@ fn the_octave_example_passes_and_its_gravity_slip_is_named() {
             .output()
             .unwrap();
         assert!(dump.status.success(), "{}", String::from_utf8_lossy(&dump.stderr));
-        let csv = dir.join("mine.csv");
-        std::fs::write(&csv, &dump.stdout).unwrap();
-        let out = Command::new(env!("CARGO_BIN_EXE_nelab")).args(["verify", "puma560"]).arg(&csv).output().unwrap();
-        let report = String::from_utf8_lossy(&out.stdout);
-        assert_eq!(out.status.code(), Some(code), "{name}: {report}");
-        assert!(report.contains(says), "{name}: {report}");
+        verify_dump(&dir.join("mine.csv"), &dump.stdout, code, says);
         std::fs::remove_dir_all(&dir).ok();
     }
 }
