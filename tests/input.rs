@@ -129,3 +129,18 @@ fn latex_errors_point_into_what_was_typed() {
     assert_eq!(err.at, 4, "{err}");
     assert_eq!(err.input, r"m_2 \omega_2");
 }
+
+/// Unclosed LaTeX groups (found by the fuzzer): the error's caret stays inside the input.
+#[test]
+fn a_caret_never_points_past_the_input() {
+    let model = model("planar2r");
+    let ctx = ParseContext {
+        parameters: model.parameters.iter().map(|p| p.name.clone()).collect(),
+        joints: model.joint_kinds(),
+    };
+    for input in ["0{0{8{8{0{0){8{8{0{8", "{)", "a{b{c)", "\\frac{1}{2)"] {
+        let err = nelab::symbolic::parse(input, &ctx).expect_err("not an expression");
+        assert!(err.at <= input.chars().count(), "{input}: caret at {} of {}", err.at, input.chars().count());
+        let _ = err.to_string();
+    }
+}

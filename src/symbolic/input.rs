@@ -15,7 +15,10 @@ pub(crate) struct Plain {
 impl Plain {
     /// The input index of output character `k` (the end maps to the input's end).
     pub fn input_index(&self, k: usize) -> usize {
-        self.origin.get(k).copied().unwrap_or_else(|| self.origin.last().copied().unwrap_or(0))
+        // The last entry is the input's end; no caret goes past it (unclosed `{` groups give
+        // inserted characters places beyond the input).
+        let end = self.origin.last().copied().unwrap_or(0);
+        self.origin.get(k).copied().unwrap_or(end).min(end)
     }
 }
 
