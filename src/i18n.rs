@@ -38,6 +38,11 @@ impl Lang {
         }
     }
 
+    /// This language's text of a `[pt, en]` pair.
+    pub fn pick(self, pair: &[String; 2]) -> &str {
+        &pair[usize::from(self == Lang::En)]
+    }
+
     /// A locale or a code (`pt`, `pt_BR.UTF-8`, `en_US`, `C`): Portuguese when it starts with `pt`.
     pub fn from_locale(locale: &str) -> Lang {
         if locale.trim().to_ascii_lowercase().starts_with("pt") { Lang::Pt } else { Lang::En }
@@ -965,6 +970,490 @@ fn help_text(key: HelpKey) -> [String; 2] {
         ),
         HelpKey::Help => ("esta ajuda", "this help"),
         HelpKey::Quit => ("sair (Esc só fecha o que está aberto)", "quit (Esc only closes what is open)"),
+    };
+    [pt.to_string(), en.to_string()]
+}
+
+/// What a robot file (or a file named for one) can have wrong, and how to put it right: the
+/// words of [`crate::robot::RobotError`] and of the reads before it, `[pt, en]` as
+/// [`Msg::both`] gives them. The command line prints the English; the stepper shows its
+/// language.
+#[derive(Clone, Debug, PartialEq)]
+pub enum FileMsg<'a> {
+    // ---- reading --------------------------------------------------------------------------
+    CannotRead {
+        name: &'a str,
+        why: &'a str,
+    },
+    NotRegular {
+        name: &'a str,
+    },
+    TooLarge {
+        name: &'a str,
+        kib: u64,
+    },
+    NotUtf8 {
+        name: &'a str,
+        at: usize,
+    },
+    GiveRobot,
+    NoSuchRobot {
+        name: &'a str,
+    },
+    BundledRobots {
+        near: Option<&'a str>,
+        list: &'a str,
+    },
+    NotARobotName {
+        name: &'a str,
+    },
+    SheetRobot,
+    // ---- TOML -----------------------------------------------------------------------------
+    /// The TOML parser's own (English) words.
+    Syntax {
+        toml: &'a str,
+    },
+    SyntaxHint {
+        toml: &'a str,
+    },
+    /// serde's words for a shape it does not take.
+    NotARobot {
+        serde: &'a str,
+    },
+    UnknownKey {
+        key: &'a str,
+    },
+    NearKey {
+        near: &'a str,
+        list: &'a str,
+    },
+    AllowedKeys {
+        list: &'a str,
+    },
+    MissingKey,
+    AddLinks,
+    AddTopKey {
+        field: &'a str,
+        help: &'a str,
+    },
+    AddKey {
+        field: &'a str,
+        table: &'a str,
+        help: &'a str,
+    },
+    /// A table as the file shows it: `links[2]`, `links[2].inertia`, `state`.
+    Table {
+        table: &'a str,
+    },
+    Misplaced {
+        field: &'a str,
+        table: &'a str,
+    },
+    WrongType {
+        found: &'a str,
+    },
+    Expected {
+        what: &'a str,
+    },
+    SeeSpec,
+    /// What goes in a key, in words (`None`: a key with no help).
+    FieldHelp {
+        field: &'a str,
+    },
+    // ---- values ---------------------------------------------------------------------------
+    UnknownConvention {
+        written: &'a str,
+    },
+    NearConvention {
+        near: &'a str,
+    },
+    NoLinks,
+    BadName {
+        name: &'a str,
+    },
+    NameRule,
+    BuiltinName {
+        name: &'a str,
+    },
+    OtherName,
+    ParameterRule,
+    UnknownJoint {
+        written: &'a str,
+    },
+    NearJoint {
+        near: &'a str,
+    },
+    EmptyRange {
+        lo: f64,
+        hi: f64,
+    },
+    WriteRange,
+    StateLength {
+        name: &'a str,
+        values: usize,
+        joints: usize,
+    },
+    OnePerJoint {
+        n: usize,
+    },
+    Components {
+        found: usize,
+    },
+    WriteXyz,
+    Values {
+        n: usize,
+        found: usize,
+    },
+    NotExact {
+        written: &'a str,
+    },
+    FewerDigits,
+    Infinite {
+        written: &'a str,
+    },
+    WriteFinite,
+    NotFinite {
+        written: &'a str,
+        value: &'a str,
+    },
+    Uses {
+        values: &'a str,
+    },
+    CheckUndefined,
+    /// The expression parser's own (English) words.
+    Unreadable {
+        parser: &'a str,
+    },
+    ValueSyntax {
+        names: Option<&'a str>,
+    },
+    // ---- physics --------------------------------------------------------------------------
+    NegativeMass {
+        mass: &'a str,
+    },
+    InertiaNotFinite,
+    NotSemidefinite {
+        moments: &'a str,
+    },
+    TensorRule,
+    ChangeThere {
+        values: &'a str,
+    },
+}
+
+impl FileMsg<'_> {
+    /// The message in `lang`.
+    pub fn text(&self, lang: Lang) -> String {
+        let [pt, en] = self.both();
+        if lang == Lang::Pt { pt } else { en }
+    }
+
+    /// `[pt, en]`.
+    #[allow(clippy::too_many_lines)]
+    pub fn both(&self) -> [String; 2] {
+        let s = |pt: &str, en: &str| [pt.to_string(), en.to_string()];
+        match *self {
+            FileMsg::CannotRead { name, why } => {
+                [format!("não consigo ler {name}: {why}"), format!("cannot read {name}: {why}")]
+            }
+            FileMsg::NotRegular { name } => [
+                format!("{name} não é um arquivo comum (é uma pasta, um dispositivo ou um pipe): dê um arquivo .toml"),
+                format!("{name} is not a regular file (a folder, a device or a pipe): give a .toml file"),
+            ],
+            FileMsg::TooLarge { name, kib } => [
+                format!("{name} tem mais de {kib} KiB: não é um arquivo de robô nem uma folha de respostas"),
+                format!("{name} is larger than {kib} KiB: not a robot file or a sheet"),
+            ],
+            FileMsg::NotUtf8 { name, at } => [
+                format!(
+                    "{name} não é texto UTF-8 (o byte {at} não é): não é um arquivo de robô nem uma folha de respostas"
+                ),
+                format!("{name} is not UTF-8 text (byte {at} is not): not a robot file or a sheet"),
+            ],
+            FileMsg::GiveRobot => s(
+                "dê o id de um robô incluído (veja `nelab robots`) ou o caminho de um arquivo .toml",
+                "give a bundled robot id (see `nelab robots`) or the path of a .toml file",
+            ),
+            FileMsg::NoSuchRobot { name } => [
+                format!("não há robô incluído `{name}` nem arquivo com esse nome"),
+                format!("no bundled robot `{name}` and no such file"),
+            ],
+            FileMsg::BundledRobots { near, list } => match near {
+                Some(n) => [
+                    format!("quis dizer `{n}`? robôs incluídos: {list}"),
+                    format!("did you mean `{n}`? bundled robots: {list}"),
+                ],
+                None => [format!("robôs incluídos: {list}"), format!("bundled robots: {list}")],
+            },
+            FileMsg::NotARobotName { name } => [
+                format!("`{name}` não é um robô incluído nem um arquivo .toml"),
+                format!("`{name}` is neither a bundled robot nor a .toml file"),
+            ],
+            FileMsg::SheetRobot => s(
+                "uma folha nomeia um robô incluído (`robot = \"planar2r\"`, veja `nelab robots`) ou um arquivo .toml ao lado dela",
+                "a sheet names a bundled robot (`robot = \"planar2r\"`, see `nelab robots`) or a .toml file beside it",
+            ),
+            FileMsg::Syntax { toml } => {
+                let what = if toml.starts_with("duplicate key") {
+                    ": chave repetida"
+                } else if toml.starts_with("invalid basic string") {
+                    ": texto entre aspas sem fim"
+                } else {
+                    ""
+                };
+                [format!("erro de sintaxe TOML{what}"), format!("TOML syntax error: {toml}")]
+            }
+            FileMsg::SyntaxHint { toml } if toml.starts_with("duplicate key") => s(
+                "uma chave aparece uma vez por tabela: fique com uma delas",
+                "a key may appear once per table: keep one of them",
+            ),
+            FileMsg::SyntaxHint { toml } if toml.starts_with("invalid basic string") => {
+                s("feche o texto com `\"` na mesma linha", "close the text with `\"` on the same line")
+            }
+            FileMsg::SyntaxHint { .. } => s(
+                "TOML se escreve `chave = valor`, um por linha, com texto entre aspas duplas e tabelas com cabeçalho [nome] ou [[links]]",
+                "TOML is written `key = value`, one per line, with text in double quotes and tables headed [name] or [[links]]",
+            ),
+            FileMsg::NotARobot { serde } => {
+                ["valor que um arquivo de robô não aceita aqui (SPEC §1)".to_string(), serde.to_string()]
+            }
+            FileMsg::UnknownKey { key } => [format!("chave desconhecida `{key}`"), format!("unknown key `{key}`")],
+            FileMsg::NearKey { near, list } => [
+                format!("quis dizer `{near}`? (aceitas aqui: {list})"),
+                format!("did you mean `{near}`? (allowed here: {list})"),
+            ],
+            FileMsg::AllowedKeys { list } => [format!("aceitas aqui: {list}"), format!("allowed here: {list}")],
+            FileMsg::MissingKey => s("falta uma chave", "missing key"),
+            FileMsg::AddLinks => s(
+                "acrescente uma tabela [[links]] por junta, cada uma com joint, theta, d, a, alpha e mass",
+                "add one [[links]] table per joint, each with joint, theta, d, a, alpha and mass",
+            ),
+            FileMsg::AddTopKey { field, help } => [
+                format!("acrescente `{field} = …` no início do arquivo, acima do primeiro cabeçalho [tabela] ({help})"),
+                format!("add `{field} = …` at the top of the file, above the first [table] header ({help})"),
+            ],
+            FileMsg::AddKey { field, table, help } => [
+                format!("acrescente `{field} = …` à {table} que começa aqui ({help})"),
+                format!("add `{field} = …` to {table} that starts here ({help})"),
+            ],
+            FileMsg::Table { table } => match table.rsplit_once('.') {
+                Some((_, inline)) => [format!("tabela {inline}"), format!("the {inline} table")],
+                None if table.starts_with("links") => s("tabela [[links]]", "the [[links]] table"),
+                None => [format!("tabela [{table}]"), format!("the [{table}] table")],
+            },
+            FileMsg::Misplaced { field, table } => [
+                format!(
+                    "`{field}` é uma chave do início do arquivo, mas o TOML põe as chaves abaixo de um cabeçalho na {table}: mova-a para cima do primeiro cabeçalho"
+                ),
+                format!(
+                    "`{field}` is a top-level key, but TOML puts the keys below a header into {table}: move it above the first header"
+                ),
+            ],
+            FileMsg::WrongType { found } => {
+                [format!("tipo errado: veio {}", found_pt(found)), format!("wrong type: found {found}")]
+            }
+            FileMsg::Expected { what } => [format!("esperado: {what}"), format!("expected {what}")],
+            FileMsg::SeeSpec => s("veja SPEC §1", "see SPEC §1"),
+            FileMsg::FieldHelp { field } => field_help(field),
+            FileMsg::UnknownConvention { written } => {
+                [format!("convenção desconhecida \"{written}\""), format!("unknown convention \"{written}\"")]
+            }
+            FileMsg::NearConvention { near } => [
+                format!("quis dizer \"{near}\"? (\"standard\": a DH das notas; \"modified\": a de Craig)"),
+                format!("did you mean \"{near}\"? (\"standard\": the notes' DH; \"modified\": Craig's)"),
+            ],
+            FileMsg::NoLinks => s("um robô precisa de pelo menos um elo", "a robot needs at least one link"),
+            FileMsg::BadName { name } => {
+                [format!("`{name}` não serve como nome"), format!("`{name}` is not a usable name")]
+            }
+            FileMsg::NameRule => {
+                s("comece com uma letra; use letras, algarismos e _", "start with a letter; use letters, digits and _")
+            }
+            FileMsg::BuiltinName { name } => {
+                [format!("`{name}` é um nome reservado"), format!("`{name}` is a built-in name")]
+            }
+            FileMsg::OtherName => {
+                s("escolha outro nome, como `pi2` ou `my_pi`", "choose another name, such as `pi2` or `my_pi`")
+            }
+            FileMsg::ParameterRule => s(
+                "o valor de um parâmetro é um número ou uma expressão em números e pi, não em outros parâmetros",
+                "a parameter's value is a number or an expression over numbers and pi, not other parameters",
+            ),
+            FileMsg::UnknownJoint { written } => {
+                [format!("tipo de junta desconhecido \"{written}\""), format!("unknown joint type \"{written}\"")]
+            }
+            FileMsg::NearJoint { near } => [
+                format!("quis dizer \"{near}\"? (\"revolute\": rotacional; \"prismatic\": prismática)"),
+                format!("did you mean \"{near}\"? (\"revolute\" or \"prismatic\")"),
+            ],
+            FileMsg::EmptyRange { lo, hi } => {
+                [format!("o intervalo [{lo}, {hi}] é vazio"), format!("the range [{lo}, {hi}] is empty")]
+            }
+            FileMsg::WriteRange => s("escreva [menor, maior]", "write [lowest, highest]"),
+            FileMsg::StateLength { name, values, joints } => [
+                format!(
+                    "`{name}` tem {}, mas o robô tem {}",
+                    crate::words::count(values, "valor", "valores"),
+                    crate::words::count(joints, "junta", "juntas")
+                ),
+                format!(
+                    "`{name}` has {}, but the robot has {}",
+                    crate::words::count(values, "value", "values"),
+                    crate::words::count(joints, "joint", "joints")
+                ),
+            ],
+            FileMsg::OnePerJoint { n } => {
+                [format!("dê um valor por junta: {n} ao todo"), format!("give one value per joint: {n} in all")]
+            }
+            FileMsg::Components { found } => {
+                [format!("esperadas 3 componentes, vieram {found}"), format!("expected 3 components, found {found}")]
+            }
+            FileMsg::WriteXyz => s("escreva [x, y, z]", "write [x, y, z]"),
+            FileMsg::Values { n, found } => {
+                [format!("esperados {n} valores, vieram {found}"), format!("expected {n} values, found {found}")]
+            }
+            FileMsg::NotExact { written } => [
+                format!("{written} é grande ou preciso demais para guardar exatamente"),
+                format!("{written} is too large or too precise to hold exactly"),
+            ],
+            FileMsg::FewerDigits => s(
+                "escreva com menos algarismos, ou em outras unidades",
+                "write it with fewer digits, or in other units",
+            ),
+            FileMsg::Infinite { written } => {
+                [format!("{written} não é um número finito"), format!("{written} is not a finite number")]
+            }
+            FileMsg::WriteFinite => s("escreva um número finito", "write a finite number"),
+            FileMsg::NotFinite { written, value } => {
+                let pt_value = if value == "undefined" { "indefinido" } else { value };
+                [
+                    format!("`{written}` não é um número finito (vale {pt_value})"),
+                    format!("`{written}` is not a finite number (it is {value})"),
+                ]
+            }
+            FileMsg::Uses { values } => {
+                [format!("usa {values} (de [parameters])"), format!("it uses {values} (from [parameters])")]
+            }
+            FileMsg::CheckUndefined => s(
+                "procure uma divisão por zero, a raiz de um número negativo ou uma potência enorme",
+                "check for a division by zero, the root of a negative number or a huge power",
+            ),
+            FileMsg::Unreadable { parser } => {
+                ["esta expressão não se lê (o ^ mostra onde o leitor parou)".to_string(), parser.to_string()]
+            }
+            FileMsg::ValueSyntax { names } => {
+                let [pt_names, en_names] = match names {
+                    Some(n) => [n.to_string(), n.to_string()],
+                    None => s("o arquivo não tem nenhum", "the file has none"),
+                };
+                [
+                    format!(
+                        "um valor é um número ou uma expressão em números, pi e os nomes de [parameters] ({pt_names}); variáveis de junta como q1 nunca aparecem em arquivos de robô"
+                    ),
+                    format!(
+                        "a value is a number or an expression over numbers, pi and the [parameters] names ({en_names}); joint variables such as q1 never appear in robot files"
+                    ),
+                ]
+            }
+            FileMsg::NegativeMass { mass } => [
+                format!("a massa {mass} é negativa; uma massa é ≥ 0"),
+                format!("mass {mass} is negative; a mass must be ≥ 0"),
+            ],
+            FileMsg::InertiaNotFinite => s(
+                "o tensor de inércia tem uma entrada que não é um número finito",
+                "the inertia tensor has an entry that is not a finite number",
+            ),
+            FileMsg::NotSemidefinite { moments } => [
+                format!(
+                    "o tensor de inércia não é positivo semidefinido (momentos principais {moments}): um tensor precisa de xx, yy, zz ≥ 0 e xy² ≤ xx·yy, xz² ≤ xx·zz, yz² ≤ yy·zz (e det ≥ 0)"
+                ),
+                format!(
+                    "the inertia tensor is not positive semidefinite (principal moments {moments}): a tensor needs xx, yy, zz ≥ 0 and xy² ≤ xx·yy, xz² ≤ xx·zz, yz² ≤ yy·zz (and det ≥ 0)"
+                ),
+            ],
+            FileMsg::TensorRule => s(
+                "o tensor de um corpo tem xx, yy, zz ≥ 0 e xy² ≤ xx·yy, xz² ≤ xx·zz, yz² ≤ yy·zz (e det ≥ 0); a inércia é em torno do centro de massa",
+                "a body's tensor has xx, yy, zz ≥ 0 and xy² ≤ xx·yy, xz² ≤ xx·zz, yz² ≤ yy·zz (and det ≥ 0); inertia is about the centre of mass",
+            ),
+            FileMsg::ChangeThere { values } => [
+                format!("usa {values} (de [parameters]): corrija lá"),
+                format!("it uses {values} (from [parameters]): change it there"),
+            ],
+        }
+    }
+}
+
+impl From<&FileMsg<'_>> for [String; 2] {
+    fn from(message: &FileMsg<'_>) -> [String; 2] {
+        message.both()
+    }
+}
+
+/// serde's words for what it found (`a table`, `string "x"`, `integer `3``), in Portuguese.
+fn found_pt(found: &str) -> String {
+    const KINDS: [(&str, &str); 7] = [
+        ("a table", "uma tabela"),
+        ("an array", "uma lista"),
+        ("string", "texto"),
+        ("integer", "inteiro"),
+        ("floating point", "número"),
+        ("boolean", "booleano"),
+        ("datetime", "data"),
+    ];
+    for (en, pt) in KINDS {
+        if let Some(rest) = found.strip_prefix(en) {
+            return format!("{pt}{rest}");
+        }
+    }
+    found.to_string()
+}
+
+/// What goes in a robot file's `field`, in words (empty for a key with no help).
+fn field_help(field: &str) -> [String; 2] {
+    let (pt, en) = match field {
+        "name" | "summary" | "source" => ("texto entre aspas duplas", "text in double quotes"),
+        "convention" => (
+            "\"standard\" (a DH das notas) ou \"modified\" (a de Craig)",
+            "\"standard\" (the notes' DH) or \"modified\" (Craig's)",
+        ),
+        "joint" => ("\"revolute\" (rotacional) ou \"prismatic\" (prismática)", "\"revolute\" or \"prismatic\""),
+        "theta" | "d" | "a" | "alpha" => (
+            "uma constante DH: um número ou uma expressão entre aspas, como 0.5, \"l1\" ou \"-pi/2\"",
+            "a DH constant: a number or an expression in quotes, such as 0.5, \"l1\" or \"-pi/2\"",
+        ),
+        "mass" => (
+            "a massa do elo: um número ou uma expressão entre aspas, como 1.5 ou \"m1\"",
+            "the link's mass: a number or an expression in quotes, such as 1.5 or \"m1\"",
+        ),
+        "xx" | "yy" | "zz" => (
+            "um momento de inércia: um número ou uma expressão entre aspas, como 0.1 ou \"I1\"",
+            "a moment of inertia: a number or an expression in quotes, such as 0.1 or \"I1\"",
+        ),
+        "xy" | "xz" | "yz" => (
+            "um produto de inércia (0 se omitido): um número ou uma expressão entre aspas",
+            "a product of inertia (default 0): a number or an expression in quotes",
+        ),
+        "gravity" => (
+            "[x, y, z]: a aceleração da gravidade no sistema {0}, como [0, 0, \"-g\"]",
+            "[x, y, z]: the gravity acceleration in frame {0}, such as [0, 0, \"-g\"]",
+        ),
+        "com" => (
+            "[x, y, z]: o centro de massa no sistema {i} do elo",
+            "[x, y, z]: the centre of mass in the link's frame {i}",
+        ),
+        "force" | "moment" | "position" => ("[x, y, z], no sistema {n}", "[x, y, z], in frame {n}"),
+        "inertia" => (
+            "uma tabela { xx = …, yy = …, zz = … } (xy, xz, yz são 0 se omitidos)",
+            "a table { xx = …, yy = …, zz = … } (xy, xz, yz default to 0)",
+        ),
+        "qlim" => ("[menor, maior]", "[lowest, highest]"),
+        "q" | "qd" | "qdd" => ("um valor por junta, como [0, \"pi/4\"]", "one value per joint, such as [0, \"pi/4\"]"),
+        "links" => (
+            "uma tabela [[links]] por junta (com colchetes duplos)",
+            "one [[links]] table per joint (with double brackets)",
+        ),
+        "parameters" | "state" | "tip" => ("uma tabela", "a table"),
+        _ => ("", ""),
     };
     [pt.to_string(), en.to_string()]
 }

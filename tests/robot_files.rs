@@ -11,6 +11,7 @@
 //! ```
 
 use nelab::dynamics::JointKind;
+use nelab::i18n::Lang;
 use nelab::robot::{BUNDLED, RobotError, RobotModel, load};
 use nelab::symbolic::{ParseContext, parse};
 use proptest::prelude::*;
@@ -85,7 +86,7 @@ impl Expectation {
             }
         }
         if let Some(hint) = &self.hint
-            && !error.hint.as_deref().is_some_and(|h| h.contains(hint.as_str()))
+            && !error.hint.as_ref().is_some_and(|h| h[1].contains(hint.as_str()))
         {
             problems.push(format!("the hint should contain {hint:?}"));
         }
@@ -222,7 +223,8 @@ fn loads_or_errors_within(source: &str) -> Result<(), TestCaseError> {
         }
         Err(error) => {
             let shown = error.to_string();
-            prop_assert!(shown.contains(&error.message));
+            prop_assert!(shown.contains(error.message(Lang::En)));
+            prop_assert!(error.text(Lang::Pt).contains(error.message(Lang::Pt)));
             if let Some(place) = &error.place {
                 let lines = source.matches('\n').count() + 1;
                 prop_assert!((1..=lines).contains(&place.line), "line {} of {lines}: {shown}", place.line);

@@ -96,6 +96,9 @@ fn costly_algebra_stops_with_a_reason() {
         ("puma560", "sin(3q1+3q2+3q3+3q4+3q5+3q6)*sin(q1+q2+q3+q4+q5+q6)"),
         ("puma560", "sin(4q1+4q2+4q3+4q4+4q5+4q6)"),
         ("planar2r", "(q1+q2+qd1+qd2+qdd1+qdd2+l1+l2)^40"),
+        // Found by `cargo fuzz`: it parses within the parser's budget into a sum of some
+        // 100 000 terms, which the printers (unbounded, 54 s and 1 GB) could not lay out.
+        ("puma560", "S3¹¹8234__c413333.8/C34122133441_4434/4__c41¹¹"),
     ] {
         let tau = if robot == "stanford-rrp" { "2" } else { "1" };
         let err = fails(&["check", robot, "--tau", tau, answer]);
@@ -207,7 +210,19 @@ fn unwritable_output_is_an_exit_status_not_a_panic() {
     assert!(text(&out.stderr).contains("cannot write the output"), "{}", text(&out.stderr));
     // A reader that stops after one line (`| head -1`).
     let mut child = Command::new(env!("CARGO_BIN_EXE_nelab"))
-        .args(["derive", "puma560", "--form", "trace"])
+        // 36 MB of numeric output: more than a pipe holds, and no time budget to run out under load.
+        .args([
+            "trajectory",
+            "puma560",
+            "--from",
+            "0,0,0,0,0,0",
+            "--to",
+            "1,1,1,1,1,1",
+            "--time",
+            "1",
+            "--steps",
+            "100000",
+        ])
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()

@@ -575,3 +575,67 @@ fn at_80_columns_the_arm_the_equation_the_result_and_the_current_row_stay() {
         }
     }
 }
+
+// ---- robot files that do not load, in the chosen language ------------------------------------
+
+/// A broken robot file, as the picker lists it and as it answers Enter: the error's words are
+/// in the stepper's language; what comes from the file (its path, its line, its keys) is data.
+#[test]
+fn a_robot_file_that_does_not_load_is_explained_in_the_chosen_language() {
+    let good = nelab::robot::BUNDLED.iter().find(|(id, _)| *id == "planar2r").expect("planar2r is bundled").1;
+    let dir = std::env::temp_dir().join(format!("nelab-broken-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temporary folder");
+    // Each: the file's text, and a phrase the Portuguese error must hold.
+    let cases: [(&str, String, &str); 6] = [
+        ("mistyped-key", good.replacen("mass    =", "mas     =", 1), "chave desconhecida"),
+        ("negative-mass", good.replacen("mass    = \"m1\"", "mass    = -2", 1), "massa -2 é negativa"),
+        ("toml-syntax", format!("{good}\nname = \"twice\"\n"), "erro de sintaxe TOML"),
+        ("joint-type", good.replacen("\"revolute\"", "\"rotary\"", 1), "tipo de junta desconhecido"),
+        ("bad-value", good.replacen("a       = \"l1\"", "a       = \"l1 +\"", 1), "expressão não se lê"),
+        ("empty-range", good.replacen("qlim    = [-3.14, 3.14]", "qlim    = [1, 0]", 1), "intervalo [1, 0] é vazio"),
+    ];
+    for (name, text, phrase) in &cases {
+        assert_ne!(text, good, "{name}: the file was not broken");
+        let path = dir.join(format!("{name}.toml"));
+        std::fs::write(&path, text).expect("a temporary file");
+        let path = path.display().to_string();
+        for lang in Lang::ALL {
+            let mut a = App::new(&["planar2r".to_string(), path.clone()], &StateArgs::default())
+                .expect("the first robot loads")
+                .with_lang(lang);
+            let k = a.entries.iter().position(|e| e.source == path).expect("the file is in the picker");
+            let listed = a.entries[k].label.clone();
+            act(&mut a, &[Action::Picker]);
+            act(&mut a, &std::iter::repeat_n(Action::Down, k).collect::<Vec<_>>());
+            act(&mut a, &[Action::Confirm]);
+            let Overlay::Picker { error: Some(why), .. } = &a.overlay else {
+                panic!("{name}: loading a broken file leaves the picker open with its error")
+            };
+            assert!(why.contains(&path), "{name}: the error names the file:\n{why}");
+            let shown = screen(&a, 160, 40);
+            assert!(shown.contains(&path), "{name}: the picker shows the error:\n{shown}");
+            // The file's own text is data: its path, its lines, the keys of the format.
+            let mut words = format!("{listed}\n{why}").replace(&path, "");
+            // Longest first, so that a short line (`#`) does not cut a longer one before it goes.
+            let mut lines: Vec<&str> = text.lines().map(str::trim).filter(|l| !l.is_empty()).collect();
+            lines.sort_by_key(|l| std::cmp::Reverse(l.len()));
+            for line in lines {
+                words = words.replace(line, "");
+            }
+            for key in ["links", "mass", "mas", "joint", "qlim", "name", "rotary", "revolute", "prismatic", "a, alpha"]
+            {
+                words = words.replace(key, "");
+            }
+            let wrong = foreign(&words, lang);
+            assert!(wrong.is_empty(), "{lang} {name}: {wrong:?} in\n{words}");
+            if lang == Lang::Pt {
+                assert!(why.contains(phrase), "{name}: `{phrase}` not in\n{why}");
+                assert!(why.contains("dica:") || *name == "negative-mass", "{name}: a hint, in Portuguese:\n{why}");
+            } else {
+                let english = nelab::robot::resolve(&path).expect_err("the file is broken").to_string();
+                assert_eq!(why, &english, "{name}: in English the stepper shows what the command line prints");
+            }
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -76,8 +76,8 @@ const TOO_LARGE_HINT: &str =
 pub(crate) fn run(args: &CheckArgs, out: &mut dyn Write) -> Result<Status, Failure> {
     let sheet = match &args.answers {
         Some(path) => {
-            let text =
-                read_text(path).map_err(|e| CliError::new(e).hint("give the sheet: a .toml file with [answers]"))?;
+            let text = read_text(path)
+                .map_err(|e| CliError::new(e.to_string()).hint("give the sheet: a .toml file with [answers]"))?;
             Some(read_sheet(&path.display().to_string(), &text).map_err(CliError::new)?)
         }
         None => None,

@@ -188,7 +188,7 @@ pub fn apply_overrides(model: &mut RobotModel, set: &[String]) -> Result<(), Cli
     let given = || format!("check the values given with --set ({})", set.join(", "));
     model
         .check_physics()
-        .map_err(|(link, message)| CliError::new(format!("with --set, link {link}: {message}")).hint(given()))?;
+        .map_err(|(link, message)| CliError::new(format!("with --set, link {link}: {}", message[1])).hint(given()))?;
     match not_finite(model) {
         Some(key) => Err(CliError::new(format!("with --set, {key} is not a finite number")).hint(given())),
         None => Ok(()),

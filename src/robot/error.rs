@@ -1,5 +1,6 @@
 //! Errors and warnings about a robot file, each with its place: file, line, column, key.
 
+use crate::i18n::Lang;
 use std::fmt;
 
 /// Where in a file something is: 1-based line and column (in characters).
@@ -33,49 +34,78 @@ impl Place {
     }
 }
 
-/// A robot file that cannot be used, and why.
+/// A robot file that cannot be used, and why, in both languages (`[pt, en]`, from
+/// [`crate::i18n::FileMsg`]): `Display` is the English of the command line, [`RobotError::text`] the
+/// stepper's language.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RobotError {
     /// `None` for errors about the whole file (it could not be read).
     pub place: Option<Place>,
     /// The key the error is about, as a path: `links[2].mass`.
     pub key: String,
-    pub message: String,
-    pub hint: Option<String>,
+    pub message: [String; 2],
+    pub hint: Option<[String; 2]>,
 }
 
 impl std::error::Error for RobotError {}
 
 impl RobotError {
-    pub fn new(place: Place, key: impl Into<String>, message: impl Into<String>) -> Self {
+    pub fn new(place: Place, key: impl Into<String>, message: impl Into<[String; 2]>) -> Self {
         RobotError { place: Some(place), key: key.into(), message: message.into(), hint: None }
     }
 
-    pub fn hint(mut self, hint: impl Into<String>) -> Self {
+    /// An error about the whole file (no place in it).
+    pub fn whole(key: impl Into<String>, message: impl Into<[String; 2]>) -> Self {
+        RobotError { place: None, key: key.into(), message: message.into(), hint: None }
+    }
+
+    pub fn hint(mut self, hint: impl Into<[String; 2]>) -> Self {
         self.hint = Some(hint.into());
         self
+    }
+
+    /// The message alone, in `lang`.
+    pub fn message(&self, lang: Lang) -> &str {
+        lang.pick(&self.message)
+    }
+
+    /// `robots/x.toml:12:5: links[2].mass: message`, the line with a caret, then the hint, in `lang`.
+    pub fn text(&self, lang: Lang) -> String {
+        let pick = |pair: &[String; 2]| lang.pick(pair).to_string();
+        let key = if self.key.is_empty() { String::new() } else { format!("{}: ", self.key) };
+        let mut out = match &self.place {
+            Some(p) => {
+                let gutter = " ".repeat(p.line.to_string().len());
+                format!(
+                    "{}:{}:{}: {key}{}\n{gutter} |\n{} | {}\n{gutter} | {}^",
+                    p.file,
+                    p.line,
+                    p.column,
+                    pick(&self.message),
+                    p.line,
+                    p.text,
+                    p.caret_indent()
+                )
+            }
+            None => format!("{key}{}", pick(&self.message)),
+        };
+        if let Some(hint) = &self.hint {
+            let word = if lang == Lang::Pt { "dica" } else { "hint" };
+            out.push_str(&format!("\n  {word}: {}", pick(hint)));
+        }
+        out
     }
 }
 
 impl fmt::Display for RobotError {
-    /// `robots/x.toml:12:5: links[2].mass: message`, the line with a caret, then the hint.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let key = if self.key.is_empty() { String::new() } else { format!("{}: ", self.key) };
-        match &self.place {
-            Some(p) => {
-                writeln!(f, "{}:{}:{}: {key}{}", p.file, p.line, p.column, self.message)?;
-                let gutter = " ".repeat(p.line.to_string().len());
-                writeln!(f, "{gutter} |")?;
-                writeln!(f, "{} | {}", p.line, p.text)?;
-                write!(f, "{gutter} | {}^", p.caret_indent())?;
-            }
-            None => write!(f, "{key}{}", self.message)?,
-        }
-        if let Some(hint) = &self.hint {
-            write!(f, "\n  hint: {hint}")?;
-        }
-        Ok(())
+        f.write_str(&self.text(Lang::En))
     }
+}
+
+/// Two texts joined pair by pair: `[a_pt + sep + b_pt, a_en + sep + b_en]`.
+pub fn joined(a: &[String; 2], sep: &str, b: &[String; 2]) -> [String; 2] {
+    [format!("{}{sep}{}", a[0], b[0]), format!("{}{sep}{}", a[1], b[1])]
 }
 
 /// Something suspicious that does not stop the robot from loading.

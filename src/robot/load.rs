@@ -2,10 +2,11 @@
 //! keeping spans), then validate every value. Each error names file:line:column and the
 //! key, with a hint of what would be right.
 
-use super::error::{Place, RobotError};
+use super::error::{Place, RobotError, joined};
 use super::model::{LinkModel, Parameter, RobotModel, StateModel, TipModel};
 use super::raw::{self, RawLink, RawRobot, RawValue, Value, Vector};
 use crate::dynamics::{Convention, JointKind};
+use crate::i18n::FileMsg;
 use crate::suggest;
 use crate::symbolic::{Expr, ParseContext, ParseError, Symbol, parse};
 
@@ -26,23 +27,8 @@ pub fn load(id: &str, file: &str, source: &str) -> Result<RobotModel, RobotError
 fn syntax_error(file: &str, source: &str, e: &toml::de::Error) -> RobotError {
     let offset = e.span().map_or(0, |s| s.start);
     let message = e.message().trim();
-    RobotError::new(
-        Place::of(file, source, offset),
-        key_path_at(source, offset),
-        format!("TOML syntax error: {message}"),
-    )
-    .hint(syntax_hint(message))
-}
-
-/// How to write what the TOML parser could not read.
-fn syntax_hint(message: &str) -> &'static str {
-    if message.starts_with("duplicate key") {
-        "a key may appear once per table: keep one of them"
-    } else if message.starts_with("invalid basic string") {
-        "close the text with `\"` on the same line"
-    } else {
-        "TOML is written `key = value`, one per line, with text in double quotes and tables headed [name] or [[links]]"
-    }
+    RobotError::new(Place::of(file, source, offset), key_path_at(source, offset), &FileMsg::Syntax { toml: message })
+        .hint(&FileMsg::SyntaxHint { toml: message })
 }
 
 /// A TOML file that is not a robot: an unknown or missing key, a value of the wrong type.
@@ -62,7 +48,7 @@ fn shape_error(file: &str, source: &str, e: &toml::de::Error) -> RobotError {
     {
         wrong_type(place, &key, found, expected)
     } else {
-        RobotError::new(place, key, message)
+        RobotError::new(place, key, &FileMsg::NotARobot { serde: message })
     }
 }
 
@@ -88,30 +74,31 @@ fn first_entry(source: &str) -> usize {
 fn unknown_key(place: Place, key: &str, unknown: &str) -> RobotError {
     let allowed = allowed_keys(key);
     let list = allowed.join(", ");
-    let mut hint = match suggest::nearest(unknown, allowed.iter().copied()) {
-        Some(near) => format!("did you mean `{near}`? (allowed here: {list})"),
-        None => format!("allowed here: {list}"),
+    let hint = match suggest::nearest(unknown, allowed.iter().copied()) {
+        Some(near) => FileMsg::NearKey { near, list: &list },
+        None => FileMsg::AllowedKeys { list: &list },
     };
-    if let Some(note) = misplaced(key) {
-        hint = format!("{note}; {hint}");
-    }
-    RobotError::new(place, key, format!("unknown key `{unknown}`")).hint(hint)
+    let mut error = RobotError::new(place, key, &FileMsg::UnknownKey { key: unknown }).hint(&hint);
+    error.hint = error.hint.map(|hint| after_misplaced(key, hint));
+    error
 }
 
 /// A required key is not in the table whose header (or first entry) `place` shows.
 fn missing_key(place: Place, table: &str, field: &str) -> RobotError {
     let key = if table.is_empty() { field.to_string() } else { format!("{table}.{field}") };
-    let hint = if table.is_empty() && field == "links" {
-        "add one [[links]] table per joint, each with joint, theta, d, a, alpha and mass".to_string()
-    } else {
-        let help = field_help(field).unwrap_or("see SPEC §1");
-        if table.is_empty() {
-            format!("add `{field} = …` at the top of the file, above the first [table] header ({help})")
-        } else {
-            format!("add `{field} = …` to {} that starts here ({help})", table_name(table))
-        }
-    };
-    RobotError::new(place, key, "missing key").hint(hint)
+    let error = RobotError::new(place, key, &FileMsg::MissingKey);
+    let table_is_top = table.is_empty();
+    if table_is_top && field == "links" {
+        return error.hint(&FileMsg::AddLinks);
+    }
+    let (help, table) = (field_help(field), table_name(table));
+    let hint = [0, 1].map(|k| {
+        let (help, table) = (&help[k], &table[k]);
+        let add =
+            if table_is_top { FileMsg::AddTopKey { field, help } } else { FileMsg::AddKey { field, table, help } };
+        add.both()[k].clone()
+    });
+    RobotError { hint: Some(hint), ..error }
 }
 
 /// A value of the wrong kind (`found`, in serde's words): say what goes there.
@@ -124,12 +111,11 @@ fn wrong_type(place: Place, key: &str, found: &str, expected: &str) -> RobotErro
     let (table, field) = key.rsplit_once('.').unwrap_or(("", key));
     let field = field.split('[').next().unwrap_or(field);
     // A parameter's value is a value whatever its name; elsewhere the key says what it holds.
-    let help = if table == "parameters" { None } else { field_help(field) };
-    let mut hint = format!("expected {}", help.unwrap_or(expected));
-    if let Some(note) = misplaced(key) {
-        hint = format!("{note}; {hint}");
-    }
-    RobotError::new(place, key, format!("wrong type: found {found}")).hint(hint)
+    let help = if table == "parameters" { None } else { Some(field_help(field)).filter(|h| !h[1].is_empty()) };
+    let help = help.unwrap_or_else(|| [expected.to_string(), expected.to_string()]);
+    let hint = [0, 1].map(|k| FileMsg::Expected { what: &help[k] }.both()[k].clone());
+    let error = RobotError::new(place, key, &FileMsg::WrongType { found });
+    RobotError { hint: Some(after_misplaced(key, hint)), ..error }
 }
 
 /// The keys allowed in the table that holds `key`, for "did you mean" hints.
@@ -147,49 +133,32 @@ fn allowed_keys(key: &str) -> &'static [&'static str] {
 }
 
 /// `the [[links]] table`, `the inertia table`, `the [state] table`: a table as the file shows it.
-fn table_name(table: &str) -> String {
-    match table.rsplit_once('.') {
-        Some((_, inline)) => format!("the {inline} table"),
-        None if table.starts_with("links") => "the [[links]] table".into(),
-        None => format!("the [{table}] table"),
-    }
+fn table_name(table: &str) -> [String; 2] {
+    FileMsg::Table { table }.both()
 }
 
 /// For a top-level key written below a table header (`parameters.gravity`), the TOML rule
 /// that put it there.
-fn misplaced(key: &str) -> Option<String> {
+fn misplaced(key: &str) -> Option<[String; 2]> {
     let (table, field) = key.rsplit_once('.')?;
     (raw::TOP_KEYS.contains(&field) && !allowed_keys(key).contains(&field)).then(|| {
         let table = table_name(table);
-        format!(
-            "`{field}` is a top-level key, but TOML puts the keys below a header into {table}: \
-             move it above the first header"
-        )
+        [0, 1].map(|k| FileMsg::Misplaced { field, table: &table[k] }.both()[k].clone())
     })
 }
 
-/// What goes in `field`, in words, for hints.
-fn field_help(field: &str) -> Option<&'static str> {
-    Some(match field {
-        "name" | "summary" | "source" => "text in double quotes",
-        "convention" => "\"standard\" (the notes' DH) or \"modified\" (Craig's)",
-        "joint" => "\"revolute\" or \"prismatic\"",
-        "theta" | "d" | "a" | "alpha" => {
-            "a DH constant: a number or an expression in quotes, such as 0.5, \"l1\" or \"-pi/2\""
-        }
-        "mass" => "the link's mass: a number or an expression in quotes, such as 1.5 or \"m1\"",
-        "xx" | "yy" | "zz" => "a moment of inertia: a number or an expression in quotes, such as 0.1 or \"I1\"",
-        "xy" | "xz" | "yz" => "a product of inertia (default 0): a number or an expression in quotes",
-        "gravity" => "[x, y, z]: the gravity acceleration in frame {0}, such as [0, 0, \"-g\"]",
-        "com" => "[x, y, z]: the centre of mass in the link's frame {i}",
-        "force" | "moment" | "position" => "[x, y, z], in frame {n}",
-        "inertia" => "a table { xx = …, yy = …, zz = … } (xy, xz, yz default to 0)",
-        "qlim" => "[lowest, highest]",
-        "q" | "qd" | "qdd" => "one value per joint, such as [0, \"pi/4\"]",
-        "links" => "one [[links]] table per joint (with double brackets)",
-        "parameters" | "state" | "tip" => "a table",
-        _ => return None,
-    })
+/// `hint`, after the misplaced-key rule when `key` is a top-level key below a header.
+fn after_misplaced(key: &str, hint: [String; 2]) -> [String; 2] {
+    match misplaced(key) {
+        Some(note) => joined(&note, "; ", &hint),
+        None => hint,
+    }
+}
+
+/// What goes in `field`, in words, for hints (`[pt, en]`; "see SPEC §1" for a key with no help).
+fn field_help(field: &str) -> [String; 2] {
+    let help = FileMsg::FieldHelp { field }.both();
+    if help[1].is_empty() { FileMsg::SeeSpec.both() } else { help }
 }
 
 /// The key path of the entry at byte `offset`: `links[2].mass`, `links[1].inertia.xx`, `state.q`.
@@ -280,7 +249,7 @@ impl Loader<'_> {
         Place::of(self.file, self.source, offset)
     }
 
-    fn error(&self, offset: usize, key: &str, message: impl Into<String>) -> RobotError {
+    fn error(&self, offset: usize, key: &str, message: impl Into<[String; 2]>) -> RobotError {
         RobotError::new(self.place(offset), key, message)
     }
 
@@ -292,8 +261,8 @@ impl Loader<'_> {
                 let at = raw.convention.span().start;
                 let near = suggest::nearest(other, ["standard", "modified"]).unwrap_or("standard");
                 return Err(self
-                    .error(at, "convention", format!("unknown convention \"{other}\""))
-                    .hint(format!("did you mean \"{near}\"? (\"standard\": the notes' DH; \"modified\": Craig's)")));
+                    .error(at, "convention", &FileMsg::UnknownConvention { written: other })
+                    .hint(&FileMsg::NearConvention { near }));
             }
         };
         let names: Vec<String> = self.parameters.iter().map(|p| p.name.clone()).collect();
@@ -301,9 +270,7 @@ impl Loader<'_> {
         let links_span = raw.links.span();
         let raw_links = raw.links.into_inner();
         if raw_links.is_empty() {
-            return Err(self
-                .error(links_span.start, "links", "a robot needs at least one link")
-                .hint("add one [[links]] table per joint, each with joint, theta, d, a, alpha and mass"));
+            return Err(self.error(links_span.start, "links", &FileMsg::NoLinks).hint(&FileMsg::AddLinks));
         }
         let links =
             raw_links.iter().enumerate().map(|(k, l)| self.link(k + 1, l, &ctx)).collect::<Result<Vec<_>, _>>()?;
@@ -346,24 +313,31 @@ impl Loader<'_> {
 
     /// A physical error of link `i`, placed at the value at fault: its mass if that is
     /// negative, else its inertia tensor.
-    fn physics_error(&self, model: &RobotModel, raw: &toml::Spanned<RawLink>, i: usize, message: String) -> RobotError {
+    fn physics_error(
+        &self,
+        model: &RobotModel,
+        raw: &toml::Spanned<RawLink>,
+        i: usize,
+        message: [String; 2],
+    ) -> RobotError {
         let link = &model.links[i - 1];
         let mass = self.number_of(&link.mass);
         match raw.get_ref().inertia.as_ref() {
             Some(inertia) if mass >= 0.0 => {
-                let mut error = self.error(inertia.span().start, &format!("links[{i}].inertia"), message).hint(
-                    "a body's tensor has xx, yy, zz ≥ 0 and xy² ≤ xx·yy, xz² ≤ xx·zz, yz² ≤ yy·zz (and det ≥ 0); \
-                     inertia is about the centre of mass",
-                );
+                let mut error = self
+                    .error(inertia.span().start, &format!("links[{i}].inertia"), message)
+                    .hint(&FileMsg::TensorRule);
                 let used: Vec<&Expr> = link.inertia.iter().flatten().collect();
                 if let Some(values) = self.uses(&used) {
-                    error.hint = error.hint.map(|h| format!("{h}; it uses {values}"));
+                    let uses = FileMsg::Uses { values: &values }.both();
+                    error.hint = error.hint.map(|h| joined(&h, "; ", &uses));
                 }
                 error
             }
             _ => {
-                let mut error = self.error(raw.get_ref().mass.span().start, &format!("links[{i}].mass"), message);
-                error.hint = self.uses(&[&link.mass]).map(|values| format!("it uses {values}: change it there"));
+                let mut error =
+                    self.error(raw.get_ref().mass.span().start, &format!("links[{i}].mass"), message.clone());
+                error.hint = self.uses(&[&link.mass]).map(|values| FileMsg::ChangeThere { values: &values }.both());
                 error
             }
         }
@@ -378,7 +352,7 @@ impl Loader<'_> {
         value.unwrap_or(f64::NAN)
     }
 
-    /// `m1 = -2 (from [parameters])`: the parameters that `exprs` use, with their values.
+    /// `m1 = -2`: the parameters that `exprs` use, with their values.
     fn uses(&self, exprs: &[&Expr]) -> Option<String> {
         let mut names: Vec<String> = Vec::new();
         for symbol in exprs.iter().flat_map(|e| e.symbols()) {
@@ -393,7 +367,7 @@ impl Loader<'_> {
             .filter_map(|n| self.parameters.iter().find(|p| p.name == *n))
             .map(|p| format!("{} = {}", p.name, p.value))
             .collect();
-        (!values.is_empty()).then(|| format!("{} (from [parameters])", values.join(", ")))
+        (!values.is_empty()).then(|| values.join(", "))
     }
 
     fn parameters(&self, raw: &RawRobot) -> Result<Vec<Parameter>, RobotError> {
@@ -403,20 +377,18 @@ impl Loader<'_> {
             let key = format!("parameters.{}", name.get_ref());
             let at = name.span().start;
             if !is_identifier(name.get_ref()) {
-                return Err(self
-                    .error(at, &key, format!("`{}` is not a usable name", name.get_ref()))
-                    .hint("start with a letter; use letters, digits and _"));
+                return Err(self.error(at, &key, &FileMsg::BadName { name: name.get_ref() }).hint(&FileMsg::NameRule));
             }
             if ["pi", "π", "sin", "cos", "tan", "sqrt"].contains(&name.get_ref().as_str()) {
                 return Err(self
-                    .error(at, &key, format!("`{}` is a built-in name", name.get_ref()))
-                    .hint("choose another name, such as `pi2` or `my_pi`"));
+                    .error(at, &key, &FileMsg::BuiltinName { name: name.get_ref() })
+                    .hint(&FileMsg::OtherName));
             }
             let expr = self.value(value, &key, &pi_only).map_err(|mut e| {
-                let rule = "a parameter's value is a number or an expression over numbers and pi, not other parameters";
+                let rule = FileMsg::ParameterRule.both();
                 e.hint = Some(misplaced(&key).unwrap_or_else(|| match &e.hint {
-                    Some(hint) => format!("{rule}; {hint}"),
-                    None => rule.into(),
+                    Some(hint) => joined(&rule, "; ", hint),
+                    None => rule,
                 }));
                 e
             })?;
@@ -436,8 +408,8 @@ impl Loader<'_> {
             other => {
                 let near = suggest::nearest(other, ["revolute", "prismatic"]).unwrap_or("revolute");
                 return Err(self
-                    .error(l.joint.span().start, &key("joint"), format!("unknown joint type \"{other}\""))
-                    .hint(format!("did you mean \"{near}\"? (\"revolute\" or \"prismatic\")")));
+                    .error(l.joint.span().start, &key("joint"), &FileMsg::UnknownJoint { written: other })
+                    .hint(&FileMsg::NearJoint { near }));
             }
         };
         let zero = || [Expr::zero(), Expr::zero(), Expr::zero()];
@@ -463,8 +435,8 @@ impl Loader<'_> {
                 let [lo, hi] = self.numbers::<2>(v, &key("qlim"), ctx)?;
                 if lo >= hi {
                     return Err(self
-                        .error(v.span().start, &key("qlim"), format!("the range [{lo}, {hi}] is empty"))
-                        .hint("write [lowest, highest]"));
+                        .error(v.span().start, &key("qlim"), &FileMsg::EmptyRange { lo, hi })
+                        .hint(&FileMsg::WriteRange));
                 }
                 Some((lo, hi))
             }
@@ -490,16 +462,8 @@ impl Loader<'_> {
             let key = format!("state.{name}");
             if v.get_ref().len() != n {
                 return Err(self
-                    .error(
-                        v.span().start,
-                        &key,
-                        format!(
-                            "`{name}` has {}, but the robot has {}",
-                            crate::words::count(v.get_ref().len(), "value", "values"),
-                            crate::words::count(n, "joint", "joints")
-                        ),
-                    )
-                    .hint(format!("give one value per joint: {n} in all")));
+                    .error(v.span().start, &key, &FileMsg::StateLength { name, values: v.get_ref().len(), joints: n })
+                    .hint(&FileMsg::OnePerJoint { n }));
             }
             v.get_ref().iter().map(|x| self.value(x, &key, ctx)).collect()
         };
@@ -510,8 +474,8 @@ impl Loader<'_> {
         let items = v.get_ref();
         if items.len() != 3 {
             return Err(self
-                .error(v.span().start, key, format!("expected 3 components, found {}", items.len()))
-                .hint("write [x, y, z]"));
+                .error(v.span().start, key, &FileMsg::Components { found: items.len() })
+                .hint(&FileMsg::WriteXyz));
         }
         Ok([self.value(&items[0], key, ctx)?, self.value(&items[1], key, ctx)?, self.value(&items[2], key, ctx)?])
     }
@@ -521,8 +485,8 @@ impl Loader<'_> {
         let items = v.get_ref();
         if items.len() != N {
             return Err(self
-                .error(v.span().start, key, format!("expected {N} values, found {}", items.len()))
-                .hint(field_help(key.rsplit('.').next().unwrap_or(key)).unwrap_or("see SPEC §1")));
+                .error(v.span().start, key, &FileMsg::Values { n: N, found: items.len() })
+                .hint(&FileMsg::FieldHelp { field: key.rsplit('.').next().unwrap_or(key) }));
         }
         let mut out = [0.0; N];
         for (slot, item) in out.iter_mut().zip(items) {
@@ -538,15 +502,11 @@ impl Loader<'_> {
         let expr = match v.get_ref() {
             RawValue::Number(x) => number(*x).ok_or_else(|| {
                 let written = self.source.get(v.span()).unwrap_or_default();
-                let (message, hint) = if x.is_finite() {
-                    (
-                        format!("{written} is too large or too precise to hold exactly"),
-                        "write it with fewer digits, or in other units",
-                    )
+                if x.is_finite() {
+                    self.error(at, key, &FileMsg::NotExact { written }).hint(&FileMsg::FewerDigits)
                 } else {
-                    (format!("{written} is not a finite number"), "write a finite number")
-                };
-                self.error(at, key, message).hint(hint)
+                    self.error(at, key, &FileMsg::Infinite { written }).hint(&FileMsg::WriteFinite)
+                }
             })?,
             RawValue::Text(text) => parse(text, ctx).map_err(|e| self.parse_error(v, text, key, ctx, &e))?,
         };
@@ -556,27 +516,26 @@ impl Loader<'_> {
                 RawValue::Text(text) => text.clone(),
                 RawValue::Number(x) => x.to_string(),
             };
-            let check = "check for a division by zero, the root of a negative number or a huge power";
+            let check = FileMsg::CheckUndefined.both();
             let hint = match self.uses(&[&expr]) {
-                Some(values) => format!("it uses {values}; {check}"),
-                None => check.into(),
+                Some(values) => joined(&FileMsg::Uses { values: &values }.both(), "; ", &check),
+                None => check,
             };
             let x = if x.is_nan() { "undefined".to_string() } else { x.to_string() };
-            return Err(self.error(at, key, format!("`{written}` is not a finite number (it is {x})")).hint(hint));
+            let error = self.error(at, key, &FileMsg::NotFinite { written: &written, value: &x });
+            return Err(RobotError { hint: Some(hint), ..error });
         }
         Ok(expr)
     }
 
     /// An expression that does not parse, with the caret under the character at fault.
     fn parse_error(&self, v: &Value, text: &str, key: &str, ctx: &ParseContext, e: &ParseError) -> RobotError {
-        let mut error = self.error(self.offset_in_string(v, text, e.at), key, e.message.clone());
-        error.hint = e.hint.clone().or_else(|| {
-            let names = if ctx.parameters.is_empty() { "the file has none".into() } else { ctx.parameters.join(", ") };
-            Some(format!(
-                "a value is a number or an expression over numbers, pi and the [parameters] names ({names}); \
-                 joint variables such as q1 never appear in robot files"
-            ))
-        });
+        let mut error =
+            self.error(self.offset_in_string(v, text, e.at), key, &FileMsg::Unreadable { parser: &e.message });
+        let names = ctx.parameters.join(", ");
+        let rule = FileMsg::ValueSyntax { names: (!names.is_empty()).then_some(names.as_str()) }.both();
+        // The parser's own hint speaks English: the Portuguese gets the general rule.
+        error.hint = Some(e.hint.clone().map_or(rule.clone(), |hint| [rule[0].clone(), hint]));
         error
     }
 

@@ -13,6 +13,8 @@ pub use load::load;
 pub use model::{LinkModel, Parameter, RobotModel, StateModel, TipModel};
 pub use read::{MAX_FILE_BYTES, read_text};
 
+use crate::i18n::FileMsg;
+
 use std::path::Path;
 
 /// A bundled robot's id or a path to a `.toml` file → the model.
@@ -25,23 +27,14 @@ pub fn resolve(name: &str) -> Result<RobotModel, RobotError> {
     }
     let path = Path::new(name);
     if path.extension().is_some_and(|e| e == "toml") || path.exists() {
-        let text = read_text(path).map_err(|message| RobotError {
-            place: None,
-            key: String::new(),
-            message,
-            hint: Some("give a bundled robot id (see `nelab robots`) or the path of a .toml file".into()),
-        })?;
+        let text = read_text(path).map_err(|e| e.hint(&FileMsg::GiveRobot))?;
         let id = path.file_stem().map_or_else(|| name.to_string(), |s| s.to_string_lossy().into_owned());
         return load(&id, name, &text);
     }
     let ids = BUNDLED.iter().map(|(id, _)| *id);
-    let near = crate::suggest::nearest(name, ids.clone()).map(|n| format!("did you mean `{n}`? ")).unwrap_or_default();
-    Err(RobotError {
-        place: None,
-        key: String::new(),
-        message: format!("no bundled robot `{name}` and no such file"),
-        hint: Some(format!("{near}bundled robots: {}", ids.collect::<Vec<_>>().join(", "))),
-    })
+    let near = crate::suggest::nearest(name, ids.clone());
+    let list = ids.collect::<Vec<_>>().join(", ");
+    Err(RobotError::whole("", &FileMsg::NoSuchRobot { name }).hint(&FileMsg::BundledRobots { near, list: &list }))
 }
 
 /// The robot a homework sheet names: a bundled id, or a `.toml` file relative to the sheet's
@@ -54,20 +47,10 @@ pub fn resolve_from_sheet(name: &str, sheet: &Path) -> Result<RobotModel, RobotE
     if BUNDLED.iter().any(|(id, _)| *id == name) {
         return resolve(name);
     }
-    let refused = |message: String| RobotError {
-        place: None,
-        key: "robot".into(),
-        message,
-        hint: Some(
-            "a sheet names a bundled robot (`robot = \"planar2r\"`, see `nelab robots`) or a .toml file beside it"
-                .into(),
-        ),
-    };
+    let refused = |e: RobotError| RobotError { key: "robot".into(), ..e }.hint(&FileMsg::SheetRobot);
     if Path::new(name).extension().is_none_or(|e| e != "toml") {
-        return Err(refused(format!(
-            "`{}` is neither a bundled robot nor a .toml file",
-            crate::report::terminal_safe(name)
-        )));
+        let name = crate::report::terminal_safe(name);
+        return Err(refused(RobotError::whole("", &FileMsg::NotARobotName { name: &name })));
     }
     let path = sheet.parent().unwrap_or(Path::new("")).join(name);
     let text = read_text(&path).map_err(refused)?;
@@ -75,7 +58,8 @@ pub fn resolve_from_sheet(name: &str, sheet: &Path) -> Result<RobotModel, RobotE
     load(&id, &path.display().to_string(), &text).map_err(|e| match e.place {
         // The place, not the line: the file may be anything that happens to end in .toml.
         Some(p) => {
-            RobotError { place: None, message: format!("{}:{}:{}: {}", p.file, p.line, p.column, e.message), ..e }
+            let message = e.message.clone().map(|m| format!("{}:{}:{}: {m}", p.file, p.line, p.column));
+            RobotError { place: None, message, ..e }
         }
         None => e,
     })

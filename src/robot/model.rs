@@ -3,6 +3,7 @@
 
 use super::error::Warning;
 use crate::dynamics::{Convention, JointKind, JointState, Link, Robot, Scalar, Tip, link_transform};
+use crate::i18n::FileMsg;
 use crate::symbolic::{Expr, Symbol};
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 
@@ -198,27 +199,22 @@ impl RobotModel {
     /// Physical errors: a negative mass, an inertia that is not positive semidefinite.
     ///
     /// # Errors
-    /// `(link i, message)` for the first such link.
-    pub fn check_physics(&self) -> Result<(), (usize, String)> {
+    /// `(link i, [pt, en] message)` for the first such link.
+    pub fn check_physics(&self) -> Result<(), (usize, [String; 2])> {
         let robot = self.numeric();
         for (k, link) in robot.links.iter().enumerate() {
             if !link.mass.is_finite() || link.mass < 0.0 {
-                return Err((k + 1, format!("mass {} is negative; a mass must be ≥ 0", link.mass)));
+                return Err((k + 1, FileMsg::NegativeMass { mass: &link.mass.to_string() }.both()));
             }
             let inertia = link.inertia;
             if inertia.iter().any(|x| !x.is_finite()) {
-                return Err((k + 1, "the inertia tensor has an entry that is not a finite number".into()));
+                return Err((k + 1, FileMsg::InertiaNotFinite.both()));
             }
             let eigen = SymmetricEigen::new(inertia).eigenvalues;
             let scale = inertia.abs().max().max(1e-300);
             if eigen.iter().any(|&e| e < -1e-12 * scale) {
-                return Err((
-                    k + 1,
-                    format!(
-                        "the inertia tensor is not positive semidefinite (principal moments {:.4}, {:.4}, {:.4}): a tensor needs xx, yy, zz ≥ 0 and xy² ≤ xx·yy, xz² ≤ xx·zz, yz² ≤ yy·zz (and det ≥ 0)",
-                        eigen[0], eigen[1], eigen[2]
-                    ),
-                ));
+                let moments = format!("{:.4}, {:.4}, {:.4}", eigen[0], eigen[1], eigen[2]);
+                return Err((k + 1, FileMsg::NotSemidefinite { moments: &moments }.both()));
             }
         }
         Ok(())

@@ -604,7 +604,7 @@ impl App {
 
     fn load(&mut self, entry: usize) -> Result<(), String> {
         let source = self.entries.get(entry).map(|e| e.source.clone()).ok_or("no such entry")?;
-        let model = resolve(&source).map_err(|e| e.to_string())?;
+        let model = resolve(&source).map_err(|e| e.text(self.lang))?;
         self.install(entry, model, None);
         Ok(())
     }
@@ -829,7 +829,7 @@ impl App {
         let model = if current.as_deref() == Some(robot) {
             None
         } else {
-            Some(resolve(robot).map_err(|e| self.text(&Msg::RobotFailed { robot, why: &e.to_string() }))?)
+            Some(resolve(robot).map_err(|e| self.text(&Msg::RobotFailed { robot, why: &e.text(self.lang) }))?)
         };
         let state = lesson::state(step, model.as_ref().unwrap_or(&self.model), self.lang)?;
         let mode = self.mode;
@@ -878,7 +878,7 @@ impl App {
                 model.check_physics().map_err(|(link, why)| {
                     let mass = model.numeric().links.get(link - 1).map_or(0.0, |l| l.mass);
                     if mass.is_finite() && mass >= 0.0 {
-                        self.text(&Msg::BadInertia { link, why: &why })
+                        self.text(&Msg::BadInertia { link, why: self.lang.pick(&why) })
                     } else {
                         self.text(&Msg::NegativeMass { link, mass: &format::number(mass) })
                     }
@@ -964,7 +964,7 @@ fn shell_word(word: &str) -> String {
 fn describe(source: &str, lang: Lang) -> String {
     match resolve(source) {
         Ok(m) => format!("{} · {} · {}", m.name, m.joints(), Msg::Convention(m.convention).text(lang)),
-        Err(e) => Msg::DoesNotLoad { why: e.to_string().lines().next().unwrap_or_default() }.text(lang),
+        Err(e) => Msg::DoesNotLoad { why: e.text(lang).lines().next().unwrap_or_default() }.text(lang),
     }
 }
 
