@@ -3,13 +3,15 @@
 use super::{CliError, Failure, bounded, state::apply_overrides};
 use crate::derive::emit::record_tau;
 use crate::derive::{
-    Mvg, christoffel, coriolis, skew_defects, split, tau_lagrange, tau_newton_euler, textbook, with_parameter_values,
+    Mvg, christoffel, coriolis, evaluate_constants, skew_defects, split, tau_lagrange, tau_newton_euler, textbook,
+    with_parameter_values,
 };
 use crate::dynamics::{JointKind, Step, Value, trace};
 use crate::report::latex::escape;
 use crate::report::substitute::{Operands, bmatrix, substitute};
 use crate::robot::{RobotModel, resolve};
-use crate::symbolic::{Expr, Form, Language, budget, code};
+use crate::symbolic::{Expr, Form, Language, Numbers, budget, code};
+use std::cell::Cell;
 use std::fmt::Write as _;
 use std::io::Write;
 
@@ -66,9 +68,65 @@ pub struct DeriveArgs {
     /// Ṁ − 2C is skew-symmetric.
     #[arg(long)]
     pub coriolis: bool,
+    /// Significant digits of the numbers in Unicode and LaTeX (default 4; the header says
+    /// when numbers are rounded). Plain and JSON stay exact.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=30), conflicts_with = "exact")]
+    pub digits: Option<u32>,
+    /// Exact rationals in every format (12428185949/8000000000), and with --numeric the
+    /// functions of constants kept (cos(3/10)).
+    #[arg(long)]
+    pub exact: bool,
     /// Override a parameter: NAME=VALUE (repeatable).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
+}
+
+/// How closed forms are laid out for one output: the textbook form, with its numbers
+/// written for people (rounded), exactly (decimals that read back), or as fractions (`--exact`).
+struct Layout {
+    numbers: Option<Numbers>,
+    /// Whether a number has been rounded so far.
+    rounded: Cell<bool>,
+}
+
+impl Layout {
+    fn new(args: &DeriveArgs, for_people: bool) -> Layout {
+        // With --numeric every number is data: no fraction is a formula's own.
+        let fractions_up_to = if args.numeric { 1 } else { Numbers::FRACTIONS_UP_TO };
+        let numbers = (!args.exact).then(|| {
+            if for_people {
+                Numbers::rounded(args.digits.unwrap_or(Numbers::DIGITS), fractions_up_to)
+            } else {
+                Numbers::exact(fractions_up_to)
+            }
+        });
+        Layout { numbers, rounded: Cell::new(false) }
+    }
+
+    fn form(&self, e: &Expr) -> Form {
+        let form = textbook(e);
+        let Some(numbers) = self.numbers else { return form };
+        let (form, rounded) = form.with_numbers(numbers);
+        if rounded {
+            self.rounded.set(true);
+        }
+        form
+    }
+
+    /// The digits numbers were rounded to, if any was.
+    fn rounded_to(&self) -> Option<u32> {
+        self.numbers.and_then(|n| n.digits).filter(|_| self.rounded.get())
+    }
+}
+
+/// What a closed form's numbers are with `--numeric`: the parameters' values put in and,
+/// unless `--exact`, the functions of constants evaluated (cos(3/10) → 0.9553…).
+fn values(model: &RobotModel, args: &DeriveArgs, e: &Expr) -> Expr {
+    match (args.numeric, args.exact) {
+        (false, _) => e.clone(),
+        (true, true) => with_parameter_values(model, e),
+        (true, false) => evaluate_constants(&with_parameter_values(model, e)),
+    }
 }
 
 /// A named value to print (one expression, or a vector of three): its name in plain,
@@ -80,6 +138,21 @@ struct Item {
     values: Vec<Expr>,
     /// For a step of the recursion: its formula with the symbolic values put in (LaTeX).
     substituted: Option<String>,
+    /// For a step of the recursion: what JSON says of it.
+    step: Option<StepFacts>,
+}
+
+/// A step of the recursion as `--form trace --format json` gives it besides its value.
+struct StepFacts {
+    phase: &'static str,
+    link: usize,
+    quantity: &'static str,
+    frame: usize,
+    equation: String,
+    formula_unicode: String,
+    formula_latex: String,
+    /// The formula's right-hand side with the values put in, and the matrices it names (LaTeX).
+    substituted: Option<(String, Vec<(String, String)>)>,
 }
 
 /// `i` as subscript digits: ₁₂.
@@ -88,7 +161,7 @@ fn sub(i: usize) -> String {
 }
 
 fn item(plain: String, unicode: String, latex: String, value: Expr) -> Item {
-    Item { plain, unicode, latex, values: vec![value], substituted: None }
+    Item { plain, unicode, latex, values: vec![value], substituted: None, step: None }
 }
 
 /// `[a, b, c]` for a vector, `a` for one value.
@@ -162,14 +235,13 @@ fn mvg_items(mvg: &Mvg, with_christoffel: bool, with_coriolis: bool) -> Vec<Item
     items
 }
 
-fn trace_items(model: &RobotModel, numeric: bool) -> Vec<Item> {
+fn trace_items(model: &RobotModel, args: &DeriveArgs, layout: &Layout) -> Vec<Item> {
     let robot = model.symbolic();
     let state = model.symbolic_state();
     let result = trace(&robot, &state);
     let joints = model.joint_kinds();
     let show = |e: &Expr| {
-        let e = if numeric { with_parameter_values(model, e) } else { e.clone() };
-        let f = if numeric { textbook(&e).with_decimals() } else { textbook(&e) };
+        let f = layout.form(&values(model, args, e));
         let text = f.latex(&joints);
         if matches!(f, Form::Sum(_)) { format!(r"\left({text}\right)") } else { text }
     };
@@ -179,25 +251,35 @@ fn trace_items(model: &RobotModel, numeric: bool) -> Vec<Item> {
         .iter()
         .map(|step| {
             let values: Vec<Expr> = match &step.value {
-                Value::Vector(v) => v.iter().cloned().collect(),
-                Value::Scalar(x) => vec![x.clone()],
+                Value::Vector(v) => v.iter().map(|x| values(model, args, x)).collect(),
+                Value::Scalar(x) => vec![values(model, args, x)],
             };
-            let values =
-                values.into_iter().map(|v| if numeric { with_parameter_values(model, &v) } else { v }).collect();
             let label = step.equation.label();
+            let formula = step.equation.formula_latex(step.link, model.dof());
+            let worked = Some(substitute(&operands, step)).filter(|w| !w.rhs.is_empty());
             Item {
                 plain: format!("{}_{}_{}", step.quantity.name(), step.frame, step.link),
                 unicode: format!("{label:<8} {}", step.notation()),
                 latex: format!(r"\text{{{}}}\quad {}", escape(&label), latex_notation(step)),
                 values,
-                substituted: Some(substitute(&operands, step)).filter(|w| !w.rhs.is_empty()).map(|w| {
-                    let formula = step.equation.formula_latex(step.link, model.dof());
+                substituted: worked.as_ref().map(|w| {
                     let rhs = formula.split_once(" = ").map_or(formula.clone(), |(_, r)| r.to_string());
                     let mut text = format!(r"&= {rhs} \\ &= {} \\", w.rhs);
                     for (name, rows) in &w.where_ {
                         text.push_str(&format!(r" &\qquad\text{{where }} {name} = {} \\", bmatrix(rows)));
                     }
                     text
+                }),
+                step: Some(StepFacts {
+                    phase: step.phase.word(),
+                    link: step.link,
+                    quantity: step.quantity.name(),
+                    frame: step.frame,
+                    equation: label,
+                    formula_unicode: step.equation.formula_unicode(step.link, model.dof()),
+                    formula_latex: formula,
+                    substituted: worked
+                        .map(|w| (w.rhs, w.where_.iter().map(|(name, rows)| (name.clone(), bmatrix(rows))).collect())),
                 }),
             }
         })
@@ -281,20 +363,20 @@ fn derive_text(model: &RobotModel, args: &DeriveArgs, language: Option<Language>
         )
         .into());
     }
-    let tau: Vec<Expr> = if args.numeric { tau.iter().map(|t| with_parameter_values(model, t)).collect() } else { tau };
+    let tau: Vec<Expr> = tau.iter().map(|t| values(model, args, t)).collect();
+    let layout = Layout::new(args, matches!(args.format, DeriveFormat::Unicode | DeriveFormat::Latex));
     let items = match args.form {
         DeriveForm::Tau => tau_items(&tau),
         DeriveForm::Mvg => mvg_items(&split(&tau), args.christoffel, args.coriolis),
-        DeriveForm::Trace => trace_items(model, args.numeric),
+        DeriveForm::Trace => trace_items(model, args, &layout),
     };
     if budget::exhausted() {
         return Ok(String::new());
     }
     let joints = model.joint_kinds();
-    let layout = |e: &Expr| if args.numeric { textbook(e).with_decimals() } else { textbook(e) };
     let result = match (args.format, language) {
         (_, Some(language)) => {
-            let forms: Vec<Form> = items.iter().flat_map(|i| i.values.iter().map(layout)).collect();
+            let forms: Vec<Form> = items.iter().flat_map(|i| i.values.iter().map(|v| layout.form(v))).collect();
             let parameters: Vec<String> =
                 if args.numeric { vec![] } else { model.parameters.iter().map(|p| p.name.clone()).collect() };
             let outputs: Vec<&str> = items.iter().map(|i| i.plain.as_str()).collect();
@@ -305,14 +387,14 @@ fn derive_text(model: &RobotModel, args: &DeriveArgs, language: Option<Language>
         }
         (DeriveFormat::Unicode, _) => unicode(model, args, &tau, &items, &joints, &layout),
         (DeriveFormat::Latex, _) => latex(model, args, &tau, &items, &joints, &layout),
-        (DeriveFormat::Json, _) => json(model, args, &tau),
+        (DeriveFormat::Json, _) => json(model, args, &tau, &items, &layout),
         _ => items
             .iter()
             .map(|i| {
                 format!(
                     "{} = {}\n",
                     i.plain,
-                    join(i.values.iter().map(|v| layout(v).plain()).collect(), "[", ", ", "]")
+                    join(i.values.iter().map(|v| layout.form(v).plain()).collect(), "[", ", ", "]")
                 )
             })
             .collect(),
@@ -335,7 +417,7 @@ fn form_word(form: DeriveForm) -> &'static str {
     }
 }
 
-fn heading(model: &RobotModel, args: &DeriveArgs) -> String {
+fn heading(model: &RobotModel, args: &DeriveArgs, layout: &Layout) -> String {
     let what = match args.form {
         DeriveForm::Tau => "closed-form joint torques",
         DeriveForm::Mvg => "τ = M(q) q̈ + V(q, q̇) + G(q)",
@@ -350,7 +432,11 @@ fn heading(model: &RobotModel, args: &DeriveArgs) -> String {
     } else {
         format!("parameters: {}", model.parameters.iter().map(|p| p.name.as_str()).collect::<Vec<_>>().join(", "))
     };
-    format!("{} — {}: {what} ({method}, textbook form; {parameters})", model.id, model.name)
+    let numbers = match layout.rounded_to() {
+        Some(digits) => format!("; numbers rounded to {digits} significant digits"),
+        None => String::new(),
+    };
+    format!("{} — {}: {what} ({method}, textbook form; {parameters}{numbers})", model.id, model.name)
 }
 
 fn unicode(
@@ -359,9 +445,9 @@ fn unicode(
     tau: &[Expr],
     items: &[Item],
     joints: &[JointKind],
-    layout: &dyn Fn(&Expr) -> Form,
+    layout: &Layout,
 ) -> String {
-    let mut out = heading(model, args) + "\n\n";
+    let mut out = String::new();
     for (text, _) in definitions(args) {
         let _ = writeln!(out, "{text}");
     }
@@ -371,7 +457,7 @@ fn unicode(
     let mut total = 0;
     let mut expanded = 0;
     for i in items {
-        let forms: Vec<Form> = i.values.iter().map(layout).collect();
+        let forms: Vec<Form> = i.values.iter().map(|v| layout.form(v)).collect();
         total += forms.iter().map(Form::operation_count).sum::<usize>();
         expanded += i.values.iter().map(Expr::operation_count).sum::<usize>();
         let _ = writeln!(
@@ -387,7 +473,8 @@ fn unicode(
     if args.form != DeriveForm::Trace {
         let _ = writeln!(out, "\noperations: {total} in textbook form ({expanded} expanded)");
     }
-    out
+    // The heading last: it says whether the numbers above were rounded.
+    heading(model, args, layout) + "\n\n" + &out
 }
 
 /// What `--christoffel` and `--coriolis` print before the entries: their definitions and
@@ -438,43 +525,46 @@ fn latex(
     tau: &[Expr],
     items: &[Item],
     joints: &[JointKind],
-    layout: &dyn Fn(&Expr) -> Form,
+    layout: &Layout,
 ) -> String {
+    let mut body = String::new();
+    for (_, definition) in definitions(args) {
+        let _ = writeln!(body, "\\[ {definition} \\]");
+    }
+    let _ = writeln!(body, "\\begin{{align*}}");
+    for i in items {
+        let parts = i.values.iter().map(|v| layout.form(v).latex(joints)).collect();
+        let value = join(parts, r"\begin{bmatrix}", r" \\ ", r"\end{bmatrix}");
+        match &i.substituted {
+            Some(worked) => {
+                let _ = writeln!(body, "{} {worked}\n&= {value} \\\\", i.latex);
+            }
+            None => {
+                let _ = writeln!(body, "{} &= {value} \\\\", i.latex);
+            }
+        }
+    }
+    let _ = writeln!(body, "\\end{{align*}}");
+    if let Some((_, check)) = skew_check(args, tau) {
+        let _ = writeln!(body, "\\[ {check} \\]");
+    }
     let mut out = String::new();
     let _ = writeln!(
         out,
         "\\documentclass{{article}}\n\\usepackage[utf8]{{inputenc}}\n\\usepackage{{amsmath}}\n\\allowdisplaybreaks\n\\begin{{document}}"
     );
-    let _ = writeln!(out, "\\section*{{{}}}", escape(&heading(model, args)));
-    for (_, definition) in definitions(args) {
-        let _ = writeln!(out, "\\[ {definition} \\]");
-    }
-    let _ = writeln!(out, "\\begin{{align*}}");
-    for i in items {
-        let parts = i.values.iter().map(|v| layout(v).latex(joints)).collect();
-        let value = join(parts, r"\begin{bmatrix}", r" \\ ", r"\end{bmatrix}");
-        match &i.substituted {
-            Some(worked) => {
-                let _ = writeln!(out, "{} {worked}\n&= {value} \\\\", i.latex);
-            }
-            None => {
-                let _ = writeln!(out, "{} &= {value} \\\\", i.latex);
-            }
-        }
-    }
-    let _ = writeln!(out, "\\end{{align*}}");
-    if let Some((_, check)) = skew_check(args, tau) {
-        let _ = writeln!(out, "\\[ {check} \\]");
-    }
+    // The heading after the body is laid out: it says whether the numbers were rounded.
+    let _ = writeln!(out, "\\section*{{{}}}", escape(&heading(model, args, layout)));
+    out.push_str(&body);
     let _ = writeln!(out, "\\end{{document}}");
     out
 }
 
-fn json(model: &RobotModel, args: &DeriveArgs, tau: &[Expr]) -> String {
-    // Each closed form in the three spellings that parse back (SPEC §2).
+fn json(model: &RobotModel, args: &DeriveArgs, tau: &[Expr], items: &[Item], layout: &Layout) -> String {
+    // Each closed form in the three spellings, exact: every one parses back (SPEC §2).
     let joints = model.joint_kinds();
     let plain = |e: &Expr| {
-        let form = textbook(e);
+        let form = layout.form(e);
         serde_json::json!({"plain": form.plain(), "unicode": form.unicode(&joints), "latex": form.latex(&joints)})
     };
     let mut doc = serde_json::json!({
@@ -502,5 +592,27 @@ fn json(model: &RobotModel, args: &DeriveArgs, tau: &[Expr]) -> String {
             doc["Gamma"] = serde_json::json!(gamma.iter().map(entries).collect::<Vec<_>>());
         }
     }
+    if args.form == DeriveForm::Trace {
+        doc["steps"] = items.iter().filter_map(|i| i.step.as_ref().map(|s| step_json(s, i, &plain))).collect();
+    }
     serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
+}
+
+/// A step of `--form trace --format json`: the fields of `trace --format json`'s steps, its
+/// value as one closed form or three, and the formula with the values put in (LaTeX).
+fn step_json(s: &StepFacts, item: &Item, plain: &dyn Fn(&Expr) -> serde_json::Value) -> serde_json::Value {
+    let mut values: Vec<serde_json::Value> = item.values.iter().map(plain).collect();
+    let value = if values.len() == 1 { values.remove(0) } else { serde_json::Value::Array(values) };
+    let mut step = serde_json::json!({
+        "phase": s.phase, "i": s.link, "quantity": s.quantity, "frame": s.frame, "name": item.plain,
+        "equation": s.equation, "formula": {"unicode": s.formula_unicode, "latex": s.formula_latex},
+        "value": value,
+    });
+    if let Some((rhs, matrices)) = &s.substituted {
+        step["substituted"] = serde_json::json!({
+            "latex": rhs,
+            "where": matrices.iter().map(|(name, m)| serde_json::json!({"name": name, "latex": m})).collect::<Vec<_>>(),
+        });
+    }
+    step
 }

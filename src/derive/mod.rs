@@ -12,7 +12,8 @@ pub use textbook::{factor_order, textbook};
 
 use crate::dynamics::tau;
 use crate::robot::RobotModel;
-use crate::symbolic::{Expr, Rational, Symbol};
+use crate::symbolic::{Expr, Rational, Symbol, Term, terms};
+use std::collections::BTreeMap;
 
 /// τ(q, q̇, q̈) with the parameters as symbols, by the Newton–Euler recursion.
 pub fn tau_newton_euler(model: &RobotModel) -> Vec<Expr> {
@@ -30,4 +31,54 @@ pub fn with_parameter_values(model: &RobotModel, e: &Expr) -> Expr {
 /// The exact rational a float prints as (0.1 → 1/10).
 pub fn exact(x: f64) -> Option<Expr> {
     x.is_finite().then(|| Rational::from_decimal(&format!("{x:e}")).map(Expr::num)).flatten()
+}
+
+/// `e` with every function of constants (cos(3/10), √2, π) replaced by its value in f64,
+/// written as the exact decimal that value prints as, and like terms collected: for numbers
+/// (`derive --numeric`), where cos(3/10) m₂ + m₂ becomes 1.955… m₂. A term whose exact and
+/// evaluated parts cancel to within 10⁻¹² of their size is dropped (rounding, not dynamics).
+/// Without functions of constants, `e` is returned as it is (exact).
+pub fn evaluate_constants(e: &Expr) -> Expr {
+    let is_constant = |base: &Expr| base.symbols().is_empty();
+    let all = terms(e);
+    if !all.iter().any(|t| t.factors.iter().any(|(b, _)| is_constant(b))) {
+        return e.clone();
+    }
+    // Remaining factors' key → (factors, exact sum, evaluated sum, largest contribution).
+    let mut collected: BTreeMap<Vec<(u64, i64)>, (Vec<(Expr, i64)>, Option<Rational>, f64, f64)> = BTreeMap::new();
+    for t in all {
+        let (constants, factors): (Vec<_>, Vec<_>) = t.factors.into_iter().partition(|(b, _)| is_constant(b));
+        let key = Term { coefficient: Rational::ONE, factors: factors.clone() }.key();
+        let slot = collected.entry(key).or_insert_with(|| (factors, Some(Rational::ZERO), 0.0, 0.0));
+        if constants.is_empty() {
+            slot.1 = slot.1.and_then(|sum| sum.checked_add(t.coefficient));
+            slot.3 = slot.3.max(t.coefficient.to_f64().abs());
+            continue;
+        }
+        let mut value = t.coefficient.to_f64();
+        for (base, power) in &constants {
+            let x = base.eval(&|_| None).unwrap_or(f64::NAN);
+            value *= x.powi(i32::try_from(*power).unwrap_or(i32::MAX));
+        }
+        slot.2 += value;
+        slot.3 = slot.3.max(value.abs());
+    }
+    let mut sum = Expr::zero();
+    for (factors, exact_part, evaluated, size) in collected.into_values() {
+        let Some(exact_part) = exact_part else { return Expr::undefined() };
+        let coefficient = if evaluated == 0.0 {
+            Expr::num(exact_part)
+        } else {
+            let total = exact_part.to_f64() + evaluated;
+            if total.abs() <= 1e-12 * size {
+                continue;
+            }
+            match exact(total) {
+                Some(k) => k,
+                None => return Expr::undefined(),
+            }
+        };
+        sum += factors.iter().fold(coefficient, |product, (base, power)| product * base.powi(*power));
+    }
+    sum
 }

@@ -4,12 +4,14 @@
 //! (`\dot{\theta}_{1}`, `c_{12}`). Closed forms in textbook layout are `Form`s too.
 
 mod code;
+mod decimal;
 mod identifier;
 mod latex;
 mod plain;
 mod unicode;
 
 pub use code::{Language, code};
+pub use decimal::Numbers;
 pub use identifier::{comment, identifier, parameter_identifiers};
 
 use super::expr::{FxMap, Node};
@@ -31,7 +33,8 @@ pub enum Form {
     Product(Vec<Form>),
     Power(Box<Form>, i64),
     Neg(Box<Form>),
-    /// A non-negative number written as an exact decimal, e.g. `2.23`.
+    /// A non-negative number written as a decimal, e.g. `2.23`: exact, or rounded for
+    /// people ([`Numbers`]).
     Decimal(String),
     Undefined,
 }
@@ -76,17 +79,23 @@ impl Form {
         if k.is_negative() { term.negate() } else { term }
     }
 
-    /// The same form with every fraction that has an exact short decimal written as one
-    /// (`223/100` → `2.23`), for numeric closed forms.
-    pub fn with_decimals(self) -> Form {
-        let map = |fs: Vec<Form>| fs.into_iter().map(Form::with_decimals).collect();
+    /// The same form with its numbers written as `numbers` says (see [`Numbers`]), and
+    /// whether any of them was rounded.
+    pub fn with_numbers(self, numbers: Numbers) -> (Form, bool) {
+        let mut rounded = false;
+        let form = self.numbers_in(numbers, &mut rounded);
+        (form, rounded)
+    }
+
+    fn numbers_in(self, numbers: Numbers, rounded: &mut bool) -> Form {
+        let mut map = |fs: Vec<Form>| fs.into_iter().map(|f| f.numbers_in(numbers, rounded)).collect();
         match self {
-            Form::Num(r) if !r.is_integer() => decimal(r).map_or(Form::Num(r), Form::Decimal),
+            Form::Num(r) => numbers.write(r, rounded),
             Form::Sum(ts) => Form::Sum(map(ts)),
             Form::Product(fs) => Form::Product(map(fs)),
-            Form::Power(b, n) => Form::Power(Box::new(b.with_decimals()), n),
-            Form::Neg(x) => Form::Neg(Box::new(x.with_decimals())),
-            Form::Call(f, x) => Form::Call(f, Box::new(x.with_decimals())),
+            Form::Power(b, n) => Form::Power(Box::new(b.numbers_in(numbers, rounded)), n),
+            Form::Neg(x) => Form::Neg(Box::new(x.numbers_in(numbers, rounded))),
+            Form::Call(f, x) => Form::Call(f, Box::new(x.numbers_in(numbers, rounded))),
             other => other,
         }
     }
@@ -136,32 +145,6 @@ pub(crate) fn write_sum(
 pub(crate) fn print_order(terms: &[Form]) -> Vec<&Form> {
     let lead = terms.iter().position(|t| !matches!(t, Form::Neg(_))).unwrap_or(0);
     std::iter::once(&terms[lead]).chain(terms.iter().enumerate().filter(|(k, _)| *k != lead).map(|(_, t)| t)).collect()
-}
-
-/// `r` as an exact decimal of at most 9 places, if it has one.
-fn decimal(r: Rational) -> Option<String> {
-    let mut den = r.denom();
-    let mut places = 0u32;
-    while den % 10 == 0 || den % 2 == 0 || den % 5 == 0 {
-        den /= if den % 10 == 0 {
-            10
-        } else if den % 2 == 0 {
-            2
-        } else {
-            5
-        };
-        places += 1;
-        if places > 9 {
-            return None;
-        }
-    }
-    if den != 1 {
-        return None;
-    }
-    let scale = 10i128.pow(places);
-    let scaled = r.numer().checked_mul(scale)? / r.denom();
-    let text = format!("{}.{:0width$}", scaled / scale, scaled % scale, width = places as usize);
-    Some(text.trim_end_matches('0').trim_end_matches('.').to_string())
 }
 
 /// The layout of a canonical expression: terms and factors in a stable order for people
