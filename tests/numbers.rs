@@ -266,7 +266,7 @@ fn numeric_evaluates_functions_of_constants() {
         let text = nelab(&["derive", TILTED, "--numeric", "--digits", &digits.to_string()]);
         assert!(text.contains(&format!("rounded to {digits} significant digits")), "{text}");
         let printed: Vec<Expr> = torques(&text).iter().map(|t| read(&model, t)).collect();
-        let relative = 3.0 * 5.0 * 10f64.powi(-(digits as i32));
+        let relative = 3.0 * 5.0 * 10f64.powi(-digits);
         agrees_with_the_recursion(&model, &printed, &|state, k| {
             let env = model.env(state);
             let size: f64 = terms(&plain[k])

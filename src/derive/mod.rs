@@ -33,6 +33,17 @@ pub fn exact(x: f64) -> Option<Expr> {
     x.is_finite().then(|| Rational::from_decimal(&format!("{x:e}")).map(Expr::num)).flatten()
 }
 
+/// The terms of one monomial (its factors other than functions of constants), collected.
+struct Collected {
+    factors: Vec<(Expr, i64)>,
+    /// The exact sum of the coefficients of terms without functions of constants.
+    exact: Option<Rational>,
+    /// The sum of the others, evaluated.
+    evaluated: f64,
+    /// The largest contribution (for telling a cancellation from a value).
+    size: f64,
+}
+
 /// `e` with every function of constants (cos(3/10), √2, π) replaced by its value in f64,
 /// written as the exact decimal that value prints as, and like terms collected: for numbers
 /// (`derive --numeric`), where cos(3/10) m₂ + m₂ becomes 1.955… m₂. A term whose exact and
@@ -44,15 +55,19 @@ pub fn evaluate_constants(e: &Expr) -> Expr {
     if !all.iter().any(|t| t.factors.iter().any(|(b, _)| is_constant(b))) {
         return e.clone();
     }
-    // Remaining factors' key → (factors, exact sum, evaluated sum, largest contribution).
-    let mut collected: BTreeMap<Vec<(u64, i64)>, (Vec<(Expr, i64)>, Option<Rational>, f64, f64)> = BTreeMap::new();
+    let mut collected: BTreeMap<Vec<(u64, i64)>, Collected> = BTreeMap::new();
     for t in all {
         let (constants, factors): (Vec<_>, Vec<_>) = t.factors.into_iter().partition(|(b, _)| is_constant(b));
         let key = Term { coefficient: Rational::ONE, factors: factors.clone() }.key();
-        let slot = collected.entry(key).or_insert_with(|| (factors, Some(Rational::ZERO), 0.0, 0.0));
+        let slot = collected.entry(key).or_insert_with(|| Collected {
+            factors,
+            exact: Some(Rational::ZERO),
+            evaluated: 0.0,
+            size: 0.0,
+        });
         if constants.is_empty() {
-            slot.1 = slot.1.and_then(|sum| sum.checked_add(t.coefficient));
-            slot.3 = slot.3.max(t.coefficient.to_f64().abs());
+            slot.exact = slot.exact.and_then(|sum| sum.checked_add(t.coefficient));
+            slot.size = slot.size.max(t.coefficient.to_f64().abs());
             continue;
         }
         let mut value = t.coefficient.to_f64();
@@ -60,11 +75,11 @@ pub fn evaluate_constants(e: &Expr) -> Expr {
             let x = base.eval(&|_| None).unwrap_or(f64::NAN);
             value *= x.powi(i32::try_from(*power).unwrap_or(i32::MAX));
         }
-        slot.2 += value;
-        slot.3 = slot.3.max(value.abs());
+        slot.evaluated += value;
+        slot.size = slot.size.max(value.abs());
     }
     let mut sum = Expr::zero();
-    for (factors, exact_part, evaluated, size) in collected.into_values() {
+    for Collected { factors, exact: exact_part, evaluated, size } in collected.into_values() {
         let Some(exact_part) = exact_part else { return Expr::undefined() };
         let coefficient = if evaluated == 0.0 {
             Expr::num(exact_part)
