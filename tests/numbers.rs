@@ -212,6 +212,14 @@ fn exact_prints_the_rationals_as_before() {
         .output()
         .expect("runs");
     assert_eq!(clash.status.code(), Some(2), "--exact and --digits contradict each other");
+    for format in ["plain", "json", "rust"] {
+        let out = Command::new(env!("CARGO_BIN_EXE_nelab"))
+            .args(["derive", "planar2r", "--digits", "3", "--format", format])
+            .output()
+            .expect("runs");
+        assert_eq!(out.status.code(), Some(2), "--digits with --format {format}: exact formats are not rounded");
+        assert!(String::from_utf8_lossy(&out.stderr).contains("--digits"));
+    }
 }
 
 /// |τ printed − τ of the recursion| at 100 random states, against `tolerance(state)`.

@@ -310,6 +310,11 @@ pub(crate) fn run(args: &DeriveArgs, out: &mut dyn Write) -> Result<(), Failure>
                 .into());
         }
     }
+    if args.digits.is_some() && !matches!(args.format, DeriveFormat::Unicode | DeriveFormat::Latex) {
+        return Err(CliError::new("--digits rounds the numbers people read (--format unicode or latex)")
+            .hint("plain, json and code stay exact so that they read back: drop --digits")
+            .into());
+    }
     if args.form == DeriveForm::Trace && args.method == Method::Lagrange {
         return Err(CliError::new("--form trace shows the steps of the Newton–Euler recursion")
             .hint("drop --method lagrange")
