@@ -60,7 +60,7 @@ fn worked_solutions_carry_units() {
     for unit in [r"\mathrm{rad/s}", r"\mathrm{rad/s^2}", r"\mathrm{m/s^2}", r"\mathrm{N}", r"\mathrm{N\,m}"] {
         assert!(latex.contains(unit), "LaTeX lacks {unit}");
     }
-    let tau_line = latex.lines().find(|l| l.starts_with(r"\[ \tau =")).expect("the result");
+    let tau_line = latex.lines().find(|l| l.contains(r"$\tau = (")).expect("the result");
     assert_eq!(tau_line.matches(r"\mathrm{N\,m}").count(), 2, "{tau_line}");
     assert!(tau_line.contains(r"\,\mathrm{N})"), "{tau_line}");
 }

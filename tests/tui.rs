@@ -888,3 +888,61 @@ fn symbolic_mode_on_a_long_arm_points_to_the_numbers() {
     assert!(notice.contains("closed forms of 9 links are too large") && notice.contains("nelab trace"), "{notice}");
     assert!(!notice.contains("nelab derive"), "{notice}");
 }
+
+/// The step pane of a screen: the rows and columns inside the block titled `title`.
+fn pane(text: &str, title: &str) -> Vec<String> {
+    let lines: Vec<Vec<char>> = text.lines().map(|l| l.chars().collect()).collect();
+    let top = lines.iter().position(|l| l.iter().collect::<String>().contains(title)).expect("the pane");
+    let head: String = lines[top].iter().collect();
+    let left = head[..head.find(title).expect("title")].chars().count() - 2;
+    let right = lines[top][left + 1..].iter().position(|&c| c == '┐').map(|k| left + 1 + k).expect("its corner");
+    lines[top + 1..]
+        .iter()
+        .take_while(|l| l.get(left) == Some(&'│'))
+        .map(|l| l[left + 1..right.min(l.len())].iter().collect::<String>().trim_end().to_string())
+        .collect()
+}
+
+#[test]
+fn a_long_step_keeps_its_equation_and_result_in_sight_and_never_breaks_a_vector() {
+    // Stanford, backward i = 3, eq. (21): the widest substitution of the arm.
+    let mut a = app("stanford");
+    act(&mut a, &times(Action::Next, 47));
+    let step = a.step().expect("a step");
+    assert_eq!((step.link, step.quantity), (3, Quantity::n));
+    let nelab::dynamics::Value::Vector(n) = &step.value else { panic!("n is a vector") };
+    let result = format!(
+        "= [{}, {}, {}] N·m",
+        nelab::tui::format::number(n.x),
+        nelab::tui::format::number(n.y),
+        nelab::tui::format::number(n.z)
+    );
+    for (width, height) in [(80, 24), (100, 30), (120, 40)] {
+        let text = screen(&a, width, height);
+        let lines = pane(&text, "Step 48/59");
+        let joined = lines.join("\n");
+        assert!(joined.contains("²n₂ = ²R₃["), "{width}×{height}: the equation\n{text}");
+        assert!(lines.iter().any(|l| l.trim_start() == result), "{width}×{height}: the result {result}\n{text}");
+        // At the end of every line, no open bracket holds a comma of its own: no vector is
+        // broken (²R₃[ … ], the bracket of a product, may span lines).
+        let mut open: Vec<bool> = Vec::new();
+        for line in &lines {
+            for c in line.chars() {
+                match c {
+                    '[' | '(' => open.push(false),
+                    ']' | ')' => {
+                        open.pop();
+                    }
+                    ',' => {
+                        if let Some(top) = open.last_mut() {
+                            *top = true;
+                        }
+                    }
+                    _ => {}
+                }
+            }
+            assert!(!open.contains(&true), "{width}×{height}: a vector broken at `{line}`\n{text}");
+        }
+        snapshot(&format!("long_step_stanford_{width}x{height}"), &a, width, height);
+    }
+}

@@ -6,8 +6,9 @@ use crate::derive::{
     Mvg, christoffel, coriolis, skew_defects, split, tau_lagrange, tau_newton_euler, textbook, with_parameter_values,
 };
 use crate::dynamics::{JointKind, Step, Value, trace};
-use crate::report::latex::escape;
-use crate::report::substitute::{Operands, bmatrix, substitute};
+use crate::report::display::{self, Row, TERMINAL_COLUMNS, latex_width};
+use crate::report::latex::{escape, tag, worked};
+use crate::report::substitute::Operands;
 use crate::robot::{RobotModel, resolve};
 use crate::symbolic::{Expr, Form, Language, budget, code};
 use std::fmt::Write as _;
@@ -78,7 +79,8 @@ struct Item {
     unicode: String,
     latex: String,
     values: Vec<Expr>,
-    /// For a step of the recursion: its formula with the symbolic values put in (LaTeX).
+    /// For a step of the recursion: the worked step as a LaTeX display (formula, values put
+    /// in, result).
     substituted: Option<String>,
 }
 
@@ -162,16 +164,33 @@ fn mvg_items(mvg: &Mvg, with_christoffel: bool, with_coriolis: bool) -> Vec<Item
     items
 }
 
-fn trace_items(model: &RobotModel, numeric: bool) -> Vec<Item> {
+/// The widest term of a LaTeX display line, in points: wider terms are multiplied out.
+const LATEX_TERM_PT: f64 = 220.0;
+
+/// A closed form in LaTeX, its terms no wider than [`LATEX_TERM_PT`].
+fn latex_fitted(f: Form, joints: &[JointKind]) -> String {
+    f.fit(LATEX_TERM_PT, &|t: &Form| latex_width(&t.latex(joints))).latex(joints)
+}
+
+/// A closed form in Unicode, its terms no wider than `columns`.
+fn unicode_fitted(f: Form, joints: &[JointKind], columns: usize) -> String {
+    f.fit(columns as f64, &|t: &Form| crate::report::display_width(&t.unicode(joints)) as f64).unicode(joints)
+}
+
+fn trace_items(model: &RobotModel, numeric: bool, latex: bool) -> Vec<Item> {
     let robot = model.symbolic();
     let state = model.symbolic_state();
     let result = trace(&robot, &state);
     let joints = model.joint_kinds();
-    let show = |e: &Expr| {
+    let layout = |e: &Expr| {
         let e = if numeric { with_parameter_values(model, e) } else { e.clone() };
-        let f = if numeric { textbook(&e).with_decimals() } else { textbook(&e) };
-        let text = f.latex(&joints);
-        if matches!(f, Form::Sum(_)) { format!(r"\left({text}\right)") } else { text }
+        if numeric { textbook(&e).with_decimals() } else { textbook(&e) }
+    };
+    let show = |e: &Expr| {
+        let f = layout(e);
+        let sum = matches!(f, Form::Sum(_));
+        let text = latex_fitted(f, &joints);
+        if sum { format!(r"\left({text}\right)") } else { text }
     };
     let operands = Operands { robot: &robot, state: &state, trace: &result, show: &show };
     result
@@ -182,23 +201,21 @@ fn trace_items(model: &RobotModel, numeric: bool) -> Vec<Item> {
                 Value::Vector(v) => v.iter().cloned().collect(),
                 Value::Scalar(x) => vec![x.clone()],
             };
+            let label = step.equation.label();
+            let substituted = latex.then(|| {
+                let mut text = String::new();
+                let tag = tag(&label, &mut text);
+                let shown: Vec<String> = values.iter().map(&show).collect();
+                text + &worked(&operands, step, &tag, &shown, "")
+            });
             let values =
                 values.into_iter().map(|v| if numeric { with_parameter_values(model, &v) } else { v }).collect();
-            let label = step.equation.label();
             Item {
                 plain: format!("{}_{}_{}", step.quantity.name(), step.frame, step.link),
                 unicode: format!("{label:<8} {}", step.notation()),
                 latex: format!(r"\text{{{}}}\quad {}", escape(&label), latex_notation(step)),
                 values,
-                substituted: Some(substitute(&operands, step)).filter(|w| !w.rhs.is_empty()).map(|w| {
-                    let formula = step.equation.formula_latex(step.link, model.dof());
-                    let rhs = formula.split_once(" = ").map_or(formula.clone(), |(_, r)| r.to_string());
-                    let mut text = format!(r"&= {rhs} \\ &= {} \\", w.rhs);
-                    for (name, rows) in &w.where_ {
-                        text.push_str(&format!(r" &\qquad\text{{where }} {name} = {} \\", bmatrix(rows)));
-                    }
-                    text
-                }),
+                substituted,
             }
         })
         .collect()
@@ -285,7 +302,7 @@ fn derive_text(model: &RobotModel, args: &DeriveArgs, language: Option<Language>
     let items = match args.form {
         DeriveForm::Tau => tau_items(&tau),
         DeriveForm::Mvg => mvg_items(&split(&tau), args.christoffel, args.coriolis),
-        DeriveForm::Trace => trace_items(model, args.numeric),
+        DeriveForm::Trace => trace_items(model, args.numeric, args.format == DeriveFormat::Latex),
     };
     if budget::exhausted() {
         return Ok(String::new());
@@ -374,12 +391,9 @@ fn unicode(
         let forms: Vec<Form> = i.values.iter().map(layout).collect();
         total += forms.iter().map(Form::operation_count).sum::<usize>();
         expanded += i.values.iter().map(Expr::operation_count).sum::<usize>();
-        let _ = writeln!(
-            out,
-            "{} = {}",
-            i.unicode,
-            join(forms.iter().map(|f| f.unicode(joints)).collect(), "[", ", ", "]")
-        );
+        for line in unicode_item(&i.unicode, forms, joints) {
+            let _ = writeln!(out, "{line}");
+        }
     }
     if let Some((check, _)) = skew_check(args, tau) {
         let _ = writeln!(out, "\n{check}");
@@ -388,6 +402,34 @@ fn unicode(
         let _ = writeln!(out, "\noperations: {total} in textbook form ({expanded} expanded)");
     }
     out
+}
+
+/// `name = value` in at most [`TERMINAL_COLUMNS`] columns, broken between terms; a vector
+/// `[a, b, c]` on one line when it fits, else one component per line.
+fn unicode_item(name: &str, forms: Vec<Form>, joints: &[JointKind]) -> Vec<String> {
+    let lead = format!("{name} = ");
+    let indent = crate::report::display_width(&lead).min(TERMINAL_COLUMNS / 2);
+    let room = TERMINAL_COLUMNS - indent - 2;
+    let texts: Vec<String> = forms.into_iter().map(|f| unicode_fitted(f, joints, room)).collect();
+    if texts.len() == 1 {
+        return display::unicode_lines(&lead, &texts[0], TERMINAL_COLUMNS, 0);
+    }
+    let whole = format!("{lead}[{}]", texts.join(", "));
+    if crate::report::display_width(&whole) <= TERMINAL_COLUMNS {
+        return vec![whole];
+    }
+    let last = texts.len() - 1;
+    let mut lines = Vec::new();
+    for (k, t) in texts.iter().enumerate() {
+        let open = if k == 0 { format!("{lead}[") } else { " ".repeat(indent + 1) };
+        let close = if k == last { "]" } else { "," };
+        let mut component = display::unicode_lines(&open, t, TERMINAL_COLUMNS - 1, 2);
+        if let Some(end) = component.last_mut() {
+            end.push_str(close);
+        }
+        lines.extend(component);
+    }
+    lines
 }
 
 /// What `--christoffel` and `--coriolis` print before the entries: their definitions and
@@ -443,26 +485,28 @@ fn latex(
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "\\documentclass{{article}}\n\\usepackage[utf8]{{inputenc}}\n\\usepackage{{amsmath}}\n\\allowdisplaybreaks\n\\begin{{document}}"
+        "\\documentclass[11pt]{{article}}\n\\usepackage[utf8]{{inputenc}}\n\\usepackage{{amsmath}}\n\\allowdisplaybreaks\n\\begin{{document}}"
     );
-    let _ = writeln!(out, "\\section*{{{}}}", escape(&heading(model, args)));
+    let _ = writeln!(out, "\\section*{{\\raggedright {}}}", escape(&heading(model, args)));
     for (_, definition) in definitions(args) {
         let _ = writeln!(out, "\\[ {definition} \\]");
     }
-    let _ = writeln!(out, "\\begin{{align*}}");
+    let rows: Vec<Row> = items
+        .iter()
+        .filter(|i| i.substituted.is_none())
+        .map(|i| {
+            let parts: Vec<String> = i.values.iter().map(|v| latex_fitted(layout(v), joints)).collect();
+            Row::new(i.latex.clone(), format!("= {}", join(parts, r"\begin{bmatrix}", r" \\ ", r"\end{bmatrix}")))
+        })
+        .collect();
+    if !rows.is_empty() {
+        let _ = write!(out, "\\begin{{align*}}\n{}\\end{{align*}}\n", display::align(&rows));
+    }
     for i in items {
-        let parts = i.values.iter().map(|v| layout(v).latex(joints)).collect();
-        let value = join(parts, r"\begin{bmatrix}", r" \\ ", r"\end{bmatrix}");
-        match &i.substituted {
-            Some(worked) => {
-                let _ = writeln!(out, "{} {worked}\n&= {value} \\\\", i.latex);
-            }
-            None => {
-                let _ = writeln!(out, "{} &= {value} \\\\", i.latex);
-            }
+        if let Some(worked) = &i.substituted {
+            out.push_str(worked);
         }
     }
-    let _ = writeln!(out, "\\end{{align*}}");
     if let Some((_, check)) = skew_check(args, tau) {
         let _ = writeln!(out, "\\[ {check} \\]");
     }

@@ -1,6 +1,6 @@
 //! `trace --format markdown`: a worked solution to hand out, one table per iteration.
 
-use super::substitute::{Operands, inline, substitute};
+use super::substitute::{Operands, named_inline, substitute};
 use super::{
     Run, compact, compact_list, convention_words, html_safe, state_units, tau_with_units, unit, vector_values,
     with_units,
@@ -52,8 +52,8 @@ pub fn markdown(run: &Run) -> String {
         let worked = substitute(&operands, step);
         let mut with_values =
             if worked.rhs.is_empty() { String::new() } else { format!("= {}", latex_to_unicode(&worked.rhs)) };
-        for (name, rows) in &worked.where_ {
-            let _ = write!(with_values, "; {} = {}", latex_to_unicode(name), inline(rows));
+        for (name, value) in &worked.where_ {
+            let _ = write!(with_values, "; {} = {}", latex_to_unicode(name), named_inline(value));
         }
         let _ = writeln!(
             out,

@@ -1,6 +1,7 @@
 //! A trace as text: a table for the terminal, JSON for scripts, Markdown and LaTeX worked
 //! solutions. Every renderer reads a [`Trace`]; none recomputes dynamics.
 
+pub mod display;
 mod escape;
 mod json;
 pub mod latex;

@@ -19,13 +19,21 @@ pub struct Operands<'a, T> {
 /// A 3×3 matrix's entries as text, row by row.
 pub type Rows = [[String; 3]; 3];
 
-/// The substituted right-hand side and the named matrices and positions it uses.
+/// The value of an operand kept by name and written out below ("where …").
+#[derive(Clone, Debug, PartialEq)]
+pub enum Named {
+    Matrix(Rows),
+    Vector([String; 3]),
+}
+
+/// The substituted right-hand side and the named matrices (and, when vectors are kept by
+/// name, vectors) it uses.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Substitution {
     /// `= …` with the values in, or empty when it would repeat the formula.
     pub rhs: String,
-    /// Named matrices: (name in LaTeX, e.g. `{}^{2}R_{1}`, its rows as written values).
-    pub where_: Vec<(String, Rows)>,
+    /// Named operands: (name in LaTeX, e.g. `{}^{2}R_{1}`, its value as written).
+    pub where_: Vec<(String, Named)>,
 }
 
 /// Vector quantities by their LaTeX symbol (`\dot{v}_{c2}` is v̇c of frame 2).
@@ -41,7 +49,12 @@ const VECTOR_SYMBOLS: [(&str, Quantity); 7] = [
 
 impl<T: Scalar> Operands<'_, T> {
     fn row(&self, v: &Vector3<T>) -> String {
-        format!(r"\left[{}, {}, {}\right]", (self.show)(&v.x), (self.show)(&v.y), (self.show)(&v.z))
+        let [x, y, z] = self.components(v);
+        format!(r"\left[{x}, {y}, {z}\right]")
+    }
+
+    fn components(&self, v: &Vector3<T>) -> [String; 3] {
+        [(self.show)(&v.x), (self.show)(&v.y), (self.show)(&v.z)]
     }
 
     /// A matrix's entries as text.
@@ -50,11 +63,16 @@ impl<T: Scalar> Operands<'_, T> {
     }
 
     /// The value of `quantity` in `frame` (unique in a trace).
-    fn vector(&self, quantity: Quantity, frame: usize) -> Option<String> {
-        let step = self.trace.steps.iter().find(|s| s.quantity == quantity && s.frame == frame)?;
-        match &step.value {
-            Value::Vector(v) => Some(self.row(v)),
-            Value::Scalar(x) => Some((self.show)(x)),
+    fn vector(&self, quantity: Quantity, frame: usize) -> Option<&Value<T>> {
+        self.trace.steps.iter().find(|s| s.quantity == quantity && s.frame == frame).map(|s| &s.value)
+    }
+
+    /// A vector put in: its value in place, or (`named`) its name and a "where" entry.
+    fn put<'s>(&self, v: &Vector3<T>, name: &str, rest: &'s str, named: bool) -> Replaced<'s> {
+        if named {
+            (name.to_string(), rest, Some((name.to_string(), Named::Vector(self.components(v)))))
+        } else {
+            (self.row(v), rest, None)
         }
     }
 
@@ -115,18 +133,28 @@ fn group(s: &str) -> Option<(&str, &str)> {
 
 /// The substitution of `step` (see the module docs).
 pub fn substitute<T: Scalar>(ops: &Operands<T>, step: &Step<T>) -> Substitution {
+    substitution(ops, step, false)
+}
+
+/// The substitution of `step` with its vectors kept by name and written out below, for a
+/// formula too wide with every value in place.
+pub fn substitute_named<T: Scalar>(ops: &Operands<T>, step: &Step<T>) -> Substitution {
+    substitution(ops, step, true)
+}
+
+fn substitution<T: Scalar>(ops: &Operands<T>, step: &Step<T>, named: bool) -> Substitution {
     let formula = step.equation.formula_latex(step.link, ops.robot.dof());
     let Some((_, rhs)) = formula.split_once(" = ") else { return Substitution::default() };
     let mut out = String::new();
-    let mut where_: Vec<(String, Rows)> = Vec::new();
+    let mut where_: Vec<(String, Named)> = Vec::new();
     let mut rest = rhs;
     while !rest.is_empty() {
         if let Some(after) = rest.strip_prefix("{}^")
             && let Some((frame, tail)) = group(after)
-            && let Some((text, consumed, named)) = operand(ops, frame, tail)
+            && let Some((text, consumed, entry)) = operand(ops, rest, frame, tail, named)
         {
             out.push_str(&text);
-            if let Some(entry) = named
+            if let Some(entry) = entry
                 && !where_.contains(&entry)
             {
                 where_.push(entry);
@@ -150,17 +178,25 @@ pub fn substitute<T: Scalar>(ops: &Operands<T>, step: &Step<T>) -> Substitution 
 }
 
 /// An operand's text, the input after it, and the matrix it names (if any).
-type Replaced<'s> = (String, &'s str, Option<(String, Rows)>);
+type Replaced<'s> = (String, &'s str, Option<(String, Named)>);
 
-/// `{}^{frame}X_{…}` at the start of `tail` (after the frame group): its value or its name.
-fn operand<'s, T: Scalar>(ops: &Operands<T>, frame: &str, tail: &'s str) -> Option<Replaced<'s>> {
+/// `{}^{frame}X_{…}` at the start of `tail` (after the frame group; `whole` starts at its
+/// `{}^`): its value or its name.
+fn operand<'s, T: Scalar>(
+    ops: &Operands<T>,
+    whole: &str,
+    frame: &str,
+    tail: &'s str,
+    named: bool,
+) -> Option<Replaced<'s>> {
+    let name_upto = |rest: &str| whole[..whole.len() - rest.len()].to_string();
     // ^{ci}I_i: the inertia about the centre of mass, named and written out below.
     if let Some(after) = tail.strip_prefix("I_") {
         let (sub, rest) = group(after)?;
         let i: usize = sub.parse().ok()?;
         let inertia = &ops.robot.links.get(i.checked_sub(1)?)?.inertia;
         let label = format!("{{}}^{{{frame}}}I_{{{sub}}}");
-        return Some((label.clone(), rest, Some((label, ops.rows(inertia)))));
+        return Some((label.clone(), rest, Some((label, Named::Matrix(ops.rows(inertia))))));
     }
     let a: usize = frame.parse().ok()?;
     for (symbol, quantity) in VECTOR_SYMBOLS {
@@ -174,7 +210,10 @@ fn operand<'s, T: Scalar>(ops: &Operands<T>, frame: &str, tail: &'s str) -> Opti
         if sub.parse::<usize>().ok()? != a {
             continue;
         }
-        return Some((ops.vector(quantity, a)?, rest, None));
+        return Some(match ops.vector(quantity, a)? {
+            Value::Vector(v) => ops.put(v, &name_upto(rest), rest, named),
+            Value::Scalar(x) => ((ops.show)(x), rest, None),
+        });
     }
     if let Some(after) = tail.strip_prefix(r"\hat{Z}_") {
         let (_, rest) = group(after)?;
@@ -187,12 +226,12 @@ fn operand<'s, T: Scalar>(ops: &Operands<T>, frame: &str, tail: &'s str) -> Opti
     if let Some(after) = tail.strip_prefix("R_") {
         let (sub, rest) = group(after)?;
         let r = ops.rotation(a, sub.parse().ok()?)?;
-        return Some((name("R", sub), rest, Some((name("R", sub), ops.rows(&r)))));
+        return Some((name("R", sub), rest, Some((name("R", sub), Named::Matrix(ops.rows(&r))))));
     }
     if let Some(after) = tail.strip_prefix("P_") {
         let (sub, rest) = group(after)?;
         let p = ops.position(a, sub)?;
-        return Some((ops.row(&p), rest, None));
+        return Some(ops.put(&p, &name_upto(rest), rest, named));
     }
     None
 }
@@ -224,8 +263,24 @@ pub fn bmatrix(rows: &Rows) -> String {
     format!(r"\begin{{bmatrix}} {} \end{{bmatrix}}", lines.join(r" \\ "))
 }
 
+/// A named value in LaTeX: a matrix by rows, a vector as a column.
+pub fn named_latex(value: &Named) -> String {
+    match value {
+        Named::Matrix(rows) => bmatrix(rows),
+        Named::Vector(v) => format!(r"\begin{{bmatrix}} {} \end{{bmatrix}}", v.join(r" \\ ")),
+    }
+}
+
 /// A matrix on one line: `[[a, b, c], [d, e, f], [g, h, i]]`.
 pub fn inline(rows: &Rows) -> String {
     let lines: Vec<String> = rows.iter().map(|r| format!("[{}]", r.join(", "))).collect();
     format!("[{}]", lines.join(", "))
+}
+
+/// A named value on one line: `[[a, b, c], …]` or `[a, b, c]`.
+pub fn named_inline(value: &Named) -> String {
+    match value {
+        Named::Matrix(rows) => inline(rows),
+        Named::Vector(v) => format!("[{}]", v.join(", ")),
+    }
 }

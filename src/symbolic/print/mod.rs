@@ -91,6 +91,73 @@ impl Form {
         }
     }
 
+    /// The same value with every top-level term wider than `max` (as `width` measures it)
+    /// multiplied out over its widest bracketed sum, k (a + b) → k a + k b, until each term
+    /// fits or has no sum left to open: a printer may then break between terms only.
+    pub fn fit(self, max: f64, width: &dyn Fn(&Form) -> f64) -> Form {
+        let terms = match self {
+            Form::Sum(ts) => ts,
+            other => vec![other],
+        };
+        let mut out = Vec::with_capacity(terms.len());
+        for t in terms {
+            if width(&t) <= max {
+                out.push(t);
+                continue;
+            }
+            match t.clone().distributed(width) {
+                Some(parts) => out.extend(parts.into_iter().map(|p| p.fit(max, width)).flat_map(Form::into_terms)),
+                None => out.push(t),
+            }
+        }
+        Form::sum(out)
+    }
+
+    fn into_terms(self) -> Vec<Form> {
+        match self {
+            Form::Sum(ts) => ts,
+            other => vec![other],
+        }
+    }
+
+    /// A term k·(a + b + …) as k a + k b + … (the widest sum factor opened; a sign kept), or
+    /// `None` when it has no sum factor.
+    fn distributed(self, width: &dyn Fn(&Form) -> f64) -> Option<Vec<Form>> {
+        match self {
+            Form::Neg(inner) => inner.distributed(width).map(|ts| ts.into_iter().map(Form::negate).collect()),
+            Form::Sum(ts) => Some(ts),
+            Form::Product(fs) => {
+                let (k, _) = fs
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, f)| matches!(f, Form::Sum(_)))
+                    .map(|(k, f)| (k, width(f)))
+                    .max_by(|a, b| a.1.total_cmp(&b.1))?;
+                let mut rest = fs;
+                let Form::Sum(terms) = rest.remove(k) else { return None };
+                Some(
+                    terms
+                        .into_iter()
+                        .map(|t| {
+                            let (negative, t) = match t {
+                                Form::Neg(inner) => (true, *inner),
+                                t => (false, t),
+                            };
+                            let mut factors = rest.clone();
+                            match t {
+                                Form::Product(more) => factors.splice(k..k, more).for_each(drop),
+                                t => factors.insert(k.min(factors.len()), t),
+                            }
+                            let term = Form::product(merge_numbers(factors));
+                            if negative { term.negate() } else { term }
+                        })
+                        .collect(),
+                )
+            }
+            _ => None,
+        }
+    }
+
     pub fn plain(&self) -> String {
         plain::print(self)
     }
@@ -102,6 +169,20 @@ impl Form {
     pub fn latex(&self, joints: &[JointKind]) -> String {
         latex::print(self, joints)
     }
+}
+
+/// A product's numbers multiplied into one leading coefficient (kept apart if that overflows).
+fn merge_numbers(factors: Vec<Form>) -> Vec<Form> {
+    let (numbers, mut rest): (Vec<Form>, Vec<Form>) = factors.into_iter().partition(|f| matches!(f, Form::Num(_)));
+    let product = numbers.iter().try_fold(Rational::ONE, |acc, f| match f {
+        Form::Num(r) => acc.checked_mul(*r),
+        _ => Some(acc),
+    });
+    match product {
+        Some(k) => rest.insert(0, Form::Num(k)),
+        None => rest.splice(0..0, numbers).for_each(drop),
+    }
+    rest
 }
 
 /// Writes a sum in print order: `minus` before a negative first term, ` minus ` or ` + `

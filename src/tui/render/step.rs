@@ -85,6 +85,8 @@ pub struct Sections {
     pub about: Vec<Line<'static>>,
     pub formula: Vec<Line<'static>>,
     pub put_in: Vec<Line<'static>>,
+    /// The numbers put in as they read below the result (`from  = …`).
+    pub put_in_below: Vec<Line<'static>>,
     pub result: Vec<Line<'static>>,
     pub operands: Vec<Line<'static>>,
 }
@@ -95,8 +97,9 @@ pub fn step_lines(app: &App, width: u16) -> Vec<Line<'static>> {
 }
 
 /// The sections joined. When the result would fall below a pane of `height` lines, the blank
-/// lines go first, then the description, then the numbers put in: the equation and the result
-/// stay in sight (80×24 included).
+/// lines go first, then the description, then the numbers put in move below the result
+/// (with the operands, where the pane scrolls): the equation and the result stay in sight
+/// (80×24 included).
 fn fit(s: Sections, height: u16) -> Vec<Line<'static>> {
     let room = usize::from(height);
     let upto = |about: bool, blanks: bool, put_in: bool| {
@@ -122,8 +125,14 @@ fn fit(s: Sections, height: u16) -> Vec<Line<'static>> {
     lines.extend(s.formula);
     if put_in {
         lines.extend(s.put_in);
+        lines.extend(s.result);
+    } else {
+        lines.extend(s.result);
+        if !s.put_in_below.is_empty() {
+            lines.push(Line::default());
+            lines.extend(s.put_in_below);
+        }
     }
-    lines.extend(s.result);
     if !s.operands.is_empty() {
         if blanks {
             lines.push(Line::default());
@@ -141,6 +150,7 @@ pub fn step_sections(app: &App, width: u16) -> Sections {
         about: Vec::new(),
         formula: Vec::new(),
         put_in: Vec::new(),
+        put_in_below: Vec::new(),
         result: Vec::new(),
         operands: Vec::new(),
     };
@@ -209,8 +219,8 @@ fn worked_lines<T: crate::dynamics::Scalar + Show>(
     let value = format::value(&step.value, sheet.notation);
     let style = styles.result;
     if closed_form {
-        let result = format!("{} = {value}", step.notation());
-        s.result.extend(wrap_formula(&result, width, indent + 2).into_iter().map(|l| Line::styled(l, style)));
+        let lead = format!("{} = ", step.notation());
+        s.result.extend(value_lines(&lead, &value, "", width).into_iter().map(|l| Line::styled(l, style)));
         if let Some(put_in) = worked.substituted.strip_prefix("= ") {
             s.operands.push(Line::default());
             let text = format!("{}{put_in}", Msg::From.text(lang));
@@ -220,10 +230,15 @@ fn worked_lines<T: crate::dynamics::Scalar + Show>(
         if !worked.substituted.is_empty() {
             let text = format!("{pad}{}", worked.substituted);
             s.put_in.extend(wrap_formula(&text, width, indent + 2).into_iter().map(Line::from));
+            if let Some(put_in) = worked.substituted.strip_prefix("= ") {
+                let text = format!("{}{put_in}", Msg::From.text(lang));
+                s.put_in_below.extend(wrap_formula(&text, width, 8).into_iter().map(Line::from));
+            }
         }
         let unit = crate::report::unit(sheet.robot, step).unicode;
-        let result = format!("{pad}= {value} {unit}");
-        s.result.extend(wrap_formula(&result, width, indent + 2).into_iter().map(|l| Line::styled(l, style)));
+        let lead = format!("{pad}= ");
+        s.result
+            .extend(value_lines(&lead, &value, &format!(" {unit}"), width).into_iter().map(|l| Line::styled(l, style)));
     }
     let lead = Msg::Where.text(lang);
     let blank = " ".repeat(display_width(&lead));
@@ -236,7 +251,7 @@ fn operand_lines(lead: &str, op: &Operand, width: usize, dim: Style, lines: &mut
     match &op.value {
         Shown::Text(t) => {
             let text = format!("{lead}{} = {t}", op.name);
-            lines.extend(wrap(&text, width, 8).into_iter().map(|l| Line::styled(l, dim)));
+            lines.extend(wrap_formula(&text, width, 8).into_iter().map(|l| Line::styled(l, dim)));
         }
         Shown::Matrix(m) => {
             let widths: Vec<usize> =
@@ -284,54 +299,218 @@ pub fn wrap(text: &str, width: usize, hang: usize) -> Vec<String> {
     lines
 }
 
-/// [`wrap`] for a formula: a line that must break breaks inside as few parentheses as it can
-/// and there, before an operator (`+`, `−`, `×`, `=`) or after a comma when that keeps at
-/// least half the line, so that continuation lines start with an operator or a component, as
-/// written by hand.
+/// `lead value suffix` in lines of at most `width` columns: whole when it fits; a vector
+/// `[a, b, c]` that does not goes one component per line (`[a,` / ` b,` / ` c]`), each
+/// component broken only between its terms.
+pub fn value_lines(lead: &str, value: &str, suffix: &str, width: usize) -> Vec<String> {
+    let whole = format!("{lead}{value}{suffix}");
+    let components = vector_components(value);
+    if display_width(&whole) <= width || components.len() < 2 {
+        return wrap_formula(&whole, width, display_width(lead));
+    }
+    let indent = display_width(lead) + 1;
+    let last = components.len() - 1;
+    let mut lines = Vec::new();
+    for (k, c) in components.iter().enumerate() {
+        let close = if k == last { format!("]{suffix}") } else { ",".into() };
+        // The component is broken on its own (the bracket opened before it is not its own).
+        let mut part = wrap_formula(&format!("{}{c}{close}", " ".repeat(indent)), width, indent + 2);
+        if k == 0 {
+            part[0] = format!("{lead}[{}", part[0].trim_start_matches(' '));
+        }
+        lines.extend(part);
+    }
+    lines
+}
+
+/// The components of a vector written `[a, b, c]` (its commas at the top level), or none.
+fn vector_components(value: &str) -> Vec<&str> {
+    let Some(inner) = value.strip_prefix('[').and_then(|v| v.strip_suffix(']')) else { return Vec::new() };
+    let mut parts = Vec::new();
+    let (mut depth, mut start) = (0i32, 0);
+    for (k, c) in inner.char_indices() {
+        match c {
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth -= 1,
+            ',' if depth == 0 => {
+                parts.push(inner[start..k].trim());
+                start = k + 1;
+            }
+            _ => {}
+        }
+        if depth < 0 {
+            return Vec::new();
+        }
+    }
+    parts.push(inner[start..].trim());
+    parts
+}
+
+/// The words of a formula (split at single spaces) and, for each, the brackets open before
+/// it and the vectors (`[…]` with a comma of their own, by their opening's byte offset)
+/// around it; and each vector's width in columns.
+struct Words<'a> {
+    words: Vec<&'a str>,
+    depth: Vec<usize>,
+    vectors: Vec<Vec<usize>>,
+    /// The vector a word's final comma separates components of.
+    comma_of: Vec<Option<usize>>,
+    width: std::collections::HashMap<usize, usize>,
+}
+
+impl<'a> Words<'a> {
+    fn new(text: &'a str) -> Words<'a> {
+        let mut is_vector = std::collections::HashSet::new();
+        let mut width = std::collections::HashMap::new();
+        let mut stack: Vec<(usize, char)> = Vec::new();
+        for (k, c) in text.char_indices() {
+            match c {
+                '(' | '[' => stack.push((k, c)),
+                ')' | ']' => {
+                    if let Some((open, '[')) = stack.pop() {
+                        width.insert(open, display_width(&text[open..k + 1]));
+                    }
+                }
+                ',' => {
+                    if let Some(&(open, '[')) = stack.last() {
+                        is_vector.insert(open);
+                    }
+                }
+                _ => {}
+            }
+        }
+        let words: Vec<&str> = text.split(' ').collect();
+        let (mut depth, mut vectors, mut comma_of) = (Vec::new(), Vec::new(), Vec::new());
+        let mut open: Vec<Option<usize>> = Vec::new();
+        let mut offset = 0;
+        for word in &words {
+            depth.push(open.len());
+            vectors.push(open.iter().flatten().copied().collect());
+            let mut comma = None;
+            for (k, c) in word.char_indices() {
+                match c {
+                    '(' => open.push(None),
+                    '[' => open.push(Some(offset + k).filter(|o| is_vector.contains(o))),
+                    ')' | ']' => {
+                        open.pop();
+                    }
+                    ',' => comma = open.last().copied().flatten(),
+                    _ => {}
+                }
+            }
+            comma_of.push(if word.ends_with(',') { comma } else { None });
+            offset += word.len() + 1;
+        }
+        Words { words, depth, vectors, comma_of, width }
+    }
+}
+
+/// [`wrap`] for a formula: a line breaks only before a term of a sum (`+`, `−`) or an `=`,
+/// never inside a vector or a product; of the places that keep half the line, the outermost,
+/// then the last. A vector too wide for a line goes one component per line (its components
+/// broken between their terms); a product with no such place is left whole (the pane clips it).
 pub fn wrap_formula(text: &str, width: usize, hang: usize) -> Vec<String> {
     let width = width.max(8);
     let hang = hang.min(width / 2);
     let body = text.trim_start_matches(' ');
     let lead = text.len() - body.len();
-    let words: Vec<&str> = body.split(' ').collect();
-    // The parentheses open before each word.
-    let mut depth = Vec::with_capacity(words.len());
-    let mut open = 0usize;
-    for w in &words {
-        depth.push(open);
-        open = (open + w.matches('(').count()).saturating_sub(w.matches(')').count());
+    let w = Words::new(body);
+    let mut open_up: std::collections::HashSet<usize> = std::collections::HashSet::new();
+    loop {
+        let lines = layout(&w, &open_up, lead, width, hang);
+        // The widest vector not yet opened up that an overlong line runs through.
+        let widest = lines
+            .iter()
+            .filter(|(_, _, cols)| *cols > width)
+            .flat_map(|&(a, b, _)| (a..b).flat_map(|k| w.vectors[k].iter().copied()))
+            .filter(|v| !open_up.contains(v) && w.width.get(v).is_some_and(|&c| c + hang > width))
+            .max_by_key(|v| w.width.get(v).copied().unwrap_or(0));
+        match widest {
+            Some(v) => {
+                open_up.insert(v);
+            }
+            None => {
+                return lines
+                    .into_iter()
+                    .enumerate()
+                    .map(|(n, (a, b, _))| {
+                        format!("{}{}", " ".repeat(if n == 0 { lead } else { hang }), w.words[a..b].join(" "))
+                    })
+                    .collect();
+            }
+        }
     }
-    // Before an operator, or after a comma (between a vector's components).
-    let is_break = |k: usize| matches!(words[k], "+" | "−" | "-" | "×" | "=") || words[k - 1].ends_with(',');
+}
+
+/// The lines of a formula as word ranges with their widths, the vectors in `open_up` one
+/// component per line.
+fn layout(
+    w: &Words,
+    open_up: &std::collections::HashSet<usize>,
+    lead: usize,
+    width: usize,
+    hang: usize,
+) -> Vec<(usize, usize, usize)> {
+    let words = &w.words;
+    let closed = |k: usize| w.vectors[k].iter().any(|v| !open_up.contains(v));
+    let is_break = |k: usize| matches!(words[k], "+" | "−" | "-" | "=") && !closed(k);
+    let forced = |k: usize| w.comma_of[k - 1].is_some_and(|v| open_up.contains(&v));
     let span = |indent: usize, a: usize, b: usize| {
-        indent + words[a..b].iter().map(|w| display_width(w)).sum::<usize>() + (b - a).saturating_sub(1)
+        indent + words[a..b].iter().map(|x| display_width(x)).sum::<usize>() + (b - a).saturating_sub(1)
     };
     let mut lines = Vec::new();
     let (mut start, mut indent) = (0, lead);
     for k in 1..words.len() {
+        if forced(k) {
+            lines.push((start, k, span(indent, start, k)));
+            (start, indent) = (k, hang);
+            continue;
+        }
         if span(indent, start, k + 1) > width {
-            // Of the places that keep half the line and of the plain break here: the outermost,
-            // then a break before an operator or after a comma, then the last.
-            let places = (start + 1..k).filter(|&j| is_break(j) && span(indent, start, j) * 2 >= width);
-            let cut = places.chain([k]).min_by_key(|&j| (depth[j], !is_break(j), std::cmp::Reverse(j))).unwrap_or(k);
-            lines.push(format!("{}{}", " ".repeat(indent), words[start..cut].join(" ")));
+            // Short of half the line, only before a term (not after a left-hand side).
+            let places: Vec<usize> = (start + 1..=k).filter(|&j| is_break(j)).collect();
+            let half: Vec<usize> = places.iter().copied().filter(|&j| span(indent, start, j) * 2 >= width).collect();
+            let terms: Vec<usize> = places.iter().copied().filter(|&j| words[j] != "=").collect();
+            let choose = if half.is_empty() { &terms } else { &half };
+            let Some(cut) = choose.iter().copied().min_by_key(|&j| (w.depth[j], std::cmp::Reverse(j))) else {
+                continue;
+            };
+            lines.push((start, cut, span(indent, start, cut)));
             (start, indent) = (cut, hang);
         }
     }
-    lines.push(format!("{}{}", " ".repeat(indent), words[start..].join(" ")));
+    lines.push((start, words.len(), span(indent, start, words.len())));
     lines
 }
 
 #[cfg(test)]
 mod tests {
-    use super::{wrap, wrap_formula};
+    use super::{value_lines, wrap, wrap_formula};
+
+    #[test]
+    fn a_vector_that_does_not_fit_goes_one_component_per_line() {
+        assert_eq!(value_lines("= ", "[1, 2, 3]", " N", 20), vec!["= [1, 2, 3] N"]);
+        assert_eq!(value_lines("v = ", "[a + b, c, d]", " N", 12), vec!["v = [a + b,", "     c,", "     d] N"]);
+        assert_eq!(
+            value_lines("v = ", "[a + bb + c, d, e]", "", 14),
+            vec!["v = [a + bb", "       + c,", "     d,", "     e]"]
+        );
+    }
 
     #[test]
     fn formulas_break_before_an_operator() {
         assert_eq!(wrap_formula("a = b + c + d", 9, 4), vec!["a = b + c", "    + d"]);
         assert_eq!(wrap_formula("τ = m l g c + m", 12, 4), vec!["τ = m l g c", "    + m"]);
-        assert_eq!(wrap_formula("x = aaaa bbbb cccc", 10, 2), vec!["x = aaaa", "  bbbb", "  cccc"]);
-        assert_eq!(wrap_formula("x = a (b + c) d + e", 14, 2), vec!["x = a (b + c)", "  d + e"]);
+        // Never inside a product or a vector: a product wider than the line stays whole.
+        assert_eq!(wrap_formula("x = aaaa bbbb cccc", 10, 2), vec!["x = aaaa bbbb cccc"]);
+        assert_eq!(wrap_formula("x = a (b + c) d + e", 14, 2), vec!["x = a (b", "  + c) d + e"]);
+        assert_eq!(wrap_formula("x = [a + b, c] + [d, e]", 12, 2), vec!["x = [a + b, c]", "  + [d, e]"]);
+        assert_eq!(wrap_formula("x = R [0, 0, 0.5] × [1, 2, 3]", 20, 2), vec!["x = R [0, 0, 0.5] × [1, 2, 3]"]);
+        // A vector wider than the line: one component per line.
+        assert_eq!(
+            wrap_formula("= [0, 0, aaaa + bbbb + cccc]ᵀ·[0, 0, 1]", 20, 2),
+            vec!["= [0,", "  0,", "  aaaa + bbbb", "  + cccc]ᵀ·[0, 0, 1]"]
+        );
         assert_eq!(wrap_formula("x = R(a (b + c) − d e f)", 18, 2), vec!["x = R(a (b + c)", "  − d e f)"]);
         assert_eq!(wrap_formula("x = aaaa + (b + c) d", 16, 2), vec!["x = aaaa", "  + (b + c) d"]);
         assert_eq!(wrap_formula("short", 40, 4), vec!["short"]);
