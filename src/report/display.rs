@@ -149,8 +149,7 @@ impl Measure<'_> {
         let mut columns: Vec<f64> = Vec::new();
         let mut column = 0;
         let mut cell = 0.0;
-        loop {
-            let Some(&c) = self.chars.get(self.k) else { break };
+        while let Some(&c) = self.chars.get(self.k) {
             self.k += 1;
             let w = match c {
                 '&' => {

@@ -408,7 +408,8 @@ impl<'a> Words<'a> {
 /// [`wrap`] for a formula: a line breaks only before a term of a sum (`+`, `−`) or an `=`,
 /// never inside a vector or a product; of the places that keep half the line, the outermost,
 /// then the last. A vector too wide for a line goes one component per line (its components
-/// broken between their terms); a product with no such place is left whole (the pane clips it).
+/// broken between their terms). Only a stretch with no term to break before breaks before a
+/// cross product's `×`; a product with neither is left whole (the pane clips it).
 pub fn wrap_formula(text: &str, width: usize, hang: usize) -> Vec<String> {
     let width = width.max(8);
     let hang = hang.min(width / 2);
@@ -471,7 +472,15 @@ fn layout(
             let places: Vec<usize> = (start + 1..=k).filter(|&j| is_break(j)).collect();
             let half: Vec<usize> = places.iter().copied().filter(|&j| span(indent, start, j) * 2 >= width).collect();
             let terms: Vec<usize> = places.iter().copied().filter(|&j| words[j] != "=").collect();
-            let choose = if half.is_empty() { &terms } else { &half };
+            // With no term to break before, a cross product's `×` rather than a clipped line.
+            let crosses: Vec<usize> = (start + 2..=k).filter(|&j| words[j] == "×" && !closed(j)).collect();
+            let choose = if !half.is_empty() {
+                &half
+            } else if !terms.is_empty() {
+                &terms
+            } else {
+                &crosses
+            };
             let Some(cut) = choose.iter().copied().min_by_key(|&j| (w.depth[j], std::cmp::Reverse(j))) else {
                 continue;
             };
@@ -505,7 +514,9 @@ mod tests {
         assert_eq!(wrap_formula("x = aaaa bbbb cccc", 10, 2), vec!["x = aaaa bbbb cccc"]);
         assert_eq!(wrap_formula("x = a (b + c) d + e", 14, 2), vec!["x = a (b", "  + c) d + e"]);
         assert_eq!(wrap_formula("x = [a + b, c] + [d, e]", 12, 2), vec!["x = [a + b, c]", "  + [d, e]"]);
-        assert_eq!(wrap_formula("x = R [0, 0, 0.5] × [1, 2, 3]", 20, 2), vec!["x = R [0, 0, 0.5] × [1, 2, 3]"]);
+        // A product with no sum to break in: at its cross, the last resort before clipping.
+        assert_eq!(wrap_formula("x = R [0, 0, 0.5] × [1, 2, 3]", 20, 2), vec!["x = R [0, 0, 0.5]", "  × [1, 2, 3]"]);
+        assert_eq!(wrap_formula("x = a b c d", 6, 2), vec!["x = a b c d"]);
         // A vector wider than the line: one component per line.
         assert_eq!(
             wrap_formula("= [0, 0, aaaa + bbbb + cccc]ᵀ·[0, 0, 1]", 20, 2),
