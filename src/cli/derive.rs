@@ -7,8 +7,9 @@ use crate::derive::{
     with_parameter_values,
 };
 use crate::dynamics::{JointKind, Step, Value, trace};
-use crate::report::latex::escape;
-use crate::report::substitute::{Operands, bmatrix, substitute};
+use crate::report::display::{self, Row, TERMINAL_COLUMNS, latex_width};
+use crate::report::latex::{escape, tag};
+use crate::report::substitute::{Operands, named_latex, substitute};
 use crate::robot::{RobotModel, resolve};
 use crate::symbolic::{Expr, Form, Language, Numbers, budget, code};
 use std::cell::Cell;
@@ -136,7 +137,8 @@ struct Item {
     unicode: String,
     latex: String,
     values: Vec<Expr>,
-    /// For a step of the recursion: its formula with the symbolic values put in (LaTeX).
+    /// For a step of the recursion: the worked step as a LaTeX display (formula, values put
+    /// in, result).
     substituted: Option<String>,
     /// For a step of the recursion: what JSON says of it.
     step: Option<StepFacts>,
@@ -235,15 +237,30 @@ fn mvg_items(mvg: &Mvg, with_christoffel: bool, with_coriolis: bool) -> Vec<Item
     items
 }
 
+/// The widest term of a LaTeX display line, in points: wider terms are multiplied out.
+const LATEX_TERM_PT: f64 = 220.0;
+
+/// A closed form in LaTeX, its terms no wider than [`LATEX_TERM_PT`].
+fn latex_fitted(f: Form, joints: &[JointKind]) -> String {
+    f.fit(LATEX_TERM_PT, &|t: &Form| latex_width(&t.latex(joints))).latex(joints)
+}
+
+/// A closed form in Unicode, its terms no wider than `columns`.
+fn unicode_fitted(f: Form, joints: &[JointKind], columns: usize) -> String {
+    f.fit(columns as f64, &|t: &Form| crate::report::display_width(&t.unicode(joints)) as f64).unicode(joints)
+}
+
 fn trace_items(model: &RobotModel, args: &DeriveArgs, layout: &Layout) -> Vec<Item> {
     let robot = model.symbolic();
     let state = model.symbolic_state();
     let result = trace(&robot, &state);
     let joints = model.joint_kinds();
+    let latex = args.format == DeriveFormat::Latex;
     let show = |e: &Expr| {
         let f = layout.form(&values(model, args, e));
-        let text = f.latex(&joints);
-        if matches!(f, Form::Sum(_)) { format!(r"\left({text}\right)") } else { text }
+        let sum = matches!(f, Form::Sum(_));
+        let text = latex_fitted(f, &joints);
+        if sum { format!(r"\left({text}\right)") } else { text }
     };
     let operands = Operands { robot: &robot, state: &state, trace: &result, show: &show };
     result
@@ -257,19 +274,18 @@ fn trace_items(model: &RobotModel, args: &DeriveArgs, layout: &Layout) -> Vec<It
             let label = step.equation.label();
             let formula = step.equation.formula_latex(step.link, model.dof());
             let worked = Some(substitute(&operands, step)).filter(|w| !w.rhs.is_empty());
+            let substituted = latex.then(|| {
+                let mut text = String::new();
+                let tag = tag(&label, &mut text);
+                let shown: Vec<String> = values.iter().map(&show).collect();
+                text + &crate::report::latex::worked(&operands, step, &tag, &shown, "")
+            });
             Item {
                 plain: format!("{}_{}_{}", step.quantity.name(), step.frame, step.link),
                 unicode: format!("{label:<8} {}", step.notation()),
                 latex: format!(r"\text{{{}}}\quad {}", escape(&label), latex_notation(step)),
                 values,
-                substituted: worked.as_ref().map(|w| {
-                    let rhs = formula.split_once(" = ").map_or(formula.clone(), |(_, r)| r.to_string());
-                    let mut text = format!(r"&= {rhs} \\ &= {} \\", w.rhs);
-                    for (name, rows) in &w.where_ {
-                        text.push_str(&format!(r" &\qquad\text{{where }} {name} = {} \\", bmatrix(rows)));
-                    }
-                    text
-                }),
+                substituted,
                 step: Some(StepFacts {
                     phase: step.phase.word(),
                     link: step.link,
@@ -278,8 +294,9 @@ fn trace_items(model: &RobotModel, args: &DeriveArgs, layout: &Layout) -> Vec<It
                     equation: label,
                     formula_unicode: step.equation.formula_unicode(step.link, model.dof()),
                     formula_latex: formula,
-                    substituted: worked
-                        .map(|w| (w.rhs, w.where_.iter().map(|(name, rows)| (name.clone(), bmatrix(rows))).collect())),
+                    substituted: worked.map(|w| {
+                        (w.rhs, w.where_.iter().map(|(name, value)| (name.clone(), named_latex(value))).collect())
+                    }),
                 }),
             }
         })
@@ -465,12 +482,9 @@ fn unicode(
         let forms: Vec<Form> = i.values.iter().map(|v| layout.form(v)).collect();
         total += forms.iter().map(Form::operation_count).sum::<usize>();
         expanded += i.values.iter().map(Expr::operation_count).sum::<usize>();
-        let _ = writeln!(
-            out,
-            "{} = {}",
-            i.unicode,
-            join(forms.iter().map(|f| f.unicode(joints)).collect(), "[", ", ", "]")
-        );
+        for line in unicode_item(&i.unicode, forms, joints) {
+            let _ = writeln!(out, "{line}");
+        }
     }
     if let Some((check, _)) = skew_check(args, tau) {
         let _ = writeln!(out, "\n{check}");
@@ -480,6 +494,34 @@ fn unicode(
     }
     // The heading last: it says whether the numbers above were rounded.
     heading(model, args, layout) + "\n\n" + &out
+}
+
+/// `name = value` in at most [`TERMINAL_COLUMNS`] columns, broken between terms; a vector
+/// `[a, b, c]` on one line when it fits, else one component per line.
+fn unicode_item(name: &str, forms: Vec<Form>, joints: &[JointKind]) -> Vec<String> {
+    let lead = format!("{name} = ");
+    let indent = crate::report::display_width(&lead).min(TERMINAL_COLUMNS / 2);
+    let room = TERMINAL_COLUMNS - indent - 2;
+    let texts: Vec<String> = forms.into_iter().map(|f| unicode_fitted(f, joints, room)).collect();
+    if texts.len() == 1 {
+        return display::unicode_lines(&lead, &texts[0], TERMINAL_COLUMNS, 0);
+    }
+    let whole = format!("{lead}[{}]", texts.join(", "));
+    if crate::report::display_width(&whole) <= TERMINAL_COLUMNS {
+        return vec![whole];
+    }
+    let last = texts.len() - 1;
+    let mut lines = Vec::new();
+    for (k, t) in texts.iter().enumerate() {
+        let open = if k == 0 { format!("{lead}[") } else { " ".repeat(indent + 1) };
+        let close = if k == last { "]" } else { "," };
+        let mut component = display::unicode_lines(&open, t, TERMINAL_COLUMNS - 1, 2);
+        if let Some(end) = component.last_mut() {
+            end.push_str(close);
+        }
+        lines.extend(component);
+    }
+    lines
 }
 
 /// What `--christoffel` and `--coriolis` print before the entries: their definitions and
@@ -536,30 +578,32 @@ fn latex(
     for (_, definition) in definitions(args) {
         let _ = writeln!(body, "\\[ {definition} \\]");
     }
-    let _ = writeln!(body, "\\begin{{align*}}");
+    let rows: Vec<Row> = items
+        .iter()
+        .filter(|i| i.substituted.is_none())
+        .map(|i| {
+            let parts: Vec<String> = i.values.iter().map(|v| latex_fitted(layout.form(v), joints)).collect();
+            Row::new(i.latex.clone(), format!("= {}", join(parts, r"\begin{bmatrix}", r" \\ ", r"\end{bmatrix}")))
+        })
+        .collect();
+    if !rows.is_empty() {
+        let _ = write!(body, "\\begin{{align*}}\n{}\\end{{align*}}\n", display::align(&rows));
+    }
     for i in items {
-        let parts = i.values.iter().map(|v| layout.form(v).latex(joints)).collect();
-        let value = join(parts, r"\begin{bmatrix}", r" \\ ", r"\end{bmatrix}");
-        match &i.substituted {
-            Some(worked) => {
-                let _ = writeln!(body, "{} {worked}\n&= {value} \\\\", i.latex);
-            }
-            None => {
-                let _ = writeln!(body, "{} &= {value} \\\\", i.latex);
-            }
+        if let Some(worked) = &i.substituted {
+            body.push_str(worked);
         }
     }
-    let _ = writeln!(body, "\\end{{align*}}");
     if let Some((_, check)) = skew_check(args, tau) {
         let _ = writeln!(body, "\\[ {check} \\]");
     }
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "\\documentclass{{article}}\n\\usepackage[utf8]{{inputenc}}\n\\usepackage{{amsmath}}\n\\allowdisplaybreaks\n\\begin{{document}}"
+        "\\documentclass[11pt]{{article}}\n\\usepackage[utf8]{{inputenc}}\n\\usepackage{{amsmath}}\n\\allowdisplaybreaks\n\\begin{{document}}"
     );
     // The heading after the body is laid out: it says whether the numbers were rounded.
-    let _ = writeln!(out, "\\section*{{{}}}", escape(&heading(model, args, layout)));
+    let _ = writeln!(out, "\\section*{{\\raggedright {}}}", escape(&heading(model, args, layout)));
     out.push_str(&body);
     let _ = writeln!(out, "\\end{{document}}");
     out
