@@ -32,9 +32,26 @@ fn read(model: &RobotModel, text: &str) -> Expr {
     parse(text, &ctx).unwrap_or_else(|e| panic!("{}: does not parse back: {e}\n{text}", model.id))
 }
 
+/// The lines of `text` with the continuation lines of a broken formula (indented) joined to
+/// the line they continue.
+fn logical_lines(text: &str) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    for line in text.lines() {
+        match lines.last_mut() {
+            Some(last) if line.starts_with(' ') && !last.is_empty() => {
+                last.push(' ');
+                last.push_str(line.trim_start());
+            }
+            _ => lines.push(line.to_string()),
+        }
+    }
+    lines
+}
+
 /// The right-hand sides of the `τ₁ = …` (Unicode) or `tau1 = …` (plain) lines.
 fn torques(text: &str) -> Vec<String> {
-    text.lines()
+    logical_lines(text)
+        .into_iter()
         .filter(|l| l.starts_with('τ') || l.starts_with("tau"))
         .filter_map(|l| l.split_once(" = ").map(|(_, rhs)| rhs.to_string()))
         .collect()
@@ -186,15 +203,17 @@ fn digits_round_each_number_to_half_a_unit_of_its_last_place() {
 fn exact_prints_the_rationals_as_before() {
     for (robot, numeric) in [("puma560", false), ("stanford-rrp", true), ("planar2r-rods", false)] {
         let model = resolve(robot).expect("bundled");
-        let joints = model.joint_kinds();
         let exact = exact_tau(&model, numeric);
         let flag: &[&str] = if numeric { &["--numeric"] } else { &[] };
         let unicode = nelab(&[&["derive", robot, "--exact"], flag].concat());
         let plain = nelab(&[&["derive", robot, "--exact", "--format", "plain"], flag].concat());
         assert!(!unicode.contains("rounded"));
         for (k, t) in exact.iter().enumerate() {
-            // The printers' own output, fractions and all.
-            assert_eq!(torques(&unicode)[k], textbook(t).unicode(&joints), "{robot} τ{}", k + 1);
+            // The printers' own output, fractions and all (wide terms multiplied out to fit
+            // 100 columns): the same τ, with no decimal in it.
+            let shown = &torques(&unicode)[k];
+            assert_eq!(read(&model, shown), *t, "{robot} τ{}", k + 1);
+            assert!(!shown.chars().any(|c| c == '.'), "{robot} τ{}: a decimal in {shown}", k + 1);
             assert_eq!(torques(&plain)[k], textbook(t).plain(), "{robot} τ{}", k + 1);
         }
     }
