@@ -145,6 +145,21 @@ fn valid(name: &str) -> RobotModel {
     load(name.trim_end_matches(".toml"), &display_name(&path), &source).unwrap_or_else(|e| panic!("{e}"))
 }
 
+/// Float data with 17 significant digits, subnormal or huge, reads back as the float written
+/// (Rust's own reading of each literal is the independent side).
+#[test]
+fn float_data_reads_back_as_written() {
+    let model = valid("float_data_of_17_digits.toml");
+    assert_eq!(model.parameter("l1"), Some(1.2345678901234567e-30));
+    let robot = model.numeric();
+    let link = &robot.links[0];
+    assert_eq!((link.a, link.mass), (1.2345678901234567e-30, 1.4761890547323838));
+    let inertia = [link.inertia[(0, 0)], link.inertia[(1, 1)], link.inertia[(2, 2)]];
+    assert_eq!(inertia, [3.1e-23, 4.2996342683971547e-23, 5e-23]);
+    assert_eq!(robot.tip.force.as_slice(), [f64::MAX, 5e-324, 0.0]);
+    assert_eq!(robot.gravity[1], -9.80665);
+}
+
 fn close(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-12 * (1.0 + b.abs())
 }

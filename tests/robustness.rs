@@ -133,7 +133,8 @@ fn undefined_values_are_input_errors_with_a_caret() {
     for (answer, caret, words) in [
         ("sqrt(-1)", 0, "square root of a negative"),
         ("2 + tan(pi/2)", 4, "tan is undefined"),
-        ("170141183460469231731687303715884105727*2", 40, "too large to hold"),
+        // An exact number of 262 145 digits: refused where its power is, before it is worked out.
+        ("((10^64)^64)^64", 13, "too large to expand"),
         ("q1^-9223372036854775808", 3, "too large"),
         ("1..2", 2, "one decimal point"),
         ("1.2.3", 3, "one decimal point"),

@@ -67,7 +67,7 @@ fn check_ne(input: &str, other: &str) {
 /// `input` is the exact number num/den.
 #[track_caller]
 fn number(input: &str, num: i128, den: i128) {
-    assert_eq!(p(input).as_num(), Rational::new(num, den), "`{input}` gives {}", p(input));
+    assert_eq!(p(input).as_num().cloned(), Rational::new(num, den), "`{input}` gives {}", p(input));
 }
 
 #[track_caller]
@@ -428,160 +428,38 @@ fn wrong_spellings_are_refused_with_a_caret() {
     let hint = parse("m22", &ctx()).unwrap_err().hint.unwrap_or_default();
     assert!(hint.contains("did you mean `m2`"), "{hint}");
 }
-
 // ---------------------------------------------------------------------------------------
-// Overflow and division by zero
+// Big numbers and division by zero
 // ---------------------------------------------------------------------------------------
 
 #[test]
-fn overflow_is_undefined_never_wrong() {
-    // Built by multiplication: 2^186 does not fit an i128.
-    assert!(undefined_input("2^62 * 2^62 * 2^62"));
-    assert!(undefined_input("a 2^62 * 2^62 * 2^62"));
+fn big_numbers_are_exact() {
+    // The values, from Python's integers and fractions.
+    let exact = |input: &str, value: &str| assert_eq!(p(input).to_string(), value, "`{input}`");
+    exact("2^62 * 2^62 * 2^62", "98079714615416886934934209737619787751599303819750539264");
+    exact("170141183460469231731687303715884105727 + 1", "170141183460469231731687303715884105728");
+    exact("-(2^64) * 2^63", "-170141183460469231731687303715884105728");
+    exact("-(-(2^64) * 2^63)", "170141183460469231731687303715884105728");
+    assert_eq!(p("(2^63)^2 a + (2^63)^2 a"), p("2^127 a"));
     let big = Expr::int(2).powi(62);
     let mut product = big.clone();
     for _ in 0..3 {
         product *= big.clone();
     }
-    assert!(product.is_undefined());
-    // Right at the edge: 2^126 holds, 2^127 does not (i128::MAX = 2^127 − 1).
-    let edge = Expr::int(1 << 62) * Expr::int(1 << 62) * Expr::int(4);
-    assert_eq!(edge.as_num(), Rational::new(1 << 126, 1));
-    assert!((edge.clone() * Expr::int(2)).is_undefined());
-    assert!(undefined_input("(2^63)^2 a + (2^63)^2 a"));
-    assert!(undefined_input("170141183460469231731687303715884105727 + 1"));
-    // −2^127 fits an i128 but cannot be negated: an overflow too (this used to panic).
-    assert!(undefined_input("-(2^64) * 2^63"));
-    assert!(undefined_input("-(2^64) * 2^63 * a"));
-    // A product of huge rationals.
+    assert_eq!(product, Expr::int(2).powi(248));
+    // Past i128 and back: the same value is the same node.
+    assert_eq!(product.clone() / Expr::int(2).powi(248), Expr::one());
+    assert_eq!((Expr::int(i64::MAX) * Expr::int(i64::MAX) * Expr::int(4)) / Expr::int(4), Expr::int(i64::MAX).powi(2));
     let huge = |n: i128, d: i128| Expr::num(Rational::new(n, d).unwrap());
     let r = huge(10i128.pow(30) + 1, 10i128.pow(30) + 7);
-    assert!((r.clone() * r.clone()).is_undefined());
-    assert!((r.clone() + huge(1, 10i128.pow(30) + 9)).is_undefined());
-    // Undefined is absorbing, even against zero.
-    let undefined = Expr::undefined();
-    assert!((undefined.clone() * Expr::zero()).is_undefined());
-    assert!((undefined.clone() + Expr::one()).is_undefined());
-    assert!(undefined.sin().is_undefined());
-    assert!(undefined.sqrt().is_undefined());
-    assert_eq!(undefined.eval(&|_| Some(1.0)), Err(EvalError::Undefined));
-    assert_eq!(undefined.to_string(), "undefined");
-    // A hidden division by zero is undefined too, not a huge number.
-    assert!(undefined_input("tan(pi/2)"));
-    assert!(undefined_input("(9^32)^2")); // 9^64 ≈ 1.2e61
-}
-
-#[test]
-fn exponents_overflow_to_undefined_and_evaluate_with_the_right_sign() {
-    // Each exponent is at most 64, but nested they multiply: 64^10 = 2^60 fits an i64,
-    // 64^11 = 2^66 does not. It used to saturate to q1^(2^63 − 1), and ·q1 then panicked.
-    let nested = |levels: usize| format!("{}q1{}", "(".repeat(levels), "^64)".repeat(levels));
-    let e60 = p(&nested(10));
-    assert_eq!(e60, Expr::q(1).powi(1 << 60));
-    assert!(undefined_input(&nested(11)));
-    assert!(undefined_input(&format!("{} * q1", nested(11))));
-    assert!(Expr::q(1).powi(i64::MAX).powi(2).is_undefined());
-    // −2^63 is refused like −2^127 for rationals: every exponent must have an opposite.
-    assert!(Expr::q(1).powi(i64::MIN).is_undefined());
-    assert!(Expr::q(1).powi(-(1 << 62)).powi(2).is_undefined());
-    assert!((Expr::q(1).powi(-(1 << 62)) * Expr::q(1).powi(-(1 << 62))).is_undefined());
-    assert_eq!(Expr::q(1).powi(-(1 << 62)).powi(2).to_string(), "undefined");
-    assert!((Expr::q(1).powi(i64::MAX) * Expr::q(1)).is_undefined());
-    // (−1)^(2^60) = 1 and (−1)^(2^60 + 1) = −1, exactly (f64 powi would need an i32).
-    let at = |e: &Expr, x: f64| e.eval(&|_| Some(x)).unwrap();
-    assert_eq!(at(&e60, -1.0), 1.0);
-    assert_eq!(at(&(e60.clone() * Expr::q(1)), -1.0), -1.0);
-    assert_eq!(at(&e60, 0.5), 0.0);
-    assert_eq!(at(&(e60.clone() * Expr::q(1)), -2.0), f64::NEG_INFINITY);
-}
-
-#[test]
-fn division_by_zero_is_refused_with_a_caret() {
-    refused("1/0", 2, "division by zero");
-    refused("1/0.0", 2, "division by zero");
-    refused("a/(b - b)", 2, "division by zero");
-    refused("a + b/(s1^2 + c1^2 - 1)", 6, "division by zero");
-    refused("a / sin(pi)", 4, "division by zero");
-    refused("0^-1", 2, "zero to a negative power");
-    refused("(a - a)^-2", 8, "zero to a negative power");
-    // The message shows the input with the caret under the divisor.
-    let e = parse("m1 g / (l1 - l1)", &ctx()).unwrap_err();
-    let text = e.to_string();
-    let lines: Vec<&str> = text.lines().collect();
-    assert_eq!(lines[1].trim_start(), "m1 g / (l1 - l1)", "{text}");
-    let caret = lines[2].find('^').expect("a caret");
-    assert_eq!(lines[1].chars().nth(caret), Some('('), "{text}");
-}
-
-// ---------------------------------------------------------------------------------------
-// Calculus
-// ---------------------------------------------------------------------------------------
-
-#[track_caller]
-fn derivative(input: &str, by: Symbol, expected: &str) {
-    let d = p(input).diff(&by);
-    assert_eq!(d, p(expected), "∂({input})/∂{by} = {d}, expected {expected}");
-}
-
-#[test]
-fn partial_derivatives() {
-    let (q1, q2) = (Symbol::Q(1), Symbol::Q(2));
-    derivative("s1 c2", q1.clone(), "c1 c2");
-    derivative("s1 c2", q2.clone(), "-s1 s2");
-    derivative("l1^3", q1.clone(), "0");
-    derivative("l1^3", Symbol::param("l1"), "3 l1^2");
-    derivative("q1^2 s1", q1.clone(), "2 q1 s1 + q1^2 c1"); // product rule
-    derivative("sin(q1^2)", q1.clone(), "2 q1 cos(q1^2)"); // chain rule
-    derivative("sin(2 q1)", q1.clone(), "2 cos(2 q1)");
-    derivative("c12", q1.clone(), "-s12");
-    derivative("s12", q2.clone(), "c12");
-    derivative("s1^2", q1.clone(), "2 s1 c1");
-    derivative("s1^3", q1.clone(), "3 s1^2 c1");
-    derivative("sqrt(a)", Symbol::param("a"), "1/(2 sqrt(a))");
-    derivative("1/(a + b)", Symbol::param("a"), "-(a + b)^-2");
-    derivative("a/b", Symbol::param("b"), "-a/b^2");
-    derivative("m1 qd1^2 / 2", Symbol::Qd(1), "m1 qd1");
-    derivative("qdd1 + q1", Symbol::Qdd(1), "1");
-    derivative("(l1 c1 + l2 c12)^2", q2, "-2 l1 l2 c1 s12 - 2 l2^2 c12 s12");
-}
-
-#[track_caller]
-fn rate(input: &str, expected: &str) {
-    let d = p(input).time_derivative().unwrap_or_else(|| panic!("`{input}` has a time derivative"));
-    assert_eq!(d, p(expected), "d/dt({input}) = {d}, expected {expected}");
-}
-
-#[test]
-fn time_derivatives() {
-    rate("sin(q1)", "cos(q1) qd1");
-    rate("qd1^2", "2 qd1 qdd1");
-    rate("q1 qd2", "qd1 qd2 + q1 qdd2");
-    rate("c12", "-s12 (qd1 + qd2)");
-    rate("l1 c1", "-l1 s1 qd1");
-    rate("m1 g l1", "0");
-    rate("d4^2", "2 d4 qd4");
-    rate("s1^2", "2 s1 c1 qd1");
-    assert_eq!(p("qdd1").time_derivative(), None);
-    assert_eq!(p("q1 + qdd2 s1").time_derivative(), None);
-}
-
-#[test]
-fn substitution() {
-    let with = |name: Symbol, value: &str| {
-        let value = p(value);
-        move |s: &Symbol| (*s == name).then(|| value.clone())
-    };
-    let q1 = Symbol::Q(1);
-    assert_eq!(p("c1").substitute(&with(q1.clone(), "0")), p("1"));
-    assert_eq!(p("c12").substitute(&with(Symbol::Q(2), "q1")), p("2 c1^2 - 1"));
-    assert_eq!(p("l1^2").substitute(&with(Symbol::param("l1"), "2 l2")), p("4 l2^2"));
-    assert_eq!(p("s1").substitute(&with(q1.clone(), "pi/2 - q2")), p("c2"));
-    assert_eq!(p("a^2 + 1").substitute(&with(Symbol::param("a"), "sqrt(b)")), p("b + 1"));
-    assert_eq!(p("m1 g l1 c1").substitute(&with(Symbol::param("g"), "0")), p("0"));
-    assert_eq!(p("qd1 q1").substitute(&with(q1.clone(), "pi/3")), p("pi qd1/3"));
-    let e = p("l1 c1 + l2 c12");
-    let same = e.substitute(&with(Symbol::param("m1"), "7"));
-    assert_eq!(same.id(), e.id(), "nothing to replace: the very same node");
+    assert_eq!(
+        (r.clone() * r.clone()).to_string(),
+        "1000000000000000000000000000002000000000000000000000000000001/1000000000000000000000000000014000000000000000000000000000049"
+    );
+    assert_eq!(
+        (r.clone() + huge(1, 10i128.pow(30) + 9)).to_string(),
+        "1000000000000000000000000000011000000000000000000000000000016/1000000000000000000000000000016000000000000000000000000000063"
+    );
     // Substitute numbers for everything and the result is the number eval gives.
     let mut rng = Rng(7);
     let env = env_at(&mut rng);

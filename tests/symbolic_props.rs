@@ -480,7 +480,8 @@ fn long_flat_input_is_fine() {
     assert_eq!(quick(&sum), Ok(Expr::int(10_001) * Expr::param("a")));
     let product = format!("{}a", "a*".repeat(10_000));
     assert_eq!(quick(&product), Ok(Expr::param("a").powi(10_001)));
-    assert!(quick(&"2 ".repeat(10_000)).unwrap_err().contains("too large")); // 2^10000 overflows
+    // 2^10000 by 10 000 products, each dearer than the last: more than a reading may spend.
+    assert!(quick(&"2 ".repeat(10_000)).unwrap_err().contains("too large"));
     assert_eq!(quick("1/3 + ".repeat(3_000).trim_end_matches(" + ")), Ok(Expr::int(1_000)));
 }
 
@@ -489,10 +490,14 @@ fn huge_numbers_and_exponents_are_refused_quickly() {
     assert!(quick("q1^99999999999999").unwrap_err().contains("too large"));
     assert!(quick("q1^-99999999999999").unwrap_err().contains("too large"));
     assert!(quick("a^(99999999999999999999999999/2)").unwrap_err().contains("too large"));
-    assert!(quick(&"9".repeat(100)).unwrap_err().contains("too large"));
+    assert_eq!(quick(&"9".repeat(100)), Ok(Expr::int(10).powi(100) - Expr::one()));
+    assert!(quick(&"9".repeat(1001)).unwrap_err().contains("more than 1000 digits"));
     assert!(quick("1e-99999").is_err());
     assert!(quick("1e99999999999999999999").is_err());
-    assert!(quick("(10^30)^64").unwrap_err().contains("too large"));
+    assert_eq!(quick("(10^30)^64"), Ok(Expr::int(10).powi(64).powi(30)));
+    // 10^262144 would take far more than a reading may spend: refused before it is worked out.
+    assert!(quick("((10^64)^64)^64").unwrap_err().contains("too large"));
+    assert!(quick("123456789^123456789").unwrap_err().contains("too large"));
 }
 
 #[test]
@@ -536,7 +541,7 @@ fn expansions_too_large_to_build_are_refused_with_a_caret() {
     assert!((mixed / (64.0 * 63.0 * 2f64.powi(62)) - 1.0).abs() < 1e-14, "{mixed}");
     let middle = binomial.substitute(&|s| (*s == Symbol::param("b")).then(Expr::one)).diff(&Symbol::param("a"));
     assert_eq!(middle.eval(&|_| Some(0.0)).unwrap(), 64.0);
-    assert_eq!(value("(1 + a)^64").substitute(&|_| Some(Expr::one())).as_num(), Rational::new(1 << 64, 1));
+    assert_eq!(value("(1 + a)^64").substitute(&|_| Some(Expr::one())).as_num().cloned(), Rational::new(1 << 64, 1));
     let _ = value("(a+b+c+d+e)^12");
     let _ = value("sin(a+b+c+d+e)");
 }

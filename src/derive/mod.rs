@@ -29,5 +29,5 @@ pub fn with_parameter_values(model: &RobotModel, e: &Expr) -> Expr {
 
 /// The exact rational a float prints as (0.1 → 1/10).
 pub fn exact(x: f64) -> Option<Expr> {
-    x.is_finite().then(|| Rational::from_decimal(&format!("{x:e}")).map(Expr::num)).flatten()
+    Rational::from_f64(x).map(Expr::num)
 }

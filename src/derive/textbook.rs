@@ -34,30 +34,19 @@ fn is_trig(base: &Expr) -> bool {
 
 /// Divides every term by the sum's rational content (negative when all terms are).
 fn primitive(mut ts: Vec<Term>) -> (Rational, Vec<Term>) {
-    let first = ts.first().map_or(Rational::ONE, |t| t.coefficient);
+    let negative = ts.first().is_some_and(|t| t.coefficient.is_negative());
     // Leading coefficient positive and, where all are integers, their gcd pulled out.
-    let mut g = ts.iter().fold(0i128, |g, t| gcd(g, t.coefficient.numer()));
-    if g == 0 {
-        g = 1;
-    }
     // Fractions (numeric parameters) stay in the terms: only the sign comes out.
     let all_integers = ts.iter().all(|t| t.coefficient.is_integer());
-    let mut k = if all_integers { Rational::integer(g) } else { Rational::ONE };
-    if first.is_negative() {
-        k = k.checked_neg().unwrap_or(k);
-    }
+    let g = ts.iter().fold(Rational::ZERO, |g, t| g.gcd(&t.coefficient));
+    let k = if all_integers && !g.is_zero() { g } else { Rational::ONE };
+    let k = if negative { -k } else { k };
     for t in &mut ts {
-        t.coefficient = t.coefficient.checked_div(k).unwrap_or(t.coefficient);
+        if let Some(c) = t.coefficient.checked_div(&k) {
+            t.coefficient = c;
+        }
     }
     (k, ts)
-}
-
-fn gcd(a: i128, b: i128) -> i128 {
-    let (mut a, mut b) = (a.abs(), b.abs());
-    while b != 0 {
-        (a, b) = (b, a % b);
-    }
-    a
 }
 
 /// Sorting class of a rate sum: accelerations (by joint), velocities, none.

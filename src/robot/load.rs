@@ -7,7 +7,7 @@ use super::model::{LinkModel, Parameter, RobotModel, StateModel, TipModel};
 use super::raw::{self, RawLink, RawRobot, RawValue, Value, Vector};
 use crate::dynamics::{Convention, JointKind};
 use crate::suggest;
-use crate::symbolic::{Expr, ParseContext, ParseError, Symbol, parse};
+use crate::symbolic::{Expr, ParseContext, ParseError, Rational, Symbol, parse};
 
 /// Loads a robot from the text of a TOML file; `file` names it in messages, `id` in lists.
 ///
@@ -536,17 +536,10 @@ impl Loader<'_> {
     fn value(&self, v: &Value, key: &str, ctx: &ParseContext) -> Result<Expr, RobotError> {
         let at = v.span().start;
         let expr = match v.get_ref() {
-            RawValue::Number(x) => number(*x).ok_or_else(|| {
+            // Every finite float is an exact rational (its shortest decimal, read exactly).
+            RawValue::Number(x) => Rational::from_f64(*x).map(Expr::num).ok_or_else(|| {
                 let written = self.source.get(v.span()).unwrap_or_default();
-                let (message, hint) = if x.is_finite() {
-                    (
-                        format!("{written} is too large or too precise to hold exactly"),
-                        "write it with fewer digits, or in other units",
-                    )
-                } else {
-                    (format!("{written} is not a finite number"), "write a finite number")
-                };
-                self.error(at, key, message).hint(hint)
+                self.error(at, key, format!("{written} is not a finite number")).hint("write a finite number")
             })?,
             RawValue::Text(text) => parse(text, ctx).map_err(|e| self.parse_error(v, text, key, ctx, &e))?,
         };
@@ -597,11 +590,3 @@ fn is_identifier(s: &str) -> bool {
     s.chars().next().is_some_and(char::is_alphabetic) && s.chars().all(|c| c.is_alphanumeric() || c == '_')
 }
 
-/// A TOML float as an exact expression (its shortest decimal form, read exactly).
-fn number(x: f64) -> Option<Expr> {
-    if !x.is_finite() {
-        return None;
-    }
-    let text = format!("{x:e}");
-    crate::symbolic::Rational::from_decimal(&text).map(Expr::num)
-}

@@ -9,8 +9,8 @@ use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 /// A sum's parts: constant and (monomial, coefficient) terms sorted by monomial id.
 fn parts(e: &Expr) -> (Rational, Cow<'_, [(Expr, Rational)]>) {
     match e.node() {
-        Node::Num(r) => (*r, Cow::Borrowed(&[])),
-        Node::Add(c, terms) => (*c, Cow::Borrowed(terms)),
+        Node::Num(r) => (r.clone(), Cow::Borrowed(&[])),
+        Node::Add(c, terms) => (c.clone(), Cow::Borrowed(terms)),
         _ => (Rational::ZERO, Cow::Owned(vec![(e.clone(), Rational::ONE)])),
     }
 }
@@ -29,47 +29,34 @@ fn from_parts(constant: Rational, terms: Vec<(Expr, Rational)>) -> Expr {
 struct SumBuilder {
     constant: Option<Rational>,
     terms: FxMap<Expr, Rational>,
-    overflow: bool,
+    undefined: bool,
 }
 
 impl SumBuilder {
-    fn add_constant(&mut self, c: Rational) {
-        let current = self.constant.unwrap_or(Rational::ZERO);
-        match current.checked_add(c) {
-            Some(v) => self.constant = Some(v),
-            None => self.overflow = true,
-        }
+    fn add_constant(&mut self, c: &Rational) {
+        self.constant = Some(self.constant.as_ref().map_or_else(|| c.clone(), |current| current + c));
     }
 
-    fn add_term(&mut self, monomial: Expr, k: Rational) {
+    fn add_term(&mut self, monomial: Expr, k: &Rational) {
         let slot = self.terms.entry(monomial).or_insert(Rational::ZERO);
-        match slot.checked_add(k) {
-            Some(v) => *slot = v,
-            None => self.overflow = true,
-        }
+        *slot = &*slot + k;
     }
 
     /// Adds `k · e` for any expression e.
-    fn add_scaled(&mut self, e: &Expr, k: Rational) {
+    fn add_scaled(&mut self, e: &Expr, k: &Rational) {
         if e.is_undefined() {
-            self.overflow = true;
+            self.undefined = true;
             return;
         }
         let (c, terms) = parts(e);
-        match c.checked_mul(k) {
-            Some(v) => self.add_constant(v),
-            None => self.overflow = true,
-        }
+        self.add_constant(&(&c * k));
         for (m, coefficient) in terms.iter() {
-            match coefficient.checked_mul(k) {
-                Some(v) => self.add_term(m.clone(), v),
-                None => self.overflow = true,
-            }
+            self.add_term(m.clone(), &(coefficient * k));
         }
     }
 
     fn build(self) -> Expr {
-        if self.overflow {
+        if self.undefined {
             return Expr::undefined();
         }
         let mut terms: Vec<(Expr, Rational)> = self.terms.into_iter().filter(|(_, k)| !k.is_zero()).collect();
@@ -93,7 +80,7 @@ pub fn add(a: &Expr, b: &Expr) -> Expr {
     if !budget::charge((ta.len() + tb.len()) as u64) {
         return Expr::undefined();
     }
-    let Some(constant) = ca.checked_add(cb) else { return Expr::undefined() };
+    let constant = &ca + &cb;
     let mut terms = Vec::with_capacity(ta.len() + tb.len());
     let (mut i, mut j) = (0, 0);
     while i < ta.len() || j < tb.len() {
@@ -106,7 +93,7 @@ pub fn add(a: &Expr, b: &Expr) -> Expr {
             terms.push(tb[j].clone());
             j += 1;
         } else {
-            let Some(k) = ta[i].1.checked_add(tb[j].1) else { return Expr::undefined() };
+            let k = &ta[i].1 + &tb[j].1;
             if !k.is_zero() {
                 terms.push((ta[i].0.clone(), k));
             }
@@ -118,7 +105,7 @@ pub fn add(a: &Expr, b: &Expr) -> Expr {
 }
 
 /// k · e for a rational k.
-pub fn scale(e: &Expr, k: Rational) -> Expr {
+pub fn scale(e: &Expr, k: &Rational) -> Expr {
     if k.is_zero() && !e.is_undefined() {
         return Expr::zero();
     }
@@ -127,20 +114,15 @@ pub fn scale(e: &Expr, k: Rational) -> Expr {
     }
     match e.node() {
         Node::Undefined => e.clone(),
-        Node::Num(r) => r.checked_mul(k).map_or_else(Expr::undefined, Expr::num),
+        Node::Num(r) => Expr::num(r * k),
         Node::Add(c, terms) => {
             if !budget::charge(terms.len() as u64) {
                 return Expr::undefined();
             }
-            let Some(c) = c.checked_mul(k) else { return Expr::undefined() };
-            let mut scaled = Vec::with_capacity(terms.len());
-            for (m, coefficient) in terms {
-                let Some(v) = coefficient.checked_mul(k) else { return Expr::undefined() };
-                scaled.push((m.clone(), v));
-            }
-            from_parts(c, scaled)
+            let scaled = terms.iter().map(|(m, coefficient)| (m.clone(), coefficient * k)).collect();
+            from_parts(c * k, scaled)
         }
-        _ => from_parts(Rational::ZERO, vec![(e.clone(), k)]),
+        _ => from_parts(Rational::ZERO, vec![(e.clone(), k.clone())]),
     }
 }
 
@@ -164,7 +146,7 @@ fn monomial(merged: Vec<(Expr, i64)>) -> Expr {
                     kept.push((base.clone(), 1));
                 }
                 let cos2 = pow(&trig::cos(x), 2);
-                extras.push(pow(&add(&Expr::one(), &scale(&cos2, Rational::MINUS_ONE)), e / 2));
+                extras.push(pow(&add(&Expr::one(), &scale(&cos2, &Rational::MINUS_ONE)), e / 2));
             }
             Node::Func(Func::Sqrt, x) if e.abs() >= 2 => {
                 if e % 2 != 0 {
@@ -244,33 +226,25 @@ pub fn mul(a: &Expr, b: &Expr) -> Expr {
     }
     let ((ca, ta), (cb, tb)) = (parts(a), parts(b));
     if ca.is_zero() && cb.is_zero() && ta.len() == 1 && tb.len() == 1 {
-        let Some(k) = ta[0].1.checked_mul(tb[0].1) else { return Expr::undefined() };
-        return scale(&monomial_mul(&ta[0].0, &tb[0].0), k);
+        return scale(&monomial_mul(&ta[0].0, &tb[0].0), &(&ta[0].1 * &tb[0].1));
     }
     // Every product of a term of a by a term of b, and each term alone.
     if !budget::charge(((ta.len() + 1) * (tb.len() + 1)) as u64) {
         return Expr::undefined();
     }
     let mut sum = SumBuilder::default();
-    let product = |x: Rational, y: Rational| x.checked_mul(y);
-    match product(ca, cb) {
-        Some(c) => sum.add_constant(c),
-        None => return Expr::undefined(),
-    }
+    sum.add_constant(&(&ca * &cb));
     for (m, k) in tb.iter() {
-        let Some(kc) = product(*k, ca) else { return Expr::undefined() };
-        sum.add_scaled(m, kc);
+        sum.add_scaled(m, &(k * &ca));
     }
     for (m, k) in ta.iter() {
         // A stopped run ends here, not after |a|·|b| products that each return Undefined.
         if budget::exhausted() {
             return Expr::undefined();
         }
-        let Some(kc) = product(*k, cb) else { return Expr::undefined() };
-        sum.add_scaled(m, kc);
+        sum.add_scaled(m, &(k * &cb));
         for (n, l) in tb.iter() {
-            let Some(kl) = product(*k, *l) else { return Expr::undefined() };
-            sum.add_scaled(&monomial_mul(m, n), kl);
+            sum.add_scaled(&monomial_mul(m, n), &(k * l));
         }
     }
     sum.build()
@@ -288,7 +262,7 @@ pub fn pow(a: &Expr, n: i64) -> Expr {
         (_, Node::Num(r)) => r.checked_pow(n).map_or_else(Expr::undefined, Expr::num),
         (_, Node::Add(c, terms)) if c.is_zero() && terms.len() == 1 => {
             let (m, k) = &terms[0];
-            k.checked_pow(n).map_or_else(Expr::undefined, |kn| scale(&pow(m, n), kn))
+            k.checked_pow(n).map_or_else(Expr::undefined, |kn| scale(&pow(m, n), &kn))
         }
         (_, Node::Add(..)) if n > 0 => {
             let mut result = Expr::one();
@@ -307,10 +281,10 @@ pub fn pow(a: &Expr, n: i64) -> Expr {
         }
         (_, Node::Add(_, terms)) => {
             // (k·s)ⁿ = kⁿ·sⁿ with s monic in its first term, so each sum has one spelling.
-            let lead = terms[0].1;
-            let monic = scale(a, lead.checked_recip().unwrap_or(Rational::ONE));
+            let lead = &terms[0].1;
+            let monic = scale(a, &lead.checked_recip().unwrap_or(Rational::ONE));
             lead.checked_pow(n)
-                .map_or_else(Expr::undefined, |kn| scale(&Expr::from_node(Node::Mul(vec![(monic, n)])), kn))
+                .map_or_else(Expr::undefined, |kn| scale(&Expr::from_node(Node::Mul(vec![(monic, n)])), &kn))
         }
         _ => {
             let merged: Option<Vec<(Expr, i64)>> = factors(a)
@@ -347,24 +321,11 @@ impl Expr {
     pub fn sqrt(&self) -> Expr {
         match self.as_num() {
             Some(r) if r.is_negative() => Expr::undefined(),
-            Some(r) => match (isqrt(r.numer()), isqrt(r.denom())) {
-                (Some(p), Some(q)) => Expr::num(Rational::new(p, q).unwrap_or(Rational::ZERO)),
-                _ => Expr::from_node(Node::Func(Func::Sqrt, self.clone())),
-            },
+            Some(r) => r.sqrt().map_or_else(|| Expr::from_node(Node::Func(Func::Sqrt, self.clone())), Expr::num),
             None if self.is_undefined() => self.clone(),
             None => Expr::from_node(Node::Func(Func::Sqrt, self.clone())),
         }
     }
-}
-
-/// The integer square root of a perfect square.
-fn isqrt(n: i128) -> Option<i128> {
-    if n < 0 {
-        return None;
-    }
-    #[allow(clippy::cast_possible_truncation, clippy::cast_precision_loss)]
-    let guess = (n as f64).sqrt() as i128;
-    (guess.saturating_sub(1)..=guess + 1).find(|r| r.checked_mul(*r) == Some(n))
 }
 
 impl Add for Expr {
@@ -377,7 +338,7 @@ impl Add for Expr {
 impl Sub for Expr {
     type Output = Expr;
     fn sub(self, o: Expr) -> Expr {
-        add(&self, &scale(&o, Rational::MINUS_ONE))
+        add(&self, &scale(&o, &Rational::MINUS_ONE))
     }
 }
 
@@ -398,7 +359,7 @@ impl Div for Expr {
 impl Neg for Expr {
     type Output = Expr;
     fn neg(self) -> Expr {
-        scale(&self, Rational::MINUS_ONE)
+        scale(&self, &Rational::MINUS_ONE)
     }
 }
 
@@ -410,7 +371,7 @@ impl AddAssign for Expr {
 
 impl SubAssign for Expr {
     fn sub_assign(&mut self, o: Expr) {
-        *self = add(self, &scale(&o, Rational::MINUS_ONE));
+        *self = add(self, &scale(&o, &Rational::MINUS_ONE));
     }
 }
 

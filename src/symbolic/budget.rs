@@ -98,13 +98,15 @@ pub fn within<T>(limits: Limits, f: impl FnOnce() -> T) -> Result<T, Stop> {
     inner.stopped.map_or(Ok(value), Err)
 }
 
-/// Draws `units`; `false` once the run has stopped (the caller returns `Undefined`).
+/// Draws `units`; `false` once the run has stopped (the caller returns `Undefined`). A step
+/// dearer than what is left stops the run but costs only what was left (a huge power refused
+/// up front stops an answer's reading, not the command around it).
 pub(crate) fn charge(units: u64) -> bool {
     let mut s = STATE.get();
     if s.stopped.is_some() {
         return false;
     }
-    s.used = s.used.saturating_add(units);
+    s.used = s.used.saturating_add(units).min(s.limit.saturating_add(1));
     if s.used > s.limit {
         s.stopped = Some(Stop::Work(s.allowance.work));
     } else if s.used >= s.next_clock {
@@ -144,6 +146,18 @@ mod tests {
         assert_eq!(result, Err(Stop::Work(25)));
         assert!(!exhausted(), "outside every run nothing is bounded");
         assert!(charge(u64::MAX / 2));
+    }
+
+    #[test]
+    fn a_refused_step_costs_only_what_was_left() {
+        let inner = Limits { work: 10, time: Duration::from_secs(60) };
+        let outer = Limits { work: 100, time: Duration::from_secs(60) };
+        let result = within(outer, || {
+            assert_eq!(within(inner, || charge(1_000_000)), Err(Stop::Work(10)));
+            // 11 spent: 89 more are allowed.
+            charge(89) && !charge(1)
+        });
+        assert_eq!(result, Err(Stop::Work(100)));
     }
 
     #[test]

@@ -81,7 +81,7 @@ fn substitute(e: &Expr, f: &dyn Fn(&Symbol) -> Option<Expr>, memo: &mut FxMap<u6
             apply(*func, &arg)
         }
         Node::Add(c, terms) => {
-            terms.iter().fold(Expr::num(*c), |acc, (m, k)| arith::add(&acc, &arith::scale(&substitute(m, f, memo), *k)))
+            terms.iter().fold(Expr::num(c.clone()), |acc, (m, k)| arith::add(&acc, &arith::scale(&substitute(m, f, memo), k)))
         }
         Node::Mul(factors) => {
             factors.iter().fold(Expr::one(), |acc, (b, n)| arith::mul(&acc, &arith::pow(&substitute(b, f, memo), *n)))
@@ -120,14 +120,14 @@ fn diff(e: &Expr, s: &Symbol, memo: &mut FxMap<u64, Expr>) -> Expr {
             let du = diff(u, s, memo);
             let outer = match func {
                 Func::Sin => trig::cos(u),
-                Func::Cos => arith::scale(&trig::sin(u), Rational::MINUS_ONE),
+                Func::Cos => arith::scale(&trig::sin(u), &Rational::MINUS_ONE),
                 // d√u = du / (2√u)
-                Func::Sqrt => arith::scale(&arith::pow(e, -1), Rational::new(1, 2).unwrap_or(Rational::ONE)),
+                Func::Sqrt => arith::scale(&arith::pow(e, -1), &Rational::HALF),
             };
             arith::mul(&outer, &du)
         }
         Node::Add(_, terms) => {
-            terms.iter().fold(Expr::zero(), |acc, (m, k)| arith::add(&acc, &arith::scale(&diff(m, s, memo), *k)))
+            terms.iter().fold(Expr::zero(), |acc, (m, k)| arith::add(&acc, &arith::scale(&diff(m, s, memo), k)))
         }
         Node::Mul(factors) => {
             let mut total = Expr::zero();
@@ -136,7 +136,7 @@ fn diff(e: &Expr, s: &Symbol, memo: &mut FxMap<u64, Expr>) -> Expr {
                 if db.is_zero() {
                     continue;
                 }
-                let mut term = arith::mul(&arith::scale(&arith::pow(b, n - 1), Rational::integer(i128::from(*n))), &db);
+                let mut term = arith::mul(&arith::scale(&arith::pow(b, n - 1), &Rational::integer(i128::from(*n))), &db);
                 for (k, (other, m)) in factors.iter().enumerate() {
                     if k != j {
                         term = arith::mul(&term, &arith::pow(other, *m));

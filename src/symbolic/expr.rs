@@ -10,8 +10,8 @@
 //! - sin and cos take a single angle (sums are expanded by the angle-sum formulas,
 //!   multiples of π/2 are exact, parity is applied), and no monomial holds sin²:
 //!   sin²x is rewritten 1 − cos²x, so polynomials in sin and cos are canonical too;
-//! - an overflow of the exact arithmetic, or a division by zero, is `Undefined`,
-//!   never a wrong number.
+//! - a division by zero (or the root of a negative number, or what is left of a run whose
+//!   work budget ran out) is `Undefined`, never a wrong number; rationals never overflow.
 //!
 //! Order inside sums and products is by node id (fast, not meaningful); printers sort
 //! for people.
@@ -232,11 +232,11 @@ impl Expr {
     }
 
     pub fn int(n: i64) -> Expr {
-        Expr::num(Rational::integer(i128::from(n)))
+        Expr::num(Rational::integer(n.into()))
     }
 
     pub fn ratio(num: i64, den: i64) -> Expr {
-        Rational::new(i128::from(num), i128::from(den)).map_or_else(Expr::undefined, Expr::num)
+        Rational::new(num.into(), den.into()).map_or_else(Expr::undefined, Expr::num)
     }
 
     pub fn zero() -> Expr {
@@ -279,9 +279,9 @@ impl Expr {
         intern(node)
     }
 
-    pub fn as_num(&self) -> Option<Rational> {
+    pub fn as_num(&self) -> Option<&Rational> {
         match self.node() {
-            Node::Num(r) => Some(*r),
+            Node::Num(r) => Some(r),
             _ => None,
         }
     }

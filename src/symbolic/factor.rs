@@ -9,30 +9,12 @@ use super::{Expr, Rational, budget};
 /// How factors are ordered inside a product (and which factor wins a tie): lowest key first.
 pub type FactorOrder<'a> = &'a dyn Fn(&Expr) -> String;
 
-fn gcd(a: i128, b: i128) -> i128 {
-    let (mut a, mut b) = (a.abs(), b.abs());
-    while b != 0 {
-        (a, b) = (b, a % b);
-    }
-    a
-}
-
 /// The rational content: gcd of numerators over lcm of denominators, negative when every
 /// coefficient is.
 fn content(terms: &[Term]) -> Rational {
-    let mut num = 0i128;
-    let mut den = 1i128;
-    for t in terms {
-        num = gcd(num, t.coefficient.numer());
-        let d = t.coefficient.denom();
-        den = den.checked_div(gcd(den, d)).and_then(|x| x.checked_mul(d)).unwrap_or(den);
-    }
-    let positive = Rational::new(num.max(1), den).unwrap_or(Rational::ONE);
-    if terms.iter().all(|t| t.coefficient.is_negative()) {
-        positive.checked_neg().unwrap_or(positive)
-    } else {
-        positive
-    }
+    let g = terms.iter().fold(Rational::ZERO, |g, t| g.gcd(&t.coefficient));
+    let positive = if g.is_zero() { Rational::ONE } else { g };
+    if terms.iter().all(|t| t.coefficient.is_negative()) { -positive } else { positive }
 }
 
 /// Factors with positive exponent common to every term, with their smallest exponent.
@@ -62,7 +44,7 @@ fn ordered(factors: &[(Expr, i64)], order: FactorOrder) -> Vec<Form> {
 
 /// One term as a form: sign, coefficient, factors in display order.
 pub fn term_form(t: &Term, order: FactorOrder) -> Form {
-    Form::scaled(t.coefficient, Form::product(ordered(&t.factors, order)))
+    Form::scaled(&t.coefficient, Form::product(ordered(&t.factors, order)))
 }
 
 /// The terms of a sum, factored (see the module docs).
@@ -85,7 +67,9 @@ fn factor_sum(terms: &[Term], order: FactorOrder) -> Form {
             .iter()
             .map(|t| {
                 let mut t = t.clone();
-                t.coefficient = t.coefficient.checked_div(k).unwrap_or(t.coefficient);
+                if let Some(c) = t.coefficient.checked_div(&k) {
+                    t.coefficient = c;
+                }
                 for (b, e) in &common {
                     t.times(b, -e);
                 }
@@ -95,7 +79,7 @@ fn factor_sum(terms: &[Term], order: FactorOrder) -> Form {
         // The remaining sum first, as in (m₁ + m₂) l₁².
         let mut factors = vec![factor_sum(&inner, order)];
         factors.extend(ordered(&common, order));
-        return Form::scaled(k, Form::product(factors));
+        return Form::scaled(&k, Form::product(factors));
     }
     // The factor most terms share (ties: the first in display order).
     let mut candidates: Vec<(usize, String, Expr)> = Vec::new();

@@ -95,13 +95,12 @@ fn partner(
                 other.times(&trig_atom(f, (*a).clone()), 1);
             }
             let Some(&p) = index.get(&other.key()) else { continue };
-            let expected = term.coefficient.checked_mul(sign);
-            if p == k || used[p] || expected != Some(terms[p].coefficient) {
+            if p == k || used[p] || &term.coefficient * &sign != terms[p].coefficient {
                 continue;
             }
             // c c − s s is cos(x+y); s s − c c is −cos(x+y).
             let coefficient =
-                if (*fx, *fy) == (Func::Sin, Func::Sin) { terms[p].coefficient } else { term.coefficient };
+                if (*fx, *fy) == (Func::Sin, Func::Sin) { &terms[p].coefficient } else { &term.coefficient }.clone();
             let mut merged = Term { coefficient, factors: rest.factors };
             merged.times(&trig_atom(folded, arith::add(ax, ay)), 1);
             return Some((p, merged));

@@ -26,5 +26,5 @@ pub use fold::fold_angles;
 pub use parse::{MAX_EXPONENT, ParseContext, ParseError, parse, parse_list};
 pub use poly::{Term, terms};
 pub use print::{Form, Language, code, comment, form, identifier, parameter_identifiers};
-pub use rational::Rational;
+pub use rational::{MAX_DECIMAL_DIGITS, Rational};
 pub use zero_test::{Zero, zero_test};

@@ -14,7 +14,7 @@
 
 use super::budget::{self, Limits};
 use super::input::{Plain, to_plain};
-use super::{Expr, Rational, Symbol};
+use super::{Expr, MAX_DECIMAL_DIGITS, Rational, Symbol};
 use crate::dynamics::JointKind;
 use crate::suggest;
 use std::fmt;
@@ -286,7 +286,8 @@ fn lex(input: &str) -> Result<Vec<Token>, ParseError> {
             }
             let text: String = chars[start..k].iter().collect();
             let value = Rational::from_decimal(&text).ok_or_else(|| {
-                error(input, start, format!("the number `{text}` is too large or too precise to hold exactly"), None)
+                let max = MAX_DECIMAL_DIGITS;
+                error(input, start, format!("the number `{text}` has more than {max} digits or a power of ten beyond ±{max}"), None)
             })?;
             tokens.push(Token { tok: Tok::Num(value), at: start });
         } else if is_name_char(c) {
@@ -427,7 +428,7 @@ impl Parser<'_> {
             return Ok(value);
         }
         let (message, hint) = match why {
-            Undefined::Overflow => ("this value is too large to hold exactly", "use smaller numbers"),
+            Undefined::Overflow => ("this value is too large to work out exactly", "use smaller numbers"),
             Undefined::Root => ("the square root of a negative number is undefined", "check the sign under sqrt(…)"),
             Undefined::Tangent => ("tan is undefined here: its cosine is zero", "tan(x) = sin(x)/cos(x)"),
         };
@@ -469,11 +470,11 @@ impl Parser<'_> {
         let Some(n) = exponent.as_num() else {
             return Err(fault(format!("the exponent `{exponent}` must be a number")));
         };
-        let k = i64::try_from(n.numer()).ok().filter(|k| k.unsigned_abs() <= MAX_EXPONENT.unsigned_abs());
-        let Some(k) = k else {
+        let small = n.small().and_then(|(num, den)| Some((i64::try_from(num).ok()?, den)));
+        let Some((k, den)) = small.filter(|(k, _)| k.unsigned_abs() <= MAX_EXPONENT.unsigned_abs()) else {
             return Err(fault(format!("the exponent {n} is too large (at most {MAX_EXPONENT})")));
         };
-        let base = match n.denom() {
+        let base = match den {
             1 => base,
             2 => self.defined(base.sqrt(), at, Undefined::Root)?,
             _ => return Err(fault(format!("the exponent {n} must be a whole number or a half"))),
@@ -539,7 +540,7 @@ impl Parser<'_> {
 /// Why an operation's value may be undefined.
 #[derive(Clone, Copy)]
 enum Undefined {
-    /// An exact number too large to hold.
+    /// A result too large to work out (an exponent beyond i64, a power beyond 2²² bits).
     Overflow,
     /// √ of a negative number.
     Root,

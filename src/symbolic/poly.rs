@@ -45,11 +45,11 @@ pub fn terms(e: &Expr) -> Vec<Term> {
     };
     match e.node() {
         Node::Num(r) if r.is_zero() => vec![],
-        Node::Num(r) => vec![Term { coefficient: *r, factors: vec![] }],
+        Node::Num(r) => vec![Term { coefficient: r.clone(), factors: vec![] }],
         Node::Add(c, ts) => {
-            let mut out: Vec<Term> = ts.iter().map(|(m, k)| monomial(m, *k)).collect();
+            let mut out: Vec<Term> = ts.iter().map(|(m, k)| monomial(m, k.clone())).collect();
             if !c.is_zero() {
-                out.push(Term { coefficient: *c, factors: vec![] });
+                out.push(Term { coefficient: c.clone(), factors: vec![] });
             }
             out
         }

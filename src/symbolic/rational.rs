@@ -1,78 +1,220 @@
-//! Exact rational numbers p/q with checked arithmetic.
+//! Exact rational numbers p/q of any size, with a fast path for small ones.
 //!
-//! Invariant: `den > 0` and `gcd(num, den) = 1`, so equal values are equal structs;
-//! `num ≠ i128::MIN`, so every value can be negated (−2¹²⁷ counts as an overflow).
-//! Every operation is checked: an overflow is `None`, never a wrong answer.
+//! A value is two `i128` (no allocation) while its numerator and denominator fit, else a
+//! shared [`BigRational`]. Invariant: lowest terms, positive denominator, and the small form
+//! whenever it fits (numerator ≠ i128::MIN, so every small value negates to a small one):
+//! equal values are equal representations, as hash-consing needs.
+//!
+//! Big numbers come from num-bigint/num-rational: the rust-num crates, pure Rust, MIT/Apache
+//! like nelab (nalgebra already builds num-rational). dashu and malachite multiply faster only at
+//! thousands of digits, which the work budget forbids anyway (and malachite is LGPL).
+//!
+//! Big arithmetic draws on the [`budget`](super::budget) by size (a product of n-limb
+//! numbers and its reduction cost about n² word steps), so huge numbers end a bounded run
+//! rather than the memory; a power whose result would not fit in what is left is refused.
 
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_rational::BigRational;
+use num_traits::{One, Pow, Signed, ToPrimitive, Zero};
 use std::cmp::Ordering;
 use std::fmt;
+use std::hash::{Hash, Hasher};
+use std::ops::{Add, Mul, Neg, Sub};
+use std::sync::Arc;
 
-/// An exact fraction `num / den` in lowest terms with a positive denominator.
-#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
-pub struct Rational {
-    num: i128,
-    den: i128,
+/// An exact fraction in lowest terms with a positive denominator.
+#[derive(Clone, Debug)]
+pub struct Rational(Repr);
+
+#[derive(Clone, Debug)]
+enum Repr {
+    /// `num / den`, both fitting (see the module docs).
+    Small(i128, i128),
+    /// Too large for `Small`.
+    Big(Arc<BigRational>),
 }
 
-/// gcd(|a|, |b|), computed on magnitudes so that no negation can overflow. It exceeds
-/// i128::MAX only for gcd(2¹²⁷, 0) and gcd(2¹²⁷, 2¹²⁷), which no caller asks for:
-/// denominators are positive and never `i128::MIN`.
-fn gcd(a: i128, b: i128) -> i128 {
+/// The most digits (and the largest decimal exponent, ±) of a decimal literal; every finite
+/// f64 needs at most 17 digits and an exponent of 340.
+pub const MAX_DECIMAL_DIGITS: usize = 1000;
+
+/// The most bits of a power's numerator or denominator, even where no budget bounds the work.
+const MAX_POWER_BITS: u64 = 1 << 22;
+
+/// gcd(|a|, |b|) on magnitudes, so that no negation can overflow; in u64 (a hardware
+/// division) as soon as both fit.
+fn gcd(a: i128, b: i128) -> u128 {
     let (mut a, mut b) = (a.unsigned_abs(), b.unsigned_abs());
     while b != 0 {
+        if let (Ok(mut x), Ok(mut y)) = (u64::try_from(a), u64::try_from(b)) {
+            while y != 0 {
+                (x, y) = (y, x % y);
+            }
+            return u128::from(x);
+        }
         (a, b) = (b, a % b);
     }
-    i128::try_from(a).unwrap_or(i128::MAX)
+    a
+}
+
+/// Budget units for big arithmetic on operands of `limbs` 64-bit words in all: an
+/// allocation and a few passes per word, and a gcd of about n² word steps (measured: 50 to
+/// 100 ns a unit from 3 to 1000 words).
+fn units(limbs: u64) -> u64 {
+    1 + 8 * limbs + limbs.saturating_mul(limbs) / 4
+}
+
+fn limbs(x: &BigInt) -> u64 {
+    x.bits().div_ceil(64)
 }
 
 impl Rational {
-    pub const ZERO: Rational = Rational { num: 0, den: 1 };
-    pub const ONE: Rational = Rational { num: 1, den: 1 };
-    pub const MINUS_ONE: Rational = Rational { num: -1, den: 1 };
+    pub const ZERO: Rational = Rational(Repr::Small(0, 1));
+    pub const ONE: Rational = Rational(Repr::Small(1, 1));
+    pub const MINUS_ONE: Rational = Rational(Repr::Small(-1, 1));
+    pub const HALF: Rational = Rational(Repr::Small(1, 2));
 
-    /// `num / den` in lowest terms; `None` when `den = 0` or on overflow.
+    /// `num / den` in lowest terms; `None` when `den = 0`.
     pub fn new(num: i128, den: i128) -> Option<Rational> {
-        if den == 0 || num == i128::MIN || den == i128::MIN {
+        if den == 0 {
             return None;
         }
-        let g = gcd(num, den);
-        let (mut num, mut den) = (num / g, den / g);
-        if den < 0 {
-            num = num.checked_neg()?;
-            den = den.checked_neg()?;
+        if num == i128::MIN || den == i128::MIN {
+            return Rational::from_integers(BigInt::from(num), BigInt::from(den));
         }
-        Some(Rational { num, den })
+        // |num|, |den| < 2¹²⁷, so the gcd and the quotients fit in i128.
+        #[allow(clippy::cast_possible_wrap)]
+        let g = gcd(num, den) as i128;
+        let (num, den) = (num / g, den / g);
+        Some(if den < 0 { Rational(Repr::Small(-num, -den)) } else { Rational(Repr::Small(num, den)) })
+    }
+
+    /// `num / den` in lowest terms; `None` when `den = 0`.
+    pub fn from_integers(num: BigInt, den: BigInt) -> Option<Rational> {
+        (!den.is_zero()).then(|| Rational::from_big(BigRational::new(num, den)))
+    }
+
+    /// A reduced big fraction, in its small form where it fits.
+    fn from_big(r: BigRational) -> Rational {
+        match (r.numer().to_i128(), r.denom().to_i128()) {
+            (Some(num), Some(den)) if num != i128::MIN => Rational(Repr::Small(num, den)),
+            _ => Rational(Repr::Big(Arc::new(r))),
+        }
+    }
+
+    fn big(&self) -> BigRational {
+        match &self.0 {
+            Repr::Small(num, den) => BigRational::new_raw(BigInt::from(*num), BigInt::from(*den)),
+            Repr::Big(r) => BigRational::clone(r),
+        }
+    }
+
+    /// The size of numerator and denominator in 64-bit words.
+    fn limbs(&self) -> u64 {
+        match &self.0 {
+            Repr::Small(..) => 4,
+            Repr::Big(r) => limbs(r.numer()) + limbs(r.denom()),
+        }
+    }
+
+    /// `f(self, o)` on big numbers, paid for by size.
+    fn big_op(&self, o: &Rational, f: impl FnOnce(BigRational, BigRational) -> BigRational) -> Rational {
+        super::budget::charge(units(self.limbs() + o.limbs()));
+        Rational::from_big(f(self.big(), o.big()))
     }
 
     pub fn integer(n: i128) -> Rational {
-        Rational { num: n, den: 1 }
+        if n == i128::MIN { Rational::from_big(BigRational::from_integer(n.into())) } else { Rational(Repr::Small(n, 1)) }
     }
 
-    pub fn numer(self) -> i128 {
-        self.num
+    pub fn numer(&self) -> BigInt {
+        match &self.0 {
+            Repr::Small(num, _) => BigInt::from(*num),
+            Repr::Big(r) => r.numer().clone(),
+        }
     }
 
-    pub fn denom(self) -> i128 {
-        self.den
+    pub fn denom(&self) -> BigInt {
+        match &self.0 {
+            Repr::Small(_, den) => BigInt::from(*den),
+            Repr::Big(r) => r.denom().clone(),
+        }
     }
 
-    pub fn is_zero(self) -> bool {
-        self.num == 0
+    /// Numerator and denominator when both are small (no allocation).
+    pub fn small(&self) -> Option<(i128, i128)> {
+        match self.0 {
+            Repr::Small(num, den) => Some((num, den)),
+            Repr::Big(_) => None,
+        }
     }
 
-    pub fn is_one(self) -> bool {
-        self.num == 1 && self.den == 1
+    pub fn is_zero(&self) -> bool {
+        matches!(self.0, Repr::Small(0, _))
     }
 
-    pub fn is_integer(self) -> bool {
-        self.den == 1
+    pub fn is_one(&self) -> bool {
+        matches!(self.0, Repr::Small(1, 1))
     }
 
-    pub fn is_negative(self) -> bool {
-        self.num < 0
+    pub fn is_integer(&self) -> bool {
+        match &self.0 {
+            Repr::Small(_, den) => *den == 1,
+            Repr::Big(r) => r.is_integer(),
+        }
     }
 
-    /// The exact value of a decimal literal such as `0.4318` or `1e-3`.
+    pub fn is_negative(&self) -> bool {
+        match &self.0 {
+            Repr::Small(num, _) => *num < 0,
+            Repr::Big(r) => r.is_negative(),
+        }
+    }
+
+    /// |self|.
+    pub fn abs(&self) -> Rational {
+        if self.is_negative() { -self } else { self.clone() }
+    }
+
+    /// ⌊self⌋.
+    pub fn floor(&self) -> Rational {
+        match &self.0 {
+            Repr::Small(num, den) => Rational(Repr::Small(num.div_euclid(*den), 1)),
+            Repr::Big(r) => Rational::from_big(r.floor()),
+        }
+    }
+
+    /// √self when it is rational (both parts squares), else `None`.
+    pub fn sqrt(&self) -> Option<Rational> {
+        if self.is_negative() {
+            return None;
+        }
+        super::budget::charge(units(self.limbs()));
+        let root = |n: BigInt| {
+            let s = n.sqrt();
+            (&s * &s == n).then_some(s)
+        };
+        Rational::from_integers(root(self.numer())?, root(self.denom())?)
+    }
+
+    /// gcd(a, c) / lcm(b, d) for a/b and c/d: the largest rational that divides both into
+    /// integers (non-negative; gcd(x, 0) = |x|).
+    pub fn gcd(&self, o: &Rational) -> Rational {
+        if let (Repr::Small(a, b), Repr::Small(c, d)) = (&self.0, &o.0) {
+            #[allow(clippy::cast_possible_wrap)]
+            let (num, g) = (gcd(*a, *c) as i128, gcd(*b, *d) as i128);
+            if let Some(den) = (b / g).checked_mul(*d) {
+                return Rational::new(num, den).unwrap_or(Rational::ZERO);
+            }
+        }
+        super::budget::charge(units(self.limbs() + o.limbs()));
+        let (x, y) = (self.big(), o.big());
+        Rational::from_big(BigRational::new(x.numer().gcd(y.numer()), x.denom().lcm(y.denom())))
+    }
+
+    /// The exact value of a decimal literal such as `0.4318` or `1e-3` (`None` if malformed,
+    /// or beyond [`MAX_DECIMAL_DIGITS`] digits or powers of ten).
     pub fn from_decimal(text: &str) -> Option<Rational> {
         let (mantissa, exponent) = match text.find(['e', 'E']) {
             Some(k) => (&text[..k], text[k + 1..].parse::<i32>().ok()?),
@@ -80,63 +222,189 @@ impl Rational {
         };
         let (int_part, frac_part) = mantissa.split_once('.').unwrap_or((mantissa, ""));
         let digits = format!("{int_part}{frac_part}");
-        let num: i128 = digits.parse().ok()?;
-        let scale = exponent.checked_sub(i32::try_from(frac_part.len()).ok()?)?;
-        let ten_pow = 10i128.checked_pow(scale.unsigned_abs())?;
-        if scale >= 0 { Rational::new(num.checked_mul(ten_pow)?, 1) } else { Rational::new(num, ten_pow) }
+        let scale = i64::from(exponent) - i64::try_from(frac_part.len()).ok()?;
+        let max = MAX_DECIMAL_DIGITS as u64;
+        if digits.len() > MAX_DECIMAL_DIGITS || scale.unsigned_abs() > max {
+            return None;
+        }
+        let num: BigInt = digits.parse().ok()?;
+        // |scale| ≤ MAX_DECIMAL_DIGITS, so the cast is exact.
+        #[allow(clippy::cast_possible_truncation)]
+        let ten_pow = BigInt::from(10).pow(scale.unsigned_abs() as u32);
+        if scale >= 0 { Rational::from_integers(num * ten_pow, BigInt::one()) } else { Rational::from_integers(num, ten_pow) }
     }
 
-    pub fn checked_add(self, o: Rational) -> Option<Rational> {
-        let g = gcd(self.den, o.den);
-        let left = self.num.checked_mul(o.den / g)?;
-        let right = o.num.checked_mul(self.den / g)?;
-        Rational::new(left.checked_add(right)?, self.den.checked_mul(o.den / g)?)
+    /// The exact value of a float, as the shortest decimal that reads back as it (0.1 → 1/10:
+    /// the number as typed); `None` only for an infinity or NaN.
+    pub fn from_f64(x: f64) -> Option<Rational> {
+        if x.is_finite() { Rational::from_decimal(&format!("{x:e}")) } else { None }
     }
 
-    pub fn checked_sub(self, o: Rational) -> Option<Rational> {
-        self.checked_add(o.checked_neg()?)
+    /// `self / o`; `None` when `o = 0`.
+    pub fn checked_div(&self, o: &Rational) -> Option<Rational> {
+        Some(self * &o.checked_recip()?)
     }
 
-    pub fn checked_mul(self, o: Rational) -> Option<Rational> {
-        let g1 = gcd(self.num, o.den).max(1);
-        let g2 = gcd(o.num, self.den).max(1);
-        Rational::new((self.num / g1).checked_mul(o.num / g2)?, (self.den / g2).checked_mul(o.den / g1)?)
+    /// `1 / self`; `None` for zero.
+    pub fn checked_recip(&self) -> Option<Rational> {
+        match &self.0 {
+            Repr::Small(0, _) => None,
+            Repr::Small(num, den) => Rational::new(*den, *num),
+            Repr::Big(r) => Some(Rational::from_big(r.recip())),
+        }
     }
 
-    pub fn checked_div(self, o: Rational) -> Option<Rational> {
-        self.checked_mul(o.checked_recip()?)
+    /// `selfⁿ` for any integer `n`; `None` for a negative power of zero, or a result too
+    /// large for what the run has left (or beyond 2²² bits).
+    pub fn checked_pow(&self, n: i64) -> Option<Rational> {
+        if n < 0 {
+            return self.checked_recip()?.checked_pow(n.checked_neg()?);
+        }
+        let e = n.unsigned_abs();
+        if let (Repr::Small(num, den), Ok(e32)) = (&self.0, u32::try_from(e)) {
+            // A power of a reduced fraction is reduced.
+            if let (Some(p), Some(q)) = (num.checked_pow(e32), den.checked_pow(e32))
+                && p != i128::MIN
+            {
+                return Some(Rational(Repr::Small(p, q)));
+            }
+        }
+        let r = self.big();
+        let bits = e.saturating_mul(r.numer().bits().max(r.denom().bits()));
+        if bits > MAX_POWER_BITS || !super::budget::charge(units(2 * bits.div_ceil(64))) {
+            return None;
+        }
+        let (num, den) = r.into_raw();
+        Some(Rational::from_big(BigRational::new_raw(num.pow(e), den.pow(e))))
     }
 
-    pub fn checked_neg(self) -> Option<Rational> {
-        Some(Rational { num: self.num.checked_neg()?, den: self.den })
+    /// The nearest f64 (correctly rounded: `1e-30` is the float `1e-30`).
+    pub fn to_f64(&self) -> f64 {
+        const EXACT: u128 = 1 << f64::MANTISSA_DIGITS;
+        match &self.0 {
+            // Both parts exact as floats: one division, rounded once.
+            #[allow(clippy::cast_precision_loss)]
+            Repr::Small(num, den) if num.unsigned_abs() <= EXACT && den.unsigned_abs() <= EXACT => {
+                *num as f64 / *den as f64
+            }
+            _ => self.big().to_f64().unwrap_or(f64::NAN),
+        }
     }
+}
 
-    pub fn checked_recip(self) -> Option<Rational> {
-        Rational::new(self.den, self.num)
+impl PartialEq for Rational {
+    fn eq(&self, o: &Rational) -> bool {
+        // Canonical forms: equal values are equal parts.
+        match (&self.0, &o.0) {
+            (Repr::Small(a, b), Repr::Small(c, d)) => a == c && b == d,
+            (Repr::Big(x), Repr::Big(y)) => x.numer() == y.numer() && x.denom() == y.denom(),
+            _ => false,
+        }
     }
+}
 
-    /// `selfⁿ` for any integer `n` (a negative power of zero is `None`).
-    pub fn checked_pow(self, n: i64) -> Option<Rational> {
-        let e = u32::try_from(n.unsigned_abs()).ok()?;
-        let r = Rational::new(self.num.checked_pow(e)?, self.den.checked_pow(e)?)?;
-        if n < 0 { r.checked_recip() } else { Some(r) }
+impl Eq for Rational {}
+
+impl Hash for Rational {
+    fn hash<H: Hasher>(&self, h: &mut H) {
+        match &self.0 {
+            Repr::Small(num, den) => {
+                h.write_i128(*num);
+                h.write_i128(*den);
+            }
+            Repr::Big(r) => {
+                r.numer().hash(h);
+                r.denom().hash(h);
+            }
+        }
     }
+}
 
-    pub fn to_f64(self) -> f64 {
-        // i128 → f64 rounds once per part; exact for every literal a robot file holds.
-        #[allow(clippy::cast_precision_loss)]
-        let value = self.num as f64 / self.den as f64;
-        value
+impl Add for &Rational {
+    type Output = Rational;
+    fn add(self, o: &Rational) -> Rational {
+        if let (Repr::Small(a, b), Repr::Small(c, d)) = (&self.0, &o.0) {
+            #[allow(clippy::cast_possible_wrap)]
+            let g = gcd(*b, *d) as i128;
+            let sum = (|| {
+                let left = a.checked_mul(d / g)?;
+                let right = c.checked_mul(b / g)?;
+                Rational::new(left.checked_add(right)?, b.checked_mul(d / g)?)
+            })();
+            if let Some(sum) = sum {
+                return sum;
+            }
+        }
+        self.big_op(o, |x, y| x + y)
+    }
+}
+
+impl Sub for &Rational {
+    type Output = Rational;
+    fn sub(self, o: &Rational) -> Rational {
+        self + &-o
+    }
+}
+
+impl Mul for &Rational {
+    type Output = Rational;
+    fn mul(self, o: &Rational) -> Rational {
+        if let (Repr::Small(a, b), Repr::Small(c, d)) = (&self.0, &o.0) {
+            #[allow(clippy::cast_possible_wrap)]
+            let (g1, g2) = ((gcd(*a, *d) as i128).max(1), (gcd(*c, *b) as i128).max(1));
+            if let (Some(num), Some(den)) = ((a / g1).checked_mul(c / g2), (b / g2).checked_mul(d / g1)) {
+                return Rational::new(num, den).unwrap_or(Rational::ZERO);
+            }
+        }
+        self.big_op(o, |x, y| x * y)
+    }
+}
+
+impl Neg for &Rational {
+    type Output = Rational;
+    fn neg(self) -> Rational {
+        match &self.0 {
+            Repr::Small(num, den) => Rational(Repr::Small(-num, *den)),
+            Repr::Big(r) => Rational::from_big(-BigRational::clone(r)),
+        }
+    }
+}
+
+/// The same operators on values, through references.
+macro_rules! by_value {
+    ($($trait:ident $method:ident),*) => {$(
+        impl $trait for Rational {
+            type Output = Rational;
+            fn $method(self, o: Rational) -> Rational {
+                (&self).$method(&o)
+            }
+        }
+        impl $trait<&Rational> for Rational {
+            type Output = Rational;
+            fn $method(self, o: &Rational) -> Rational {
+                (&self).$method(o)
+            }
+        }
+    )*};
+}
+
+by_value!(Add add, Sub sub, Mul mul);
+
+impl Neg for Rational {
+    type Output = Rational;
+    fn neg(self) -> Rational {
+        -&self
     }
 }
 
 impl Ord for Rational {
     fn cmp(&self, o: &Rational) -> Ordering {
-        // Compare a/b with c/d through i128 products when they fit, else through f64.
-        match (self.num.checked_mul(o.den), o.num.checked_mul(self.den)) {
-            (Some(l), Some(r)) => l.cmp(&r),
-            _ => self.to_f64().total_cmp(&o.to_f64()),
+        if let (Repr::Small(a, b), Repr::Small(c, d)) = (&self.0, &o.0)
+            && let (Some(l), Some(r)) = (a.checked_mul(*d), c.checked_mul(*b))
+        {
+            return l.cmp(&r);
         }
+        self.big().cmp(&o.big())
     }
 }
 
@@ -148,7 +416,12 @@ impl PartialOrd for Rational {
 
 impl fmt::Display for Rational {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.den == 1 { write!(f, "{}", self.num) } else { write!(f, "{}/{}", self.num, self.den) }
+        match &self.0 {
+            Repr::Small(num, 1) => write!(f, "{num}"),
+            Repr::Small(num, den) => write!(f, "{num}/{den}"),
+            Repr::Big(r) if r.is_integer() => write!(f, "{}", r.numer()),
+            Repr::Big(r) => write!(f, "{}/{}", r.numer(), r.denom()),
+        }
     }
 }
 
@@ -165,17 +438,22 @@ mod tests {
         assert_eq!(Rational::from_decimal("0.4318"), Some(r(4318, 10000)));
         assert_eq!(Rational::from_decimal("1e-3"), Some(r(1, 1000)));
         assert_eq!(Rational::from_decimal("2.5E2"), Some(r(250, 1)));
-        assert_eq!(Rational::from_decimal("1e400"), None);
+        let tiny = Rational::from_decimal("4.2996342683971547e-23").unwrap();
+        assert_eq!(tiny.denom(), BigInt::from(10).pow(39u32));
+        assert_eq!(Rational::from_decimal("1e1001"), None);
     }
 
     #[test]
-    fn arithmetic_is_reduced_and_checked() {
-        assert_eq!(r(1, 3).checked_add(r(1, 6)), Some(r(1, 2)));
-        assert_eq!(r(2, 3).checked_mul(r(3, 4)), Some(r(1, 2)));
+    fn arithmetic_is_reduced_and_grows_past_i128() {
+        assert_eq!(&r(1, 3) + &r(1, 6), r(1, 2));
+        assert_eq!(&r(2, 3) * &r(3, 4), r(1, 2));
         assert_eq!(r(2, 1).checked_pow(-2), Some(r(1, 4)));
         assert_eq!(Rational::ZERO.checked_pow(-1), None);
-        assert_eq!(r(2, 1).checked_pow(200), None);
-        assert_eq!(Rational::integer(i128::MAX).checked_add(Rational::ONE), None);
+        let big = Rational::integer(i128::MAX) + Rational::ONE;
+        assert_eq!(big.numer(), BigInt::from(2).pow(127u32));
+        assert_eq!(big - Rational::ONE, Rational::integer(i128::MAX));
         assert!(r(1, 3) < r(1, 2));
+        assert_eq!(Rational::integer(i128::MIN).small(), None);
+        assert_eq!(-Rational::integer(i128::MIN), r(2, 1).checked_pow(127).unwrap());
     }
 }

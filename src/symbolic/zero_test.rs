@@ -116,7 +116,8 @@ fn whole_angles(e: &Expr) -> Expr {
         let Node::Add(_, terms) = arg.node() else { continue };
         for (m, k) in terms {
             if let Node::Sym(Symbol::Q(j)) = m.node() {
-                let d = k.denom();
+                // A huge denominator is past the limit below.
+                let d = k.small().map_or(i128::MAX, |(_, d)| d);
                 let entry = scale.entry(*j).or_insert(1);
                 *entry = lcm(*entry, d);
             }

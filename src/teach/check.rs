@@ -802,7 +802,7 @@ fn term_differences(
     let folded = |e: &Expr| fold_angles(terms(e));
     let (right, yours) = (folded(right), folded(yours));
     let coefficient =
-        |ts: &[Term], t: &Term| ts.iter().find(|u| u.key() == t.key()).map_or(Rational::ZERO, |u| u.coefficient);
+        |ts: &[Term], t: &Term| ts.iter().find(|u| u.key() == t.key()).map_or(Rational::ZERO, |u| u.coefficient.clone());
     let show = |k: Rational, t: &Term| {
         term_form(&Term { coefficient: k, factors: t.factors.clone() }, &factor_order).unicode(joints)
     };

@@ -7,6 +7,7 @@ use crate::dynamics::JointKind;
 use crate::symbolic::{Func, Rational, Symbol};
 use std::collections::HashMap;
 use std::fmt::Write;
+use num_bigint::BigInt;
 
 /// The target language.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -45,8 +46,8 @@ fn count(f: &Form, uses: &mut HashMap<String, usize>) {
 }
 
 impl Emitter<'_> {
-    fn number(&self, r: Rational) -> String {
-        let float = |n: i128| format!("{n}.0");
+    fn number(&self, r: &Rational) -> String {
+        let float = |n: BigInt| format!("{n}.0");
         match (r.is_integer(), self.language) {
             (true, Language::Python) => r.numer().to_string(),
             (true, _) => float(r.numer()),
@@ -88,7 +89,7 @@ impl Emitter<'_> {
             return name.clone();
         }
         let code = match f {
-            Form::Num(r) => self.number(*r),
+            Form::Num(r) => self.number(r),
             Form::Sym(s) => self.symbol(s),
             Form::Pi => match self.language {
                 Language::Rust => "std::f64::consts::PI".into(),
@@ -126,7 +127,7 @@ impl Emitter<'_> {
             Form::Power(base, n) if *n < 0 => {
                 let b = self.operand(base);
                 let p = if *n == -1 { b } else { format!("({})", self.power(&b, -n)) };
-                format!("{} / {p}", self.number(Rational::ONE))
+                format!("{} / {p}", self.number(&Rational::ONE))
             }
             Form::Power(base, n) => {
                 let b = self.operand(base);

@@ -1,5 +1,6 @@
 //! LaTeX (math mode): `m_{2} l_{1} l_{2} c_{2} \left(2 \ddot{\theta}_{1} + \ddot{\theta}_{2}\right)`.
 
+use num_traits::One;
 use super::{Form, abbreviation, split_name};
 use crate::dynamics::JointKind;
 use crate::symbolic::{Func, Symbol};
@@ -111,10 +112,10 @@ fn write_product(out: &mut String, factors: &[Form], joints: &[JointKind]) {
         let mut s = String::new();
         match f {
             Form::Num(r) => {
-                if r.numer() != 1 {
+                if !r.numer().is_one() {
                     numerator.push(r.numer().to_string());
                 }
-                if r.denom() != 1 {
+                if !r.denom().is_one() {
                     denominator.push(r.denom().to_string());
                 }
                 continue;

@@ -64,9 +64,8 @@ impl Form {
     }
 
     /// k·m as a term: the coefficient's sign outside, its magnitude as the first factor.
-    pub fn scaled(k: Rational, m: Form) -> Form {
-        let magnitude = if k.is_negative() { k.checked_neg().unwrap_or(k) } else { k };
-        let mut factors = vec![Form::Num(magnitude)];
+    pub fn scaled(k: &Rational, m: Form) -> Form {
+        let mut factors = vec![Form::Num(k.abs())];
         match m {
             Form::Product(fs) => factors.extend(fs),
             Form::Num(r) if r.is_one() => {}
@@ -81,7 +80,7 @@ impl Form {
     pub fn with_decimals(self) -> Form {
         let map = |fs: Vec<Form>| fs.into_iter().map(Form::with_decimals).collect();
         match self {
-            Form::Num(r) if !r.is_integer() => decimal(r).map_or(Form::Num(r), Form::Decimal),
+            Form::Num(r) if !r.is_integer() => decimal(&r).map_or(Form::Num(r), Form::Decimal),
             Form::Sum(ts) => Form::Sum(map(ts)),
             Form::Product(fs) => Form::Product(map(fs)),
             Form::Power(b, n) => Form::Power(Box::new(b.with_decimals()), n),
@@ -139,8 +138,9 @@ pub(crate) fn print_order(terms: &[Form]) -> Vec<&Form> {
 }
 
 /// `r` as an exact decimal of at most 9 places, if it has one.
-fn decimal(r: Rational) -> Option<String> {
-    let mut den = r.denom();
+fn decimal(r: &Rational) -> Option<String> {
+    let (num, mut den) = r.small()?;
+    let whole = den;
     let mut places = 0u32;
     while den % 10 == 0 || den % 2 == 0 || den % 5 == 0 {
         den /= if den % 10 == 0 {
@@ -159,7 +159,7 @@ fn decimal(r: Rational) -> Option<String> {
         return None;
     }
     let scale = 10i128.pow(places);
-    let scaled = r.numer().checked_mul(scale)? / r.denom();
+    let scaled = num.checked_mul(scale)? / whole;
     let text = format!("{}.{:0width$}", scaled / scale, scaled % scale, width = places as usize);
     Some(text.trim_end_matches('0').trim_end_matches('.').to_string())
 }
@@ -190,8 +190,8 @@ impl Layout {
             return Form::Undefined;
         }
         match e.node() {
-            Node::Num(r) if r.is_negative() => Form::Num(r.checked_neg().unwrap_or(*r)).negate(),
-            Node::Num(r) => Form::Num(*r),
+            Node::Num(r) if r.is_negative() => Form::Num(-r).negate(),
+            Node::Num(r) => Form::Num(r.clone()),
             Node::Sym(s) => Form::Sym(s.clone()),
             Node::Pi => Form::Pi,
             Node::Undefined => Form::Undefined,
@@ -210,11 +210,11 @@ impl Layout {
             }
             Node::Add(c, terms) => {
                 let mut ts: Vec<(Form, std::rc::Rc<str>)> =
-                    terms.iter().map(|(m, k)| (Form::scaled(*k, self.form(m)), self.sort_key(m))).collect();
+                    terms.iter().map(|(m, k)| (Form::scaled(k, self.form(m)), self.sort_key(m))).collect();
                 ts.sort_by(|a, b| a.1.cmp(&b.1));
                 let mut out: Vec<Form> = ts.into_iter().map(|(f, _)| f).collect();
                 if !c.is_zero() {
-                    out.push(Form::scaled(*c, Form::Num(Rational::ONE)));
+                    out.push(Form::scaled(c, Form::Num(Rational::ONE)));
                 }
                 Form::sum(out)
             }

@@ -1,5 +1,6 @@
 //! Plain ASCII: `2*m2*l1*l2*cos(q2) - m2*l2^2/3`; it parses back to the same expression.
 
+use num_traits::One;
 use super::Form;
 use crate::symbolic::{Func, MAX_EXPONENT, Rational};
 
@@ -15,7 +16,7 @@ fn write(out: &mut String, f: &Form) {
         return;
     }
     match f {
-        Form::Num(r) => write_num(out, *r),
+        Form::Num(r) => write_num(out, r),
         Form::Sym(s) => out.push_str(&s.to_string()),
         Form::Pi => out.push_str("pi"),
         Form::Undefined => out.push_str("undefined"),
@@ -42,7 +43,7 @@ fn write(out: &mut String, f: &Form) {
     }
 }
 
-fn write_num(out: &mut String, r: Rational) {
+fn write_num(out: &mut String, r: &Rational) {
     out.push_str(&r.to_string());
 }
 
@@ -107,10 +108,10 @@ fn write_product(out: &mut String, factors: &[Form]) {
         let mut s = String::new();
         match f {
             Form::Num(r) => {
-                if r.numer() != 1 {
+                if !r.numer().is_one() {
                     numerator.push(r.numer().to_string());
                 }
-                if r.denom() != 1 {
+                if !r.denom().is_one() {
                     denominator.push(r.denom().to_string());
                 }
                 continue;

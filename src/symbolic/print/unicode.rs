@@ -1,8 +1,9 @@
 //! Unicode, as written on the board: `m₂ l₁ l₂ c₂ (2θ̈₁ + θ̈₂) − m₂ l₁ l₂ s₂ θ̇₂²`.
 
+use num_traits::One;
 use super::{Form, abbreviation, split_name};
 use crate::dynamics::JointKind;
-use crate::symbolic::{Func, Rational, Symbol};
+use crate::symbolic::{Func, Symbol};
 
 pub fn print(f: &Form, joints: &[JointKind]) -> String {
     let mut out = String::new();
@@ -132,11 +133,10 @@ fn write_product(out: &mut String, factors: &[Form], joints: &[JointKind]) {
         let mut s = String::new();
         match f {
             Form::Num(r) => {
-                let r: Rational = *r;
-                if r.numer() != 1 {
+                if !r.numer().is_one() {
                     numerator.push(r.numer().to_string());
                 }
-                if r.denom() != 1 {
+                if !r.denom().is_one() {
                     denominator.push(r.denom().to_string());
                 }
                 continue;
