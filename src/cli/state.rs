@@ -175,15 +175,15 @@ pub(crate) fn joint_values(text: &str, flag: &str, model: &RobotModel, deg: bool
 /// A malformed pair, an unknown name, or a value that makes the robot unphysical.
 pub fn apply_overrides(model: &mut RobotModel, set: &[String]) -> Result<(), CliError> {
     for pair in set {
-        let Some((name, value)) = pair.split_once('=') else {
+        let Some((name, written)) = pair.split_once('=') else {
             return Err(CliError::new(format!("--set {pair}: expected NAME=VALUE")).hint("for example --set m2=1.5"));
         };
         let name = name.trim();
         if model.parameter(name).is_none() {
             return Err(unknown_parameter(model, name));
         }
-        let value = number(value, &format!("--set {name}"), model)?;
-        model.set_parameter(name, value).map_err(|e| CliError::new(format!("--set: {e}")))?;
+        let value = number(written, &format!("--set {name}"), model)?;
+        model.set_parameter_as_written(name, value, written).map_err(|e| CliError::new(format!("--set: {e}")))?;
     }
     let given = || format!("check the values given with --set ({})", set.join(", "));
     model

@@ -19,10 +19,10 @@ pub fn tau_newton_euler(model: &RobotModel) -> Vec<Expr> {
     tau(&model.symbolic(), &model.symbolic_state())
 }
 
-/// `e` with every parameter replaced by its value (as the exact decimal it prints as).
+/// `e` with every parameter replaced by its exact value (as written in the file or `--set`).
 pub fn with_parameter_values(model: &RobotModel, e: &Expr) -> Expr {
     e.substitute(&|s| match s {
-        Symbol::Param(p) => model.parameter(p).and_then(exact),
+        Symbol::Param(p) => model.parameters.iter().find(|q| *q.name == **p).map(|q| q.exact.clone()),
         _ => None,
     })
 }

@@ -420,7 +420,12 @@ impl Loader<'_> {
                 }));
                 e
             })?;
-            parameters.push(Parameter { name: name.get_ref().clone(), value: self.number_of(&expr), offset: at });
+            parameters.push(Parameter {
+                name: name.get_ref().clone(),
+                value: self.number_of(&expr),
+                exact: expr,
+                offset: at,
+            });
         }
         // The file's order, not the map's.
         parameters.sort_by_key(|p| p.offset);
@@ -536,11 +541,13 @@ impl Loader<'_> {
     fn value(&self, v: &Value, key: &str, ctx: &ParseContext) -> Result<Expr, RobotError> {
         let at = v.span().start;
         let expr = match v.get_ref() {
-            // Every finite float is an exact rational (its shortest decimal, read exactly).
-            RawValue::Number(x) => Rational::from_f64(*x).map(Expr::num).ok_or_else(|| {
+            // Every finite float is an exact rational: the decimal as written.
+            RawValue::Number(x) => {
                 let written = self.source.get(v.span()).unwrap_or_default();
-                self.error(at, key, format!("{written} is not a finite number")).hint("write a finite number")
-            })?,
+                Rational::from_float_text(*x, written).map(Expr::num).ok_or_else(|| {
+                    self.error(at, key, format!("{written} is not a finite number")).hint("write a finite number")
+                })?
+            }
             RawValue::Text(text) => parse(text, ctx).map_err(|e| self.parse_error(v, text, key, ctx, &e))?,
         };
         let x = self.number_of(&expr);
@@ -589,4 +596,3 @@ impl Loader<'_> {
 fn is_identifier(s: &str) -> bool {
     s.chars().next().is_some_and(char::is_alphabetic) && s.chars().all(|c| c.is_alphanumeric() || c == '_')
 }
-

@@ -3,7 +3,7 @@
 
 use super::error::Warning;
 use crate::dynamics::{Convention, JointKind, JointState, Link, Robot, Scalar, Tip, link_transform};
-use crate::symbolic::{Expr, Symbol};
+use crate::symbolic::{Expr, Rational, Symbol};
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 
 /// A named parameter and its number.
@@ -11,6 +11,8 @@ use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 pub struct Parameter {
     pub name: String,
     pub value: f64,
+    /// The value as written, exactly (`0.30929618394737326`, `pi/2`): what closed forms use.
+    pub exact: Expr,
     /// Byte offset in the file (keeps the file's order).
     pub(crate) offset: usize,
 }
@@ -171,14 +173,24 @@ impl RobotModel {
         }
     }
 
-    /// Sets parameter `name` to `value`.
+    /// Sets parameter `name` to `value` (exactly, its shortest decimal).
     ///
     /// # Errors
     /// An unknown name, with the known ones and a near one.
     pub fn set_parameter(&mut self, name: &str, value: f64) -> Result<(), String> {
+        self.set_parameter_as_written(name, value, "")
+    }
+
+    /// Sets parameter `name` to `value`, exactly as `written` where that is a decimal that
+    /// reads as `value` (else its shortest decimal).
+    ///
+    /// # Errors
+    /// An unknown name, with the known ones and a near one.
+    pub fn set_parameter_as_written(&mut self, name: &str, value: f64, written: &str) -> Result<(), String> {
         match self.parameters.iter_mut().find(|p| p.name == name) {
             Some(p) => {
                 p.value = value;
+                p.exact = Rational::from_float_text(value, written).map_or_else(Expr::undefined, Expr::num);
                 Ok(())
             }
             None => {

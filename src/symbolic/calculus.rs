@@ -80,9 +80,9 @@ fn substitute(e: &Expr, f: &dyn Fn(&Symbol) -> Option<Expr>, memo: &mut FxMap<u6
             let arg = substitute(arg, f, memo);
             apply(*func, &arg)
         }
-        Node::Add(c, terms) => {
-            terms.iter().fold(Expr::num(c.clone()), |acc, (m, k)| arith::add(&acc, &arith::scale(&substitute(m, f, memo), k)))
-        }
+        Node::Add(c, terms) => terms
+            .iter()
+            .fold(Expr::num(c.clone()), |acc, (m, k)| arith::add(&acc, &arith::scale(&substitute(m, f, memo), k))),
         Node::Mul(factors) => {
             factors.iter().fold(Expr::one(), |acc, (b, n)| arith::mul(&acc, &arith::pow(&substitute(b, f, memo), *n)))
         }
@@ -136,7 +136,8 @@ fn diff(e: &Expr, s: &Symbol, memo: &mut FxMap<u64, Expr>) -> Expr {
                 if db.is_zero() {
                     continue;
                 }
-                let mut term = arith::mul(&arith::scale(&arith::pow(b, n - 1), &Rational::integer(i128::from(*n))), &db);
+                let mut term =
+                    arith::mul(&arith::scale(&arith::pow(b, n - 1), &Rational::integer(i128::from(*n))), &db);
                 for (k, (other, m)) in factors.iter().enumerate() {
                     if k != j {
                         term = arith::mul(&term, &arith::pow(other, *m));

@@ -287,7 +287,12 @@ fn lex(input: &str) -> Result<Vec<Token>, ParseError> {
             let text: String = chars[start..k].iter().collect();
             let value = Rational::from_decimal(&text).ok_or_else(|| {
                 let max = MAX_DECIMAL_DIGITS;
-                error(input, start, format!("the number `{text}` has more than {max} digits or a power of ten beyond ±{max}"), None)
+                error(
+                    input,
+                    start,
+                    format!("the number `{text}` has more than {max} digits or a power of ten beyond ±{max}"),
+                    None,
+                )
             })?;
             tokens.push(Token { tok: Tok::Num(value), at: start });
         } else if is_name_char(c) {

@@ -125,7 +125,11 @@ impl Rational {
     }
 
     pub fn integer(n: i128) -> Rational {
-        if n == i128::MIN { Rational::from_big(BigRational::from_integer(n.into())) } else { Rational(Repr::Small(n, 1)) }
+        if n == i128::MIN {
+            Rational::from_big(BigRational::from_integer(n.into()))
+        } else {
+            Rational(Repr::Small(n, 1))
+        }
     }
 
     pub fn numer(&self) -> BigInt {
@@ -231,13 +235,24 @@ impl Rational {
         // |scale| ≤ MAX_DECIMAL_DIGITS, so the cast is exact.
         #[allow(clippy::cast_possible_truncation)]
         let ten_pow = BigInt::from(10).pow(scale.unsigned_abs() as u32);
-        if scale >= 0 { Rational::from_integers(num * ten_pow, BigInt::one()) } else { Rational::from_integers(num, ten_pow) }
+        if scale >= 0 {
+            Rational::from_integers(num * ten_pow, BigInt::one())
+        } else {
+            Rational::from_integers(num, ten_pow)
+        }
     }
 
     /// The exact value of a float, as the shortest decimal that reads back as it (0.1 → 1/10:
     /// the number as typed); `None` only for an infinity or NaN.
     pub fn from_f64(x: f64) -> Option<Rational> {
         if x.is_finite() { Rational::from_decimal(&format!("{x:e}")) } else { None }
+    }
+
+    /// The exact value of float `x` as `written`, when that is a decimal that reads as `x`
+    /// (`0.30929618394737326`, which a student copies), else as [`Rational::from_f64`].
+    pub fn from_float_text(x: f64, written: &str) -> Option<Rational> {
+        let as_written = Rational::from_decimal(written.trim().trim_start_matches('+'));
+        as_written.filter(|r| r.to_f64() == x && x.is_finite()).or_else(|| Rational::from_f64(x))
     }
 
     /// `self / o`; `None` when `o = 0`.

@@ -801,8 +801,9 @@ fn term_differences(
     // Angle sums folded in all three, so a term reads c₁₂ as the student wrote it.
     let folded = |e: &Expr| fold_angles(terms(e));
     let (right, yours) = (folded(right), folded(yours));
-    let coefficient =
-        |ts: &[Term], t: &Term| ts.iter().find(|u| u.key() == t.key()).map_or(Rational::ZERO, |u| u.coefficient.clone());
+    let coefficient = |ts: &[Term], t: &Term| {
+        ts.iter().find(|u| u.key() == t.key()).map_or(Rational::ZERO, |u| u.coefficient.clone())
+    };
     let show = |k: Rational, t: &Term| {
         term_form(&Term { coefficient: k, factors: t.factors.clone() }, &factor_order).unicode(joints)
     };

@@ -5,9 +5,9 @@
 use super::{Form, abbreviation, identifier, parameter_identifiers};
 use crate::dynamics::JointKind;
 use crate::symbolic::{Func, Rational, Symbol};
+use num_bigint::BigInt;
 use std::collections::HashMap;
 use std::fmt::Write;
-use num_bigint::BigInt;
 
 /// The target language.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,9 +1,9 @@
 //! LaTeX (math mode): `m_{2} l_{1} l_{2} c_{2} \left(2 \ddot{\theta}_{1} + \ddot{\theta}_{2}\right)`.
 
-use num_traits::One;
 use super::{Form, abbreviation, split_name};
 use crate::dynamics::JointKind;
 use crate::symbolic::{Func, Symbol};
+use num_traits::One;
 
 pub fn print(f: &Form, joints: &[JointKind]) -> String {
     let mut out = String::new();

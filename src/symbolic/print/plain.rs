@@ -1,8 +1,8 @@
 //! Plain ASCII: `2*m2*l1*l2*cos(q2) - m2*l2^2/3`; it parses back to the same expression.
 
-use num_traits::One;
 use super::Form;
 use crate::symbolic::{Func, MAX_EXPONENT, Rational};
+use num_traits::One;
 
 pub fn print(f: &Form) -> String {
     let mut out = String::new();

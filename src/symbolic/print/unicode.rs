@@ -1,9 +1,9 @@
 //! Unicode, as written on the board: `m₂ l₁ l₂ c₂ (2θ̈₁ + θ̈₂) − m₂ l₁ l₂ s₂ θ̇₂²`.
 
-use num_traits::One;
 use super::{Form, abbreviation, split_name};
 use crate::dynamics::JointKind;
 use crate::symbolic::{Func, Symbol};
+use num_traits::One;
 
 pub fn print(f: &Form, joints: &[JointKind]) -> String {
     let mut out = String::new();
