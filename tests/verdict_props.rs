@@ -52,7 +52,7 @@ fn mutate(e: &Expr, n: usize, rng: &mut Rng) -> Option<Expr> {
     let ts = terms(e);
     let term = |k: usize| -> Expr {
         let t = &ts[k];
-        t.factors.iter().fold(Expr::num(t.coefficient), |acc, (b, p)| acc * b.powi(*p))
+        t.factors.iter().fold(Expr::num(t.coefficient.clone()), |acc, (b, p)| acc * b.powi(*p))
     };
     let mutated = match (rng.index(5), ts.len()) {
         (_, 0) => e.clone() + Expr::qd(1),
