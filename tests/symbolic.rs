@@ -34,7 +34,7 @@ fn ctx() -> ParseContext {
     }
 }
 
-/// An undefined value (√−1, tan(π/2), an exact number too large to hold) is an input error.
+/// An undefined value (√−1, tan(π/2), a number too large to work out) is an input error.
 #[track_caller]
 fn undefined_input(input: &str) -> bool {
     parse(input, &ctx()).is_err_and(|e| e.message.contains("undefined") || e.message.contains("too large"))

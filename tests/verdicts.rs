@@ -200,9 +200,9 @@ fn derive_json_gives_three_spellings_that_check_accepts() {
 }
 
 #[test]
-fn constants_too_precise_for_exact_arithmetic_are_bad_input_never_different() {
-    // Constants of 17 significant digits overflow the exact products of τ (i128 rationals):
-    // the checker says so (exit 2) instead of judging a comparison it cannot make.
+fn constants_of_17_digits_are_exact_so_verdicts_are_decided() {
+    // Constants of 17 significant digits (they overflowed i128 rationals): exact products of
+    // any size, so a wrong answer is "different" and the derived form "equal".
     let digits = "0.30929618394737326";
     let link = |a: &str| {
         format!(
@@ -215,7 +215,14 @@ fn constants_too_precise_for_exact_arithmetic_are_bad_input_never_different() {
         link("0.7654321098765432")
     );
     let path = scratch("big_digits.toml", &robot);
-    let (code, out, err) = run(&["check", path.to_str().expect("utf-8 path"), "--tau", "1", "qdd1"]);
-    assert_eq!(code, Some(2), "{out}{err}");
-    assert!(err.contains("cannot be held exactly") && !out.contains("different"), "{out}{err}");
+    let path = path.to_str().expect("utf-8 path");
+    let (code, out, err) = run(&["check", path, "--tau", "1", "qdd1"]);
+    assert_eq!(code, Some(1), "{out}{err}");
+    assert!(out.starts_with("different") && !out.contains("undefined"), "{out}{err}");
+    let (code, derived, err) = run(&["derive", path, "--format", "plain"]);
+    assert_eq!(code, Some(0), "{err}");
+    let tau1 = derived.lines().find_map(|l| l.strip_prefix("tau1 = ")).expect("τ₁");
+    let (code, out, err) = run(&["check", path, "--tau", "1", tau1]);
+    assert_eq!(code, Some(0), "{out}{err}");
+    assert!(out.starts_with("equal"), "{out}");
 }

@@ -273,12 +273,10 @@ fn derive_text(model: &RobotModel, args: &DeriveArgs, language: Option<Language>
     }
     if tau.iter().any(Expr::is_undefined) {
         return Err(CliError::new(format!(
-            "the closed form of `{}` is undefined: an exact number grew too large to hold",
+            "the closed form of `{}` is undefined: a division by zero or the root of a negative number in its values",
             model.id
         ))
-        .hint(
-            "values with many digits multiply into numbers beyond the exact arithmetic: round the robot file's values",
-        )
+        .hint("check the robot file's expressions (`nelab show ROBOT`)")
         .into());
     }
     let tau: Vec<Expr> = if args.numeric { tau.iter().map(|t| with_parameter_values(model, t)).collect() } else { tau };

@@ -90,7 +90,7 @@ pub enum Node {
     Add(Rational, Vec<(Expr, Rational)>),
     /// Π base^exponent, bases distinct and sorted by id.
     Mul(Vec<(Expr, i64)>),
-    /// The exact result cannot be had: an overflow, a division by zero, sqrt of a negative.
+    /// The exact result cannot be had: a division by zero, sqrt of a negative, a stopped run.
     Undefined,
 }
 
@@ -212,7 +212,7 @@ pub enum EvalError {
     #[error("`{0}` has no value here")]
     Unbound(Symbol),
     #[error(
-        "the expression is undefined (a division by zero, a square root of a negative number, or an exact number too large to hold)"
+        "the expression is undefined (a division by zero, a square root of a negative number, or a number too large to work out)"
     )]
     Undefined,
 }

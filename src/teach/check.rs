@@ -497,14 +497,14 @@ impl<'m> Checker<'m> {
         let yours: Vec<Expr> = yours.iter().map(|e| self.assumed(e)).collect();
         if right.iter().any(Expr::is_undefined) {
             return Err(CheckError::Usage(format!(
-                "the derived {} of `{}` cannot be held exactly: its constants have more digits than the exact arithmetic keeps; name them as parameters, or compare numbers with `nelab trace`",
+                "the derived {} of `{}` is undefined (a division by zero or the root of a negative number in its values); compare numbers with `nelab trace`",
                 target.notation(),
                 model.id
             )));
         }
         if yours.iter().any(Expr::is_undefined) {
             return Err(CheckError::Usage(format!(
-                "your {} is undefined (a division by zero, or a number too large to hold exactly)",
+                "your {} is undefined (a division by zero, or a number too large to work out)",
                 target.notation()
             )));
         }
