@@ -1104,10 +1104,6 @@ pub enum FileMsg<'a> {
         n: usize,
         found: usize,
     },
-    NotExact {
-        written: &'a str,
-    },
-    FewerDigits,
     Infinite {
         written: &'a str,
     },
@@ -1312,14 +1308,6 @@ impl FileMsg<'_> {
             FileMsg::Values { n, found } => {
                 [format!("esperados {n} valores, vieram {found}"), format!("expected {n} values, found {found}")]
             }
-            FileMsg::NotExact { written } => [
-                format!("{written} é grande ou preciso demais para guardar exatamente"),
-                format!("{written} is too large or too precise to hold exactly"),
-            ],
-            FileMsg::FewerDigits => s(
-                "escreva com menos algarismos, ou em outras unidades",
-                "write it with fewer digits, or in other units",
-            ),
             FileMsg::Infinite { written } => {
                 [format!("{written} não é um número finito"), format!("{written} is not a finite number")]
             }

@@ -20,17 +20,17 @@ pub fn tau_newton_euler(model: &RobotModel) -> Vec<Expr> {
     tau(&model.symbolic(), &model.symbolic_state())
 }
 
-/// `e` with every parameter replaced by its value (as the exact decimal it prints as).
+/// `e` with every parameter replaced by its exact value (as written in the file or `--set`).
 pub fn with_parameter_values(model: &RobotModel, e: &Expr) -> Expr {
     e.substitute(&|s| match s {
-        Symbol::Param(p) => model.parameter(p).and_then(exact),
+        Symbol::Param(p) => model.parameters.iter().find(|q| *q.name == **p).map(|q| q.exact.clone()),
         _ => None,
     })
 }
 
 /// The exact rational a float prints as (0.1 → 1/10).
 pub fn exact(x: f64) -> Option<Expr> {
-    x.is_finite().then(|| Rational::from_decimal(&format!("{x:e}")).map(Expr::num)).flatten()
+    Rational::from_f64(x).map(Expr::num)
 }
 
 /// The terms of one monomial (its factors other than functions of constants), collected.
@@ -66,7 +66,7 @@ pub fn evaluate_constants(e: &Expr) -> Expr {
             size: 0.0,
         });
         if constants.is_empty() {
-            slot.exact = slot.exact.and_then(|sum| sum.checked_add(t.coefficient));
+            slot.exact = slot.exact.take().map(|sum| &sum + &t.coefficient);
             slot.size = slot.size.max(t.coefficient.to_f64().abs());
             continue;
         }

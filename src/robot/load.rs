@@ -8,7 +8,7 @@ use super::raw::{self, RawLink, RawRobot, RawValue, Value, Vector};
 use crate::dynamics::{Convention, JointKind};
 use crate::i18n::FileMsg;
 use crate::suggest;
-use crate::symbolic::{Expr, ParseContext, ParseError, Symbol, parse};
+use crate::symbolic::{Expr, ParseContext, ParseError, Rational, Symbol, parse};
 
 /// Loads a robot from the text of a TOML file; `file` names it in messages, `id` in lists.
 ///
@@ -392,7 +392,12 @@ impl Loader<'_> {
                 }));
                 e
             })?;
-            parameters.push(Parameter { name: name.get_ref().clone(), value: self.number_of(&expr), offset: at });
+            parameters.push(Parameter {
+                name: name.get_ref().clone(),
+                value: self.number_of(&expr),
+                exact: expr,
+                offset: at,
+            });
         }
         // The file's order, not the map's.
         parameters.sort_by_key(|p| p.offset);
@@ -500,14 +505,13 @@ impl Loader<'_> {
     fn value(&self, v: &Value, key: &str, ctx: &ParseContext) -> Result<Expr, RobotError> {
         let at = v.span().start;
         let expr = match v.get_ref() {
-            RawValue::Number(x) => number(*x).ok_or_else(|| {
+            // Every finite float is an exact rational: the decimal as written.
+            RawValue::Number(x) => {
                 let written = self.source.get(v.span()).unwrap_or_default();
-                if x.is_finite() {
-                    self.error(at, key, &FileMsg::NotExact { written }).hint(&FileMsg::FewerDigits)
-                } else {
-                    self.error(at, key, &FileMsg::Infinite { written }).hint(&FileMsg::WriteFinite)
-                }
-            })?,
+                Rational::from_float_text(*x, written)
+                    .map(Expr::num)
+                    .ok_or_else(|| self.error(at, key, &FileMsg::Infinite { written }).hint(&FileMsg::WriteFinite))?
+            }
             RawValue::Text(text) => parse(text, ctx).map_err(|e| self.parse_error(v, text, key, ctx, &e))?,
         };
         let x = self.number_of(&expr);
@@ -554,13 +558,4 @@ impl Loader<'_> {
 
 fn is_identifier(s: &str) -> bool {
     s.chars().next().is_some_and(char::is_alphabetic) && s.chars().all(|c| c.is_alphanumeric() || c == '_')
-}
-
-/// A TOML float as an exact expression (its shortest decimal form, read exactly).
-fn number(x: f64) -> Option<Expr> {
-    if !x.is_finite() {
-        return None;
-    }
-    let text = format!("{x:e}");
-    crate::symbolic::Rational::from_decimal(&text).map(Expr::num)
 }

@@ -3,8 +3,8 @@
 //! a fraction with a small denominator that is no multiple of 5 (m₂ l₂²/12, ⅓, ½) is a
 //! formula's own number and stays one.
 //!
-//! Written against `Rational`'s methods only (`checked_*`, `is_integer`, ordering), with one
-//! conversion to machine integers ([`floor`]), so the representation of `Rational` may change.
+//! Written against `Rational`'s arithmetic only (operators, `floor`, ordering), with one
+//! look at its digits ([`floor_digits`]), so the representation of `Rational` may change.
 
 use super::Form;
 use crate::symbolic::Rational;
@@ -22,7 +22,7 @@ pub struct Numbers {
     pub fractions_up_to: u32,
 }
 
-/// The most decimal places written (and read back by the parser: 10³⁸ fits an i128).
+/// The most decimal places written (a longer decimal is not a number people write).
 const MAX_PLACES: i64 = 38;
 
 impl Numbers {
@@ -45,9 +45,9 @@ impl Numbers {
     }
 
     /// The form of a non-negative number `r`; `rounded` is set when the text is not exact.
-    pub(super) fn write(self, r: Rational, rounded: &mut bool) -> Form {
+    pub(super) fn write(self, r: &Rational, rounded: &mut bool) -> Form {
         if r.is_integer() || r.is_negative() || small_denominator(r, self.fractions_up_to) {
-            return Form::Num(r);
+            return Form::Num(r.clone());
         }
         if let Some(text) = exact(r)
             && self.digits.is_none_or(|n| significant(&text) <= n)
@@ -59,22 +59,20 @@ impl Numbers {
                 *rounded = true;
                 Form::Decimal(text)
             }
-            None => Form::Num(r),
+            None => Form::Num(r.clone()),
         }
     }
 }
 
 /// Whether r's denominator is at most `bound` and no multiple of 5 (r·d is an integer for
 /// such a d).
-fn small_denominator(r: Rational, bound: u32) -> bool {
-    (1..=bound)
-        .filter(|d| d % 5 != 0)
-        .any(|d| r.checked_mul(Rational::integer(d.into())).is_some_and(Rational::is_integer))
+fn small_denominator(r: &Rational, bound: u32) -> bool {
+    (1..=bound).filter(|d| d % 5 != 0).any(|d| (r * &Rational::integer(d.into())).is_integer())
 }
 
-/// ⌊r⌋ for r ≥ 0 as a machine integer (the one place that reads `Rational`'s parts).
-fn floor(r: Rational) -> Option<i128> {
-    Some(r.numer().div_euclid(r.denom()))
+/// The digits of ⌊r⌋ for r ≥ 0 (the one place that reads `Rational`'s parts).
+fn floor_digits(r: &Rational) -> String {
+    r.floor().numer().to_string()
 }
 
 /// 10ᵏ exactly.
@@ -83,34 +81,33 @@ fn ten_pow(k: i64) -> Option<Rational> {
 }
 
 /// The exact decimal of r ≥ 0 when it terminates within [`MAX_PLACES`] places.
-pub(super) fn exact(r: Rational) -> Option<String> {
+pub(super) fn exact(r: &Rational) -> Option<String> {
     let ten = Rational::integer(10);
-    let mut scaled = r;
+    let mut scaled = r.clone();
     let mut places = 0;
     while !scaled.is_integer() {
         if places == MAX_PLACES {
             return None;
         }
-        scaled = scaled.checked_mul(ten)?;
+        scaled = &scaled * &ten;
         places += 1;
     }
-    let text = positional(floor(scaled)?, places);
+    let text = positional(&floor_digits(&scaled), places);
     // What is printed must read back as r itself.
-    (Rational::from_decimal(&text) == Some(r)).then_some(text)
+    (Rational::from_decimal(&text).as_ref() == Some(r)).then_some(text)
 }
 
 /// r > 0 rounded half up to `digits` significant digits (or to an integer, if it has more
 /// integer digits than that), as a decimal without trailing zeros.
-pub(super) fn round(r: Rational, digits: u32) -> Option<String> {
+pub(super) fn round(r: &Rational, digits: u32) -> Option<String> {
     let places = (i64::from(digits) - 1 - exponent(r)?).clamp(0, MAX_PLACES);
-    let half = Rational::ONE.checked_div(Rational::integer(2))?;
-    let scaled = r.checked_mul(ten_pow(places)?)?.checked_add(half)?;
-    Some(positional(floor(scaled)?, places))
+    let scaled = &(r * &ten_pow(places)?) + &Rational::HALF;
+    Some(positional(&floor_digits(&scaled), places))
 }
 
 /// The decimal exponent e of r > 0: 10ᵉ ≤ r < 10ᵉ⁺¹ (estimated in floating point, then
 /// settled exactly).
-fn exponent(r: Rational) -> Option<i64> {
+fn exponent(r: &Rational) -> Option<i64> {
     if r.is_negative() || r.is_zero() {
         return None;
     }
@@ -118,9 +115,9 @@ fn exponent(r: Rational) -> Option<i64> {
     #[allow(clippy::cast_possible_truncation)]
     let mut e = if estimate.is_finite() { estimate.clamp(-60.0, 60.0) as i64 } else { 0 };
     for _ in 0..130 {
-        if r < ten_pow(e)? {
+        if *r < ten_pow(e)? {
             e -= 1;
-        } else if r >= ten_pow(e + 1)? {
+        } else if *r >= ten_pow(e + 1)? {
             e += 1;
         } else {
             return Some(e);
@@ -129,9 +126,9 @@ fn exponent(r: Rational) -> Option<i64> {
     None
 }
 
-/// m·10⁻ᵖ written out: `positional(1554, 3)` = `1.554`, `positional(5, 3)` = `0.005`,
-/// trailing zeros of the fraction dropped.
-fn positional(m: i128, places: i64) -> String {
+/// m·10⁻ᵖ written out (m as its digits): `positional("1554", 3)` = `1.554`,
+/// `positional("5", 3)` = `0.005`, trailing zeros of the fraction dropped.
+fn positional(m: &str, places: i64) -> String {
     let places = usize::try_from(places).unwrap_or(0);
     let digits = format!("{m:0>width$}", width = places + 1);
     let (whole, fraction) = digits.split_at(digits.len() - places);
@@ -156,43 +153,43 @@ mod tests {
 
     #[test]
     fn terminating_fractions_are_exact_decimals_that_read_back() {
-        assert_eq!(exact(r(12428185949, 8000000000)).as_deref(), Some("1.553523243625"));
-        assert_eq!(exact(r(1, 20000)).as_deref(), Some("0.00005"));
-        assert_eq!(exact(r(5, 2)).as_deref(), Some("2.5"));
-        assert_eq!(exact(r(1, 3)), None);
-        assert_eq!(exact(r(1, 30)), None);
+        assert_eq!(exact(&r(12428185949, 8000000000)).as_deref(), Some("1.553523243625"));
+        assert_eq!(exact(&r(1, 20000)).as_deref(), Some("0.00005"));
+        assert_eq!(exact(&r(5, 2)).as_deref(), Some("2.5"));
+        assert_eq!(exact(&r(1, 3)), None);
+        assert_eq!(exact(&r(1, 30)), None);
         // 2⁻¹⁰⁰ terminates, but after more places than are written.
-        assert_eq!(exact(Rational::integer(2).checked_pow(-100).unwrap()), None);
+        assert_eq!(exact(&Rational::integer(2).checked_pow(-100).unwrap()), None);
     }
 
     #[test]
     fn rounding_keeps_significant_digits_and_integer_digits() {
-        assert_eq!(round(r(12428185949, 8000000000), 4).as_deref(), Some("1.554"));
-        assert_eq!(round(r(1, 3), 4).as_deref(), Some("0.3333"));
-        assert_eq!(round(r(2, 3), 2).as_deref(), Some("0.67"));
-        assert_eq!(round(r(1827, 31250000), 4).as_deref(), Some("0.00005846"));
-        assert_eq!(round(r(12345678, 1000), 4).as_deref(), Some("12346"));
+        assert_eq!(round(&r(12428185949, 8000000000), 4).as_deref(), Some("1.554"));
+        assert_eq!(round(&r(1, 3), 4).as_deref(), Some("0.3333"));
+        assert_eq!(round(&r(2, 3), 2).as_deref(), Some("0.67"));
+        assert_eq!(round(&r(1827, 31250000), 4).as_deref(), Some("0.00005846"));
+        assert_eq!(round(&r(12345678, 1000), 4).as_deref(), Some("12346"));
         // Rounding up a carry: 9.99996 → 10, trailing zeros dropped.
-        assert_eq!(round(r(999996, 100000), 4).as_deref(), Some("10"));
-        assert_eq!(round(r(1, 10), 4).as_deref(), Some("0.1"));
+        assert_eq!(round(&r(999996, 100000), 4).as_deref(), Some("10"));
+        assert_eq!(round(&r(1, 10), 4).as_deref(), Some("0.1"));
     }
 
     #[test]
     fn small_denominators_stay_fractions() {
         let numbers = Numbers::rounded(4, 12);
         let mut rounded = false;
-        assert_eq!(numbers.write(r(1, 12), &mut rounded), Form::Num(r(1, 12)));
-        assert_eq!(numbers.write(r(7, 3), &mut rounded), Form::Num(r(7, 3)));
+        assert_eq!(numbers.write(&r(1, 12), &mut rounded), Form::Num(r(1, 12)));
+        assert_eq!(numbers.write(&r(7, 3), &mut rounded), Form::Num(r(7, 3)));
         assert!(!rounded);
-        assert_eq!(numbers.write(r(1, 20), &mut rounded), Form::Decimal("0.05".into()));
-        assert_eq!(numbers.write(r(1, 5), &mut rounded), Form::Decimal("0.2".into()));
-        assert_eq!(numbers.write(r(3, 10), &mut rounded), Form::Decimal("0.3".into()));
+        assert_eq!(numbers.write(&r(1, 20), &mut rounded), Form::Decimal("0.05".into()));
+        assert_eq!(numbers.write(&r(1, 5), &mut rounded), Form::Decimal("0.2".into()));
+        assert_eq!(numbers.write(&r(3, 10), &mut rounded), Form::Decimal("0.3".into()));
         assert!(!rounded, "0.05 is exact");
-        assert_eq!(numbers.write(r(1, 30), &mut rounded), Form::Decimal("0.03333".into()));
+        assert_eq!(numbers.write(&r(1, 30), &mut rounded), Form::Decimal("0.03333".into()));
         assert!(rounded);
         let mut rounded = false;
-        assert_eq!(Numbers::exact(1).write(r(1, 30), &mut rounded), Form::Num(r(1, 30)));
-        assert_eq!(Numbers::exact(1).write(r(1, 4), &mut rounded), Form::Decimal("0.25".into()));
+        assert_eq!(Numbers::exact(1).write(&r(1, 30), &mut rounded), Form::Num(r(1, 30)));
+        assert_eq!(Numbers::exact(1).write(&r(1, 4), &mut rounded), Form::Decimal("0.25".into()));
         assert!(!rounded);
     }
 }

@@ -67,9 +67,8 @@ impl Form {
     }
 
     /// k·m as a term: the coefficient's sign outside, its magnitude as the first factor.
-    pub fn scaled(k: Rational, m: Form) -> Form {
-        let magnitude = if k.is_negative() { k.checked_neg().unwrap_or(k) } else { k };
-        let mut factors = vec![Form::Num(magnitude)];
+    pub fn scaled(k: &Rational, m: Form) -> Form {
+        let mut factors = vec![Form::Num(k.abs())];
         match m {
             Form::Product(fs) => factors.extend(fs),
             Form::Num(r) if r.is_one() => {}
@@ -90,7 +89,7 @@ impl Form {
     fn numbers_in(self, numbers: Numbers, rounded: &mut bool) -> Form {
         let mut map = |fs: Vec<Form>| fs.into_iter().map(|f| f.numbers_in(numbers, rounded)).collect();
         match self {
-            Form::Num(r) => numbers.write(r, rounded),
+            Form::Num(r) => numbers.write(&r, rounded),
             Form::Sum(ts) => Form::Sum(map(ts)),
             Form::Product(fs) => Form::Product(map(fs)),
             Form::Power(b, n) => Form::Power(Box::new(b.numbers_in(numbers, rounded)), n),
@@ -180,17 +179,14 @@ impl Form {
     }
 }
 
-/// A product's numbers multiplied into one leading coefficient (kept apart if that overflows).
+/// A product's numbers multiplied into one leading coefficient.
 fn merge_numbers(factors: Vec<Form>) -> Vec<Form> {
     let (numbers, mut rest): (Vec<Form>, Vec<Form>) = factors.into_iter().partition(|f| matches!(f, Form::Num(_)));
-    let product = numbers.iter().try_fold(Rational::ONE, |acc, f| match f {
-        Form::Num(r) => acc.checked_mul(*r),
-        _ => Some(acc),
+    let product = numbers.iter().fold(Rational::ONE, |acc, f| match f {
+        Form::Num(r) => &acc * r,
+        _ => acc,
     });
-    match product {
-        Some(k) => rest.insert(0, Form::Num(k)),
-        None => rest.splice(0..0, numbers).for_each(drop),
-    }
+    rest.insert(0, Form::Num(product));
     rest
 }
 
@@ -254,8 +250,8 @@ impl Layout {
             return Form::Undefined;
         }
         match e.node() {
-            Node::Num(r) if r.is_negative() => Form::Num(r.checked_neg().unwrap_or(*r)).negate(),
-            Node::Num(r) => Form::Num(*r),
+            Node::Num(r) if r.is_negative() => Form::Num(-r).negate(),
+            Node::Num(r) => Form::Num(r.clone()),
             Node::Sym(s) => Form::Sym(s.clone()),
             Node::Pi => Form::Pi,
             Node::Undefined => Form::Undefined,
@@ -274,11 +270,11 @@ impl Layout {
             }
             Node::Add(c, terms) => {
                 let mut ts: Vec<(Form, std::rc::Rc<str>)> =
-                    terms.iter().map(|(m, k)| (Form::scaled(*k, self.form(m)), self.sort_key(m))).collect();
+                    terms.iter().map(|(m, k)| (Form::scaled(k, self.form(m)), self.sort_key(m))).collect();
                 ts.sort_by(|a, b| a.1.cmp(&b.1));
                 let mut out: Vec<Form> = ts.into_iter().map(|(f, _)| f).collect();
                 if !c.is_zero() {
-                    out.push(Form::scaled(*c, Form::Num(Rational::ONE)));
+                    out.push(Form::scaled(c, Form::Num(Rational::ONE)));
                 }
                 Form::sum(out)
             }
