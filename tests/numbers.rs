@@ -78,7 +78,7 @@ fn random_state(rng: &mut Rng, model: &RobotModel) -> JointState<f64> {
 /// numbers written for people).
 fn number_pairs(exact: &Form, people: &Form, out: &mut Vec<(Rational, Form)>) {
     match (exact, people) {
-        (Form::Num(r), other) => out.push((*r, other.clone())),
+        (Form::Num(r), other) => out.push((r.clone(), other.clone())),
         (Form::Sum(a), Form::Sum(b)) | (Form::Product(a), Form::Product(b)) => {
             assert_eq!(a.len(), b.len(), "writing numbers changes only numbers");
             a.iter().zip(b).for_each(|(x, y)| number_pairs(x, y, out));
@@ -168,12 +168,12 @@ fn digits_round_each_number_to_half_a_unit_of_its_last_place() {
                             // Kept as a fraction: an integer or a formula's small denominator.
                             let small = (1..=12)
                                 .filter(|d| d % 5 != 0)
-                                .any(|d: i128| r.checked_mul(Rational::integer(d)).is_some_and(Rational::is_integer));
+                                .any(|d: i128| (&r * &Rational::integer(d)).is_integer());
                             assert!(r.is_integer() || small, "{r} should be a decimal");
                         }
                         Form::Decimal(text) => {
                             let value = Rational::from_decimal(&text).expect("a decimal");
-                            let error = value.checked_sub(r).expect("fits").to_f64().abs();
+                            let error = (&value - &r).to_f64().abs();
                             let half_unit = 0.5 * 10f64.powi(-places(&text) as i32);
                             assert!(error <= half_unit * (1.0 + 1e-12), "{r} written {text} ({digits} digits)");
                             let integer_digits = text.split('.').next().map_or(0, |w| w.trim_start_matches('0').len());
