@@ -2,7 +2,7 @@
 //! output row per input row, in order.
 //!
 //! Every row runs the same [`inverse_dynamics`] as `nelab trace`, so τ is bitwise the same.
-//! Rows are read in chunks of [`CHUNK`] lines and each chunk is shared across cores (rayon),
+//! Rows are read in blocks of [`BLOCK`] bytes and each block is shared across cores (rayon),
 //! so memory stays constant for any length and the output keeps the input's order.
 //!
 //! The parts of τ = M(q) q̈ + V(q, q̇) + G(q) (the notes' terms) come from the same recursion:
@@ -15,13 +15,9 @@ use crate::dynamics::{JointState, Value};
 use crate::dynamics::{Quantity, Robot, Trace, Workspace, inverse_dynamics, trace};
 use nalgebra::Vector3;
 use rayon::prelude::*;
-use rows::{CsvLayout, Format, Row, RowError, json_row};
+use rows::{CsvLayout, Format, RowError, json_row};
 use std::io::{self, BufRead, Write};
-
-/// Lines read before the work is shared out; rows in flight never exceed it.
-pub const CHUNK: usize = 16384;
-/// Lines one task computes.
-const TASK: usize = 256;
+use std::sync::mpsc;
 
 /// What each output row carries besides the time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -221,13 +217,10 @@ struct Outcome<'a> {
     trace: Option<Trace<f64>>,
 }
 
-/// x as the shortest decimal that reads back as the same double (`1e-5`, `0.5`).
+/// x as the shortest decimal that reads back as the same double (`1e-7`, `0.5`), as
+/// serde_json writes it (both by zmij); `NaN`, `inf`, `-inf` as `{x:?}`.
 fn number(out: &mut Vec<u8>, x: f64) {
-    if x.is_finite() {
-        let _ = serde_json::to_writer(&mut *out, &x);
-    } else {
-        let _ = write!(out, "{x:?}");
-    }
+    out.extend_from_slice(zmij::Buffer::new().format(x).as_bytes());
 }
 
 /// The recursion with the reusable parts of a batch.
@@ -315,61 +308,234 @@ pub fn links_json(robot: &Robot<f64>, trace: &Trace<f64>) -> serde_json::Value {
 /// How a line is read, once the header (if any) is known.
 enum Reader {
     Csv(CsvLayout),
-    Json(usize),
+    /// JSON lines of an n-joint arm, and whether the first row had a `t`.
+    Json(usize, bool),
+}
+
+/// What one line of the input holds.
+enum Line {
+    Blank,
+    /// A row: its time; its state went into the caller's buffer.
+    Row(Option<f64>),
 }
 
 impl Reader {
-    fn row(&self, text: &str, line: usize) -> Result<Row, RowError> {
+    /// The line at the start of `text` (line `number`), its state put in `state`, and the
+    /// bytes it took with its `\n`.
+    fn line(&self, text: &[u8], number: usize, state: &mut JointState<f64>) -> (Result<Line, RowError>, usize) {
+        if let Reader::Csv(layout) = self
+            && let Some((t, used)) = layout.read_plain(text, state)
+        {
+            return (Ok(Line::Row(t)), used);
+        }
+        let used = text.iter().position(|&b| b == b'\n').map_or(text.len(), |k| k + 1);
+        (self.careful(&text[..used], number, state), used)
+    }
+
+    /// A line the plain path left: blank, unusual but valid, or an error.
+    fn careful(&self, bytes: &[u8], number: usize, state: &mut JointState<f64>) -> Result<Line, RowError> {
+        let text = text_of(bytes, number)?;
+        if text.trim().is_empty() {
+            return Ok(Line::Blank);
+        }
+        let row = match self {
+            Reader::Csv(layout) => layout.row(text, number)?,
+            Reader::Json(n, time) => {
+                let row = json_row(text, number, *n)?;
+                if row.t.is_some() != *time {
+                    let message = if *time {
+                        "this row has no `t`, the first one had"
+                    } else {
+                        "this row has a `t`, the first one had none"
+                    };
+                    return Err(RowError::new(number, 1, message));
+                }
+                row
+            }
+        };
+        state.clone_from(&row.state);
+        Ok(Line::Row(row.t))
+    }
+}
+
+/// A line's bytes as text without its `\n` or `\r`.
+fn text_of(bytes: &[u8], number: usize) -> Result<&str, RowError> {
+    let text = std::str::from_utf8(bytes).map_err(|e| RowError::new(number, e.valid_up_to() + 1, "not UTF-8 text"))?;
+    Ok(text.trim_end_matches(['\n', '\r']))
+}
+
+/// Bytes read at a time: a block ends after the last whole line in it, so no line may be
+/// longer. At most five blocks and their output are in memory at once.
+pub const BLOCK: usize = 1 << 21;
+/// Bytes one task computes (some forty rows of a six-joint arm), cut after a `\n`.
+const PIECE: usize = 1 << 14;
+
+/// Why reading stopped early.
+enum Stop {
+    Io(io::Error),
+    /// A line longer than [`BLOCK`].
+    LongLine,
+}
+
+impl Stop {
+    /// The error, for a stop at line `line`.
+    fn at(self, line: usize) -> BatchError {
         match self {
-            Reader::Csv(layout) => layout.row(text, line),
-            Reader::Json(n) => json_row(text, line, *n),
+            Stop::Io(e) => BatchError::Io(e),
+            Stop::LongLine => BatchError::Row(
+                RowError::new(line, 1, format!("a line longer than {} MiB", BLOCK >> 20))
+                    .hint("each line is one joint state, a few hundred characters"),
+            ),
         }
     }
 }
 
-/// Up to [`CHUNK`] lines of the input: their text and 1-based line numbers.
-#[derive(Default)]
-struct Chunk {
-    text: String,
-    /// (line number, byte range in `text`), blank lines left out.
-    lines: Vec<(usize, std::ops::Range<usize>)>,
+/// The input in blocks of whole lines.
+struct Blocks<R> {
+    input: R,
+    /// The start of a line the last block left.
+    carry: Vec<u8>,
 }
 
-impl Chunk {
-    /// Reads the next lines after line `*line`; whether the input has more.
-    fn fill(&mut self, input: &mut impl BufRead, line: &mut usize, limit: usize) -> Result<bool, BatchError> {
-        self.text.clear();
-        self.lines.clear();
-        let mut bytes = Vec::new();
-        while self.lines.len() < limit {
-            bytes.clear();
-            if input.read_until(b'\n', &mut bytes)? == 0 {
-                return Ok(false);
+impl<R: BufRead> Blocks<R> {
+    /// The next block of whole lines in `buf` (at the end of the input the last may have no
+    /// `\n`); empty at the end.
+    fn next(&mut self, mut buf: Vec<u8>) -> Result<Vec<u8>, Stop> {
+        buf.clear();
+        buf.append(&mut self.carry);
+        // Bytes of `buf` known to hold no `\n`, once it is full.
+        let mut searched = 0;
+        loop {
+            let data = match self.input.fill_buf() {
+                Ok(data) => data,
+                Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
+                Err(e) => return Err(Stop::Io(e)),
+            };
+            if data.is_empty() {
+                return Ok(buf);
             }
-            *line += 1;
-            let text = std::str::from_utf8(&bytes)
-                .map_err(|e| BatchError::Row(RowError::new(*line, e.valid_up_to() + 1, "not UTF-8 text")))?;
-            let text = text.trim_end_matches(['\n', '\r']);
-            if text.trim().is_empty() {
-                continue;
+            let take = data.len().min(BLOCK.saturating_sub(buf.len()).max(PIECE));
+            buf.extend_from_slice(&data[..take]);
+            self.input.consume(take);
+            if buf.len() >= BLOCK {
+                if let Some(k) = buf[searched..].iter().rposition(|&b| b == b'\n') {
+                    let end = searched + k + 1;
+                    self.carry.extend_from_slice(&buf[end..]);
+                    buf.truncate(end);
+                    return Ok(buf);
+                }
+                if searched > 0 {
+                    return Err(Stop::LongLine);
+                }
+                searched = buf.len();
             }
-            let start = self.text.len();
-            self.text.push_str(text);
-            self.lines.push((*line, start..self.text.len()));
         }
-        Ok(true)
+    }
+}
+
+/// The first line of `block` with something on it: its start and the next line's, with
+/// `lines` counting the lines up to it.
+fn first_line(block: &[u8], lines: &mut usize) -> Result<Option<(usize, usize)>, RowError> {
+    let mut start = 0;
+    for bytes in block.split_inclusive(|&b| b == b'\n') {
+        *lines += 1;
+        if !text_of(bytes, *lines)?.trim().is_empty() {
+            return Ok(Some((start, start + bytes.len())));
+        }
+        start += bytes.len();
+    }
+    Ok(None)
+}
+
+/// `text` cut after a `\n` every [`PIECE`] bytes or so.
+fn pieces(text: &[u8]) -> Vec<&[u8]> {
+    let mut pieces = Vec::with_capacity(text.len() / PIECE + 1);
+    let mut rest = text;
+    while rest.len() > PIECE {
+        let cut = rest[PIECE..].iter().position(|&b| b == b'\n').map_or(rest.len(), |k| PIECE + k + 1);
+        let (piece, tail) = rest.split_at(cut);
+        pieces.push(piece);
+        rest = tail;
+    }
+    if !rest.is_empty() {
+        pieces.push(rest);
+    }
+    pieces
+}
+
+/// One task's share of a block: its output, how many lines and rows it read, and the error
+/// that stopped it (its line counted from the piece's first).
+struct Piece {
+    out: Vec<u8>,
+    lines: usize,
+    rows: usize,
+    error: Option<RowError>,
+}
+
+/// The rows of one batch, read and computed.
+struct Work<'e> {
+    engine: Engine<'e>,
+    reader: Reader,
+    format: Format,
+    pool: Option<rayon::ThreadPool>,
+    jobs: usize,
+}
+
+impl Work<'_> {
+    /// The lines of `text`, each computed and written to the piece's output.
+    fn piece(&self, text: &[u8]) -> Piece {
+        let engine = &self.engine;
+        let mut ws = Workspace::new(engine.n);
+        let mut state = JointState::zeros(engine.n);
+        let mut piece = Piece { out: Vec::with_capacity(text.len()), lines: 0, rows: 0, error: None };
+        let mut at = 0;
+        while at < text.len() {
+            piece.lines += 1;
+            let (line, used) = self.reader.line(&text[at..], piece.lines, &mut state);
+            at += used;
+            match line {
+                Ok(Line::Blank) => {}
+                Ok(Line::Row(t)) => {
+                    let outcome = engine.compute(&state, &mut ws);
+                    match self.format {
+                        Format::Csv => engine.write_csv(t, &outcome, &mut piece.out),
+                        Format::JsonLines => engine.write_json(t, &outcome, &mut piece.out),
+                    }
+                    piece.rows += 1;
+                }
+                Err(e) => {
+                    piece.error = Some(e);
+                    break;
+                }
+            }
+        }
+        piece
+    }
+
+    /// A block's pieces, computed across the pool, in order.
+    fn block(&self, text: &[u8]) -> Vec<Piece> {
+        let pieces = pieces(text);
+        let work = |text: &&[u8]| self.piece(text);
+        match (&self.pool, self.jobs) {
+            (_, 1) => pieces.iter().map(work).collect(),
+            (Some(pool), _) => pool.install(|| pieces.par_iter().map(work).collect()),
+            (None, _) => pieces.par_iter().map(work).collect(),
+        }
     }
 }
 
 /// Runs the recursion on every row of `input` and writes one line per row to `output`;
-/// `progress` hears the number of rows done after each chunk. Returns the number of rows.
+/// `progress` hears the number of rows done after each block. Returns the number of rows.
 ///
 /// The output starts with a CSV header (`t` if the input has it, then `tau1…`, then the
 /// parts or fields asked for); JSON lines carry the same names (`t`, `tau`, `Mqdd`, `V`,
 /// `G`, `links`). A bad row stops the batch; what was written before it stays written.
 ///
+/// Three threads pass blocks of [`BLOCK`] bytes along: one reads, one computes (sharing
+/// each block across the pool, `jobs` threads), this one writes, in order.
+///
 /// # Errors
-/// A malformed header or row (line and column), or an I/O error.
+/// A malformed header or row (line and column), a line longer than [`BLOCK`], or an I/O error.
 ///
 /// # Examples
 /// ```
@@ -384,124 +550,104 @@ impl Chunk {
 /// ```
 pub fn batch(
     robot: &Robot<f64>,
-    mut input: impl BufRead + Send,
+    input: impl BufRead + Send,
     mut output: impl Write,
     options: &Options,
     progress: &mut dyn FnMut(usize),
 ) -> Result<usize, BatchError> {
     let n = robot.dof();
-    let mut line = 0;
-    let mut chunk = Chunk::default();
-    let mut more = chunk.fill(&mut input, &mut line, 1)?;
-    let Some((first_line, range)) = chunk.lines.first().cloned() else {
-        return Ok(0);
+    let mut blocks = Blocks { input, carry: Vec::new() };
+    // The first line with something on it: the header, or the first JSON row.
+    let mut block = Vec::new();
+    let mut lines = 0;
+    let (number, start, next) = loop {
+        block = blocks.next(block).map_err(|stop| stop.at(lines + 1))?;
+        if block.is_empty() {
+            return Ok(0);
+        }
+        if let Some((start, next)) = first_line(&block, &mut lines).map_err(BatchError::Row)? {
+            break (lines, start, next);
+        }
     };
-    let first = &chunk.text[range];
+    let first = text_of(&block[start..next], number).map_err(BatchError::Row)?;
     let format = options.input.unwrap_or_else(|| Format::detect(first));
-    let out_format = options.output.unwrap_or(format);
+    let (reader, time) = match format {
+        Format::Csv => {
+            let layout = CsvLayout::new(first, number, n).map_err(BatchError::Row)?;
+            let time = layout.has_time();
+            (Reader::Csv(layout), time)
+        }
+        Format::JsonLines => {
+            let time = json_row(first, number, n).map_err(BatchError::Row)?.t.is_some();
+            (Reader::Json(n, time), time)
+        }
+    };
+    // The header is read; a JSON first line is a row.
+    let (data, mut lines) = match format {
+        Format::Csv => (next, number),
+        Format::JsonLines => (start, number - 1),
+    };
+    block.drain(..data);
+    let format = options.output.unwrap_or(format);
+    if format == Format::Csv {
+        writeln!(output, "{}", header(n, options.columns, time))?;
+    }
+    let pool = match (options.jobs > 1).then(|| rayon::ThreadPoolBuilder::new().num_threads(options.jobs).build()) {
+        Some(Ok(p)) => Some(p),
+        Some(Err(e)) => return Err(BatchError::Io(io::Error::other(e))),
+        None => None,
+    };
     let engine = Engine {
         robot,
         splitter: (options.columns == Columns::Split).then(|| Splitter::new(robot)),
         columns: options.columns,
         n,
     };
-    let (reader, time, pending) = match format {
-        Format::Csv => {
-            let layout = CsvLayout::new(first, first_line, n).map_err(BatchError::Row)?;
-            let time = layout.has_time();
-            (Reader::Csv(layout), time, false)
-        }
-        Format::JsonLines => {
-            let time = json_row(first, first_line, n).map_err(BatchError::Row)?.t.is_some();
-            (Reader::Json(n), time, true)
-        }
-    };
-    if out_format == Format::Csv {
-        writeln!(output, "{}", header(n, options.columns, time))?;
-    }
-    let pool = (options.jobs > 1).then(|| rayon::ThreadPoolBuilder::new().num_threads(options.jobs).build());
-    let pool = match pool {
-        Some(Ok(p)) => Some(p),
-        Some(Err(e)) => return Err(BatchError::Io(io::Error::other(e))),
-        None => None,
-    };
-    // A reader thread fills the next chunk while this one is computed: at most three chunks
-    // are in memory (one computed, one in the channel, one being read).
-    let (sender, receiver) = std::sync::mpsc::sync_channel::<Result<Chunk, BatchError>>(1);
+    let work = Work { engine, reader, format, pool, jobs: options.jobs };
+    let work = &work;
+    let (block_sender, block_receiver) = mpsc::sync_channel::<Result<Vec<u8>, Stop>>(1);
+    let (done_sender, done_receiver) = mpsc::sync_channel::<Result<Vec<Piece>, Stop>>(1);
+    // Blocks go back to the reader once computed.
+    let (free_sender, free_receiver) = mpsc::sync_channel::<Vec<u8>>(2);
     std::thread::scope(|scope| {
         scope.spawn(move || {
-            let mut line = line;
-            while more {
-                let mut next = Chunk::default();
-                let filled = next.fill(&mut input, &mut line, CHUNK);
-                more = matches!(filled, Ok(true));
-                let message = filled.map(|_| next);
-                if sender.send(message).is_err() {
+            let mut next = Ok(block);
+            loop {
+                let last = next.is_err();
+                if block_sender.send(next).is_err() || last {
+                    return;
+                }
+                next = blocks.next(free_receiver.try_recv().unwrap_or_default());
+                if next.as_ref().is_ok_and(Vec::is_empty) {
+                    return;
+                }
+            }
+        });
+        scope.spawn(move || {
+            for message in block_receiver {
+                let done = message.map(|text| {
+                    let pieces = work.block(&text);
+                    let _ = free_sender.try_send(text);
+                    pieces
+                });
+                if done_sender.send(done).is_err() {
                     return;
                 }
             }
         });
         let mut rows = 0;
-        if pending {
-            rows += compute_chunk(&engine, &reader, time, out_format, &pool, options.jobs, &chunk, &mut output)?;
-        }
-        for next in receiver {
-            let next = next?;
-            rows += compute_chunk(&engine, &reader, time, out_format, &pool, options.jobs, &next, &mut output)?;
+        for done in done_receiver {
+            for piece in done.map_err(|stop| stop.at(lines + 1))? {
+                output.write_all(&piece.out)?;
+                rows += piece.rows;
+                if let Some(mut e) = piece.error {
+                    e.line += lines;
+                    return Err(BatchError::Row(e));
+                }
+                lines += piece.lines;
+            }
             progress(rows);
         }
         Ok(rows)
     })
-}
-
-/// Computes one chunk across the pool and writes its rows in order; how many rows it had.
-#[allow(clippy::too_many_arguments)]
-fn compute_chunk(
-    engine: &Engine,
-    reader: &Reader,
-    time: bool,
-    out_format: Format,
-    pool: &Option<rayon::ThreadPool>,
-    jobs: usize,
-    chunk: &Chunk,
-    output: &mut impl Write,
-) -> Result<usize, BatchError> {
-    let n = engine.n;
-    // Each task's output up to its first bad row, and that row's error.
-    let work = |lines: &[(usize, std::ops::Range<usize>)]| -> (Vec<u8>, Option<RowError>) {
-        let mut ws = Workspace::new(n);
-        let mut out = Vec::with_capacity(lines.len() * 20 * (n + 1));
-        for (number, range) in lines {
-            let row = match reader.row(&chunk.text[range.clone()], *number) {
-                Ok(row) if row.t.is_some() == time => row,
-                Ok(_) => {
-                    let message = if time {
-                        "this row has no `t`, the first one had"
-                    } else {
-                        "this row has a `t`, the first one had none"
-                    };
-                    return (out, Some(RowError::new(*number, 1, message)));
-                }
-                Err(e) => return (out, Some(e)),
-            };
-            let outcome = engine.compute(&row.state, &mut ws);
-            match out_format {
-                Format::Csv => engine.write_csv(row.t, &outcome, &mut out),
-                Format::JsonLines => engine.write_json(row.t, &outcome, &mut out),
-            }
-        }
-        (out, None)
-    };
-    let pieces: Vec<(Vec<u8>, Option<RowError>)> = match (pool, jobs) {
-        (_, 1) => chunk.lines.chunks(TASK).map(work).collect(),
-        (Some(pool), _) => pool.install(|| chunk.lines.par_chunks(TASK).map(work).collect()),
-        (None, _) => chunk.lines.par_chunks(TASK).map(work).collect(),
-    };
-    for (piece, error) in pieces {
-        output.write_all(&piece)?;
-        if let Some(e) = error {
-            return Err(BatchError::Row(e));
-        }
-    }
-    Ok(chunk.lines.len())
 }

@@ -131,6 +131,37 @@ impl CsvLayout {
         self.slots.contains(&Slot::Time)
     }
 
+    /// The common case of [`CsvLayout::row`], at the start of `text`: plain numbers (spaces,
+    /// tabs and `\r` around them) separated by commas, the line ending in `\n` or the text.
+    /// Fills `state`; gives the time and the bytes read (with the `\n`), or `None` when the
+    /// line is anything else, for [`CsvLayout::row`] to read or refuse.
+    pub fn read_plain(&self, text: &[u8], state: &mut JointState<f64>) -> Option<(Option<f64>, usize)> {
+        let last = self.slots.len().checked_sub(1)?;
+        let mut at = 0;
+        let mut t = None;
+        for (k, slot) in self.slots.iter().enumerate() {
+            at += blanks(&text[at..]);
+            let (value, used) = fast_float2::parse_partial::<f64, _>(&text[at..]).ok()?;
+            if !value.is_finite() {
+                return None;
+            }
+            at += used;
+            at += blanks(&text[at..]);
+            match (text.get(at), k == last) {
+                (Some(b','), false) | (Some(b'\n'), true) => at += 1,
+                (None, true) => {}
+                _ => return None,
+            }
+            match *slot {
+                Slot::Time => t = Some(value),
+                Slot::Q(i) => state.q[i] = value,
+                Slot::Qd(i) => state.qd[i] = value,
+                Slot::Qdd(i) => state.qdd[i] = value,
+            }
+        }
+        Some((t, at))
+    }
+
     /// One data line.
     ///
     /// # Errors
@@ -168,6 +199,11 @@ impl CsvLayout {
         }
         Ok(Row { t, state })
     }
+}
+
+/// How many spaces, tabs and `\r` `text` starts with (whitespace a field's `trim` drops).
+fn blanks(text: &[u8]) -> usize {
+    text.iter().take_while(|b| matches!(b, b' ' | b'\t' | b'\r')).count()
 }
 
 /// The comma-separated fields of a line with their 1-based character columns.
