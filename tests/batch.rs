@@ -289,3 +289,252 @@ fn trajectory_is_at_rest_at_both_ends_and_reaches_the_goal() {
         assert!(stderr.contains(message), "{stderr}");
     }
 }
+
+/// Rows of planar2r as `t,q1,q2,qd1,qd2,qdd1,qdd2` values, varied and reproducible.
+fn planar_values(rows: usize) -> Vec<[f64; 7]> {
+    (0..rows)
+        .map(|k| {
+            let x = k as f64;
+            [x * 1e-3, (0.37 * x).sin(), -(0.11 * x).cos() * 2.0, 3.0 * (0.05 * x).sin(), 1e-7 * x, -x / 7.0, 0.25]
+        })
+        .collect()
+}
+
+const PLANAR_HEADER: &str = "t,q1,q2,qd1,qd2,qdd1,qdd2\n";
+
+/// The rows as `{:?}` prints them, one per line.
+fn plain_csv(values: &[[f64; 7]]) -> String {
+    let mut text = PLANAR_HEADER.to_string();
+    for row in values {
+        text += &row.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(",");
+        text.push('\n');
+    }
+    text
+}
+
+/// The same rows spelt every way a reader must take: spaces and tabs around fields, CRLF,
+/// blank lines, `+` signs and exponents, a no-break space; (line, text) of every line after
+/// the header, numbered from 2.
+fn messy_lines(values: &[[f64; 7]]) -> Vec<String> {
+    let mut lines = Vec::new();
+    for (k, row) in values.iter().enumerate() {
+        if k % 13 == 5 {
+            lines.push(if k % 2 == 0 { String::new() } else { " \t ".to_string() });
+        }
+        let fields: Vec<String> = row
+            .iter()
+            .map(|x| match k % 6 {
+                1 => format!(" {x:?}\t"),
+                2 if *x >= 0.0 => format!("+{x:e}"),
+                3 => format!("{x:E}"),
+                4 => format!("\u{a0}{x:?}"),
+                _ => format!("{x:?}"),
+            })
+            .collect();
+        let end = if k % 5 == 0 { "\r" } else { "" };
+        lines.push(format!("{}{end}", fields.join(",")));
+    }
+    lines
+}
+
+fn run_batch(input: &str, jobs: usize) -> (Vec<u8>, Result<usize, nelab::batch::BatchError>) {
+    let robot = nelab::robot::resolve("planar2r").unwrap().numeric();
+    let mut out = Vec::new();
+    let options = Options { jobs, ..Options::default() };
+    let result = batch(&robot, input.as_bytes(), &mut out, &options, &mut |_| {});
+    (out, result)
+}
+
+fn row_error(result: Result<usize, nelab::batch::BatchError>) -> nelab::batch::rows::RowError {
+    match result {
+        Err(nelab::batch::BatchError::Row(e)) => e,
+        other => panic!("a row error, not {other:?}"),
+    }
+}
+
+/// Blocks, pieces and the careful path for unusual spellings give the τ of `tau` itself,
+/// bitwise, and the same bytes as the plain spelling, on one core and on two.
+#[test]
+fn rows_read_the_same_across_blocks_and_spellings() {
+    let values = planar_values(60_000);
+    let plain = plain_csv(&values);
+    let messy = format!("{PLANAR_HEADER}{}\n", messy_lines(&values).join("\n"));
+    assert!(messy.len() > 3 * nelab::batch::BLOCK, "the input spans several blocks");
+    let (expected, rows) = run_batch(&plain, 1);
+    assert_eq!(rows.unwrap(), values.len());
+    let robot = nelab::robot::resolve("planar2r").unwrap().numeric();
+    let text = String::from_utf8(expected.clone()).unwrap();
+    for (line, row) in text.lines().skip(1).zip(&values).step_by(997) {
+        let state =
+            nelab::dynamics::JointState { q: row[1..3].to_vec(), qd: row[3..5].to_vec(), qdd: row[5..7].to_vec() };
+        let tau = nelab::dynamics::tau(&robot, &state);
+        let written = numbers(line);
+        assert_eq!(written[0].to_bits(), row[0].to_bits());
+        assert_eq!(written[1].to_bits(), tau[0].to_bits(), "{line}");
+        assert_eq!(written[2].to_bits(), tau[1].to_bits(), "{line}");
+    }
+    for jobs in [1, 2] {
+        let (out, rows) = run_batch(&messy, jobs);
+        assert_eq!(rows.unwrap(), values.len());
+        assert!(out == expected, "jobs = {jobs}: the messy spelling gives other bytes");
+        // Without a final newline, the last row still counts.
+        let (out, rows) = run_batch(messy.trim_end_matches('\n'), jobs);
+        assert_eq!(rows.unwrap(), values.len());
+        assert!(out == expected, "jobs = {jobs}: without the last newline");
+    }
+}
+
+/// A bad row in the third block is named by its line in the file (blank lines counted) and
+/// its column, and every row before it is written; the same for JSON lines and for bytes
+/// that are not UTF-8.
+#[test]
+fn a_bad_row_far_in_is_named_by_its_line_and_column() {
+    let values = planar_values(80_000);
+    let lines = messy_lines(&values);
+    let bad = (60_123..).find(|&k| !lines[k].trim().is_empty()).unwrap();
+    let rows_before = lines[..bad].iter().filter(|l| !l.trim().is_empty()).count();
+    let (good, _) = run_batch(&plain_csv(&values[..rows_before]), 1);
+    let line_of = |k: usize| k + 2;
+    let start: usize = PLANAR_HEADER.len() + lines[..bad].iter().map(|l| l.len() + 1).sum::<usize>();
+    assert!(start > 2 * nelab::batch::BLOCK, "the bad row is in the third block or later");
+    for (field, spoilt, message) in [(3, "x", "`qd1` is `x`, not a number"), (5, "inf", "not a finite number")] {
+        let mut spoilt_lines = lines.clone();
+        let mut fields: Vec<String> = spoilt_lines[bad].split(',').map(String::from).collect();
+        let column = fields[..field].iter().map(|f| f.chars().count() + 1).sum::<usize>() + 1;
+        fields[field] = spoilt.to_string();
+        spoilt_lines[bad] = fields.join(",");
+        let input = format!("{PLANAR_HEADER}{}\n", spoilt_lines.join("\n"));
+        for jobs in [1, 2] {
+            let (out, result) = run_batch(&input, jobs);
+            let e = row_error(result);
+            assert_eq!((e.line, e.column), (line_of(bad), column), "jobs = {jobs}: {e}");
+            assert!(e.message.contains(message), "{e}");
+            assert!(out == good, "jobs = {jobs}: the rows before line {} are written, and no others", line_of(bad));
+        }
+    }
+    // Bytes that are not UTF-8: the column is the byte's.
+    let mut input = format!("{PLANAR_HEADER}{}\n", lines.join("\n")).into_bytes();
+    input[start + 4] = 0xff;
+    let robot = nelab::robot::resolve("planar2r").unwrap().numeric();
+    let e = row_error(batch(&robot, input.as_slice(), &mut Vec::new(), &Options::default(), &mut |_| {}));
+    assert_eq!((e.line, e.column, e.message.as_str()), (line_of(bad), 5, "not UTF-8 text"));
+    // JSON lines: the first line is a row, and a bad one is named by its line.
+    let json: Vec<String> = values
+        .iter()
+        .enumerate()
+        .map(|(k, r)| match k {
+            k if k == bad => format!("{{\"t\":{:?},\"q\":[1],\"qd\":[0,0],\"qdd\":[0,0]}}", r[0]),
+            _ => format!(
+                "{{\"t\":{:?},\"q\":[{:?},{:?}],\"qd\":[{:?},{:?}],\"qdd\":[{:?},{:?}]}}",
+                r[0], r[1], r[2], r[3], r[4], r[5], r[6]
+            ),
+        })
+        .collect();
+    let input = format!("{}\n", json.join("\n"));
+    assert!(input.len() > 3 * nelab::batch::BLOCK);
+    for jobs in [1, 2] {
+        let (out, result) = run_batch(&input, jobs);
+        let e = row_error(result);
+        assert_eq!(e.line, bad + 1, "{e}");
+        assert!(e.message.contains("`q` has 1 values"), "{e}");
+        assert_eq!(out.iter().filter(|&&b| b == b'\n').count(), bad, "jobs = {jobs}");
+    }
+}
+
+/// A line longer than a block is refused, named by its line, before it fills the memory.
+#[test]
+fn a_line_longer_than_a_block_is_refused() {
+    let mut input = plain_csv(&planar_values(3));
+    input.push_str(&"1".repeat(nelab::batch::BLOCK + 10));
+    input.push_str("\n0,0,0,0,0,0,0\n");
+    let (out, result) = run_batch(&input, 2);
+    let e = row_error(result);
+    let message: String = e.message.chars().take(80).collect();
+    assert_eq!(e.line, 5, "{message}");
+    assert!(e.message.contains("longer than"), "{message}");
+    assert_eq!(String::from_utf8(out).unwrap().lines().count(), 4, "the header and the three rows before it");
+}
+
+mod plain_path {
+    use nelab::batch::rows::CsvLayout;
+    use nelab::dynamics::JointState;
+    use proptest::prelude::*;
+
+    /// A field: a number in one of Rust's spellings with blanks around it, or a token a
+    /// reader must think twice about.
+    fn field() -> impl Strategy<Value = (String, bool)> {
+        let number = (any::<f64>().prop_filter("finite", |x| x.is_finite()), 0..4usize, "[ \t\r]{0,2}", "[ \t\r]{0,2}")
+            .prop_map(|(x, style, before, after)| {
+                let x = if style == 3 { (x * 1e-300).abs() } else { x };
+                let text = match style {
+                    0 => format!("{x:?}"),
+                    1 => format!("{x:e}"),
+                    2 => format!("{x}"),
+                    _ => format!("+{x:E}"),
+                };
+                (format!("{before}{text}{after}"), true)
+            });
+        let odd = prop::sample::select(vec![
+            "",
+            " ",
+            "x",
+            "1e",
+            "1e+",
+            ".",
+            "+",
+            "-",
+            "+-1",
+            "1.2.3",
+            "inf",
+            "-inf",
+            "NaN",
+            "infinity",
+            "1e999",
+            "0x10",
+            "1_0",
+            "\u{a0}1",
+            "1\u{2003}",
+            "١",
+            "1 2",
+            ".5",
+            "5.",
+            "-0",
+            "+.5e-3",
+            "00012",
+        ])
+        .prop_map(|s| (s.to_string(), false));
+        prop_oneof![4 => number, 1 => odd]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
+
+        /// The plain path reads a line only as the careful one does, bitwise, and always
+        /// reads plain numbers.
+        #[test]
+        fn plain_rows_read_as_the_careful_path_reads_them(
+            fields in prop::collection::vec(field(), 6..=8),
+            end in prop::sample::select(vec!["", "\n", "\r\n", "\n0,1,2\n"]),
+        ) {
+            let layout = CsvLayout::new("t,q1,q2,qd1,qd2,qdd1,qdd2", 1, 2).unwrap();
+            let line: String = fields.iter().map(|(f, _)| f.as_str()).collect::<Vec<_>>().join(",");
+            let text = format!("{line}{end}");
+            let careful = layout.row(line.trim_end_matches(['\n', '\r']), 7);
+            let mut state = JointState::zeros(2);
+            let plain = layout.read_plain(text.as_bytes(), &mut state);
+            if fields.len() == 7 && fields.iter().all(|(_, number)| *number) {
+                prop_assert!(plain.is_some(), "{text:?}");
+            }
+            if let Some((t, used)) = plain {
+                let row = careful.expect("the careful path reads it too");
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                prop_assert_eq!(t.map(f64::to_bits), row.t.map(f64::to_bits));
+                prop_assert_eq!(bits(&state.q), bits(&row.state.q));
+                prop_assert_eq!(bits(&state.qd), bits(&row.state.qd));
+                prop_assert_eq!(bits(&state.qdd), bits(&row.state.qdd));
+                let line_end = line.len() + usize::from(end.starts_with('\n')) + if end.starts_with("\r\n") { 2 } else { 0 };
+                prop_assert_eq!(used, line_end, "{:?}", text);
+            }
+        }
+    }
+}

@@ -403,8 +403,6 @@ impl<R: BufRead> Blocks<R> {
     fn next(&mut self, mut buf: Vec<u8>) -> Result<Vec<u8>, Stop> {
         buf.clear();
         buf.append(&mut self.carry);
-        // Bytes of `buf` known to hold no `\n`, once it is full.
-        let mut searched = 0;
         loop {
             let data = match self.input.fill_buf() {
                 Ok(data) => data,
@@ -414,20 +412,15 @@ impl<R: BufRead> Blocks<R> {
             if data.is_empty() {
                 return Ok(buf);
             }
-            let take = data.len().min(BLOCK.saturating_sub(buf.len()).max(PIECE));
+            let take = data.len().min(BLOCK.saturating_sub(buf.len()));
             buf.extend_from_slice(&data[..take]);
             self.input.consume(take);
             if buf.len() >= BLOCK {
-                if let Some(k) = buf[searched..].iter().rposition(|&b| b == b'\n') {
-                    let end = searched + k + 1;
-                    self.carry.extend_from_slice(&buf[end..]);
-                    buf.truncate(end);
-                    return Ok(buf);
-                }
-                if searched > 0 {
-                    return Err(Stop::LongLine);
-                }
-                searched = buf.len();
+                // The carry is the start of a line: no `\n` means a line longer than BLOCK.
+                let end = buf.iter().rposition(|&b| b == b'\n').ok_or(Stop::LongLine)? + 1;
+                self.carry.extend_from_slice(&buf[end..]);
+                buf.truncate(end);
+                return Ok(buf);
             }
         }
     }
