@@ -3,6 +3,10 @@
 //! - `batch_memory/jobs=1|2`: the library on text in memory (target: 2 cores ≥ 1.8× one core);
 //! - `batch_file/jobs=1|2`: the library from a CSV file to a CSV file;
 //! - `batch_process/jobs=1|2`: the whole `nelab batch` process, file to file (target ≥ 1 000 000 rows/s on 2 cores).
+//!
+//! `jobs` threads parse and compute; with `jobs=1` that is one thread. In both, one more
+//! thread copies the input into blocks and the caller writes the output (a few per cent of
+//! the work: the copies).
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use nelab::batch::{Options, batch};
