@@ -475,12 +475,14 @@ struct Work<'e> {
 }
 
 impl Work<'_> {
-    /// The lines of `text`, each computed and written to the piece's output.
-    fn piece(&self, text: &[u8]) -> Piece {
+    /// The lines of `text`, each computed and written to `out` (emptied first).
+    fn piece(&self, text: &[u8], mut out: Vec<u8>) -> Piece {
         let engine = &self.engine;
         let mut ws = Workspace::new(engine.n);
         let mut state = JointState::zeros(engine.n);
-        let mut piece = Piece { out: Vec::with_capacity(text.len()), lines: 0, rows: 0, error: None };
+        out.clear();
+        out.reserve(text.len());
+        let mut piece = Piece { out, lines: 0, rows: 0, error: None };
         let mut at = 0;
         while at < text.len() {
             piece.lines += 1;
@@ -505,14 +507,17 @@ impl Work<'_> {
         piece
     }
 
-    /// A block's pieces, computed across the pool, in order.
-    fn block(&self, text: &[u8]) -> Vec<Piece> {
-        let pieces = pieces(text);
-        let work = |text: &&[u8]| self.piece(text);
+    /// A block's pieces, computed across the pool, in order, written in buffers from `spare`
+    /// (reused: freeing and faulting them in again for every block would cost more than the
+    /// arithmetic).
+    fn block(&self, text: &[u8], spare: &mut Vec<Vec<u8>>) -> Vec<Piece> {
+        let pieces: Vec<(&[u8], Vec<u8>)> =
+            pieces(text).into_iter().map(|text| (text, spare.pop().unwrap_or_default())).collect();
+        let work = |(text, out): (&[u8], Vec<u8>)| self.piece(text, out);
         match (&self.pool, self.jobs) {
-            (_, 1) => pieces.iter().map(work).collect(),
-            (Some(pool), _) => pool.install(|| pieces.par_iter().map(work).collect()),
-            (None, _) => pieces.par_iter().map(work).collect(),
+            (_, 1) => pieces.into_iter().map(work).collect(),
+            (Some(pool), _) => pool.install(|| pieces.into_par_iter().map(work).collect()),
+            (None, _) => pieces.into_par_iter().map(work).collect(),
         }
     }
 }
@@ -602,6 +607,8 @@ pub fn batch(
     let (done_sender, done_receiver) = mpsc::sync_channel::<Result<Vec<Piece>, Stop>>(1);
     // Blocks go back to the reader once computed.
     let (free_sender, free_receiver) = mpsc::sync_channel::<Vec<u8>>(2);
+    // And the pieces' outputs go back to the computing thread once written.
+    let (spare_sender, spare_receiver) = mpsc::sync_channel::<Vec<Vec<u8>>>(2);
     std::thread::scope(|scope| {
         scope.spawn(move || {
             let mut next = Ok(block);
@@ -619,7 +626,8 @@ pub fn batch(
         scope.spawn(move || {
             for message in block_receiver {
                 let done = message.map(|text| {
-                    let pieces = work.block(&text);
+                    let mut spare: Vec<Vec<u8>> = spare_receiver.try_iter().flatten().collect();
+                    let pieces = work.block(&text, &mut spare);
                     let _ = free_sender.try_send(text);
                     pieces
                 });
@@ -630,8 +638,10 @@ pub fn batch(
         });
         let mut rows = 0;
         for done in done_receiver {
+            let mut written = Vec::new();
             for piece in done.map_err(|stop| stop.at(lines + 1))? {
                 output.write_all(&piece.out)?;
+                written.push(piece.out);
                 rows += piece.rows;
                 if let Some(mut e) = piece.error {
                     e.line += lines;
@@ -639,6 +649,7 @@ pub fn batch(
                 }
                 lines += piece.lines;
             }
+            let _ = spare_sender.try_send(written);
             progress(rows);
         }
         Ok(rows)
