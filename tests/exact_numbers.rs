@@ -127,6 +127,20 @@ fn a_2r_arm_with_cad_data_derives_defined_forms_that_check_equal() {
     let out = nelab(&["check", &arm, "--tau", "1", &tau1]);
     assert_eq!(out.status.code(), Some(0), "{}{}", text(&out.stdout), text(&out.stderr));
     assert!(text(&out.stdout).starts_with("equal"), "{}", text(&out.stdout));
+    // The same doubles, other last digits (0.30929618394737324 == 0.30929618394737326 as f64):
+    // exactly different, and the report says why instead of printing two equal values.
+    assert_eq!("0.30929618394737324".parse::<f64>(), l1.parse::<f64>());
+    let respelled = tau1.replace(l1, "0.30929618394737324");
+    let out = nelab(&["check", &arm, "--tau", "1", &respelled]);
+    let report = text(&out.stdout);
+    assert_eq!(out.status.code(), Some(1), "{report}{}", text(&out.stderr));
+    assert!(report.starts_with("different beyond double precision"), "{report}");
+    assert!(!report.contains("right: ") && !report.contains("yours: "), "no witness of equal values:\n{report}");
+    let out = nelab(&["check", &arm, "--tau", "1", &respelled, "--numeric"]);
+    assert_eq!(out.status.code(), Some(0), "{}{}", text(&out.stdout), text(&out.stderr));
+    let out = nelab(&["check", &arm, "--tau", "1", &respelled, "--format", "json"]);
+    let verdict: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(verdict["only_beyond_double_precision"], serde_json::Value::Bool(true));
     let wrong = tau1.replace(&format!("+ {m2}*{l2}*{g}*c12"), &format!("- {m2}*{l2}*{g}*c12"));
     let out = nelab(&["check", &arm, "--tau", "1", &wrong]);
     assert_eq!(out.status.code(), Some(1), "{}{}", text(&out.stdout), text(&out.stderr));

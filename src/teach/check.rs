@@ -230,6 +230,9 @@ pub struct Verdict {
     /// Equal at the robot's parameter values but not as formulas: the parameters that matter,
     /// with their values (`g = 9.81`).
     pub only_for_values_of: Vec<String>,
+    /// Different exactly, yet the same double at every state: a number of the answer differs
+    /// from the robot's beyond the 16th digit (`0.30929618394737324` for `…26`).
+    pub only_beyond_double_precision: bool,
     pub components: Vec<Component>,
     pub misconception: Option<Misconception>,
     /// The derived answer in Unicode (absent with `--hide-answer`).
@@ -285,6 +288,17 @@ impl Verdict {
                 let _ = writeln!(
                     out,
                     "  a number stands where the derived form has a parameter (or a relation between parameters is assumed); write the parameter, pass --assume NAME=EXPR, or --numeric to compare numbers"
+                );
+            }
+            Kind::Different if self.only_beyond_double_precision => {
+                let _ = writeln!(
+                    out,
+                    "different beyond double precision: your {name} and the derived one have the same value to 14 significant digits at all {} states tried, yet differ exactly",
+                    self.states
+                );
+                let _ = writeln!(
+                    out,
+                    "  a number in your answer differs from the robot's in its last digits: copy the robot file's numbers digit for digit, or pass --numeric to compare values"
                 );
             }
             Kind::Different => {
@@ -627,6 +641,9 @@ impl Sample {
 /// The relative gap below which two values count as equal.
 const TOLERANCE: f64 = 1e-9;
 
+/// The relative gap of a few rounding errors of a double: values this close print the same.
+const DOUBLE_PRECISION: f64 = 1e-14;
+
 /// Equal, different or undecided, with the evidence (no terms or misconception yet).
 fn decide(model: &RobotModel, right: &[Expr], yours: &[Expr], numeric: bool) -> Verdict {
     let exact: Vec<Zero> = right.iter().zip(yours).map(|(r, y)| zero_test(&(r.clone() - y.clone()))).collect();
@@ -643,6 +660,7 @@ fn decide(model: &RobotModel, right: &[Expr], yours: &[Expr], numeric: bool) -> 
         agreeing: agree(&at_robot),
         witness: None,
         only_for_values_of: Vec::new(),
+        only_beyond_double_precision: false,
         components: Vec::new(),
         misconception: None,
         right: None,
@@ -678,9 +696,14 @@ fn decide(model: &RobotModel, right: &[Expr], yours: &[Expr], numeric: bool) -> 
             v.only_for_values_of = parameters_that_matter(model, right, yours, &scale);
         }
         (true, true) if decided_different => {
-            // Exactly different, by less than the numbers show: the witness prints every digit.
+            // Exactly different, by less than the numbers show: the witness prints every digit,
+            // unless a double cannot tell them apart at all.
             v.verdict = Kind::Different;
-            v.witness = worst(&at_robot);
+            let same_double = |s: &[Sample]| s.iter().all(|x| x.gap(&scale) <= DOUBLE_PRECISION);
+            v.only_beyond_double_precision = same_double(&at_robot) && same_double(&at_random);
+            if !v.only_beyond_double_precision {
+                v.witness = worst(&at_robot);
+            }
         }
         (true, true) => v.verdict = Kind::Undecided,
     }

@@ -179,15 +179,17 @@ impl Form {
     }
 }
 
-/// A product's numbers multiplied into one leading coefficient.
+/// A product's numbers multiplied into one leading coefficient, and its decimals (already
+/// written for people) right after it: `0.0012 s₂₃ s₄ θ̈₂`, never `s₂₃ s₄ 0.0012 θ̈₂`.
 fn merge_numbers(factors: Vec<Form>) -> Vec<Form> {
-    let (numbers, mut rest): (Vec<Form>, Vec<Form>) = factors.into_iter().partition(|f| matches!(f, Form::Num(_)));
+    let (numbers, rest): (Vec<Form>, Vec<Form>) =
+        factors.into_iter().partition(|f| matches!(f, Form::Num(_) | Form::Decimal(_)));
+    let (decimals, numbers): (Vec<Form>, Vec<Form>) = numbers.into_iter().partition(|f| matches!(f, Form::Decimal(_)));
     let product = numbers.iter().fold(Rational::ONE, |acc, f| match f {
         Form::Num(r) => &acc * r,
         _ => acc,
     });
-    rest.insert(0, Form::Num(product));
-    rest
+    std::iter::once(Form::Num(product)).chain(decimals).chain(rest).collect()
 }
 
 /// Writes a sum in print order: `minus` before a negative first term, ` minus ` or ` + `
