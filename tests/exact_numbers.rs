@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{Rng, craig_example_6_6, scratch};
+use common::{Rng, craig_example_6_6, random_state, scratch};
 use nelab::dynamics::{JointState, tau};
 use nelab::robot::{RobotModel, resolve};
 use nelab::symbolic::{Expr, ParseContext, Rational, parse};
@@ -42,23 +42,13 @@ fn derived(args: &[&str]) -> Vec<String> {
     taus.iter().map(|t| t["plain"].as_str().unwrap_or_default().to_string()).collect()
 }
 
-fn random_state(rng: &mut Rng, n: usize) -> JointState<f64> {
-    let mut s = JointState::zeros(n);
-    for k in 0..n {
-        s.q[k] = rng.uniform(-3.0, 3.0);
-        s.qd[k] = rng.uniform(-2.0, 2.0);
-        s.qdd[k] = rng.uniform(-3.0, 3.0);
-    }
-    s
-}
-
 /// Each printed τ, read back, equals `reference` at 100 random states to 1e-12 relative.
 fn agrees(model: &RobotModel, printed: &[String], reference: &dyn Fn(&JointState<f64>) -> Vec<f64>) {
     let ctx = ParseContext { parameters: vec![], joints: model.joint_kinds() };
     let taus: Vec<Expr> = printed.iter().map(|t| parse(t, &ctx).unwrap_or_else(|e| panic!("{t}: {e}"))).collect();
     let mut rng = Rng::new(17);
     for case in 0..100 {
-        let state = random_state(&mut rng, model.dof());
+        let state = random_state(&mut rng, &vec![(-3.0, 3.0); model.dof()]);
         let expected = reference(&state);
         let env = model.env(&state);
         for (k, (t, x)) in taus.iter().zip(&expected).enumerate() {

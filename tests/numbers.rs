@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{Rng, snapshot};
+use common::{Rng, random_state, snapshot};
 use nelab::derive::{tau_newton_euler, textbook, with_parameter_values};
 use nelab::dynamics::{JointState, tau};
 use nelab::robot::{BUNDLED, RobotModel, resolve};
@@ -61,17 +61,6 @@ fn torques(text: &str) -> Vec<String> {
 fn exact_tau(model: &RobotModel, numeric: bool) -> Vec<Expr> {
     let t = tau_newton_euler(model);
     if numeric { t.iter().map(|e| with_parameter_values(model, e)).collect() } else { t }
-}
-
-fn random_state(rng: &mut Rng, model: &RobotModel) -> JointState<f64> {
-    let mut s = JointState::zeros(model.dof());
-    for (k, link) in model.links.iter().enumerate() {
-        let (lo, hi) = link.qlim.unwrap_or((-3.0, 3.0));
-        s.q[k] = rng.uniform(lo, hi);
-        s.qd[k] = rng.uniform(-2.0, 2.0);
-        s.qdd[k] = rng.uniform(-3.0, 3.0);
-    }
-    s
 }
 
 /// Every number of `exact` beside the same place in `people` (the same form with its
@@ -246,7 +235,8 @@ fn agrees_with_the_recursion(model: &RobotModel, printed: &[Expr], tolerance: &d
     let mut rng = Rng::new(12);
     let robot = model.numeric();
     for case in 0..100 {
-        let state = random_state(&mut rng, model);
+        let ranges: Vec<(f64, f64)> = model.links.iter().map(|l| l.qlim.unwrap_or((-3.0, 3.0))).collect();
+        let state = random_state(&mut rng, &ranges);
         let expected = tau(&robot, &state);
         let env = model.env(&state);
         for (k, (p, n)) in printed.iter().zip(&expected).enumerate() {

@@ -44,25 +44,6 @@ pub struct Setup {
     pub state: JointState<f64>,
 }
 
-/// Splits `a,b,(c,d)` at the commas outside parentheses: each part with its byte offset.
-fn split_list(text: &str) -> Vec<(usize, &str)> {
-    let mut parts = Vec::new();
-    let (mut depth, mut start) = (0i32, 0);
-    for (k, c) in text.char_indices() {
-        match c {
-            '(' | '[' => depth += 1,
-            ')' | ']' => depth -= 1,
-            ',' if depth == 0 => {
-                parts.push((start, &text[start..k]));
-                start = k + 1;
-            }
-            _ => {}
-        }
-    }
-    parts.push((start, &text[start..]));
-    parts
-}
-
 /// The value at byte `start` of `whole` (all of `--q`'s list, say), which is `text`: a number
 /// or an expression over pi and the parameters. A syntax error shows the whole list, with
 /// the caret under the character at fault.
@@ -103,7 +84,7 @@ pub(crate) fn number(text: &str, flag: &str, model: &RobotModel) -> Result<f64, 
 }
 
 fn list(text: &str, flag: &str, expected: usize, model: &RobotModel) -> Result<Vec<f64>, CliError> {
-    let parts = split_list(text);
+    let (parts, _) = crate::report::display::top_level_commas(text);
     if parts.len() != expected {
         let what = if expected == 3 {
             "3 components (x,y,z)".to_string()

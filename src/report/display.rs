@@ -15,6 +15,27 @@ pub const LINE_PT: f64 = 360.0;
 /// The columns of terminal output.
 pub const TERMINAL_COLUMNS: usize = 100;
 
+/// `text` split at its commas outside brackets (`a,b,(c,d)` → `a`, `b`, `(c,d)`), each part
+/// with its byte offset, and whether no bracket closed that was never opened.
+pub fn top_level_commas(text: &str) -> (Vec<(usize, &str)>, bool) {
+    let mut parts = Vec::new();
+    let (mut depth, mut start, mut balanced) = (0i32, 0, true);
+    for (k, c) in text.char_indices() {
+        match c {
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth -= 1,
+            ',' if depth == 0 => {
+                parts.push((start, &text[start..k]));
+                start = k + 1;
+            }
+            _ => {}
+        }
+        balanced &= depth >= 0;
+    }
+    parts.push((start, &text[start..]));
+    (parts, balanced)
+}
+
 /// The width of `latex` (math mode, display style) in points at 11 pt, rounded up.
 pub fn latex_width(latex: &str) -> f64 {
     let chars: Vec<char> = latex.chars().collect();

@@ -326,24 +326,10 @@ pub fn value_lines(lead: &str, value: &str, suffix: &str, width: usize) -> Vec<S
 /// The components of a vector written `[a, b, c]` (its commas at the top level), or none.
 fn vector_components(value: &str) -> Vec<&str> {
     let Some(inner) = value.strip_prefix('[').and_then(|v| v.strip_suffix(']')) else { return Vec::new() };
-    let mut parts = Vec::new();
-    let (mut depth, mut start) = (0i32, 0);
-    for (k, c) in inner.char_indices() {
-        match c {
-            '(' | '[' => depth += 1,
-            ')' | ']' => depth -= 1,
-            ',' if depth == 0 => {
-                parts.push(inner[start..k].trim());
-                start = k + 1;
-            }
-            _ => {}
-        }
-        if depth < 0 {
-            return Vec::new();
-        }
+    match crate::report::display::top_level_commas(inner) {
+        (parts, true) => parts.into_iter().map(|(_, p)| p.trim()).collect(),
+        (_, false) => Vec::new(),
     }
-    parts.push(inner[start..].trim());
-    parts
 }
 
 /// The words of a formula (split at single spaces) and, for each, the brackets open before
