@@ -292,7 +292,9 @@ fn the_required_topics_are_covered() {
 /// The worked 2R binds every step of the recursion, in the order of the trace.
 #[test]
 fn the_worked_planar_arm_walks_the_whole_recursion() {
-    for lesson in all().iter().filter(|l| l.id == "planar2r") {
+    let worked: Vec<Lesson> = all().into_iter().filter(|l| l.id == "planar2r").collect();
+    assert_eq!(worked.len(), 2, "the worked planar2r lesson, in pt and en");
+    for lesson in &worked {
         let model = model(&lesson.robot, &lesson.file);
         let trace = trace(&model.numeric(), &model.default_state());
         let walked: Vec<(String, usize, String)> = lesson
@@ -319,7 +321,9 @@ fn the_errata_lesson_quotes_each_slip() {
         ("ⁿ⁺¹fₙ₊₁", "the gripper load (§4.4)"),
         ("ⁱ⁻¹ω̇ᵢ × ⁱRᵢ₋₁ ⁱ⁻¹Pᵢ", "the mixed frames before eq (13) (§4.1.2)"),
     ];
-    for lesson in all().iter().filter(|l| l.id == "errata") {
+    let errata: Vec<Lesson> = all().into_iter().filter(|l| l.id == "errata").collect();
+    assert_eq!(errata.len(), 2, "the errata lesson, in pt and en");
+    for lesson in &errata {
         for (text, slip) in slips {
             assert!(lesson.body.contains(text), "{}: quote `{text}`: {slip}", lesson.file);
         }
