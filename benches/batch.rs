@@ -9,7 +9,7 @@
 //! the work: the copies).
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use nelab::batch::{Options, batch};
+use nelab::batch::{BatchOptions, batch};
 use std::io::{BufReader, BufWriter};
 use std::process::{Command, Stdio};
 
@@ -39,7 +39,7 @@ fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("batch_memory");
     group.throughput(Throughput::Elements(ROWS as u64)).sample_size(10);
     for jobs in [1, 2] {
-        let options = Options { jobs, ..Options::default() };
+        let options = BatchOptions { jobs, ..BatchOptions::default() };
         let mut out = Vec::with_capacity(text.len() / 2);
         group.bench_function(format!("jobs={jobs}"), |b| {
             b.iter(|| {
@@ -53,7 +53,7 @@ fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("batch_file");
     group.throughput(Throughput::Elements(ROWS as u64)).sample_size(10);
     for jobs in [1, 2] {
-        let options = Options { jobs, ..Options::default() };
+        let options = BatchOptions { jobs, ..BatchOptions::default() };
         group.bench_function(format!("jobs={jobs}"), |b| {
             b.iter(|| {
                 let from = BufReader::with_capacity(1 << 16, std::fs::File::open(&input).expect("the input opens"));

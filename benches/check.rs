@@ -5,7 +5,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use nelab::derive::textbook;
 use nelab::dynamics::trace;
 use nelab::robot::resolve;
-use nelab::teach::check::{Options, Target, check_with};
+use nelab::teach::check::{CheckOptions, Target, check_with};
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
@@ -14,7 +14,7 @@ fn bench(c: &mut Criterion) {
         let tau1 = &trace(&model.symbolic(), &model.symbolic_state()).tau[0];
         let right = textbook(tau1).plain();
         let wrong = format!("{right} + qd1");
-        let options = Options::default();
+        let options = CheckOptions::default();
         c.bench_function(&format!("check/{id}/tau1-right"), |b| {
             b.iter(|| check_with(&model, Target::Tau(1), black_box(&right), &options, false).map(|v| v.equal()))
         });

@@ -4,7 +4,7 @@
 
 mod common;
 
-use nelab::batch::{Columns, Options, batch};
+use nelab::batch::{BatchOptions, Columns, batch};
 use nelab::dynamics::kinematics::{kinetic_energy, potential_energy};
 use nelab::dynamics::{Quintic, trace};
 use std::io::Write;
@@ -90,7 +90,7 @@ fn one_core_and_all_cores_write_the_same_bytes() {
     for columns in [Columns::Tau, Columns::Split, Columns::All] {
         let run = |jobs| {
             let mut out = Vec::new();
-            let options = Options { columns, jobs, ..Options::default() };
+            let options = BatchOptions { columns, jobs, ..BatchOptions::default() };
             batch(&robot, rows.as_bytes(), &mut out, &options, &mut |_| {}).unwrap();
             out
         };
@@ -124,7 +124,7 @@ fn the_joints_power_is_the_rate_of_change_of_the_energy() {
     };
     nelab::cli::run(&command, &mut input).unwrap();
     let mut out = Vec::new();
-    let options = Options { columns: Columns::Tau, ..Options::default() };
+    let options = BatchOptions { columns: Columns::Tau, ..BatchOptions::default() };
     batch(&robot, input.as_slice(), &mut out, &options, &mut |_| {}).unwrap();
     let text = String::from_utf8(out).unwrap();
     let energy = |t: f64| {
@@ -340,7 +340,7 @@ fn messy_lines(values: &[[f64; 7]]) -> Vec<String> {
 fn run_batch(input: &str, jobs: usize) -> (Vec<u8>, Result<usize, nelab::batch::BatchError>) {
     let robot = nelab::robot::resolve("planar2r").unwrap().numeric();
     let mut out = Vec::new();
-    let options = Options { jobs, ..Options::default() };
+    let options = BatchOptions { jobs, ..BatchOptions::default() };
     let result = batch(&robot, input.as_bytes(), &mut out, &options, &mut |_| {});
     (out, result)
 }
@@ -416,7 +416,7 @@ fn a_bad_row_far_in_is_named_by_its_line_and_column() {
     let mut input = format!("{PLANAR_HEADER}{}\n", lines.join("\n")).into_bytes();
     input[start + 4] = 0xff;
     let robot = nelab::robot::resolve("planar2r").unwrap().numeric();
-    let e = row_error(batch(&robot, input.as_slice(), &mut Vec::new(), &Options::default(), &mut |_| {}));
+    let e = row_error(batch(&robot, input.as_slice(), &mut Vec::new(), &BatchOptions::default(), &mut |_| {}));
     assert_eq!((e.line, e.column, e.message.as_str()), (line_of(bad), 5, "not UTF-8 text"));
     // JSON lines: the first line is a row, and a bad one is named by its line.
     let json: Vec<String> = values

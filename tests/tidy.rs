@@ -40,7 +40,13 @@ fn rust_files(path: &Path) -> Vec<PathBuf> {
         .flatten()
         .flat_map(|e| {
             let p = e.path();
-            if p.is_dir() { rust_files(&p) } else if p.extension().is_some_and(|x| x == "rs") { vec![p] } else { Vec::new() }
+            if p.is_dir() {
+                rust_files(&p)
+            } else if p.extension().is_some_and(|x| x == "rs") {
+                vec![p]
+            } else {
+                Vec::new()
+            }
         })
         .collect();
     files.sort();
@@ -51,10 +57,7 @@ fn rust_files(path: &Path) -> Vec<PathBuf> {
 /// comment may name what the code must not use.
 fn code_lines(file: &Path) -> Vec<(usize, String)> {
     let text = fs::read_to_string(file).unwrap_or_else(|e| panic!("{}: {e}", file.display()));
-    text.lines()
-        .enumerate()
-        .map(|(k, line)| (k + 1, line.split("//").next().unwrap_or("").to_string()))
-        .collect()
+    text.lines().enumerate().map(|(k, line)| (k + 1, line.split("//").next().unwrap_or("").to_string())).collect()
 }
 
 /// Does `line` use `name` as a path segment (`name::`, `use name`, `name as`)?

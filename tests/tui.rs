@@ -337,7 +337,7 @@ fn quit_help_and_scroll() {
 
 #[test]
 fn keys_map_to_actions() {
-    use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+    use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
     let key = |code| KeyEvent::new(code, KeyModifiers::NONE);
     let mut a = app("planar2r");
     for (code, action) in [
@@ -599,7 +599,7 @@ fn a_bad_robot_or_flag_is_an_error_before_any_drawing() {
 
 #[test]
 fn the_wheel_scrolls_the_pane_under_the_pointer() {
-    use crossterm::event::{Event, KeyModifiers, MouseEvent, MouseEventKind};
+    use ratatui::crossterm::event::{Event, KeyModifiers, MouseEvent, MouseEventKind};
     use ratatui::layout::Rect;
     let wheel = |kind, column, row| Event::Mouse(MouseEvent { kind, column, row, modifiers: KeyModifiers::NONE });
     let area = Rect::new(0, 0, 120, 40);
@@ -720,7 +720,7 @@ fn a_lesson_takes_the_stepper_to_its_steps() {
     assert_eq!(at(&a), (Phase::Forward, 2, Quantity::OmegaDot), "p on the first step stays");
 
     // Esc closes the lesson (and only then quits); the stepper stays where it is.
-    use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+    use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
     let key = |code| KeyEvent::new(code, KeyModifiers::NONE);
     for (code, action) in [
         (KeyCode::Char('n'), Action::LessonNext),

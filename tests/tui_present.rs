@@ -227,7 +227,7 @@ fn lesson_list_is_in_the_chosen_language() {
 
 #[test]
 fn esc_never_quits_from_the_main_view() {
-    use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+    use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
     let mut a = app("planar2r", Lang::En);
     let esc = KeyEvent::new(KeyCode::Esc, KeyModifiers::NONE);
     for _ in 0..5 {

@@ -14,7 +14,7 @@ use common::Rng;
 use nelab::derive::textbook;
 use nelab::robot::{RobotModel, resolve};
 use nelab::symbolic::{Expr, Symbol, form, terms};
-use nelab::teach::check::{Checker, Kind, Options, Target, target};
+use nelab::teach::check::{CheckOptions, Checker, Kind, Target, target};
 
 const ROBOTS: [&str; 6] = ["planar2r", "planar2r-rods", "planar2r-mdh", "planar3r", "stanford-rrp", "cylindrical"];
 
@@ -79,7 +79,7 @@ fn mutate(e: &Expr, n: usize, rng: &mut Rng) -> Option<Expr> {
 fn a_thousand_rewritings_and_mutations_get_the_right_verdict() {
     let mut rng = Rng::new(0x10_c4ec);
     let (mut cases, mut equals, mut wrong) = (0, 0, Vec::new());
-    let options = Options::default();
+    let options = CheckOptions::default();
     for id in ROBOTS {
         let m = model(id);
         let n = m.dof();

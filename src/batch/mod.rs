@@ -32,7 +32,7 @@ pub enum Columns {
 
 /// How a batch runs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Options {
+pub struct BatchOptions {
     pub columns: Columns,
     /// The input's format; `None` detects it from the first line.
     pub input: Option<Format>,
@@ -42,9 +42,9 @@ pub struct Options {
     pub jobs: usize,
 }
 
-impl Default for Options {
+impl Default for BatchOptions {
     fn default() -> Self {
-        Options { columns: Columns::Tau, input: None, output: None, jobs: 0 }
+        BatchOptions { columns: Columns::Tau, input: None, output: None, jobs: 0 }
     }
 }
 
@@ -537,11 +537,11 @@ impl Work<'_> {
 ///
 /// # Examples
 /// ```
-/// use nelab::batch::{Options, batch};
+/// use nelab::batch::{BatchOptions, batch};
 /// let robot = nelab::robot::resolve("planar2r").unwrap().numeric();
 /// let input = "t,q1,q2,qd1,qd2,qdd1,qdd2\n0,0.5,0.1,0,0,0,0\n0.1,0.6,0.2,1,1,0,0\n";
 /// let mut out = Vec::new();
-/// let rows = batch(&robot, input.as_bytes(), &mut out, &Options::default(), &mut |_| {}).unwrap();
+/// let rows = batch(&robot, input.as_bytes(), &mut out, &BatchOptions::default(), &mut |_| {}).unwrap();
 /// assert_eq!(rows, 2);
 /// let text = String::from_utf8(out).unwrap();
 /// assert!(text.starts_with("t,tau1,tau2\n0.0,"));
@@ -550,7 +550,7 @@ pub fn batch(
     robot: &Robot<f64>,
     input: impl BufRead + Send,
     mut output: impl Write,
-    options: &Options,
+    options: &BatchOptions,
     progress: &mut dyn FnMut(usize),
 ) -> Result<usize, BatchError> {
     let n = robot.dof();

@@ -26,7 +26,7 @@ impl Format {
 
 /// One input row: its time, if the input has a `t` column, and the joint state.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Row {
+pub struct InputRow {
     pub t: Option<f64>,
     pub state: JointState<f64>,
 }
@@ -166,7 +166,7 @@ impl CsvLayout {
     ///
     /// # Errors
     /// Too few or too many fields, or a field that is not a finite number.
-    pub fn row(&self, text: &str, line: usize) -> Result<Row, RowError> {
+    pub fn row(&self, text: &str, line: usize) -> Result<InputRow, RowError> {
         let mut state = JointState::zeros(self.n);
         let mut t = None;
         let mut count = 0;
@@ -197,7 +197,7 @@ impl CsvLayout {
             );
             return Err(RowError::new(line, text.chars().count() + 1, message));
         }
-        Ok(Row { t, state })
+        Ok(InputRow { t, state })
     }
 }
 
@@ -249,7 +249,7 @@ pub fn without_place(message: &str) -> &str {
 ///
 /// # Errors
 /// Malformed JSON, a missing or unknown field, a list of the wrong length.
-pub fn json_row(text: &str, line: usize, n: usize) -> Result<Row, RowError> {
+pub fn json_row(text: &str, line: usize, n: usize) -> Result<InputRow, RowError> {
     let row: JsonRow = serde_json::from_str(text).map_err(|e| {
         RowError::new(line, e.column().max(1), without_place(&e.to_string()))
             .hint(r#"each line is an object like {"t": 0, "q": [..], "qd": [..], "qdd": [..]}"#)
@@ -264,5 +264,5 @@ pub fn json_row(text: &str, line: usize, n: usize) -> Result<Row, RowError> {
             ));
         }
     }
-    Ok(Row { t: row.t, state: JointState { q: row.q, qd: row.qd, qdd: row.qdd } })
+    Ok(InputRow { t: row.t, state: JointState { q: row.q, qd: row.qd, qdd: row.qdd } })
 }

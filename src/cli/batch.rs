@@ -2,7 +2,7 @@
 
 use super::trajectory::RowFormat;
 use super::{CliError, Failure, StateArgs};
-use crate::batch::{BatchError, Columns, Options, batch};
+use crate::batch::{BatchError, BatchOptions, Columns, batch};
 use crate::robot::resolve;
 use std::io::{BufRead, BufReader, IsTerminal, Write};
 use std::time::{Duration, Instant};
@@ -104,7 +104,7 @@ pub(crate) fn run(args: &BatchArgs, out: &mut dyn Write) -> Result<(), Failure> 
         (true, false) => Columns::Split,
         (false, false) => Columns::Tau,
     };
-    let options = Options {
+    let options = BatchOptions {
         columns,
         input: args.input_format.map(Into::into),
         output: args.format.map(Into::into),

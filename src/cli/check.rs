@@ -3,7 +3,7 @@
 use super::{CliError, Failure, Status, bounded, state::apply_overrides};
 use crate::robot::{read_text, resolve, resolve_from_sheet};
 use crate::teach::check::{
-    CheckError, Kind, Options, Verdict, check_with, grade_sheet, read_assumptions, read_sheet, target,
+    CheckError, CheckOptions, Kind, Verdict, check_with, grade_sheet, read_assumptions, read_sheet, target,
 };
 use std::io::Write;
 use std::path::PathBuf;
@@ -104,7 +104,7 @@ pub(crate) fn run(args: &CheckArgs, out: &mut dyn Write) -> Result<Status, Failu
     apply_overrides(&mut model, &args.set)?;
     let assume = read_assumptions(&model, &args.assume.join(","))
         .map_err(|e| CliError::new(e).hint("for example --assume lc2=l2/2,I2=m2*l2^2/12"))?;
-    let options = Options { numeric: args.numeric, assume };
+    let options = CheckOptions { numeric: args.numeric, assume };
     let json = args.format == CheckFormat::Json;
     if let Some(sheet) = &sheet {
         let graded = bounded(TOO_LARGE, TOO_LARGE_HINT, || Ok(grade_sheet(&model, sheet, &options, args.hide_answer)))?;

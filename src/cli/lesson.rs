@@ -31,7 +31,7 @@ pub(crate) fn run(id: Option<&str>, lang: Option<&str>, out: &mut dyn Write) -> 
     if !terminal {
         return Ok(out.write_all(text.as_bytes())?);
     }
-    let (columns, rows) = crossterm::terminal::size().unwrap_or((80, 24));
+    let (columns, rows) = ratatui::crossterm::terminal::size().unwrap_or((80, 24));
     let colour = std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty());
     let shown = render(&text, usize::from(columns).min(100), colour);
     if shown.lines().count() < usize::from(rows) || !page(&shown) {

@@ -158,8 +158,8 @@ pub struct CliError {
 }
 
 impl CliError {
-    pub fn new(message: impl Into<String>) -> Self {
-        CliError { message: message.into(), hint: None }
+    pub fn new(message: impl std::fmt::Display) -> Self {
+        CliError { message: message.to_string(), hint: None }
     }
 
     pub fn hint(mut self, hint: impl Into<String>) -> Self {

@@ -4,7 +4,7 @@
 use super::batch::{ArmArgs, open_input, row_error};
 use super::{CliError, Failure, Status};
 use crate::robot::resolve;
-use crate::teach::verify::{Verdict, read_answers, verify};
+use crate::teach::verify::{DumpVerdict, read_answers, verify};
 use std::io::{Read, Write};
 
 /// The largest answer file read (a class's dump is kilobytes).
@@ -29,7 +29,7 @@ fn list(values: impl IntoIterator<Item = Option<f64>>) -> String {
     format!("[{}]", parts.join(", "))
 }
 
-fn describe(verdict: &Verdict, k: usize) -> String {
+fn describe(verdict: &DumpVerdict, k: usize) -> String {
     let s = &verdict.state;
     let numbers = |v: &[f64]| list(v.iter().copied().map(Some));
     let mut text = format!(

@@ -20,4 +20,4 @@ pub use model::{Convention, JointKind, JointState, Link, Robot, Tip};
 pub use newton_euler::{Workspace, inverse_dynamics, inverse_dynamics_with, tau, tau_with, trace, trace_with};
 pub use scalar::Scalar;
 pub use trace::{Phase, Quantity, Recorder, Step, Trace, Unit, Value};
-pub use trajectory::Quintic;
+pub use trajectory::{Quintic, TrajectoryError};

@@ -5,6 +5,25 @@
 
 use super::JointState;
 
+/// Why a rest-to-rest path cannot be made.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum TrajectoryError {
+    /// The start and the end have different numbers of joints.
+    #[error("the start has {from} joint values and the end {to}")]
+    Lengths {
+        /// Joint values at the start.
+        from: usize,
+        /// Joint values at the end.
+        to: usize,
+    },
+    /// T is not a positive finite number of seconds.
+    #[error("the duration is {0}; it must be a positive number of seconds")]
+    Duration(f64),
+    /// A joint value is infinite or NaN.
+    #[error("every joint value must be a finite number")]
+    NotFinite,
+}
+
 /// A quintic move from `from` to `to` in `duration` seconds, at rest at both ends.
 ///
 /// # Examples
@@ -26,15 +45,15 @@ pub struct Quintic {
 impl Quintic {
     /// # Errors
     /// `from` and `to` differ in length, a value is not finite, or `duration` is not a positive finite number.
-    pub fn new(from: Vec<f64>, to: Vec<f64>, duration: f64) -> Result<Quintic, String> {
+    pub fn new(from: Vec<f64>, to: Vec<f64>, duration: f64) -> Result<Quintic, TrajectoryError> {
         if from.len() != to.len() {
-            return Err(format!("the start has {} joint values and the end {}", from.len(), to.len()));
+            return Err(TrajectoryError::Lengths { from: from.len(), to: to.len() });
         }
         if !(duration.is_finite() && duration > 0.0) {
-            return Err(format!("the duration is {duration}; it must be a positive number of seconds"));
+            return Err(TrajectoryError::Duration(duration));
         }
         if from.iter().chain(&to).any(|x| !x.is_finite()) {
-            return Err("every joint value must be a finite number".into());
+            return Err(TrajectoryError::NotFinite);
         }
         Ok(Quintic { from, to, duration })
     }

@@ -4,7 +4,7 @@
 
 use super::error::{Place, RobotError, joined};
 use super::model::{LinkModel, Parameter, RobotModel, StateModel, TipModel};
-use super::raw::{self, RawLink, RawRobot, RawValue, Value, Vector};
+use super::raw::{self, RawLink, RawRobot, RawValue, SpannedValue, Vector};
 use crate::dynamics::{Convention, JointKind};
 use crate::i18n::FileMsg;
 use crate::suggest;
@@ -422,7 +422,7 @@ impl Loader<'_> {
         let inertia = match &l.inertia {
             Some(t) => {
                 let t = t.get_ref();
-                let entry = |v: &Option<Value>, name: &str| -> Result<Expr, RobotError> {
+                let entry = |v: &Option<SpannedValue>, name: &str| -> Result<Expr, RobotError> {
                     v.as_ref().map_or(Ok(Expr::zero()), |v| self.value(v, &key(&format!("inertia.{name}")), ctx))
                 };
                 let (xx, yy, zz) = (
@@ -502,7 +502,7 @@ impl Loader<'_> {
 
     /// A value of the file: a number, or an expression over numbers, pi and the parameters,
     /// which must evaluate to a finite number.
-    fn value(&self, v: &Value, key: &str, ctx: &ParseContext) -> Result<Expr, RobotError> {
+    fn value(&self, v: &SpannedValue, key: &str, ctx: &ParseContext) -> Result<Expr, RobotError> {
         let at = v.span().start;
         let expr = match v.get_ref() {
             // Every finite float is an exact rational: the decimal as written.
@@ -533,7 +533,7 @@ impl Loader<'_> {
     }
 
     /// An expression that does not parse, with the caret under the character at fault.
-    fn parse_error(&self, v: &Value, text: &str, key: &str, ctx: &ParseContext, e: &ParseError) -> RobotError {
+    fn parse_error(&self, v: &SpannedValue, text: &str, key: &str, ctx: &ParseContext, e: &ParseError) -> RobotError {
         let mut error =
             self.error(self.offset_in_string(v, text, e.at), key, &FileMsg::Unreadable { parser: &e.message });
         let names = ctx.parameters.join(", ");
@@ -545,7 +545,7 @@ impl Loader<'_> {
 
     /// The byte offset of character `at` of string value `v` (which holds `text`): inside
     /// the quotes where the file writes the string as is, else the string's start.
-    fn offset_in_string(&self, v: &Value, text: &str, at: usize) -> usize {
+    fn offset_in_string(&self, v: &SpannedValue, text: &str, at: usize) -> usize {
         let span = v.span();
         let written = self.source.get(span.clone()).unwrap_or("");
         let quote = if written.starts_with("\"\"\"") || written.starts_with("'''") { 3 } else { 1 };

@@ -10,7 +10,7 @@ mod read;
 pub use bundled::{BUNDLED, DEFAULT};
 pub use error::{Place, RobotError, Warning};
 pub use load::load;
-pub use model::{LinkModel, Parameter, RobotModel, StateModel, TipModel};
+pub use model::{LinkModel, Parameter, RobotModel, StateModel, TipModel, UnknownParameter};
 pub use read::{MAX_FILE_BYTES, read_text};
 
 use crate::i18n::FileMsg;

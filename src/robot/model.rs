@@ -178,7 +178,7 @@ impl RobotModel {
     ///
     /// # Errors
     /// An unknown name, with the known ones and a near one.
-    pub fn set_parameter(&mut self, name: &str, value: f64) -> Result<(), String> {
+    pub fn set_parameter(&mut self, name: &str, value: f64) -> Result<(), UnknownParameter> {
         self.set_parameter_as_written(name, value, "")
     }
 
@@ -187,7 +187,7 @@ impl RobotModel {
     ///
     /// # Errors
     /// An unknown name, with the known ones and a near one.
-    pub fn set_parameter_as_written(&mut self, name: &str, value: f64, written: &str) -> Result<(), String> {
+    pub fn set_parameter_as_written(&mut self, name: &str, value: f64, written: &str) -> Result<(), UnknownParameter> {
         match self.parameters.iter_mut().find(|p| p.name == name) {
             Some(p) => {
                 p.value = value;
@@ -195,15 +195,9 @@ impl RobotModel {
                 Ok(())
             }
             None => {
-                let names: Vec<&str> = self.parameters.iter().map(|p| p.name.as_str()).collect();
-                let near = crate::suggest::nearest(name, names.iter().copied())
-                    .map(|n| format!("did you mean `{n}`? "))
-                    .unwrap_or_default();
-                Err(format!(
-                    "`{}` has no parameter `{name}`; {near}its parameters: {}",
-                    self.id,
-                    if names.is_empty() { "none".into() } else { names.join(", ") }
-                ))
+                let known: Vec<String> = self.parameters.iter().map(|p| p.name.clone()).collect();
+                let near = crate::suggest::nearest(name, known.iter().map(String::as_str)).map(str::to_string);
+                Err(UnknownParameter { robot: self.id.clone(), name: name.to_string(), near, known })
             }
         }
     }
@@ -317,4 +311,26 @@ fn distance_to_segment(point: &Vector3<f64>, end: &Vector3<f64>) -> f64 {
     let length2 = end.norm_squared();
     let t = if length2 > 0.0 { (point.dot(end) / length2).clamp(0.0, 1.0) } else { 0.0 };
     (point - end * t).norm()
+}
+
+/// `--set name=…` (or the stepper's editor) names no parameter of the robot.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("`{robot}` has no parameter `{name}`; {}its parameters: {}", near_hint(near.as_deref()), known_list(known))]
+pub struct UnknownParameter {
+    /// The robot's id.
+    pub robot: String,
+    /// The name asked for.
+    pub name: String,
+    /// The known name nearest to it, if one is near.
+    pub near: Option<String>,
+    /// The robot's parameters.
+    pub known: Vec<String>,
+}
+
+fn near_hint(near: Option<&str>) -> String {
+    near.map(|n| format!("did you mean `{n}`? ")).unwrap_or_default()
+}
+
+fn known_list(known: &[String]) -> String {
+    if known.is_empty() { "none".into() } else { known.join(", ") }
 }

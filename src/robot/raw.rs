@@ -41,8 +41,8 @@ impl<'de> Deserialize<'de> for RawValue {
     }
 }
 
-pub type Value = Spanned<RawValue>;
-pub type Vector = Spanned<Vec<Value>>;
+pub type SpannedValue = Spanned<RawValue>;
+pub type Vector = Spanned<Vec<SpannedValue>>;
 
 #[derive(Deserialize, Debug)]
 #[serde(deny_unknown_fields)]
@@ -53,7 +53,7 @@ pub struct RawRobot {
     pub convention: Spanned<String>,
     pub gravity: Option<Vector>,
     #[serde(default)]
-    pub parameters: BTreeMap<Spanned<String>, Value>,
+    pub parameters: BTreeMap<Spanned<String>, SpannedValue>,
     pub state: Option<RawState>,
     pub tip: Option<RawTip>,
     pub links: Spanned<Vec<Spanned<RawLink>>>,
@@ -80,11 +80,11 @@ pub struct RawTip {
 pub struct RawLink {
     pub name: Option<String>,
     pub joint: Spanned<String>,
-    pub theta: Value,
-    pub d: Value,
-    pub a: Value,
-    pub alpha: Value,
-    pub mass: Value,
+    pub theta: SpannedValue,
+    pub d: SpannedValue,
+    pub a: SpannedValue,
+    pub alpha: SpannedValue,
+    pub mass: SpannedValue,
     pub com: Option<Vector>,
     pub inertia: Option<Spanned<RawInertia>>,
     pub qlim: Option<Vector>,
@@ -93,12 +93,12 @@ pub struct RawLink {
 #[derive(Deserialize, Debug)]
 #[serde(deny_unknown_fields)]
 pub struct RawInertia {
-    pub xx: Value,
-    pub yy: Value,
-    pub zz: Value,
-    pub xy: Option<Value>,
-    pub xz: Option<Value>,
-    pub yz: Option<Value>,
+    pub xx: SpannedValue,
+    pub yy: SpannedValue,
+    pub zz: SpannedValue,
+    pub xy: Option<SpannedValue>,
+    pub xz: Option<SpannedValue>,
+    pub yz: Option<SpannedValue>,
 }
 
 /// The keys each table allows, for "did you mean" hints.

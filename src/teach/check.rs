@@ -10,6 +10,7 @@
 //! to name the misconception. The result is data ([`Verdict`]); the text report and JSON
 //! are rendered from it.
 
+use super::dice::Dice;
 use crate::derive::{factor_order, textbook};
 use crate::dynamics::{JointKind, JointState, Mistake, Quantity, Trace, Value, tau_with, trace, trace_with};
 use crate::robot::RobotModel;
@@ -44,17 +45,36 @@ fn plain_digits(name: &str) -> String {
         .collect()
 }
 
+/// A name `check` does not read as τᵢ or a quantity in a frame.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum TargetError {
+    /// A quantity without its number (`tau`, `omega`).
+    #[error("`{name}` needs a link number, e.g. `{stem}1`")]
+    NoLinkNumber {
+        /// The name as given.
+        name: String,
+        /// Its quantity part.
+        stem: String,
+    },
+    /// A name that is no quantity of the recursion.
+    #[error(
+        "unknown quantity `{0}`: use tau1, w1 (ω), wd1 (ω̇), vd1 (v̇), vcd1 (v̇c), F1, N1, f0, n0 — the number is the frame, as in ^1ω_1 and ^0f_0"
+    )]
+    UnknownQuantity(String),
+}
+
 /// Reads `tau1`, `w2`, `wd2`, `vd1`, `vcd1`, `F2`, `N2`, `f1`, `n0`, and the spellings users
 /// try: `tau_2`, `τ2`, `τ₂`, `omega2`, `omega_dot2`, `v_dot1`, `v_c_dot1`.
 ///
 /// # Errors
 /// A message listing the names understood.
-pub fn target(name: &str) -> Result<Target, String> {
+pub fn target(name: &str) -> Result<Target, TargetError> {
     let name = plain_digits(name.trim());
     let split = name.find(|c: char| c.is_ascii_digit()).unwrap_or(name.len());
     let (stem, digits) = name.split_at(split);
     let stem = stem.trim_end_matches(['_', ' ']);
-    let index: usize = digits.parse().map_err(|_| format!("`{name}` needs a link number, e.g. `{stem}1`"))?;
+    let index: usize =
+        digits.parse().map_err(|_| TargetError::NoLinkNumber { name: name.to_string(), stem: stem.to_string() })?;
     let quantity = match stem {
         "tau" | "τ" | "t" => return Ok(Target::Tau(index)),
         "w" | "omega" | "ω" => Quantity::Omega,
@@ -65,11 +85,7 @@ pub fn target(name: &str) -> Result<Target, String> {
         "N" => Quantity::N,
         "f" => Quantity::f,
         "n" => Quantity::n,
-        _ => {
-            return Err(format!(
-                "unknown quantity `{name}`: use tau1, w1 (ω), wd1 (ω̇), vd1 (v̇), vcd1 (v̇c), F1, N1, f0, n0 — the number is the frame, as in ^1ω_1 and ^0f_0"
-            ));
-        }
+        _ => return Err(TargetError::UnknownQuantity(name.to_string())),
     };
     Ok(Target::Quantity(quantity, index))
 }
@@ -104,7 +120,7 @@ impl std::fmt::Display for CheckError {
 
 /// How the checker is to decide.
 #[derive(Debug, Clone, Default)]
-pub struct Options {
+pub struct CheckOptions {
     /// Decide at the robot's parameter values (numbers written for parameters are then equal).
     pub numeric: bool,
     /// Relations `name = expression` substituted into both sides first (`lc2 = l2/2`).
@@ -423,7 +439,7 @@ pub fn reference(model: &RobotModel, symbolic: &Trace<Expr>, target: Target) -> 
 /// # Errors
 /// A syntax error in the answer, an unknown target, or a wrong number of components.
 pub fn check(model: &RobotModel, target: Target, answer: &str) -> Result<Verdict, CheckError> {
-    check_with(model, target, answer, &Options::default(), false)
+    check_with(model, target, answer, &CheckOptions::default(), false)
 }
 
 /// [`check`] with options; `hide_answer` keeps the right answer out of the verdict.
@@ -434,7 +450,7 @@ pub fn check_with(
     model: &RobotModel,
     target: Target,
     answer: &str,
-    options: &Options,
+    options: &CheckOptions,
     hide_answer: bool,
 ) -> Result<Verdict, CheckError> {
     let mut checker = Checker::new(model, options);
@@ -444,7 +460,7 @@ pub fn check_with(
 /// The symbolic traces a check needs, computed once (a sheet checks many answers).
 pub struct Checker<'m> {
     model: &'m RobotModel,
-    options: &'m Options,
+    options: &'m CheckOptions,
     right: Trace<Expr>,
     /// The mistaken runs, computed when first needed: τ only, or every step.
     mistaken_tau: Option<Vec<(Mistake, Trace<Expr>)>>,
@@ -476,7 +492,7 @@ fn mistaken_runs(model: &RobotModel, steps: bool) -> Vec<(Mistake, Trace<Expr>)>
 }
 
 impl<'m> Checker<'m> {
-    pub fn new(model: &'m RobotModel, options: &'m Options) -> Self {
+    pub fn new(model: &'m RobotModel, options: &'m CheckOptions) -> Self {
         let right = trace(&model.symbolic(), &model.symbolic_state());
         Checker { model, options, right, mistaken_tau: None, mistaken: None }
     }
@@ -763,7 +779,7 @@ fn evaluate(
 
 /// Both sides at random states, with the robot's parameter values or random ones.
 fn samples(model: &RobotModel, right: &[Expr], yours: &[Expr], random_parameters: bool) -> Vec<Sample> {
-    let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+    let mut dice = Dice::new(0x9e37_79b9_7f4a_7c15);
     sample_states(model, STATES)
         .iter()
         .filter_map(|s| {
@@ -772,7 +788,7 @@ fn samples(model: &RobotModel, right: &[Expr], yours: &[Expr], random_parameters
                 .iter()
                 .map(|p| {
                     let value = if random_parameters {
-                        let u = unit(&mut seed);
+                        let u = dice.unit();
                         p.value * (0.6 + 0.8 * u) + 0.3 * (u - 0.5)
                     } else {
                         p.value
@@ -885,20 +901,10 @@ fn part_of(d: &Expr, n: usize) -> Vec<&'static str> {
     parts
 }
 
-/// A pseudo-random number in [0, 1) (xorshift64), deterministic so that verdicts repeat.
-fn unit(seed: &mut u64) -> f64 {
-    *seed ^= *seed << 13;
-    *seed ^= *seed >> 7;
-    *seed ^= *seed << 17;
-    #[allow(clippy::cast_precision_loss)]
-    let u = (*seed >> 11) as f64 / (1u64 << 53) as f64;
-    u
-}
-
 /// Deterministic pseudo-random states within the joints' ranges.
 fn sample_states(model: &RobotModel, count: usize) -> Vec<JointState<f64>> {
-    let mut seed: u64 = 0x5eed_1234_abcd_ef01;
-    let mut next = move || unit(&mut seed);
+    let mut dice = Dice::new(0x5eed_1234_abcd_ef01);
+    let mut next = move || dice.unit();
     (0..count)
         .map(|_| {
             let mut s = JointState::zeros(model.dof());
@@ -926,20 +932,31 @@ pub struct Sheet {
 ///
 /// # Errors
 /// The TOML error, with its place.
-pub fn read_sheet(file: &str, text: &str) -> Result<Sheet, String> {
+pub fn read_sheet(file: &str, text: &str) -> Result<Sheet, SheetError> {
     toml::from_str(text).map_err(|e| {
-        let place = e.span().map(|s| crate::robot::Place::of(file, text, s.start));
-        match place {
-            Some(p) => format!("{}:{}:{}: {}", p.file, p.line, p.column, e.message()),
-            None => format!("{file}: {}", e.message()),
-        }
+        let place = match e.span().map(|s| crate::robot::Place::of(file, text, s.start)) {
+            Some(p) => format!("{}:{}:{}", p.file, p.line, p.column),
+            None => file.to_string(),
+        };
+        SheetError { place, message: e.message().to_string() }
     })
+}
+
+/// A sheet that is not TOML, or not a sheet: where (`file:line:column`), and the TOML
+/// crate's message.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{place}: {message}")]
+pub struct SheetError {
+    /// `file:line:column`, or the file alone.
+    pub place: String,
+    /// What is wrong.
+    pub message: String,
 }
 
 /// One entry of a graded sheet: its key, where the recursion computes it, and its verdict
 /// (or why it could not be graded).
 #[derive(Clone, Debug, Serialize)]
-pub struct Entry {
+pub struct SheetEntry {
     pub key: String,
     /// The step's equation label, e.g. `(13)`, when the key names a step.
     pub equation: Option<String>,
@@ -956,7 +973,7 @@ pub struct Entry {
 #[derive(Clone, Debug, Serialize)]
 pub struct Graded {
     pub robot: String,
-    pub entries: Vec<Entry>,
+    pub entries: Vec<SheetEntry>,
     /// The key of the first wrong step, if any.
     pub first_wrong: Option<String>,
 }
@@ -1029,7 +1046,7 @@ impl Graded {
 
 /// Checks every answer of a sheet in the order the recursion computes them; an unknown key or
 /// a syntax error is reported for its entry and the others are still graded.
-pub fn grade_sheet(model: &RobotModel, sheet: &Sheet, options: &Options, hide_answer: bool) -> Graded {
+pub fn grade_sheet(model: &RobotModel, sheet: &Sheet, options: &CheckOptions, hide_answer: bool) -> Graded {
     let mut checker = Checker::new(model, options);
     let n = model.dof();
     let position = |symbolic: &Trace<Expr>, t: Target| {
@@ -1038,16 +1055,16 @@ pub fn grade_sheet(model: &RobotModel, sheet: &Sheet, options: &Options, hide_an
             Target::Quantity(q, frame) => s.quantity == q && s.frame == frame,
         })
     };
-    let mut graded: Vec<(usize, Entry)> = Vec::new();
+    let mut graded: Vec<(usize, SheetEntry)> = Vec::new();
     for (key, answer) in &sheet.answers {
-        let located = target(key).and_then(|t| match position(&checker.right, t) {
+        let located = target(key).map_err(|e| e.to_string()).and_then(|t| match position(&checker.right, t) {
             Some(at) => Ok((t, at)),
             None => Err(reference(model, &checker.right, t).err().unwrap_or_default()),
         });
         let entry = match located {
             Err(error) => (
                 usize::MAX,
-                Entry { key: key.clone(), equation: None, verdict: None, error: Some(error), formula: None },
+                SheetEntry { key: key.clone(), equation: None, verdict: None, error: Some(error), formula: None },
             ),
             Ok((t, at)) => {
                 let step = &checker.right.steps[at];
@@ -1055,7 +1072,7 @@ pub fn grade_sheet(model: &RobotModel, sheet: &Sheet, options: &Options, hide_an
                 match checker.check(t, answer, hide_answer) {
                     Ok(v) => (
                         at,
-                        Entry {
+                        SheetEntry {
                             key: key.clone(),
                             equation: Some(equation),
                             verdict: Some(v),
@@ -1065,7 +1082,7 @@ pub fn grade_sheet(model: &RobotModel, sheet: &Sheet, options: &Options, hide_an
                     ),
                     Err(e) => (
                         at,
-                        Entry {
+                        SheetEntry {
                             key: key.clone(),
                             equation: Some(equation),
                             verdict: None,
@@ -1079,7 +1096,7 @@ pub fn grade_sheet(model: &RobotModel, sheet: &Sheet, options: &Options, hide_an
         graded.push(entry);
     }
     graded.sort_by_key(|e| e.0);
-    let entries: Vec<Entry> = graded.into_iter().map(|(_, e)| e).collect();
+    let entries: Vec<SheetEntry> = graded.into_iter().map(|(_, e)| e).collect();
     let first_wrong = entries
         .iter()
         .find(|e| e.verdict.as_ref().is_some_and(|v| v.verdict == Kind::Different))

@@ -1,35 +1,27 @@
 //! New exercises: a random arm (joint kinds chosen by the teacher), round numbers, a
 //! state, and the answer key — every seed a different homework.
 
+use super::dice::Dice;
 use crate::dynamics::{Convention, JointKind, Value, trace};
 use crate::robot::RobotModel;
 use std::fmt::Write;
 
-/// A small deterministic generator (xorshift), so a seed always gives the same exercise.
-struct Dice(u64);
-
-impl Dice {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-
-    fn pick<'a, T>(&mut self, options: &'a [T]) -> &'a T {
-        let k = usize::try_from(self.next() % options.len() as u64).unwrap_or(0);
-        &options[k]
-    }
-
+/// Round numbers for exercises.
+trait Tenths {
     /// ±k/10 for k in lo..=hi.
+    fn signed_tenths(&mut self, lo: u64, hi: u64) -> String;
+    /// k/10 for k in lo..=hi.
+    fn tenths(&mut self, lo: u64, hi: u64) -> String;
+}
+
+impl Tenths for Dice {
     fn signed_tenths(&mut self, lo: u64, hi: u64) -> String {
-        let sign = if self.next().is_multiple_of(2) { "" } else { "-" };
+        let sign = if self.next_u64().is_multiple_of(2) { "" } else { "-" };
         format!("{sign}{}", self.tenths(lo, hi))
     }
 
-    /// k/10 for k in lo..=hi.
     fn tenths(&mut self, lo: u64, hi: u64) -> String {
-        let k = lo + self.next() % (hi - lo + 1);
+        let k = lo + self.next_u64() % (hi - lo + 1);
         format!("{}.{}", k / 10, k % 10)
     }
 }
@@ -39,7 +31,7 @@ const STATE_ANGLES: [&str; 6] = ["\"pi/6\"", "\"pi/4\"", "\"pi/3\"", "\"-pi/6\""
 
 /// The robot file of exercise `seed` with the given joints.
 pub fn generate(seed: u64, joints: &[JointKind], convention: Convention) -> String {
-    let mut dice = Dice(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
+    let mut dice = Dice::new(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
     let kinds: String = joints.iter().map(|j| j.letter()).collect();
     let mut out = String::new();
     let _ = writeln!(out, "name       = \"Exercise {seed} ({kinds})\"");

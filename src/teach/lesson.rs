@@ -78,6 +78,30 @@ pub struct Exercise {
     pub answer: String,
 }
 
+/// A lesson file that does not read: the file, and what is wrong.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{file}: {what}")]
+pub struct LessonError {
+    /// The lesson's file, as `lessons/pt/01-equations.md`.
+    pub file: String,
+    /// What is wrong with it.
+    pub what: LessonFault,
+}
+
+/// What can be wrong with a lesson file.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum LessonFault {
+    /// The first line is not `+++`.
+    #[error("a lesson starts with a `+++` line (TOML front matter)")]
+    NoFrontMatter,
+    /// No `+++` line closes the front matter.
+    #[error("the front matter is not closed by a `+++` line")]
+    Unclosed,
+    /// The front matter is not a lesson's TOML (the TOML crate's message).
+    #[error("front matter: {0}")]
+    FrontMatter(String),
+}
+
 /// Every bundled lesson file: (path, text).
 pub const BUNDLED: &[(&str, &str)] = &include!(concat!(env!("OUT_DIR"), "/lessons.rs"));
 
@@ -85,14 +109,12 @@ pub const BUNDLED: &[(&str, &str)] = &include!(concat!(env!("OUT_DIR"), "/lesson
 ///
 /// # Errors
 /// A message naming the file and what is wrong.
-pub fn parse_lesson(file: &str, text: &str) -> Result<Lesson, String> {
-    let rest = text
-        .trim_start()
-        .strip_prefix("+++")
-        .ok_or_else(|| format!("{file}: a lesson starts with a `+++` line (TOML front matter)"))?;
-    let (front, body) =
-        rest.split_once("\n+++").ok_or_else(|| format!("{file}: the front matter is not closed by a `+++` line"))?;
-    let mut lesson: Lesson = toml::from_str(front).map_err(|e| format!("{file}: front matter: {}", e.message()))?;
+pub fn parse_lesson(file: &str, text: &str) -> Result<Lesson, LessonError> {
+    let error = |what| LessonError { file: file.to_string(), what };
+    let rest = text.trim_start().strip_prefix("+++").ok_or_else(|| error(LessonFault::NoFrontMatter))?;
+    let (front, body) = rest.split_once("\n+++").ok_or_else(|| error(LessonFault::Unclosed))?;
+    let mut lesson: Lesson =
+        toml::from_str(front).map_err(|e| error(LessonFault::FrontMatter(e.message().to_string())))?;
     lesson.body = body.trim_start_matches(['\r', '\n']).to_string();
     lesson.file = file.to_string();
     Ok(lesson)
@@ -102,7 +124,7 @@ pub fn parse_lesson(file: &str, text: &str) -> Result<Lesson, String> {
 ///
 /// # Errors
 /// The first lesson that does not parse (a bug the tests catch).
-pub fn lessons() -> Result<Vec<Lesson>, String> {
+pub fn lessons() -> Result<Vec<Lesson>, LessonError> {
     let mut all = BUNDLED.iter().map(|(file, text)| parse_lesson(file, text)).collect::<Result<Vec<_>, _>>()?;
     all.sort_by(|a, b| (a.order, &a.id, &a.lang).cmp(&(b.order, &b.id, &b.lang)));
     Ok(all)
@@ -112,7 +134,7 @@ pub fn lessons() -> Result<Vec<Lesson>, String> {
 ///
 /// # Errors
 /// As [`lessons`].
-pub fn lessons_in(lang: &str) -> Result<Vec<Lesson>, String> {
+pub fn lessons_in(lang: &str) -> Result<Vec<Lesson>, LessonError> {
     let all = lessons()?;
     let mut chosen: Vec<Lesson> = Vec::new();
     for lesson in &all {

@@ -8,19 +8,19 @@
 //! than `tol · max(‖expected‖∞, 10⁻³ K)`, K = max(1, the largest ‖·‖∞ of that quantity over
 //! the links in that state): relative to its own size, with a small floor for what should be zero.
 
-use crate::batch::rows::{CsvLayout, Row, RowError, fields, number, without_place};
+use crate::batch::rows::{CsvLayout, InputRow, RowError, fields, number, without_place};
 use crate::batch::{LINK_FIELDS, components, csv_column, link_field};
 use crate::dynamics::{JointState, Mistake, Phase, Robot, Trace, trace, trace_with};
 use serde_json::Value as Json;
 
 /// One quantity of one link: its `trace --format json` key and the link i.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
-pub struct Field {
+pub struct DumpField {
     pub key: &'static str,
     pub link: usize,
 }
 
-impl Field {
+impl DumpField {
     /// `w2`, `tau1`, `R3`.
     pub fn name(&self) -> String {
         format!("{}{}", self.key, self.link)
@@ -33,13 +33,13 @@ pub struct Answer {
     /// The line of the file the state starts on.
     pub line: usize,
     pub state: JointState<f64>,
-    pub given: Vec<(Field, Vec<Option<f64>>)>,
+    pub given: Vec<(DumpField, Vec<Option<f64>>)>,
 }
 
 /// The first field that differs, with both values and the equation that computes it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Difference {
-    pub field: Field,
+    pub field: DumpField,
     /// `(11)`, `Craig 6.45`, `DH`.
     pub equation: String,
     /// The quantity as on the board: `²ω̇₂`, `⁰f₀`, `τ₁`.
@@ -52,7 +52,7 @@ pub struct Difference {
 
 /// The verdict on one state.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Verdict {
+pub struct DumpVerdict {
     pub line: usize,
     pub state: JointState<f64>,
     /// How many fields were compared (up to the difference, if any).
@@ -62,7 +62,7 @@ pub struct Verdict {
 
 /// The order of the recursion: per link ^{i-1}T_i (`R`, `p`) before its forward step, then
 /// every step as the trace has it (the initialization left out).
-fn recursion_order(trace: &Trace<f64>) -> Vec<(Field, String, String)> {
+fn recursion_order(trace: &Trace<f64>) -> Vec<(DumpField, String, String)> {
     let mut order = Vec::new();
     let mut placed = 0;
     for step in trace.steps.iter().filter(|s| s.phase != Phase::Init) {
@@ -71,14 +71,14 @@ fn recursion_order(trace: &Trace<f64>) -> Vec<(Field, String, String)> {
             for key in ["R", "p"] {
                 let notation = if key == "R" { "ⁱ⁻¹Rᵢ" } else { "ⁱ⁻¹Pᵢ" };
                 order.push((
-                    Field { key, link: step.link },
+                    DumpField { key, link: step.link },
                     "DH".to_string(),
                     format!("{notation} (i = {})", step.link),
                 ));
             }
         }
         let key = key_of(step.quantity.json_key());
-        order.push((Field { key, link: step.link }, step.equation.label(), step.notation()));
+        order.push((DumpField { key, link: step.link }, step.equation.label(), step.notation()));
     }
     order
 }
@@ -88,7 +88,7 @@ fn key_of(name: &str) -> &'static str {
     LINK_FIELDS.into_iter().chain(["tau"]).find(|k| *k == name).unwrap_or("tau")
 }
 
-fn values(trace: &Trace<f64>, field: &Field) -> Vec<f64> {
+fn values(trace: &Trace<f64>, field: &DumpField) -> Vec<f64> {
     link_field(trace, field.link, field.key).unwrap_or_default()
 }
 
@@ -113,25 +113,25 @@ fn kind_scale(trace: &Trace<f64>, key: &str, n: usize) -> f64 {
 /// # Examples
 /// ```
 /// use nelab::dynamics::{JointState, Mistake, tau_with};
-/// use nelab::teach::verify::{Answer, Field, verify};
+/// use nelab::teach::verify::{Answer, DumpField, verify};
 /// let robot = nelab::robot::resolve("planar2r").unwrap().numeric();
 /// let state = JointState { q: vec![0.3, 0.5], qd: vec![1.0, -2.0], qdd: vec![0.5, 0.1] };
 /// // A student who wrote v̇₀ = +g:
 /// let wrong = tau_with(&robot, &state, Mistake::GravitySign);
-/// let given = (1..=2).map(|i| (Field { key: "tau", link: i }, vec![Some(wrong[i - 1])])).collect();
+/// let given = (1..=2).map(|i| (DumpField { key: "tau", link: i }, vec![Some(wrong[i - 1])])).collect();
 /// let verdicts = verify(&robot, &[Answer { line: 2, state, given }], 1e-6);
 /// let difference = verdicts[0].difference.as_ref().unwrap();
-/// assert_eq!(difference.field, Field { key: "tau", link: 2 });
+/// assert_eq!(difference.field, DumpField { key: "tau", link: 2 });
 /// assert_eq!(difference.mistakes, vec![Mistake::GravitySign]);
 /// ```
-pub fn verify(robot: &Robot<f64>, answers: &[Answer], tol: f64) -> Vec<Verdict> {
+pub fn verify(robot: &Robot<f64>, answers: &[Answer], tol: f64) -> Vec<DumpVerdict> {
     answers.iter().map(|answer| verify_one(robot, answer, tol)).collect()
 }
 
-fn verify_one(robot: &Robot<f64>, answer: &Answer, tol: f64) -> Verdict {
+fn verify_one(robot: &Robot<f64>, answer: &Answer, tol: f64) -> DumpVerdict {
     let n = robot.dof();
     let right = trace(robot, &answer.state);
-    let given = |field: &Field| answer.given.iter().find(|(f, _)| f == field).map(|(_, v)| v);
+    let given = |field: &DumpField| answer.given.iter().find(|(f, _)| f == field).map(|(_, v)| v);
     let mut compared = 0;
     let asked: Vec<_> = recursion_order(&right).into_iter().filter(|(f, ..)| given(f).is_some()).collect();
     for (k, (field, equation, notation)) in asked.iter().enumerate() {
@@ -156,9 +156,9 @@ fn verify_one(robot: &Robot<f64>, answer: &Answer, tol: f64) -> Verdict {
             given: given_values,
             mistakes,
         };
-        return Verdict { line: answer.line, state: answer.state.clone(), compared, difference: Some(difference) };
+        return DumpVerdict { line: answer.line, state: answer.state.clone(), compared, difference: Some(difference) };
     }
-    Verdict { line: answer.line, state: answer.state.clone(), compared, difference: None }
+    DumpVerdict { line: answer.line, state: answer.state.clone(), compared, difference: None }
 }
 
 /// The answers in `text`: CSV with a header (q1…, qd1…, qdd1…, then any of `tau1`, `w2_x`, …),
@@ -182,11 +182,11 @@ pub fn read_answers(text: &str, n: usize) -> Result<Vec<Answer>, RowError> {
 }
 
 /// A CSV column that is not part of the state: `tau3`, `w2_x`, `R1_23`.
-fn quantity_column(name: &str, n: usize) -> Option<(Field, usize)> {
+fn quantity_column(name: &str, n: usize) -> Option<(DumpField, usize)> {
     for i in 1..=n {
         for key in LINK_FIELDS.into_iter().chain(["tau"]) {
             if let Some(k) = (0..components(key)).find(|&k| csv_column(key, i, k) == name) {
-                return Some((Field { key, link: i }, k));
+                return Some((DumpField { key, link: i }, k));
             }
         }
     }
@@ -199,7 +199,7 @@ fn read_csv(text: &str, n: usize) -> Result<Vec<Answer>, RowError> {
     let state_names = crate::batch::rows::state_columns(n);
     // The state columns, and per other column the field and component it fills.
     let mut state_header = Vec::new();
-    let mut columns: Vec<Option<(Field, usize)>> = Vec::new();
+    let mut columns: Vec<Option<(DumpField, usize)>> = Vec::new();
     for (column, name) in fields(header) {
         let name = name.trim();
         if name == "t" || state_names.iter().any(|s| s == name) {
@@ -230,7 +230,7 @@ fn read_csv(text: &str, n: usize) -> Result<Vec<Answer>, RowError> {
             ));
         }
         let state_text: Vec<&str> = all.iter().zip(&columns).filter(|(_, c)| c.is_none()).map(|(f, _)| f.1).collect();
-        let Row { state, .. } = layout.row(&state_text.join(","), line).map_err(|mut e| {
+        let InputRow { state, .. } = layout.row(&state_text.join(","), line).map_err(|mut e| {
             // Point at the field in the whole line rather than in the state's columns.
             let index = fields(&state_text.join(",")).position(|(c, _)| c == e.column).unwrap_or(0);
             let state_columns: Vec<usize> =
@@ -238,7 +238,7 @@ fn read_csv(text: &str, n: usize) -> Result<Vec<Answer>, RowError> {
             e.column = state_columns.get(index).copied().unwrap_or(e.column);
             e
         })?;
-        let mut given: Vec<(Field, Vec<Option<f64>>)> = Vec::new();
+        let mut given: Vec<(DumpField, Vec<Option<f64>>)> = Vec::new();
         for ((column, value), slot) in all.iter().zip(&columns) {
             let Some((field, k)) = slot else { continue };
             let x = number(value, line, *column, &csv_column(field.key, field.link, *k))?;
@@ -310,7 +310,7 @@ fn json_answer(d: &Json, line: usize, n: usize) -> Result<Answer, RowError> {
     let mut given = Vec::new();
     if let Some(tau) = object.get("tau") {
         for (k, x) in json_numbers(tau, n, "tau", line)?.into_iter().enumerate() {
-            given.push((Field { key: "tau", link: k + 1 }, vec![x]));
+            given.push((DumpField { key: "tau", link: k + 1 }, vec![x]));
         }
     }
     for entry in object.get("links").and_then(Json::as_array).into_iter().flatten() {
@@ -328,7 +328,7 @@ fn json_answer(d: &Json, line: usize, n: usize) -> Result<Answer, RowError> {
                     format!("the link keys of `trace --format json`: i, joint, {}, tau", LINK_FIELDS.join(", ")),
                 ));
             };
-            let field = Field { key: field, link: i };
+            let field = DumpField { key: field, link: i };
             let values = json_numbers(value, components(field.key), &field.name(), line)?;
             match given.iter().find(|(f, _)| *f == field) {
                 Some((_, earlier)) if *earlier != values => {

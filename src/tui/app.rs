@@ -389,7 +389,7 @@ impl App {
         }
         match lessons_in(lang.code()) {
             Ok(l) => (self.lessons, self.lessons_error) = (l, None),
-            Err(e) => (self.lessons, self.lessons_error) = (Vec::new(), Some(e)),
+            Err(e) => (self.lessons, self.lessons_error) = (Vec::new(), Some(e.to_string())),
         }
         self
     }
@@ -430,7 +430,7 @@ impl App {
         let lang = Lang::detect(None);
         let (lessons, lessons_error) = match lessons_in(lang.code()) {
             Ok(l) => (l, None),
-            Err(e) => (Vec::new(), Some(e)),
+            Err(e) => (Vec::new(), Some(e.to_string())),
         };
         let mut app = App {
             running: true,
@@ -874,7 +874,7 @@ impl App {
             Field::Parameter(p) => {
                 let mut model = self.model.clone();
                 let pname = model.parameters[p].name.clone();
-                model.set_parameter(&pname, value)?;
+                model.set_parameter(&pname, value).map_err(|e| e.to_string())?;
                 model.check_physics().map_err(|(link, why)| {
                     let mass = model.numeric().links.get(link - 1).map_or(0.0, |l| l.mass);
                     if mass.is_finite() && mass >= 0.0 {

@@ -3,7 +3,7 @@
 
 use super::app::{Action, App, Overlay, Preset, Scroll};
 use super::render::regions;
-use crossterm::event::{Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseEvent, MouseEventKind};
+use ratatui::crossterm::event::{Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseEvent, MouseEventKind};
 use ratatui::layout::{Position, Rect};
 
 /// Degrees one key press turns the view.

@@ -34,7 +34,7 @@ pub use theme::ThemeName;
 
 use crate::cli::StateArgs;
 use crate::i18n::{Lang, Msg};
-use crossterm::event;
+use ratatui::crossterm::event;
 use ratatui::layout::Rect;
 use std::io::{self, IsTerminal, Write};
 use std::process::ExitCode;

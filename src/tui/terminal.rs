@@ -3,8 +3,8 @@
 //! ours for the mouse) and on SIGINT, SIGTERM, SIGHUP or SIGQUIT sent from outside (the
 //! process then exits with 128 + the signal's number, as a shell expects).
 
-use crossterm::event::{DisableMouseCapture, EnableMouseCapture};
-use crossterm::execute;
+use ratatui::crossterm::event::{DisableMouseCapture, EnableMouseCapture};
+use ratatui::crossterm::execute;
 use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
 use signal_hook::iterator::Signals;
 use std::io;
