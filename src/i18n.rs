@@ -289,13 +289,6 @@ pub enum Msg<'a> {
         lo: &'a str,
         hi: &'a str,
     },
-    UnknownPhase {
-        phase: &'a str,
-    },
-    UnknownQuantity {
-        quantity: &'a str,
-        names: &'a str,
-    },
     WrongLength {
         name: &'a str,
         count: usize,
@@ -749,14 +742,6 @@ impl Msg<'_> {
             Msg::JointOutside { joint, value, lo, hi } => [
                 format!("a junta {joint} está fora do seu qlim: q{joint} = {value}, o intervalo é [{lo}, {hi}]"),
                 format!("joint {joint} is outside its qlim: q{joint} = {value}, the range is [{lo}, {hi}]"),
-            ],
-            Msg::UnknownPhase { phase } => [
-                format!("fase desconhecida `{phase}`: use init, forward ou backward"),
-                format!("unknown phase `{phase}`: use init, forward or backward"),
-            ],
-            Msg::UnknownQuantity { quantity, names } => [
-                format!("grandeza desconhecida `{quantity}`: use {names}"),
-                format!("unknown quantity `{quantity}`: use {names}"),
             ],
             Msg::WrongLength { name, count, robot, n } => [
                 format!(

@@ -49,14 +49,6 @@ fn model(name: &str, place: &str) -> RobotModel {
     resolve(name).unwrap_or_else(|e| panic!("{place}: robot `{name}` does not resolve: {e}"))
 }
 
-fn phase_word(phase: Phase) -> &'static str {
-    match phase {
-        Phase::Init => "init",
-        Phase::Forward => "forward",
-        Phase::Backward => "backward",
-    }
-}
-
 /// A step's q, q̇ or q̈ values: numbers or expressions over pi and the robot's parameters.
 fn values(model: &RobotModel, values: &[toml::Value], what: &str, place: &str) -> Vec<f64> {
     assert_eq!(
@@ -104,7 +96,7 @@ fn has_step(trace: &Trace<f64>, step: &LessonStep) -> bool {
     trace
         .steps
         .iter()
-        .any(|s| phase_word(s.phase) == step.phase && s.link == step.link && s.quantity.name() == step.quantity)
+        .any(|s| s.phase == step.phase && s.link == step.link && s.quantity == step.quantity)
 }
 
 #[test]
@@ -198,20 +190,15 @@ fn every_step_is_a_step_of_its_robots_trace() {
         for (k, step) in lesson.steps.iter().enumerate() {
             let place = format!("{} step {}", lesson.file, k + 1);
             assert!(!step.text.trim().is_empty(), "{place}: say something about the step");
-            assert!(
-                Quantity::ALL.iter().any(|q| q.name() == step.quantity),
-                "{place}: quantity `{}` is none of omega omega_dot v_dot v_c_dot F N f n tau",
-                step.quantity
-            );
             let (model, state) = step_setup(&lesson, step, &place);
             let trace = trace(&model.numeric(), &state);
             assert!(
                 has_step(&trace, step),
-                "{place}: `{}` has no {} step of link {} computing {}",
+                "{place}: `{}` has no {:?} step of link {} computing {}",
                 model.id,
                 step.phase,
                 step.link,
-                step.quantity
+                step.quantity.name()
             );
         }
     }
@@ -252,16 +239,17 @@ fn the_required_topics_are_covered() {
     for lesson in by_id("forward") {
         // Steps on planar2r, and on the Stanford arm's prismatic joint 3 (eqs 14–16).
         assert!(lesson.steps.iter().any(|s| robot_of(lesson, s) == "planar2r"), "{}: steps on planar2r", lesson.file);
-        for quantity in ["omega", "omega_dot", "v_dot"] {
+        for quantity in [Quantity::Omega, Quantity::OmegaDot, Quantity::VDot] {
             assert!(
                 lesson.steps.iter().any(|s| robot_of(lesson, s) == "stanford" && s.link == 3 && s.quantity == quantity),
-                "{}: a {quantity} step on the prismatic joint 3 of `stanford`",
-                lesson.file
+                "{}: a {} step on the prismatic joint 3 of `stanford`",
+                lesson.file,
+                quantity.name()
             );
         }
     }
     for lesson in by_id("backward") {
-        assert!(lesson.steps.iter().any(|s| s.quantity == "tau"), "{}: a τ step", lesson.file);
+        assert!(lesson.steps.iter().any(|s| s.quantity == Quantity::Tau), "{}: a τ step", lesson.file);
     }
     for lesson in by_id("dh") {
         let robots: BTreeSet<String> = lesson.steps.iter().map(|s| robot_of(lesson, s)).collect();
@@ -297,17 +285,13 @@ fn the_worked_planar_arm_walks_the_whole_recursion() {
     for lesson in &worked {
         let model = model(&lesson.robot, &lesson.file);
         let trace = trace(&model.numeric(), &model.default_state());
-        let walked: Vec<(String, usize, String)> = lesson
+        let walked: Vec<(Phase, usize, Quantity)> = lesson
             .steps
             .iter()
             .filter(|s| s.robot.as_deref().is_none_or(|r| r == "planar2r"))
-            .map(|s| (s.phase.clone(), s.link, s.quantity.clone()))
+            .map(|s| (s.phase, s.link, s.quantity))
             .collect();
-        let recursion: Vec<(String, usize, String)> = trace
-            .steps
-            .iter()
-            .map(|s| (phase_word(s.phase).to_string(), s.link, s.quantity.name().to_string()))
-            .collect();
+        let recursion: Vec<(Phase, usize, Quantity)> = trace.steps.iter().map(|s| (s.phase, s.link, s.quantity)).collect();
         assert_eq!(walked, recursion, "{}: bind every step of the planar2r trace, in order", lesson.file);
     }
 }
@@ -341,5 +325,25 @@ fn texts_are_unicode_and_of_a_reasonable_length() {
         let words = lesson.body.split_whitespace().count()
             + lesson.steps.iter().map(|s| s.text.split_whitespace().count()).sum::<usize>();
         assert!((250..=2500).contains(&words), "{place}: {words} words; a lesson has a few hundred to ~1500");
+    }
+}
+
+/// A step's phase and quantity are typed: a lesson that names neither is refused when it is
+/// read, naming the file, the wrong name and the right ones.
+#[test]
+fn a_step_naming_no_quantity_is_refused_when_the_lesson_is_read() {
+    let text = |phase: &str, quantity: &str| {
+        format!(
+            "+++\nid = \"x\"\nlang = \"en\"\ntitle = \"x\"\nsection = \"4.1\"\nrobot = \"planar2r\"\norder = 1\n\n[[steps]]\nphase = \"{phase}\"\nlink = 1\nquantity = \"{quantity}\"\ntext = \"…\"\n+++\nbody\n"
+        )
+    };
+    let good = nelab::teach::lesson::parse_lesson("x.md", &text("forward", "omega_dot")).expect("a good step reads");
+    assert_eq!((good.steps[0].phase, good.steps[0].quantity), (Phase::Forward, Quantity::OmegaDot));
+    for (phase, quantity, wrong, right) in
+        [("forward", "omegaa", "omegaa", "omega_dot"), ("forwards", "omega", "forwards", "backward")]
+    {
+        let e = nelab::teach::lesson::parse_lesson("x.md", &text(phase, quantity)).expect_err("refused").to_string();
+        assert!(e.starts_with("x.md: front matter: "), "{e}");
+        assert!(e.contains(wrong) && e.contains(right), "names `{wrong}` and the right names: {e}");
     }
 }

@@ -625,9 +625,9 @@ fn the_wheel_scrolls_the_pane_under_the_pointer() {
 
 fn lesson_step(phase: &str, link: usize, quantity: &str, text: &str) -> LessonStep {
     LessonStep {
-        phase: phase.into(),
+        phase: toml::Value::String(phase.into()).try_into().expect("a phase"),
         link,
-        quantity: quantity.into(),
+        quantity: toml::Value::String(quantity.into()).try_into().expect("a quantity"),
         text: text.into(),
         robot: None,
         q: None,
@@ -800,21 +800,21 @@ fn lessons_say_so_when_there_are_none_or_a_step_is_wrong() {
     assert_eq!(a.overlay, Overlay::None);
     assert!(a.notice.as_deref().is_some_and(|n| n.contains("no lessons are bundled yet")), "{:?}", a.notice);
 
+    // (A step naming no phase or quantity cannot be made: the lesson file is refused when
+    // it is read, see tests/lessons.rs.)
     let mut broken = lesson();
-    broken.steps[0].quantity = "omegaa".into();
     broken.steps[1].q = Some(vec![toml::Value::String("pi/".into()); 3]);
     broken.steps[2].robot = Some("nosuchrobot".into());
     a.lessons = vec![broken];
-    let before = (a.cursor, a.state.clone());
     act(&mut a, &[Action::Lessons, Action::Confirm]);
+    let before = (a.cursor, a.state.clone());
+    act(&mut a, &[Action::LessonNext]);
     assert!(
-        a.notice.as_deref().is_some_and(|n| n.contains("lesson step 1/3") && n.contains("unknown quantity `omegaa`")),
+        a.notice.as_deref().is_some_and(|n| n.contains("lesson step 2/3") && n.contains("q[1]") && n.contains("pi/")),
         "{:?}",
         a.notice
     );
     assert_eq!((a.cursor, &a.state), (before.0, &before.1), "nothing moved");
-    act(&mut a, &[Action::LessonNext]);
-    assert!(a.notice.as_deref().is_some_and(|n| n.contains("q[1]") && n.contains("pi/")), "{:?}", a.notice);
     assert_eq!(a.model.id, "planar2r", "the robot is not changed by a step that does not read");
     act(&mut a, &[Action::LessonNext]);
     assert!(a.notice.as_deref().is_some_and(|n| n.contains("nosuchrobot")), "{:?}", a.notice);
@@ -854,8 +854,7 @@ fn every_step_of_every_bundled_lesson_can_be_selected_in_the_stepper() {
                 assert_eq!(a.lesson.map(|o| o.step), Some(k), "{place}");
                 let robot = step.robot.as_deref().unwrap_or(&l.robot);
                 assert_eq!(a.entries[a.current].source, robot, "{place}: {:?}", a.notice);
-                let target =
-                    nelab::tui::lesson::target(step, nelab::i18n::Lang::En).expect("a known phase and quantity");
+                let target = nelab::tui::lesson::target(step);
                 assert_eq!(at(&a).0, target.0, "{place}: {:?}", a.notice);
                 assert_eq!(at(&a).2, target.2, "{place}: {:?}", a.notice);
                 assert!(!a.notice.as_deref().is_some_and(|n| n.starts_with("lesson step")), "{place}: {:?}", a.notice);

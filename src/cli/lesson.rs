@@ -51,7 +51,7 @@ fn markdown(lesson: &Lesson, lang: Lang) -> String {
     if !lesson.steps.is_empty() {
         text += &format!("\n## {}\n\n", Msg::StepsInStepper { robot: &lesson.robot }.text(lang));
         for (k, s) in lesson.steps.iter().enumerate() {
-            text += &format!("{}. [{} i = {}, {}] {}\n", k + 1, s.phase, s.link, s.quantity, s.text);
+            text += &format!("{}. [{} i = {}, {}] {}\n", k + 1, s.phase.name(), s.link, s.quantity.name(), s.text);
         }
     }
     if !lesson.exercises.is_empty() {

@@ -7,9 +7,12 @@
 use super::{Equation, JointKind};
 use nalgebra::{Matrix3, Vector3};
 
-/// Which part of the procedure of §4.4 a step belongs to.
-#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+/// Which part of the procedure of §4.4 a step belongs to; a lesson file names it
+/// `init`, `forward` or `backward`.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Phase {
+    /// ω₀, ω̇₀, v̇₀ (with gravity) and the tip load.
     Init,
     /// Iterations i = 1 … n (ω, ω̇, v̇, v̇c; and F, N for Craig).
     Forward,
@@ -18,6 +21,15 @@ pub enum Phase {
 }
 
 impl Phase {
+    /// The name in a lesson file: `init`, `forward`, `backward`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Phase::Init => "init",
+            Phase::Forward => "forward",
+            Phase::Backward => "backward",
+        }
+    }
+
     pub fn word(self) -> &'static str {
         match self {
             Phase::Init => "initialization",
@@ -27,17 +39,21 @@ impl Phase {
     }
 }
 
-/// The quantities of the notes, by their names there.
-#[allow(non_camel_case_types)]
-#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
+/// The quantities of the notes, by their names there (in a lesson file, by [`Quantity::name`]).
+#[expect(non_camel_case_types, reason = "f and n are the notes' names, beside F and N")]
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug, PartialOrd, Ord, serde::Deserialize)]
 pub enum Quantity {
     /// ω: angular velocity of the link.
+    #[serde(rename = "omega")]
     Omega,
     /// ω̇: angular acceleration.
+    #[serde(rename = "omega_dot")]
     OmegaDot,
     /// v̇: linear acceleration of the frame origin.
+    #[serde(rename = "v_dot")]
     VDot,
     /// v̇c: linear acceleration of the centre of mass.
+    #[serde(rename = "v_c_dot")]
     VcDot,
     /// F = m v̇c: the inertial force (Newton).
     F,
@@ -48,6 +64,7 @@ pub enum Quantity {
     /// n: moment exerted on a link by its predecessor, at the joint.
     n,
     /// τ: the joint torque (or force, for a prismatic joint).
+    #[serde(rename = "tau")]
     Tau,
 }
 

@@ -27,6 +27,7 @@
 //! Markdown text, equations in Unicode.
 //! ```
 
+use crate::dynamics::{Phase, Quantity};
 use serde::Deserialize;
 
 /// A lesson's front matter and text.
@@ -57,9 +58,12 @@ pub struct Lesson {
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct LessonStep {
-    pub phase: String,
+    /// The part of the procedure: `init`, `forward` or `backward`.
+    pub phase: Phase,
+    /// Link i (for the initialization: 0 for the base values, n for the tip load).
     pub link: usize,
-    pub quantity: String,
+    /// The quantity, by its name in code (`omega`, `v_c_dot`, `tau`, …).
+    pub quantity: Quantity,
     pub text: String,
     pub robot: Option<String>,
     pub q: Option<Vec<toml::Value>>,

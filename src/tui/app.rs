@@ -824,7 +824,7 @@ impl App {
     /// [`App::lesson_step`]'s work: nothing changes unless the robot, the state and the step
     /// are all found.
     fn show_lesson_step(&mut self, step: &LessonStep, robot: &str) -> Result<(), String> {
-        let target = lesson::target(step, self.lang)?;
+        let target = lesson::target(step);
         let current = self.entries.get(self.current).map(|e| e.source.clone());
         let model = if current.as_deref() == Some(robot) {
             None

@@ -11,22 +11,9 @@ use crate::teach::lesson::LessonStep;
 /// What a lesson step points at: phase, link i and quantity.
 pub type Target = (Phase, usize, Quantity);
 
-/// The phase, link and quantity a lesson step names.
-///
-/// # Errors
-/// An unknown phase or quantity, with the names understood.
-pub fn target(step: &LessonStep, lang: Lang) -> Result<Target, String> {
-    let phase = match step.phase.as_str() {
-        "init" => Phase::Init,
-        "forward" => Phase::Forward,
-        "backward" => Phase::Backward,
-        other => return Err(Msg::UnknownPhase { phase: other }.text(lang)),
-    };
-    let quantity = Quantity::ALL.into_iter().find(|q| q.name() == step.quantity).ok_or_else(|| {
-        let names: Vec<&str> = Quantity::ALL.iter().map(|q| q.name()).collect();
-        Msg::UnknownQuantity { quantity: &step.quantity, names: &names.join(", ") }.text(lang)
-    })?;
-    Ok((phase, step.link, quantity))
+/// The phase, link and quantity a lesson step names (checked when the lesson was read).
+pub fn target(step: &LessonStep) -> Target {
+    (step.phase, step.link, step.quantity)
 }
 
 /// The joint state a lesson step asks for on `model`: its q, q̇, q̈ where given, the robot's

@@ -79,19 +79,15 @@ pub fn lesson_lines(app: &App, width: u16) -> Vec<Line<'static>> {
 /// `²ω₂ (forward, i = 2)`: where the step takes the stepper (the status bar names the robot).
 fn place(app: &App, l: &Lesson, step: &LessonStep, lang: Lang) -> String {
     let robot = step.robot.as_deref().unwrap_or(&l.robot);
-    match lesson::target(step, lang) {
-        Ok((phase, link, quantity)) => {
-            let notation = lesson::find(&app.trace, (phase, link, quantity))
-                .filter(|_| same_robot(app, robot))
-                .and_then(|k| app.trace.steps.get(k))
-                .map_or_else(|| quantity.symbol().to_string(), crate::dynamics::Step::notation);
-            let word = Msg::Phase(phase).text(lang);
-            match phase {
-                Phase::Init => format!("{notation} ({word})"),
-                Phase::Forward | Phase::Backward => format!("{notation} ({word}, i = {link})"),
-            }
-        }
-        Err(why) => why,
+    let (phase, link, quantity) = lesson::target(step);
+    let notation = lesson::find(&app.trace, (phase, link, quantity))
+        .filter(|_| same_robot(app, robot))
+        .and_then(|k| app.trace.steps.get(k))
+        .map_or_else(|| quantity.symbol().to_string(), crate::dynamics::Step::notation);
+    let word = Msg::Phase(phase).text(lang);
+    match phase {
+        Phase::Init => format!("{notation} ({word})"),
+        Phase::Forward | Phase::Backward => format!("{notation} ({word}, i = {link})"),
     }
 }
 
@@ -103,7 +99,7 @@ fn same_robot(app: &App, robot: &str) -> bool {
 fn on_step(app: &App, l: &Lesson, step: &LessonStep) -> bool {
     let robot = step.robot.as_deref().unwrap_or(&l.robot);
     same_robot(app, robot)
-        && lesson::target(step, app.lang).ok().and_then(|t| lesson::find(&app.trace, t)) == Some(app.cursor)
+        && lesson::find(&app.trace, lesson::target(step)) == Some(app.cursor)
 }
 
 /// A lesson's Markdown, lightly: headings bold, paragraphs joined and wrapped, list items and
