@@ -22,12 +22,15 @@ use std::fmt;
 /// The language of the interface.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum Lang {
+    /// Portuguese (Brazil), the notes' language.
     Pt,
     #[default]
+    /// English.
     En,
 }
 
 impl Lang {
+    /// Both languages, Portuguese first.
     pub const ALL: [Lang; 2] = [Lang::Pt, Lang::En];
 
     /// `pt` or `en`: the folder of the lessons.
@@ -74,11 +77,14 @@ impl fmt::Display for Lang {
 /// Which of the two loads at a joint a sentence speaks of.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Load {
+    /// The force f.
     Force,
+    /// The moment n.
     Moment,
 }
 
 /// Every message of the interface. Fields are what the text puts in; numbers come formatted.
+#[expect(missing_docs, reason = "a message's documentation is its two texts, in `Msg::both`")]
 #[derive(Clone, Debug, PartialEq)]
 pub enum Msg<'a> {
     // ---- words --------------------------------------------------------------------------
@@ -386,6 +392,7 @@ pub enum Msg<'a> {
 }
 
 /// The rows of the key overlay (`?`), in order.
+#[expect(missing_docs, reason = "a row's documentation is its keys, in `HelpKey::keys`, and its words")]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum HelpKey {
     Next,
@@ -416,6 +423,7 @@ pub enum HelpKey {
 }
 
 impl HelpKey {
+    /// Every row of the overlay, in order.
     pub const ALL: [HelpKey; 25] = [
         HelpKey::Next,
         HelpKey::Previous,
@@ -963,6 +971,7 @@ fn help_text(key: HelpKey) -> [String; 2] {
 /// words of [`crate::robot::RobotError`] and of the reads before it, `[pt, en]` as
 /// [`Msg::both`] gives them. The command line prints the English; the stepper shows its
 /// language.
+#[expect(missing_docs, reason = "a message's documentation is its two texts, in `FileMsg::both`")]
 #[derive(Clone, Debug, PartialEq)]
 pub enum FileMsg<'a> {
     // ---- reading --------------------------------------------------------------------------

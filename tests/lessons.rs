@@ -93,10 +93,7 @@ fn step_setup(lesson: &Lesson, step: &LessonStep, place: &str) -> (RobotModel, J
 }
 
 fn has_step(trace: &Trace<f64>, step: &LessonStep) -> bool {
-    trace
-        .steps
-        .iter()
-        .any(|s| s.phase == step.phase && s.link == step.link && s.quantity == step.quantity)
+    trace.steps.iter().any(|s| s.phase == step.phase && s.link == step.link && s.quantity == step.quantity)
 }
 
 #[test]
@@ -146,7 +143,7 @@ fn every_lesson_exists_in_both_languages_with_the_same_structure() {
         assert_eq!(pt.steps.len(), en.steps.len(), "{pair}: number of steps");
         for (k, (a, b)) in pt.steps.iter().zip(&en.steps).enumerate() {
             let shape = |s: &LessonStep| {
-                (s.phase.clone(), s.link, s.quantity.clone(), s.robot.clone(), s.q.clone(), s.qd.clone(), s.qdd.clone())
+                (s.phase, s.link, s.quantity, s.robot.clone(), s.q.clone(), s.qd.clone(), s.qdd.clone())
             };
             assert_eq!(shape(a), shape(b), "{pair}: step {} differs between the languages", k + 1);
         }
@@ -291,7 +288,8 @@ fn the_worked_planar_arm_walks_the_whole_recursion() {
             .filter(|s| s.robot.as_deref().is_none_or(|r| r == "planar2r"))
             .map(|s| (s.phase, s.link, s.quantity))
             .collect();
-        let recursion: Vec<(Phase, usize, Quantity)> = trace.steps.iter().map(|s| (s.phase, s.link, s.quantity)).collect();
+        let recursion: Vec<(Phase, usize, Quantity)> =
+            trace.steps.iter().map(|s| (s.phase, s.link, s.quantity)).collect();
         assert_eq!(walked, recursion, "{}: bind every step of the planar2r trace, in order", lesson.file);
     }
 }

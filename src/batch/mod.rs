@@ -33,6 +33,7 @@ pub enum Columns {
 /// How a batch runs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct BatchOptions {
+    /// What each output row holds: τ alone, or τ split into M q̈, V and G.
     pub columns: Columns,
     /// The input's format; `None` detects it from the first line.
     pub input: Option<Format>,
@@ -66,8 +67,11 @@ impl From<io::Error> for BatchError {
 /// The parts M q̈, V, G of τ.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Parts {
+    /// M(q) q̈, one entry per joint.
     pub m_qdd: Vec<f64>,
+    /// V(q, q̇): the Coriolis and centrifugal terms.
     pub v: Vec<f64>,
+    /// G(q): the gravity terms.
     pub g: Vec<f64>,
 }
 
@@ -79,6 +83,7 @@ pub struct Splitter {
 }
 
 impl Splitter {
+    /// A splitter for `robot` (its gravity-free copy made once).
     pub fn new(robot: &Robot<f64>) -> Splitter {
         let mut gravitational = robot.clone();
         gravitational.tip = Default::default();
@@ -125,8 +130,11 @@ impl Splitter {
 /// τ and its parts at one instant of a trajectory.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sample {
+    /// The time t, in seconds.
     pub t: f64,
+    /// τ(t), one entry per joint.
     pub tau: Vec<f64>,
+    /// τ(t) split into M q̈, V and G.
     pub parts: Parts,
 }
 

@@ -27,20 +27,27 @@ impl Format {
 /// One input row: its time, if the input has a `t` column, and the joint state.
 #[derive(Clone, Debug, PartialEq)]
 pub struct InputRow {
+    /// The row's time, when the input has a `t` column or field.
     pub t: Option<f64>,
+    /// q, q̇, q̈ of the row.
     pub state: JointState<f64>,
 }
 
 /// A row that cannot be read: where (1-based line and character column) and why.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct RowError {
+    /// The input's line, from 1.
     pub line: usize,
+    /// The column (character) on that line, from 1.
     pub column: usize,
+    /// What is wrong.
     pub message: String,
+    /// What would be right, if there is something to say.
     pub hint: Option<String>,
 }
 
 impl RowError {
+    /// An error at `line`:`column`, without a hint.
     pub fn new(line: usize, column: usize, message: impl Into<String>) -> RowError {
         RowError { line, column, message: message.into(), hint: None }
     }

@@ -37,6 +37,7 @@ impl ArmArgs {
     }
 }
 
+#[expect(missing_docs, reason = "clap reads doc comments as help text: this one's help is its fields'")]
 #[derive(clap::Args, Debug, Clone, PartialEq)]
 pub struct BatchArgs {
     /// A bundled robot id or a path to a .toml file.
@@ -59,6 +60,7 @@ pub struct BatchArgs {
     /// Threads (default: every core; 1 for a single one).
     #[arg(long, default_value_t = 0)]
     pub jobs: usize,
+    #[expect(missing_docs, reason = "clap reads doc comments as help text: a flattened group has none of its own")]
     #[command(flatten)]
     pub arm: ArmArgs,
 }

@@ -6,6 +6,7 @@ use crate::robot::load;
 use crate::teach::exercise::{answer_key, generate};
 use std::io::Write;
 
+#[expect(missing_docs, reason = "clap reads doc comments as help text: this one's help is its fields'")]
 #[derive(clap::Args, Debug, Clone)]
 pub struct ExerciseArgs {
     /// The exercise's number: the same seed gives the same exercise (default: from the clock).

@@ -32,6 +32,7 @@ use std::fmt;
 #[derive(Parser, Debug)]
 #[command(name = "nelab", version, about, args_conflicts_with_subcommands = true)]
 pub struct Cli {
+    #[expect(missing_docs, reason = "clap reads doc comments as help text: a subcommand's help is its variant's")]
     #[command(subcommand)]
     pub command: Option<Command>,
     /// Bundled robot ids (see `nelab robots`) or paths to .toml files: the stepper opens the
@@ -47,10 +48,12 @@ pub struct Cli {
     /// Seconds per step of the stepper's auto-play (Space), 0.25–10.
     #[arg(long, value_name = "SECONDS", default_value_t = crate::tui::app::PLAY_SECONDS)]
     pub play_seconds: f64,
+    #[expect(missing_docs, reason = "clap reads doc comments as help text: a flattened group has none of its own")]
     #[command(flatten)]
     pub state: StateArgs,
 }
 
+#[expect(missing_docs, reason = "clap reads doc comments as help text: this one's help is its variants'")]
 #[derive(Subcommand, Debug)]
 pub enum Command {
     /// List the bundled robots: id, name, joints, convention, source.
@@ -67,6 +70,7 @@ pub enum Command {
     Trace {
         /// A bundled robot id or a path to a .toml file.
         robot: String,
+        #[expect(missing_docs, reason = "clap reads doc comments as help text: a flattened group has none of its own")]
         #[command(flatten)]
         state: StateArgs,
         /// Output format.
@@ -143,25 +147,34 @@ pub enum Status {
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+/// How `trace` writes a trace.
 pub enum TraceFormat {
+    /// Aligned text, at most 100 columns.
     Table,
+    /// JSON (SPEC §2).
     Json,
+    /// A worked solution in Markdown.
     Markdown,
+    /// A worked solution as a LaTeX document.
     Latex,
 }
 
 /// A failure the user can act on: the message, and what would be right.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CliError {
+    /// What went wrong.
     pub message: String,
+    /// What would be right, if there is something to say.
     pub hint: Option<String>,
 }
 
 impl CliError {
+    /// An error saying `message`, without a hint.
     pub fn new(message: impl std::fmt::Display) -> Self {
         CliError { message: message.to_string(), hint: None }
     }
 
+    /// The same error with a hint.
     pub fn hint(mut self, hint: impl Into<String>) -> Self {
         self.hint = Some(hint.into());
         self

@@ -9,13 +9,16 @@ use crate::plot::draw;
 use std::io::Write;
 use std::path::PathBuf;
 
+#[expect(missing_docs, reason = "clap reads doc comments as help text: this one's help is its fields'")]
 #[derive(clap::Args, Debug, Clone, PartialEq)]
 pub struct PlotArgs {
+    #[expect(missing_docs, reason = "clap reads doc comments as help text: a flattened group has none of its own")]
     #[command(flatten)]
     pub motion: MoveArgs,
     /// The figure: a .svg or .png file.
     #[arg(short, long, value_name = "FILE")]
     pub output: PathBuf,
+    #[expect(missing_docs, reason = "clap reads doc comments as help text: a flattened group has none of its own")]
     #[command(flatten)]
     pub arm: ArmArgs,
 }

@@ -51,8 +51,10 @@ impl MoveArgs {
     }
 }
 
+#[expect(missing_docs, reason = "clap reads doc comments as help text: this one's help is its fields'")]
 #[derive(clap::Args, Debug, Clone, PartialEq)]
 pub struct TrajectoryArgs {
+    #[expect(missing_docs, reason = "clap reads doc comments as help text: a flattened group has none of its own")]
     #[command(flatten)]
     pub motion: MoveArgs,
     /// Override a parameter: NAME=VALUE (repeatable).
@@ -66,7 +68,9 @@ pub struct TrajectoryArgs {
 /// CSV or JSON lines, on the command line.
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum RowFormat {
+    /// CSV, one row per instant.
     Csv,
+    /// JSON lines, one object per instant.
     Json,
 }
 

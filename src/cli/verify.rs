@@ -10,6 +10,7 @@ use std::io::{Read, Write};
 /// The largest answer file read (a class's dump is kilobytes).
 const MAX_BYTES: u64 = 64 << 20;
 
+#[expect(missing_docs, reason = "clap reads doc comments as help text: this one's help is its fields'")]
 #[derive(clap::Args, Debug, Clone, PartialEq)]
 pub struct VerifyArgs {
     /// A bundled robot id or a path to a .toml file.
@@ -20,6 +21,7 @@ pub struct VerifyArgs {
     /// Relative tolerance.
     #[arg(long, default_value_t = 1e-6)]
     pub tol: f64,
+    #[expect(missing_docs, reason = "clap reads doc comments as help text: a flattened group has none of its own")]
     #[command(flatten)]
     pub arm: ArmArgs,
 }

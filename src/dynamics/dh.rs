@@ -13,12 +13,19 @@ use nalgebra::{Matrix3, Vector3};
 /// One link's transform at a joint value, kept as its factors cθ, sθ, cα, sα, a, d.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LinkFrame<T> {
+    /// Which DH convention the constants follow.
     pub convention: Convention,
+    /// cos θᵢ (θᵢ = the constant θ plus qᵢ for a revolute joint).
     pub cos_theta: T,
+    /// sin θᵢ.
     pub sin_theta: T,
+    /// cos α (αᵢ standard, αᵢ₋₁ modified).
     pub cos_alpha: T,
+    /// sin α.
     pub sin_alpha: T,
+    /// The link length a (aᵢ standard, aᵢ₋₁ modified).
     pub a: T,
+    /// The link offset dᵢ (the constant d plus qᵢ for a prismatic joint).
     pub d: T,
     pub(crate) twist: Twist,
 }

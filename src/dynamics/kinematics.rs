@@ -10,7 +10,9 @@ use nalgebra::{DMatrix, Matrix3, Vector3};
 /// A frame in the base frame: ^0R_i and ^0P_{i,org}.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Pose<T> {
+    /// ⁰Rᵢ: the frame's axes in the base frame.
     pub rotation: Matrix3<T>,
+    /// ⁰pᵢ: the frame's origin in the base frame.
     pub origin: Vector3<T>,
 }
 

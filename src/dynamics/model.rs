@@ -13,6 +13,7 @@ pub enum JointKind {
 }
 
 impl JointKind {
+    /// `revolute` or `prismatic`, as in a robot file.
     pub fn word(self) -> &'static str {
         match self {
             JointKind::Revolute => "revolute",
@@ -39,6 +40,7 @@ pub enum Convention {
 }
 
 impl Convention {
+    /// `standard` or `modified`, as in a robot file.
     pub fn word(self) -> &'static str {
         match self {
             Convention::Standard => "standard",
@@ -53,11 +55,17 @@ impl Convention {
 /// `a` and `alpha` are a_i, α_i (standard) or a_{i-1}, α_{i-1} (modified).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Link<T> {
+    /// Revolute (qᵢ = θ offset) or prismatic (qᵢ = d offset).
     pub joint: JointKind,
+    /// The constant part of θ (the whole θ of a prismatic joint).
     pub theta: T,
+    /// The constant part of d (the whole d of a revolute joint).
     pub d: T,
+    /// a: aᵢ (standard) or aᵢ₋₁ (modified).
     pub a: T,
+    /// α: αᵢ (standard) or αᵢ₋₁ (modified).
     pub alpha: T,
+    /// mᵢ, in kg.
     pub mass: T,
     /// ^iP_ci: the centre of mass in frame {i}.
     pub p_c: Vector3<T>,
@@ -155,6 +163,7 @@ impl Twist {
 }
 
 impl<T: Scalar> Link<T> {
+    /// A link from its joint, [θ, d, a, α], mass, ⁱPcᵢ and ᶜⁱIᵢ; sin and cos of α (and of a prismatic joint's θ) computed once.
     pub fn new(joint: JointKind, [theta, d, a, alpha]: [T; 4], mass: T, p_c: Vector3<T>, inertia: Matrix3<T>) -> Self {
         let sin_cos_alpha = alpha.sin_cos();
         let sin_cos_theta = theta.sin_cos();
@@ -177,8 +186,11 @@ impl<T: Scalar> Link<T> {
 /// in frame {n}, applied at `position` (in {n}; the origin of {n} by default).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Tip<T> {
+    /// f_tip: the force the last link exerts on the environment, in frame {n}.
     pub force: Vector3<T>,
+    /// n_tip: the moment it exerts, in frame {n}.
     pub moment: Vector3<T>,
+    /// ⁿP_tip: where the load acts, in frame {n}.
     pub position: Vector3<T>,
 }
 
@@ -191,10 +203,13 @@ impl<T: Scalar> Default for Tip<T> {
 /// A serial arm, ready for the recursion.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Robot<T> {
+    /// Standard (the notes) or modified (Craig) DH.
     pub convention: Convention,
     /// The gravity acceleration g in the base frame {0}; the recursion starts from v̇_0 = −g.
     pub gravity: Vector3<T>,
+    /// Links 1 … n, from the base.
     pub links: Vec<Link<T>>,
+    /// The load at the tip (zero by default).
     pub tip: Tip<T>,
 }
 
@@ -209,6 +224,7 @@ impl<T> Robot<T> {
         self.links.iter().map(|l| l.joint.letter()).collect()
     }
 
+    /// Each joint's kind, from the base.
     pub fn joint_kinds(&self) -> Vec<JointKind> {
         self.links.iter().map(|l| l.joint).collect()
     }
@@ -217,8 +233,11 @@ impl<T> Robot<T> {
 /// Joint positions q, velocities q̇ and accelerations q̈ (one entry per joint).
 #[derive(Clone, Debug, PartialEq)]
 pub struct JointState<T> {
+    /// Joint positions q (rad, or m for a prismatic joint).
     pub q: Vec<T>,
+    /// Joint velocities q̇.
     pub qd: Vec<T>,
+    /// Joint accelerations q̈.
     pub qdd: Vec<T>,
 }
 

@@ -35,6 +35,7 @@ pub struct Workspace<T> {
 }
 
 impl<T: Scalar> Workspace<T> {
+    /// Room for an `n`-link arm, allocated once.
     pub fn new(n: usize) -> Self {
         let identity = LinkFrame {
             convention: super::Convention::Standard,

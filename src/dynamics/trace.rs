@@ -30,6 +30,7 @@ impl Phase {
         }
     }
 
+    /// `initialization`, `forward`, `backward`: the phase in words.
     pub fn word(self) -> &'static str {
         match self {
             Phase::Init => "initialization",
@@ -69,6 +70,7 @@ pub enum Quantity {
 }
 
 impl Quantity {
+    /// Every quantity, in the order the recursion computes them.
     pub const ALL: [Quantity; 9] = [
         Quantity::Omega,
         Quantity::OmegaDot,
@@ -151,27 +153,35 @@ impl Quantity {
 /// A unit of measure as people read it (`N·m`) and as LaTeX sets it (`\mathrm{N\,m}`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Unit {
+    /// The unit in Unicode (`rad/s²`).
     pub unicode: &'static str,
+    /// The unit in LaTeX (`\mathrm{rad/s^2}`).
     pub latex: &'static str,
 }
 
 /// A step's value: a vector in the step's frame, or a scalar (τ).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Value<T> {
+    /// A vector, in the step's frame.
     Vector(Vector3<T>),
+    /// A scalar (τ).
     Scalar(T),
 }
 
 /// One computed quantity.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Step<T> {
+    /// Initialization, forward or backward.
     pub phase: Phase,
     /// The iteration's link i (0 for the base values of the initialization).
     pub link: usize,
+    /// What the step computes.
     pub quantity: Quantity,
     /// The frame the value is expressed in (its index is also the quantity's subscript).
     pub frame: usize,
+    /// The equation it comes from.
     pub equation: Equation,
+    /// The value.
     pub value: Value<T>,
 }
 
@@ -205,7 +215,9 @@ impl<T> Recorder<T> for () {
 pub struct Trace<T> {
     /// Per link i = 1 … n: (^{i-1}R_i, ^{i-1}P_{i,org}).
     pub geometry: Vec<(Matrix3<T>, Vector3<T>)>,
+    /// Every step, in the order the recursion computes them.
     pub steps: Vec<Step<T>>,
+    /// τ₁ … τₙ.
     pub tau: Vec<T>,
 }
 

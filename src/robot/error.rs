@@ -6,8 +6,11 @@ use std::fmt;
 /// Where in a file something is: 1-based line and column (in characters).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Place {
+    /// The file's name as given (or a bundled robot's id).
     pub file: String,
+    /// The line, from 1.
     pub line: usize,
+    /// The column (character), from 1.
     pub column: usize,
     /// The text of that line, for the caret display.
     pub text: String,
@@ -43,13 +46,16 @@ pub struct RobotError {
     pub place: Option<Place>,
     /// The key the error is about, as a path: `links[2].mass`.
     pub key: String,
+    /// What is wrong, `[pt, en]`.
     pub message: [String; 2],
+    /// What would be right, `[pt, en]`.
     pub hint: Option<[String; 2]>,
 }
 
 impl std::error::Error for RobotError {}
 
 impl RobotError {
+    /// An error at `place`, on `key`, with no hint yet.
     pub fn new(place: Place, key: impl Into<String>, message: impl Into<[String; 2]>) -> Self {
         RobotError { place: Some(place), key: key.into(), message: message.into(), hint: None }
     }
@@ -59,6 +65,7 @@ impl RobotError {
         RobotError { place: None, key: key.into(), message: message.into(), hint: None }
     }
 
+    /// The same error with a hint.
     pub fn hint(mut self, hint: impl Into<[String; 2]>) -> Self {
         self.hint = Some(hint.into());
         self
@@ -113,6 +120,7 @@ pub fn joined(a: &[String; 2], sep: &str, b: &[String; 2]) -> [String; 2] {
 pub struct Warning {
     /// The link it is about (1-based), if any.
     pub link: Option<usize>,
+    /// What looks wrong, and why it may still be meant.
     pub message: String,
 }
 

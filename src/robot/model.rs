@@ -10,7 +10,9 @@ use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 /// A named parameter and its number.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Parameter {
+    /// The parameter's name, as the file's expressions use it.
     pub name: String,
+    /// Its value as a double.
     pub value: f64,
     /// The value as written, exactly (`0.30929618394737326`, `pi/2`): what closed forms use.
     pub exact: Expr,
@@ -19,32 +21,49 @@ pub struct Parameter {
 }
 
 #[derive(Clone, Debug, PartialEq)]
+/// One link of a robot file, its constants kept as expressions over the parameters.
 pub struct LinkModel {
+    /// The link's name, if the file gives one.
     pub name: Option<String>,
+    /// Revolute or prismatic.
     pub joint: JointKind,
+    /// θ's constant part.
     pub theta: Expr,
+    /// d's constant part.
     pub d: Expr,
+    /// a (aᵢ standard, aᵢ₋₁ modified).
     pub a: Expr,
+    /// α (αᵢ standard, αᵢ₋₁ modified).
     pub alpha: Expr,
+    /// mᵢ.
     pub mass: Expr,
     /// ^iP_ci.
     pub p_c: [Expr; 3],
     /// ^{ci}I_i, symmetric.
     pub inertia: [[Expr; 3]; 3],
+    /// The joint's range (lo, hi), if the file gives one.
     pub qlim: Option<(f64, f64)>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
+/// A robot file's `[state]`: the state the stepper and `trace` start from.
 pub struct StateModel {
+    /// q, one expression per joint.
     pub q: Vec<Expr>,
+    /// q̇.
     pub qd: Vec<Expr>,
+    /// q̈.
     pub qdd: Vec<Expr>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
+/// A robot file's `[tip]` load, in frame {n}.
 pub struct TipModel {
+    /// f_tip.
     pub force: [Expr; 3],
+    /// n_tip.
     pub moment: [Expr; 3],
+    /// ⁿP_tip, where the load acts.
     pub position: [Expr; 3],
 }
 
@@ -55,18 +74,28 @@ pub struct RobotModel {
     pub id: String,
     /// Where it came from, for messages.
     pub file: String,
+    /// The robot's name, as its file gives it.
     pub name: String,
+    /// One line about the arm.
     pub summary: String,
+    /// Where its data come from (a textbook, a datasheet).
     pub source: String,
+    /// Standard or modified DH.
     pub convention: Convention,
+    /// The file's `[parameters]`, in order.
     pub parameters: Vec<Parameter>,
+    /// g in the base frame.
     pub gravity: [Expr; 3],
+    /// Links 1 … n.
     pub links: Vec<LinkModel>,
+    /// The file's `[state]`, if any.
     pub state: Option<StateModel>,
+    /// The tip load (zero if the file gives none).
     pub tip: TipModel,
 }
 
 impl RobotModel {
+    /// The number of joints n.
     pub fn dof(&self) -> usize {
         self.links.len()
     }
@@ -76,10 +105,12 @@ impl RobotModel {
         self.links.iter().map(|l| l.joint.letter()).collect()
     }
 
+    /// Each joint's kind, from the base.
     pub fn joint_kinds(&self) -> Vec<JointKind> {
         self.links.iter().map(|l| l.joint).collect()
     }
 
+    /// The value of parameter `name`, if the robot has it.
     pub fn parameter(&self, name: &str) -> Option<f64> {
         self.parameters.iter().find(|p| p.name == name).map(|p| p.value)
     }

@@ -305,14 +305,17 @@ pub fn div(a: &Expr, b: &Expr) -> Expr {
 }
 
 impl Expr {
+    /// selfⁿ, expanded.
     pub fn powi(&self, n: i64) -> Expr {
         pow(self, n)
     }
 
+    /// sin(self), canonical (angle sums expanded, exact at multiples of π/6, π/4).
     pub fn sin(&self) -> Expr {
         trig::sin(self)
     }
 
+    /// cos(self), canonical.
     pub fn cos(&self) -> Expr {
         trig::cos(self)
     }

@@ -32,8 +32,10 @@ impl Limits {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum Stop {
     #[error("the algebra needed more than {0} steps")]
+    /// The work limit (units of algebra) was reached.
     Work(u64),
     #[error("the algebra took longer than {:.1} s", .0.as_secs_f64())]
+    /// The time limit was reached.
     Time(Duration),
 }
 

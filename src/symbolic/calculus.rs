@@ -7,9 +7,13 @@ use std::collections::HashMap;
 /// Values for evaluation: parameters by name, and the joint state.
 #[derive(Clone, Debug, Default)]
 pub struct Env {
+    /// Each parameter's value, by name.
     pub parameters: HashMap<String, f64>,
+    /// q.
     pub q: Vec<f64>,
+    /// q̇.
     pub qd: Vec<f64>,
+    /// q̈.
     pub qdd: Vec<f64>,
 }
 

@@ -37,6 +37,7 @@ pub enum Symbol {
 }
 
 impl Symbol {
+    /// The parameter `name`.
     pub fn param(name: &str) -> Symbol {
         Symbol::Param(Rc::from(name))
     }
@@ -56,12 +57,16 @@ impl fmt::Display for Symbol {
 /// A function of one argument.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
 pub enum Func {
+    /// sin.
     Sin,
+    /// cos.
     Cos,
+    /// √ (the principal root).
     Sqrt,
 }
 
 impl Func {
+    /// `sin`, `cos`, `sqrt`: the name the parser reads.
     pub fn name(self) -> &'static str {
         match self {
             Func::Sin => "sin",
@@ -82,9 +87,13 @@ impl Func {
 /// One node, in canonical form (see the module docs).
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
 pub enum Node {
+    /// An exact rational number.
     Num(Rational),
+    /// A symbol: a parameter or a joint variable.
     Sym(Symbol),
+    /// π.
     Pi,
+    /// f(x).
     Func(Func, Expr),
     /// constant + Σ coefficient·monomial, monomials distinct and sorted by id.
     Add(Rational, Vec<(Expr, Rational)>),
@@ -210,14 +219,17 @@ fn intern(node: Node) -> Expr {
 #[derive(Clone, PartialEq, Debug, thiserror::Error)]
 pub enum EvalError {
     #[error("`{0}` has no value here")]
+    /// A symbol the environment gives no value.
     Unbound(Symbol),
     #[error(
         "the expression is undefined (a division by zero, a square root of a negative number, or a number too large to work out)"
     )]
+    /// The expression is undefined (a division by zero, a stopped run).
     Undefined,
 }
 
 impl Expr {
+    /// The node this expression is.
     pub fn node(&self) -> &Node {
         &self.0.node
     }
@@ -227,50 +239,62 @@ impl Expr {
         self.0.id
     }
 
+    /// The number `r`.
     pub fn num(r: Rational) -> Expr {
         intern(Node::Num(r))
     }
 
+    /// The integer `n`.
     pub fn int(n: i64) -> Expr {
         Expr::num(Rational::integer(n.into()))
     }
 
+    /// num/den, exactly.
     pub fn ratio(num: i64, den: i64) -> Expr {
         Rational::new(num.into(), den.into()).map_or_else(Expr::undefined, Expr::num)
     }
 
+    /// 0.
     pub fn zero() -> Expr {
         Expr::num(Rational::ZERO)
     }
 
+    /// 1.
     pub fn one() -> Expr {
         Expr::num(Rational::ONE)
     }
 
+    /// π.
     pub fn pi() -> Expr {
         intern(Node::Pi)
     }
 
+    /// The undefined value (what a division by zero gives).
     pub fn undefined() -> Expr {
         intern(Node::Undefined)
     }
 
+    /// The symbol `s`.
     pub fn sym(s: Symbol) -> Expr {
         intern(Node::Sym(s))
     }
 
+    /// The parameter `name`.
     pub fn param(name: &str) -> Expr {
         Expr::sym(Symbol::param(name))
     }
 
+    /// qᵢ (θᵢ or dᵢ).
     pub fn q(i: usize) -> Expr {
         Expr::sym(Symbol::Q(i))
     }
 
+    /// q̇ᵢ.
     pub fn qd(i: usize) -> Expr {
         Expr::sym(Symbol::Qd(i))
     }
 
+    /// q̈ᵢ.
     pub fn qdd(i: usize) -> Expr {
         Expr::sym(Symbol::Qdd(i))
     }
@@ -279,6 +303,7 @@ impl Expr {
         intern(node)
     }
 
+    /// The number, if this is one.
     pub fn as_num(&self) -> Option<&Rational> {
         match self.node() {
             Node::Num(r) => Some(r),
@@ -286,14 +311,17 @@ impl Expr {
         }
     }
 
+    /// Is this exactly 0?
     pub fn is_zero(&self) -> bool {
         self.as_num().is_some_and(Rational::is_zero)
     }
 
+    /// Is this exactly 1?
     pub fn is_one(&self) -> bool {
         self.as_num().is_some_and(Rational::is_one)
     }
 
+    /// Is this the undefined value?
     pub fn is_undefined(&self) -> bool {
         matches!(self.node(), Node::Undefined)
     }

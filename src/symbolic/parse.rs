@@ -22,6 +22,7 @@ use std::fmt;
 /// What names mean while parsing: the robot's parameters and joints.
 #[derive(Clone, Debug, Default)]
 pub struct ParseContext {
+    /// The names that are parameters (a parameter of the same name wins over a shortcut).
     pub parameters: Vec<String>,
     /// Empty where joint variables may not appear (robot files).
     pub joints: Vec<JointKind>,
@@ -30,10 +31,13 @@ pub struct ParseContext {
 /// A syntax or name error, with the place (a character index into the input).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParseError {
+    /// The input as given.
     pub input: String,
     /// Index of the offending character (in characters, not bytes).
     pub at: usize,
+    /// What is wrong.
     pub message: String,
+    /// What would be right, if there is something to say.
     pub hint: Option<String>,
 }
 

@@ -7,11 +7,14 @@ use super::{Expr, Rational};
 /// One term: a coefficient and its factors (bases sorted by id, exponents ≠ 0).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Term {
+    /// The term's number.
     pub coefficient: Rational,
+    /// Its factors and their powers, in canonical order.
     pub factors: Vec<(Expr, i64)>,
 }
 
 impl Term {
+    /// The power of `base` in this term (0 if it has none).
     pub fn exponent_of(&self, base: &Expr) -> i64 {
         self.factors.iter().find(|(b, _)| b == base).map_or(0, |(_, e)| *e)
     }

@@ -70,9 +70,13 @@ fn limbs(x: &BigInt) -> u64 {
 }
 
 impl Rational {
+    /// 0.
     pub const ZERO: Rational = Rational(Repr::Small(0, 1));
+    /// 1.
     pub const ONE: Rational = Rational(Repr::Small(1, 1));
+    /// −1.
     pub const MINUS_ONE: Rational = Rational(Repr::Small(-1, 1));
+    /// ½.
     pub const HALF: Rational = Rational(Repr::Small(1, 2));
 
     /// `num / den` in lowest terms; `None` when `den = 0`.
@@ -124,6 +128,7 @@ impl Rational {
         Rational::from_big(f(self.big(), o.big()))
     }
 
+    /// The integer `n`.
     pub fn integer(n: i128) -> Rational {
         if n == i128::MIN {
             Rational::from_big(BigRational::from_integer(n.into()))
@@ -132,6 +137,7 @@ impl Rational {
         }
     }
 
+    /// The numerator p of p/q (q > 0, gcd 1).
     pub fn numer(&self) -> BigInt {
         match &self.0 {
             Repr::Small(num, _) => BigInt::from(*num),
@@ -139,6 +145,7 @@ impl Rational {
         }
     }
 
+    /// The denominator q > 0.
     pub fn denom(&self) -> BigInt {
         match &self.0 {
             Repr::Small(_, den) => BigInt::from(*den),
@@ -154,14 +161,17 @@ impl Rational {
         }
     }
 
+    /// Is this 0?
     pub fn is_zero(&self) -> bool {
         matches!(self.0, Repr::Small(0, _))
     }
 
+    /// Is this 1?
     pub fn is_one(&self) -> bool {
         matches!(self.0, Repr::Small(1, 1))
     }
 
+    /// Is the denominator 1?
     pub fn is_integer(&self) -> bool {
         match &self.0 {
             Repr::Small(_, den) => *den == 1,
@@ -169,6 +179,7 @@ impl Rational {
         }
     }
 
+    /// Is this below 0?
     pub fn is_negative(&self) -> bool {
         match &self.0 {
             Repr::Small(num, _) => *num < 0,

@@ -157,7 +157,9 @@ pub fn read_assumptions(model: &RobotModel, text: &str) -> Result<Vec<(String, E
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Kind {
+    /// Equal as formulas (or, with `--numeric`, at the robot's values).
     Equal,
+    /// Different: a witness state shows it.
     Different,
     /// Not decided exactly, and equal at every random state tried.
     Undecided,
@@ -178,13 +180,18 @@ pub enum Basis {
 /// A state where the two sides were evaluated, and both values.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Witness {
+    /// q at the witness state.
     pub q: Vec<f64>,
+    /// q̇ there.
     pub qd: Vec<f64>,
+    /// q̈ there.
     pub qdd: Vec<f64>,
+    /// The parameters' values there.
     pub parameters: Vec<(String, f64)>,
     /// The derived value (left out of JSON and text with `--hide-answer`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub right: Option<Vec<f64>>,
+    /// The answer's value there.
     pub yours: Vec<f64>,
 }
 
@@ -192,14 +199,18 @@ pub struct Witness {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum TermIs {
+    /// In the right answer, not in yours.
     Missing,
+    /// In yours, not in the right answer.
     Extra,
+    /// In both, with another coefficient.
     Wrong,
 }
 
 /// One term of right − yours.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TermDifference {
+    /// Missing, extra or wrong.
     pub is: TermIs,
     /// Your term (absent when missing).
     pub yours: Option<String>,
@@ -216,6 +227,7 @@ pub struct Component {
     pub axis: Option<&'static str>,
     /// right − yours (hidden with `--hide-answer`).
     pub difference: Option<String>,
+    /// The terms that differ.
     pub terms: Vec<TermDifference>,
     /// More terms than listed.
     pub more: usize,
@@ -228,6 +240,7 @@ pub struct Component {
 pub struct Misconception {
     /// `base-axis`, …, or `frame` for the right quantity in a neighbouring frame.
     pub id: String,
+    /// The slip, in words.
     pub message: String,
 }
 
@@ -236,10 +249,13 @@ pub struct Misconception {
 pub struct Verdict {
     /// `τ₂`, `²ω₂`.
     pub target: String,
+    /// Equal, different or undecided.
     pub verdict: Kind,
+    /// Exactly, or by numbers.
     pub basis: Basis,
     /// Random states tried, and how many agreed numerically.
     pub states: usize,
+    /// How many of them agreed.
     pub agreeing: usize,
     /// Where they differ (or, when equal only for the robot's numbers, where that shows).
     pub witness: Option<Witness>,
@@ -249,13 +265,16 @@ pub struct Verdict {
     /// Different exactly, yet the same double at every state: a number of the answer differs
     /// from the robot's beyond the 16th digit (`0.30929618394737324` for `…26`).
     pub only_beyond_double_precision: bool,
+    /// The components that differ.
     pub components: Vec<Component>,
+    /// The slip that explains the difference, if one does.
     pub misconception: Option<Misconception>,
     /// The derived answer in Unicode (absent with `--hide-answer`).
     pub right: Option<String>,
 }
 
 impl Verdict {
+    /// Is the answer right?
     pub fn equal(&self) -> bool {
         self.verdict == Kind::Equal
     }
@@ -492,6 +511,7 @@ fn mistaken_runs(model: &RobotModel, steps: bool) -> Vec<(Mistake, Trace<Expr>)>
 }
 
 impl<'m> Checker<'m> {
+    /// A checker for `model`: the right recursion and the mistaken ones, run once.
     pub fn new(model: &'m RobotModel, options: &'m CheckOptions) -> Self {
         let right = trace(&model.symbolic(), &model.symbolic_state());
         Checker { model, options, right, mistaken_tau: None, mistaken: None }
@@ -925,6 +945,7 @@ fn sample_states(model: &RobotModel, count: usize) -> Vec<JointState<f64>> {
 pub struct Sheet {
     /// The robot, if the sheet names it (the command line may instead).
     pub robot: Option<String>,
+    /// The sheet's answers, by key (`w2`, `tau1`).
     pub answers: std::collections::BTreeMap<String, String>,
 }
 
@@ -957,12 +978,15 @@ pub struct SheetError {
 /// (or why it could not be graded).
 #[derive(Clone, Debug, Serialize)]
 pub struct SheetEntry {
+    /// The sheet's key.
     pub key: String,
     /// The step's equation label, e.g. `(13)`, when the key names a step.
     pub equation: Option<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    /// The verdict, when the entry could be graded.
     pub verdict: Option<Verdict>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    /// Why it could not be graded.
     pub error: Option<String>,
     /// For the first wrong step: what it should be (absent with `--hide-answer`) and its formula.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -972,7 +996,9 @@ pub struct SheetEntry {
 /// A graded sheet: every entry, in the order the recursion computes them.
 #[derive(Clone, Debug, Serialize)]
 pub struct Graded {
+    /// The robot graded against.
     pub robot: String,
+    /// Every entry, in recursion order.
     pub entries: Vec<SheetEntry>,
     /// The key of the first wrong step, if any.
     pub first_wrong: Option<String>,

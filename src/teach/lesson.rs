@@ -34,17 +34,26 @@ use serde::Deserialize;
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Lesson {
+    /// The lesson's id, the same in every language.
     pub id: String,
+    /// `pt` or `en`.
     pub lang: String,
+    /// The title.
     pub title: String,
+    /// The section of the notes it follows (`4.1`).
     pub section: String,
     #[serde(default)]
+    /// The notes' equations it explains.
     pub equations: Vec<u8>,
+    /// The arm its steps and exercises use by default.
     pub robot: String,
+    /// Its place in the course.
     pub order: u32,
     #[serde(default)]
+    /// The steps it binds to the stepper, in order.
     pub steps: Vec<LessonStep>,
     #[serde(default)]
+    /// The exercises the checker grades.
     pub exercises: Vec<Exercise>,
     /// The Markdown after the front matter.
     #[serde(skip)]
@@ -64,10 +73,15 @@ pub struct LessonStep {
     pub link: usize,
     /// The quantity, by its name in code (`omega`, `v_c_dot`, `tau`, …).
     pub quantity: Quantity,
+    /// What to say while this step is on the screen.
     pub text: String,
+    /// The arm, if not the lesson's.
     pub robot: Option<String>,
+    /// q, if not the robot's `[state]` (numbers or expressions over pi and the parameters).
     pub q: Option<Vec<toml::Value>>,
+    /// q̇, likewise.
     pub qd: Option<Vec<toml::Value>>,
+    /// q̈, likewise.
     pub qdd: Option<Vec<toml::Value>>,
 }
 
@@ -75,10 +89,15 @@ pub struct LessonStep {
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Exercise {
+    /// The exercise's id.
     pub id: String,
+    /// What the student is asked.
     pub prompt: String,
+    /// The arm, if not the lesson's.
     pub robot: Option<String>,
+    /// The quantity, as `nelab check --quantity` reads it (`w2`, `tau1`).
     pub quantity: String,
+    /// The right answer, graded by the checker in the tests.
     pub answer: String,
 }
 

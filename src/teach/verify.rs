@@ -16,7 +16,9 @@ use serde_json::Value as Json;
 /// One quantity of one link: its `trace --format json` key and the link i.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct DumpField {
+    /// The `trace --format json` key: `w`, `wd`, `vd`, `tau`, …
     pub key: &'static str,
+    /// The link i.
     pub link: usize,
 }
 
@@ -32,19 +34,24 @@ impl DumpField {
 pub struct Answer {
     /// The line of the file the state starts on.
     pub line: usize,
+    /// q, q̇, q̈ of the state.
     pub state: JointState<f64>,
+    /// Each field given, with its components (`None` where a component is missing).
     pub given: Vec<(DumpField, Vec<Option<f64>>)>,
 }
 
 /// The first field that differs, with both values and the equation that computes it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Difference {
+    /// The field.
     pub field: DumpField,
     /// `(11)`, `Craig 6.45`, `DH`.
     pub equation: String,
     /// The quantity as on the board: `²ω̇₂`, `⁰f₀`, `τ₁`.
     pub notation: String,
+    /// What the recursion computes.
     pub expected: Vec<f64>,
+    /// What the program printed.
     pub given: Vec<Option<f64>>,
     /// The mistaken recursions whose every given value up to this one matches the answer.
     pub mistakes: Vec<Mistake>,
@@ -53,10 +60,13 @@ pub struct Difference {
 /// The verdict on one state.
 #[derive(Clone, Debug, PartialEq)]
 pub struct DumpVerdict {
+    /// The line of the file the state starts on.
     pub line: usize,
+    /// The state.
     pub state: JointState<f64>,
     /// How many fields were compared (up to the difference, if any).
     pub compared: usize,
+    /// The first field that differs, if any.
     pub difference: Option<Difference>,
 }
 

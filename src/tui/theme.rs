@@ -12,12 +12,16 @@ use ratatui::style::{Color, Modifier, Style};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum ThemeName {
     #[default]
+    /// Light text on a dark background.
     Dark,
+    /// Dark text on a light background (a projector in a lit room).
     Light,
+    /// Black and white, bold.
     HighContrast,
 }
 
 impl ThemeName {
+    /// Every theme, in the order `T` cycles them.
     pub const ALL: [ThemeName; 3] = [ThemeName::Dark, ThemeName::Light, ThemeName::HighContrast];
 
     /// The name `--theme` takes.
@@ -29,6 +33,7 @@ impl ThemeName {
         }
     }
 
+    /// The next theme in the cycle.
     pub fn next(self) -> ThemeName {
         match self {
             ThemeName::Dark => ThemeName::Light,
@@ -41,22 +46,31 @@ impl ThemeName {
 /// Every colour the stepper draws with.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Theme {
+    /// The background.
     pub background: Color,
+    /// Body text.
     pub text: Color,
     /// Secondary text: labels, hints (still ≥ 4.5 : 1).
     pub dim: Color,
     /// The current link, titles of active panes, notices.
     pub accent: Color,
+    /// The arm's links.
     pub link: Color,
+    /// Force arrows (f).
     pub force: Color,
+    /// Moment arrows (n).
     pub moment: Color,
+    /// The x, y, z axes.
     pub axes: [Color; 3],
+    /// A step's result.
     pub result: Color,
+    /// Errors.
     pub error: Color,
     /// The robot's id, code.
     pub code: Color,
     /// The current cell and the selected line: text on this background.
     pub highlight_fg: Color,
+    /// The highlight's background.
     pub highlight_bg: Color,
     /// Added to everything (bold for high contrast).
     pub weight: Modifier,
@@ -65,6 +79,7 @@ pub struct Theme {
 }
 
 impl Theme {
+    /// The theme `name`, or no colours at all (`NO_COLOR`).
     pub fn of(name: ThemeName, no_color: bool) -> Theme {
         let rgb = Color::Rgb;
         match name {
@@ -144,14 +159,17 @@ impl Theme {
         Style::new().fg(self.text).bg(self.background).add_modifier(self.weight)
     }
 
+    /// `color` as the foreground, with the theme's weight.
     pub fn fg(&self, color: Color) -> Style {
         Style::new().fg(color).add_modifier(self.weight)
     }
 
+    /// Secondary text.
     pub fn dim(&self) -> Style {
         self.fg(self.dim)
     }
 
+    /// The accent.
     pub fn accent(&self) -> Style {
         self.fg(self.accent)
     }

@@ -18,7 +18,9 @@ use crate::symbolic::Rational;
 /// decimals are written and the other numbers stay fractions: text that reads back exactly.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Numbers {
+    /// Round to this many significant digits (`None`: exact).
     pub digits: Option<u32>,
+    /// Keep fractions whose denominator is at most this (a formula's ½, ⅓), not multiples of 5.
     pub fractions_up_to: u32,
 }
 

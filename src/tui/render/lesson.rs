@@ -98,8 +98,7 @@ fn same_robot(app: &App, robot: &str) -> bool {
 /// Whether the stepper stands on the step the lesson step names.
 fn on_step(app: &App, l: &Lesson, step: &LessonStep) -> bool {
     let robot = step.robot.as_deref().unwrap_or(&l.robot);
-    same_robot(app, robot)
-        && lesson::find(&app.trace, lesson::target(step)) == Some(app.cursor)
+    same_robot(app, robot) && lesson::find(&app.trace, lesson::target(step)) == Some(app.cursor)
 }
 
 /// A lesson's Markdown, lightly: headings bold, paragraphs joined and wrapped, list items and
