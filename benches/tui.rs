@@ -39,7 +39,7 @@ fn bench(c: &mut Criterion) {
     for theme in ThemeName::ALL {
         let mut themed = puma.clone();
         themed.theme = theme;
-        c.bench_function(&format!("tui/render/puma560-{}/120x40", theme.word()), |b| {
+        c.bench_function(&format!("tui/render/puma560-{}/120x40", theme), |b| {
             b.iter(|| {
                 terminal
                     .draw(|frame| render(black_box(&themed), frame))
@@ -48,7 +48,7 @@ fn bench(c: &mut Criterion) {
         });
         let mut arm = themed.clone();
         update(&mut arm, Action::ToggleArmOnly);
-        c.bench_function(&format!("tui/render/puma560-arm-only-{}/120x40", theme.word()), |b| {
+        c.bench_function(&format!("tui/render/puma560-arm-only-{}/120x40", theme), |b| {
             b.iter(|| {
                 terminal.draw(|frame| render(black_box(&arm), frame)).expect("drawing on a test backend never fails");
             })

@@ -510,7 +510,10 @@ impl Msg<'_> {
     }
 
     /// `[pt, en]`: every arm gives both, so a missing translation does not compile.
-    #[allow(clippy::too_many_lines)]
+    #[expect(
+        clippy::too_many_lines,
+        reason = "one match holds every message in both languages, so a missing translation does not compile"
+    )]
     pub fn both(&self) -> [String; 2] {
         let s = |pt: &str, en: &str| [pt.to_string(), en.to_string()];
         match *self {
@@ -1139,7 +1142,10 @@ impl FileMsg<'_> {
     }
 
     /// `[pt, en]`.
-    #[allow(clippy::too_many_lines)]
+    #[expect(
+        clippy::too_many_lines,
+        reason = "one match holds every message in both languages, so a missing translation does not compile"
+    )]
     pub fn both(&self) -> [String; 2] {
         let s = |pt: &str, en: &str| [pt.to_string(), en.to_string()];
         match *self {

@@ -44,6 +44,7 @@
 //! | [`plot`] | τᵢ(t) and its M q̈ / V / G parts as an SVG or PNG figure |
 //! | [`report`] | a trace as a table, JSON, Markdown, LaTeX |
 //! | [`teach`] | lessons, the homework checker, exercises |
+//! | [`scripts`] | Unicode super- and subscripts, both ways (`2` ↔ `²` ↔ `₂`) |
 //! | [`suggest`] | "did you mean …?" by edit distance |
 //! | [`cli`] | the command line |
 //! | [`i18n`] | the words of the interface in pt-BR and en; the language from --lang, LC_ALL, LC_MESSAGES, LANG |
@@ -58,6 +59,7 @@ pub mod i18n;
 pub mod plot;
 pub mod report;
 pub mod robot;
+pub mod scripts;
 pub mod suggest;
 pub mod symbolic;
 pub mod teach;

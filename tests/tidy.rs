@@ -7,7 +7,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 /// The library's engine: everything but the command line (`cli`) and the stepper (`tui`).
-const ENGINE: [&str; 13] = [
+const ENGINE: [&str; 14] = [
     "batch",
     "derive",
     "dynamics",
@@ -16,6 +16,7 @@ const ENGINE: [&str; 13] = [
     "plot.rs",
     "report",
     "robot",
+    "scripts.rs",
     "suggest.rs",
     "symbolic",
     "teach",

@@ -466,10 +466,10 @@ fn every_theme_colour_contrasts_with_its_background() {
         let t = Theme::of(name, false);
         for (role, color) in t.foregrounds() {
             let ratio = contrast(color, t.background).expect("themes are RGB");
-            assert!(ratio >= 4.5, "{}: {role} {color:?} on {:?} is {ratio:.2}:1", name.word(), t.background);
+            assert!(ratio >= 4.5, "{}: {role} {color:?} on {:?} is {ratio:.2}:1", name, t.background);
         }
         let ratio = contrast(t.highlight_fg, t.highlight_bg).expect("RGB");
-        assert!(ratio >= 7.0, "{}: the highlight is {ratio:.2}:1", name.word());
+        assert!(ratio >= 7.0, "{}: the highlight is {ratio:.2}:1", name);
         assert!(!matches!(t.link, Color::White | Color::Gray | Color::DarkGray), "links have a colour of their own");
     }
     // The screen itself: every drawn cell has a colour of the theme on the theme's background.
@@ -483,12 +483,12 @@ fn every_theme_colour_contrasts_with_its_background() {
             assert!(
                 cell.bg == t.background || cell.bg == t.highlight_bg,
                 "{}: a cell on {:?}, not the theme's background",
-                name.word(),
+                name,
                 cell.bg
             );
             if !cell.symbol().trim().is_empty() && cell.bg == t.background {
                 let ratio = contrast(cell.fg, cell.bg).unwrap_or(0.0);
-                assert!(ratio >= 4.5, "{}: `{}` in {:?} is {ratio:.2}:1", name.word(), cell.symbol(), cell.fg);
+                assert!(ratio >= 4.5, "{}: `{}` in {:?} is {ratio:.2}:1", name, cell.symbol(), cell.fg);
             }
         }
     }
@@ -499,8 +499,8 @@ fn without_colours_the_highlights_keep_reverse_video() {
     use ratatui::style::Modifier;
     for name in ThemeName::ALL {
         let t = Theme::of(name, true);
-        assert!(t.highlight().add_modifier.contains(Modifier::REVERSED | Modifier::BOLD), "{}", name.word());
-        assert!(t.current().add_modifier.contains(Modifier::UNDERLINED | Modifier::BOLD), "{}", name.word());
+        assert!(t.highlight().add_modifier.contains(Modifier::REVERSED | Modifier::BOLD), "{}", name);
+        assert!(t.current().add_modifier.contains(Modifier::UNDERLINED | Modifier::BOLD), "{}", name);
     }
     let mut a = app("planar2r", Lang::En);
     a.no_color = true;
@@ -532,7 +532,7 @@ fn snapshots_of_the_main_view() {
     ] {
         let mut a = backward("stanford", lang);
         a.theme = name;
-        common::snapshot(&format!("present_theme_{}_{w}x{h}_{lang}", name.word()), &styled_screen(&a, w, h));
+        common::snapshot(&format!("present_theme_{}_{w}x{h}_{lang}", name), &styled_screen(&a, w, h));
     }
 }
 

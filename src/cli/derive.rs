@@ -146,7 +146,7 @@ struct Item {
 
 /// A step of the recursion as `--form trace --format json` gives it besides its value.
 struct StepFacts {
-    phase: &'static str,
+    phase: String,
     link: usize,
     quantity: &'static str,
     frame: usize,
@@ -287,7 +287,7 @@ fn trace_items(model: &RobotModel, args: &DeriveArgs, layout: &Layout) -> Vec<It
                 values,
                 substituted,
                 step: Some(StepFacts {
-                    phase: step.phase.word(),
+                    phase: step.phase.to_string(),
                     link: step.link,
                     quantity: step.quantity.name(),
                     frame: step.frame,

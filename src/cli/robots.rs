@@ -15,7 +15,7 @@ pub(crate) fn run(out: &mut dyn Write) -> Result<(), Failure> {
             pad(id, 15),
             pad(&model.name, 40),
             pad(&model.joints(), 8),
-            pad(model.convention.word(), 12),
+            pad(&model.convention.to_string(), 12),
             model.source
         )?;
     }

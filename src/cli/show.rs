@@ -81,7 +81,7 @@ pub(crate) fn run(name: &str, set: &[String], sink: &mut dyn Write) -> Result<()
             out,
             "  {}{}{}{}{}{}{range}",
             pad(&i.to_string(), 4),
-            pad(l.joint.word(), 11),
+            pad(&l.joint.to_string(), 11),
             pad(&theta, 22),
             pad(&d, 22),
             pad(&with_value(&model, &l.a), 22),

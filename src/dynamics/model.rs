@@ -12,15 +12,17 @@ pub enum JointKind {
     Prismatic,
 }
 
-impl JointKind {
-    /// `revolute` or `prismatic`, as in a robot file.
-    pub fn word(self) -> &'static str {
-        match self {
+/// `revolute` or `prismatic`, as in a robot file.
+impl std::fmt::Display for JointKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
             JointKind::Revolute => "revolute",
             JointKind::Prismatic => "prismatic",
-        }
+        })
     }
+}
 
+impl JointKind {
     /// `R` or `P`, as in a joint string like `RRP`.
     pub fn letter(self) -> char {
         match self {
@@ -39,13 +41,13 @@ pub enum Convention {
     Modified,
 }
 
-impl Convention {
-    /// `standard` or `modified`, as in a robot file.
-    pub fn word(self) -> &'static str {
-        match self {
+/// `standard` or `modified`, as in a robot file.
+impl std::fmt::Display for Convention {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
             Convention::Standard => "standard",
             Convention::Modified => "modified",
-        }
+        })
     }
 }
 

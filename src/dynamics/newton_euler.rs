@@ -182,7 +182,7 @@ fn torque<T: Scalar>(link: usize, frame: usize, equation: Equation, tau: &T) -> 
 }
 
 /// ω_0 = ω̇_0 = 0, v̇_0 = −g; the tip load (f, n) in frame `tip_frame`, as §4.4 lists them.
-#[allow(clippy::type_complexity)]
+#[expect(clippy::type_complexity, reason = "the four initial vectors, named at the one call")]
 fn initialize<T: Scalar, R: Recorder<T>, const M: u8>(
     robot: &Robot<T>,
     tip: (Vector3<T>, Vector3<T>),

@@ -29,14 +29,16 @@ impl Phase {
             Phase::Backward => "backward",
         }
     }
+}
 
-    /// `initialization`, `forward`, `backward`: the phase in words.
-    pub fn word(self) -> &'static str {
-        match self {
+/// `initialization`, `forward`, `backward`: the phase in words.
+impl std::fmt::Display for Phase {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
             Phase::Init => "initialization",
             Phase::Forward => "forward",
             Phase::Backward => "backward",
-        }
+        })
     }
 }
 

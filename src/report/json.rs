@@ -18,13 +18,13 @@ pub fn json(run: &Run) -> String {
                 Value::Scalar(x) => json!(x),
             };
             json!({
-                "phase": s.phase.word(), "i": s.link, "quantity": s.quantity.name(), "frame": s.frame,
+                "phase": s.phase.to_string(), "i": s.link, "quantity": s.quantity.name(), "frame": s.frame,
                 "equation": s.equation.label(), "formula": s.equation.formula_unicode(s.link, robot.dof()), "value": value,
             })
         })
         .collect();
     let document = json!({
-        "robot": model.id, "convention": robot.convention.word(), "dof": robot.dof(),
+        "robot": model.id, "convention": robot.convention.to_string(), "dof": robot.dof(),
         "parameters": parameters, "gravity": vec3(&robot.gravity),
         "q": state.q, "qd": state.qd, "qdd": state.qdd, "tau": trace.tau,
         "links": links, "steps": steps,

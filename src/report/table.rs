@@ -42,7 +42,7 @@ pub fn table(run: &Run) -> String {
     for (k, step) in trace.steps.iter().enumerate() {
         let this = match step.phase {
             Phase::Init => "initialization".to_string(),
-            phase => format!("{} iteration, i = {}", phase.word(), step.link),
+            phase => format!("{} iteration, i = {}", phase, step.link),
         };
         if this != heading {
             let _ = writeln!(out, "{this}");

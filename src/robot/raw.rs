@@ -26,11 +26,17 @@ impl<'de> Deserialize<'de> for RawValue {
             }
             fn visit_i64<E: de::Error>(self, v: i64) -> Result<RawValue, E> {
                 // Robot data are small integers where they are integers at all.
-                #[allow(clippy::cast_precision_loss)]
+                #[expect(
+                    clippy::cast_precision_loss,
+                    reason = "TOML integers beyond 2⁵³ are no robot's data; the nearest double is meant"
+                )]
                 Ok(RawValue::Number(v as f64))
             }
             fn visit_u64<E: de::Error>(self, v: u64) -> Result<RawValue, E> {
-                #[allow(clippy::cast_precision_loss)]
+                #[expect(
+                    clippy::cast_precision_loss,
+                    reason = "TOML integers beyond 2⁵³ are no robot's data; the nearest double is meant"
+                )]
                 Ok(RawValue::Number(v as f64))
             }
             fn visit_str<E: de::Error>(self, v: &str) -> Result<RawValue, E> {

@@ -358,7 +358,10 @@ impl Expr {
                     product *= match i32::try_from(*e) {
                         Ok(n) => x.powi(n),
                         // |x|^e with the sign of an odd power (e as f64 may round to an even number).
-                        #[allow(clippy::cast_precision_loss)]
+                        #[expect(
+                            clippy::cast_precision_loss,
+                            reason = "beyond i32, |x|^e is 0, 1 or ∞ for every double x, whatever e rounds to"
+                        )]
                         Err(_) => x.abs().powf(*e as f64) * if x < 0.0 && e % 2 != 0 { -1.0 } else { 1.0 },
                     };
                 }

@@ -38,22 +38,9 @@ struct Writer<'a> {
     latex: bool,
 }
 
-/// ¹²³ → 1 2 3, ⁻ → −.
+/// ¹²³ → 1 2 3, ⁻ → − (the raised characters an exponent is written with).
 fn superscript(c: char) -> Option<char> {
-    Some(match c {
-        '⁰' => '0',
-        '¹' => '1',
-        '²' => '2',
-        '³' => '3',
-        '⁴' => '4',
-        '⁵' => '5',
-        '⁶' => '6',
-        '⁷' => '7',
-        '⁸' => '8',
-        '⁹' => '9',
-        '⁻' => '-',
-        _ => return None,
-    })
+    crate::scripts::from_superscript(c).filter(|p| p.is_ascii_digit() || *p == '-')
 }
 
 const DOT: char = '\u{307}';

@@ -88,7 +88,10 @@ impl Rational {
             return Rational::from_integers(BigInt::from(num), BigInt::from(den));
         }
         // |num|, |den| < 2¹²⁷, so the gcd and the quotients fit in i128.
-        #[allow(clippy::cast_possible_wrap)]
+        #[expect(
+            clippy::cast_possible_wrap,
+            reason = "the small form never holds i128::MIN (`new` sends it to the big form), so every gcd here is below 2¹²⁷"
+        )]
         let g = gcd(num, den) as i128;
         let (num, den) = (num / g, den / g);
         Some(if den < 0 { Rational(Repr::Small(-num, -den)) } else { Rational(Repr::Small(num, den)) })
@@ -217,7 +220,10 @@ impl Rational {
     /// integers (non-negative; gcd(x, 0) = |x|).
     pub fn gcd(&self, o: &Rational) -> Rational {
         if let (Repr::Small(a, b), Repr::Small(c, d)) = (&self.0, &o.0) {
-            #[allow(clippy::cast_possible_wrap)]
+            #[expect(
+                clippy::cast_possible_wrap,
+                reason = "the small form never holds i128::MIN (`new` sends it to the big form), so every gcd here is below 2¹²⁷"
+            )]
             let (num, g) = (gcd(*a, *c) as i128, gcd(*b, *d) as i128);
             if let Some(den) = (b / g).checked_mul(*d) {
                 return Rational::new(num, den).unwrap_or(Rational::ZERO);
@@ -243,8 +249,7 @@ impl Rational {
             return None;
         }
         let num: BigInt = digits.parse().ok()?;
-        // |scale| ≤ MAX_DECIMAL_DIGITS, so the cast is exact.
-        #[allow(clippy::cast_possible_truncation)]
+        #[expect(clippy::cast_possible_truncation, reason = "|scale| ≤ MAX_DECIMAL_DIGITS, checked above")]
         let ten_pow = BigInt::from(10).pow(scale.unsigned_abs() as u32);
         if scale >= 0 {
             Rational::from_integers(num * ten_pow, BigInt::one())
@@ -309,7 +314,7 @@ impl Rational {
         const EXACT: u128 = 1 << f64::MANTISSA_DIGITS;
         match &self.0 {
             // Both parts exact as floats: one division, rounded once.
-            #[allow(clippy::cast_precision_loss)]
+            #[expect(clippy::cast_precision_loss, reason = "both at most 2⁵³ (EXACT), so exact as doubles")]
             Repr::Small(num, den) if num.unsigned_abs() <= EXACT && den.unsigned_abs() <= EXACT => {
                 *num as f64 / *den as f64
             }
@@ -350,7 +355,10 @@ impl Add for &Rational {
     type Output = Rational;
     fn add(self, o: &Rational) -> Rational {
         if let (Repr::Small(a, b), Repr::Small(c, d)) = (&self.0, &o.0) {
-            #[allow(clippy::cast_possible_wrap)]
+            #[expect(
+                clippy::cast_possible_wrap,
+                reason = "the small form never holds i128::MIN (`new` sends it to the big form), so every gcd here is below 2¹²⁷"
+            )]
             let g = gcd(*b, *d) as i128;
             let sum = (|| {
                 let left = a.checked_mul(d / g)?;
@@ -376,7 +384,10 @@ impl Mul for &Rational {
     type Output = Rational;
     fn mul(self, o: &Rational) -> Rational {
         if let (Repr::Small(a, b), Repr::Small(c, d)) = (&self.0, &o.0) {
-            #[allow(clippy::cast_possible_wrap)]
+            #[expect(
+                clippy::cast_possible_wrap,
+                reason = "the small form never holds i128::MIN (`new` sends it to the big form), so every gcd here is below 2¹²⁷"
+            )]
             let (g1, g2) = ((gcd(*a, *d) as i128).max(1), (gcd(*c, *b) as i128).max(1));
             if let (Some(num), Some(den)) = ((a / g1).checked_mul(c / g2), (b / g2).checked_mul(d / g1)) {
                 return Rational::new(num, den).unwrap_or(Rational::ZERO);

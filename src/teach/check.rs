@@ -33,14 +33,9 @@ pub enum Target {
 /// `τ₂` → `τ2`: subscript and superscript digits read as digits.
 fn plain_digits(name: &str) -> String {
     name.chars()
-        .map(|c| match c {
-            '₀'..='₉' => char::from(b'0' + (c as u32 - '₀' as u32) as u8),
-            '⁰' => '0',
-            '¹' => '1',
-            '²' => '2',
-            '³' => '3',
-            '⁴'..='⁹' => char::from(b'4' + (c as u32 - '⁴' as u32) as u8),
-            c => c,
+        .map(|c| {
+            let plain = crate::scripts::from_subscript(c).or_else(|| crate::scripts::from_superscript(c));
+            plain.filter(char::is_ascii_digit).unwrap_or(c)
         })
         .collect()
 }
@@ -770,7 +765,7 @@ fn parameters_that_matter(model: &RobotModel, right: &[Expr], yours: &[Expr], sc
             states.iter().enumerate().any(|(k, s)| {
                 for (name, value) in &mut values {
                     if *name == p.name {
-                        #[allow(clippy::cast_precision_loss)]
+                        #[expect(clippy::cast_precision_loss, reason = "k counts parameters: a few")]
                         let nudge = 1.37 + 0.11 * k as f64;
                         *value = p.value * nudge + 0.1 * nudge;
                     }

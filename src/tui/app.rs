@@ -1030,7 +1030,7 @@ pub fn update(app: &mut App, action: Action) {
         Action::ToggleArmOnly => app.arm_only = !app.arm_only,
         Action::CycleTheme => {
             app.theme = app.theme.next();
-            app.notice = Some(app.text(&Msg::Theme { name: app.theme.word() }));
+            app.notice = Some(app.text(&Msg::Theme { name: &app.theme.to_string() }));
         }
         Action::Pose => {
             app.overlay = Overlay::Pose { selected: 0 };

@@ -20,18 +20,20 @@ pub enum ThemeName {
     HighContrast,
 }
 
-impl ThemeName {
-    /// Every theme, in the order `T` cycles them.
-    pub const ALL: [ThemeName; 3] = [ThemeName::Dark, ThemeName::Light, ThemeName::HighContrast];
-
-    /// The name `--theme` takes.
-    pub fn word(self) -> &'static str {
-        match self {
+/// The name `--theme` takes: `dark`, `light`, `high-contrast`.
+impl std::fmt::Display for ThemeName {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
             ThemeName::Dark => "dark",
             ThemeName::Light => "light",
             ThemeName::HighContrast => "high-contrast",
-        }
+        })
     }
+}
+
+impl ThemeName {
+    /// Every theme, in the order `c` cycles them.
+    pub const ALL: [ThemeName; 3] = [ThemeName::Dark, ThemeName::Light, ThemeName::HighContrast];
 
     /// The next theme in the cycle.
     pub fn next(self) -> ThemeName {

@@ -116,7 +116,7 @@ pub fn random_cases(rng: &mut Rng, convention: Convention, count: usize) -> Vec<
         .map(|k| {
             let robot = random_robot(rng, convention);
             let ranges = robot.links.iter().map(|l| default_range(l.joint)).collect();
-            Case { name: format!("random {} #{k} ({})", convention.word(), robot.joints()), robot, ranges }
+            Case { name: format!("random {} #{k} ({})", convention, robot.joints()), robot, ranges }
         })
         .collect()
 }

@@ -114,7 +114,7 @@ fn exponent(r: &Rational) -> Option<i64> {
         return None;
     }
     let estimate = r.to_f64().log10().floor();
-    #[allow(clippy::cast_possible_truncation)]
+    #[expect(clippy::cast_possible_truncation, reason = "clamped to ±60 first")]
     let mut e = if estimate.is_finite() { estimate.clamp(-60.0, 60.0) as i64 } else { 0 };
     for _ in 0..130 {
         if *r < ten_pow(e)? {

@@ -11,26 +11,14 @@ pub fn print(f: &Form, joints: &[JointKind]) -> String {
     out
 }
 
+/// Digits lowered: `12` → `₁₂` (other characters kept).
 fn subscript(s: &str) -> String {
-    s.chars()
-        .map(|c| match c {
-            '0'..='9' => char::from_u32(0x2080 + (c as u32 - '0' as u32)).unwrap_or(c),
-            _ => c,
-        })
-        .collect()
+    s.chars().map(|c| if c.is_ascii_digit() { crate::scripts::subscript(c).unwrap_or(c) } else { c }).collect()
 }
 
+/// `n` raised: `-2` → `⁻²`.
 fn superscript(n: i64) -> String {
-    n.to_string()
-        .chars()
-        .map(|c| match c {
-            '-' => '⁻',
-            '1' => '¹',
-            '2' => '²',
-            '3' => '³',
-            d => char::from_u32(0x2070 + (d as u32 - '0' as u32)).unwrap_or(d),
-        })
-        .collect()
+    crate::scripts::raised(&n.to_string())
 }
 
 /// θ₁, θ̇₁, θ̈₁ for a revolute joint, d₃, ḋ₃, d̈₃ for a prismatic one, q₁ when unknown.
