@@ -45,7 +45,7 @@ fn bench(c: &mut Criterion) {
             b.iter(|| {
                 out.clear();
                 batch(&robot, text.as_bytes(), &mut out, &options, &mut |_| {}).expect("the batch runs")
-            })
+            });
         });
     }
     group.finish();
@@ -59,7 +59,7 @@ fn bench(c: &mut Criterion) {
                 let from = BufReader::with_capacity(1 << 16, std::fs::File::open(&input).expect("the input opens"));
                 let to = BufWriter::with_capacity(1 << 16, std::fs::File::create(&output).expect("the output opens"));
                 batch(&robot, from, to, &options, &mut |_| {}).expect("the batch runs")
-            })
+            });
         });
     }
     group.finish();
@@ -77,7 +77,7 @@ fn bench(c: &mut Criterion) {
                     .status()
                     .expect("the binary runs");
                 assert!(status.success());
-            })
+            });
         });
     }
     group.finish();

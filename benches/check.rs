@@ -16,10 +16,10 @@ fn bench(c: &mut Criterion) {
         let wrong = format!("{right} + qd1");
         let options = CheckOptions::default();
         c.bench_function(&format!("check/{id}/tau1-right"), |b| {
-            b.iter(|| check_with(&model, Target::Tau(1), black_box(&right), &options, false).map(|v| v.equal()))
+            b.iter(|| check_with(&model, Target::Tau(1), black_box(&right), &options, false).map(|v| v.equal()));
         });
         c.bench_function(&format!("check/{id}/tau1-wrong"), |b| {
-            b.iter(|| check_with(&model, Target::Tau(1), black_box(&wrong), &options, false).map(|v| v.equal()))
+            b.iter(|| check_with(&model, Target::Tau(1), black_box(&wrong), &options, false).map(|v| v.equal()));
         });
     }
 }

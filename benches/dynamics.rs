@@ -14,7 +14,7 @@ fn bench(c: &mut Criterion) {
         let state = model.default_state();
         let mut ws = Workspace::new(robot.dof());
         c.bench_function(&format!("tau/{id}"), |b| {
-            b.iter(|| inverse_dynamics(black_box(&robot), black_box(&state), &mut ws, &mut ())[0])
+            b.iter(|| inverse_dynamics(black_box(&robot), black_box(&state), &mut ws, &mut ())[0]);
         });
         c.bench_function(&format!("trace/{id}"), |b| b.iter(|| trace(black_box(&robot), black_box(&state))));
     }

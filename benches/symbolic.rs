@@ -36,7 +36,7 @@ fn symbolic_tau(c: &mut Criterion) {
         c.bench_function(&format!("symbolic tau/{id}"), |b| b.iter(|| tau(black_box(&robot), black_box(&state))));
         let kept = tau(&robot, &state);
         c.bench_function(&format!("symbolic tau/{id} (warm table)"), |b| {
-            b.iter(|| tau(black_box(&robot), black_box(&state)))
+            b.iter(|| tau(black_box(&robot), black_box(&state)));
         });
         drop(kept);
     }
@@ -45,7 +45,7 @@ fn symbolic_tau(c: &mut Criterion) {
 fn student_parse(c: &mut Criterion) {
     let ctx = student_context();
     c.bench_function(&format!("parse/student expression ({} chars)", STUDENT.chars().count()), |b| {
-        b.iter(|| parse(black_box(STUDENT), &ctx).expect("the student expression parses"))
+        b.iter(|| parse(black_box(STUDENT), &ctx).expect("the student expression parses"));
     });
 }
 

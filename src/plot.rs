@@ -63,15 +63,15 @@ pub fn draw(samples: &[Sample], kinds: &[JointKind], title: &str, path: &Path) -
     let rows = kinds.len().div_ceil(3) as u32;
     let size = (420 * columns + 20, 300 * rows + 50);
     match path.extension().and_then(|e| e.to_str()) {
-        Some("svg") => figure(SVGBackend::new(path, size).into_drawing_area(), samples, kinds, title, false),
+        Some("svg") => figure(&SVGBackend::new(path, size).into_drawing_area(), samples, kinds, title, false),
         // The bitmap's glyphs do not stack combining marks: q̈ is spelt qdd there.
-        Some("png") => figure(BitMapBackend::new(path, size).into_drawing_area(), samples, kinds, title, true),
+        Some("png") => figure(&BitMapBackend::new(path, size).into_drawing_area(), samples, kinds, title, true),
         _ => Err(PlotError(format!("{}: the figure is written as .svg or .png", path.display()))),
     }
 }
 
 fn figure<DB: DrawingBackend>(
-    root: DrawingArea<DB, plotters::coord::Shift>,
+    root: &DrawingArea<DB, plotters::coord::Shift>,
     samples: &[Sample],
     kinds: &[JointKind],
     title: &str,

@@ -27,7 +27,7 @@ fn expression(rng: &mut Rng, depth: usize, n: usize) -> String {
             7 => format!("s{}{}", joint(rng), joint(rng)),
             8 => format!("th{}", joint(rng)),
             9 => ["g", "l1", "m2", "d1", "a2"][rng.index(5)].into(),
-            10 => format!("c{}", (0..1 + rng.index(8)).map(|_| joint(rng).to_string()).collect::<String>()),
+            10 => format!("c{}", (0..=rng.index(8)).map(|_| joint(rng).to_string()).collect::<String>()),
             _ => format!("{}/{}", 1 + rng.index(9), rng.index(9)),
         };
     }

@@ -110,7 +110,7 @@ fn every_lesson_parses_and_names_its_file() {
         let name = place.trim_start_matches(&expected_dir);
         let prefix = format!("{:02}-", lesson.order);
         assert!(
-            name.starts_with(&prefix) && name.ends_with(".md"),
+            name.starts_with(&prefix) && std::path::Path::new(name).extension().is_some_and(|e| e == "md"),
             "{place}: a lesson of order {} is named lessons/{}/{prefix}slug.md",
             lesson.order,
             lesson.lang

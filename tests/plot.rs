@@ -17,7 +17,7 @@ fn polylines(svg: &str) -> Vec<(String, Vec<(f64, f64)>)> {
         .skip(1)
         .map(|p| {
             let attr = |name: &str| {
-                let start = p.find(&format!("{name}=\"")).map(|k| k + name.len() + 2).unwrap_or(0);
+                let start = p.find(&format!("{name}=\"")).map_or(0, |k| k + name.len() + 2);
                 p[start..].split('"').next().unwrap_or_default().to_string()
             };
             let points = attr("points")

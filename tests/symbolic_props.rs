@@ -234,7 +234,7 @@ fn angle() -> impl Strategy<Value = T> {
         });
     prop::collection::vec((multiple, any::<bool>()), 1..=3).prop_map(|pieces| {
         let mut it = pieces.into_iter();
-        let first = it.next().map(|(x, _)| x).unwrap_or(T::Num(0, 1));
+        let first = it.next().map_or(T::Num(0, 1), |(x, _)| x);
         it.fold(
             first,
             |acc, (x, minus)| {

@@ -11,7 +11,7 @@
 
 pub mod rows;
 
-use crate::dynamics::{JointState, Value};
+use crate::dynamics::{JointState, Tip, Value};
 use crate::dynamics::{Quantity, Robot, Trace, Workspace, inverse_dynamics, trace};
 use nalgebra::Vector3;
 use rayon::prelude::*;
@@ -86,7 +86,7 @@ impl Splitter {
     /// A splitter for `robot` (its gravity-free copy made once).
     pub fn new(robot: &Robot<f64>) -> Splitter {
         let mut gravitational = robot.clone();
-        gravitational.tip = Default::default();
+        gravitational.tip = Tip::default();
         let mut inertial = gravitational.clone();
         inertial.gravity = Vector3::zeros();
         Splitter { inertial, gravitational }

@@ -58,9 +58,9 @@ fn status(kind: Kind) -> Status {
 }
 
 /// An answer that cannot be read: the caret display, and the names to use if it gave none.
-fn syntax(e: CheckError) -> Failure {
+fn syntax(e: &CheckError) -> Failure {
     // Only a syntax error without a hint of its own gets the list of names.
-    let needs_names = matches!(&e, CheckError::Syntax(p) if p.hint.is_none());
+    let needs_names = matches!(e, CheckError::Syntax(p) if p.hint.is_none());
     let error = CliError::new(e.to_string());
     if !needs_names {
         return error.into();
@@ -139,8 +139,9 @@ pub(crate) fn run(args: &CheckArgs, out: &mut dyn Write) -> Result<Status, Failu
             .into());
     };
     let t = target(&name).map_err(CliError::new)?;
-    let verdict: Verdict =
-        bounded(TOO_LARGE, TOO_LARGE_HINT, || check_with(&model, t, expr, &options, args.hide_answer).map_err(syntax))?;
+    let verdict: Verdict = bounded(TOO_LARGE, TOO_LARGE_HINT, || {
+        check_with(&model, t, expr, &options, args.hide_answer).map_err(|e| syntax(&e))
+    })?;
     if json {
         writeln!(out, "{}", serde_json::to_string_pretty(&verdict).map_err(|e| CliError::new(e.to_string()))?)?;
     } else {

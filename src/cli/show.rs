@@ -97,7 +97,8 @@ pub(crate) fn run(name: &str, set: &[String], sink: &mut dyn Write) -> Result<()
         writeln!(out, "    ^ciI_i = [{}]", rows.join(", "))?;
     }
     if let Some(s) = &model.state {
-        let list = |v: &[Expr]| format!("[{}]", v.iter().map(|e| e.to_string()).collect::<Vec<_>>().join(", "));
+        let list =
+            |v: &[Expr]| format!("[{}]", v.iter().map(std::string::ToString::to_string).collect::<Vec<_>>().join(", "));
         writeln!(out, "\ndefault state: q = {}, q̇ = {}, q̈ = {}", list(&s.q), list(&s.qd), list(&s.qdd))?;
     }
     writeln!(

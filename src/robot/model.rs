@@ -219,17 +219,14 @@ impl RobotModel {
     /// # Errors
     /// An unknown name, with the known ones and a near one.
     pub fn set_parameter_as_written(&mut self, name: &str, value: f64, written: &str) -> Result<(), UnknownParameter> {
-        match self.parameters.iter_mut().find(|p| p.name == name) {
-            Some(p) => {
-                p.value = value;
-                p.exact = Rational::from_float_text(value, written).map_or_else(Expr::undefined, Expr::num);
-                Ok(())
-            }
-            None => {
-                let known: Vec<String> = self.parameters.iter().map(|p| p.name.clone()).collect();
-                let near = crate::suggest::nearest(name, known.iter().map(String::as_str)).map(str::to_string);
-                Err(UnknownParameter { robot: self.id.clone(), name: name.to_string(), near, known })
-            }
+        if let Some(p) = self.parameters.iter_mut().find(|p| p.name == name) {
+            p.value = value;
+            p.exact = Rational::from_float_text(value, written).map_or_else(Expr::undefined, Expr::num);
+            Ok(())
+        } else {
+            let known: Vec<String> = self.parameters.iter().map(|p| p.name.clone()).collect();
+            let near = crate::suggest::nearest(name, known.iter().map(String::as_str)).map(str::to_string);
+            Err(UnknownParameter { robot: self.id.clone(), name: name.to_string(), near, known })
         }
     }
 
@@ -263,7 +260,7 @@ impl RobotModel {
     pub fn warnings(&self) -> Vec<Warning> {
         let robot = self.numeric();
         let segments: Vec<Vec<Vector3<f64>>> = (0..self.dof()).map(|k| self.link_segment(&robot, k)).collect();
-        let length = |points: &[Vector3<f64>]| points.iter().map(|p| p.norm()).fold(0.0, f64::max);
+        let length = |points: &[Vector3<f64>]| points.iter().map(nalgebra::Matrix::norm).fold(0.0, f64::max);
         let reach: f64 = segments.iter().map(|s| length(s)).sum();
         let mut warnings = Vec::new();
         for (k, link) in robot.links.iter().enumerate() {

@@ -160,7 +160,7 @@ fn monomial(merged: Vec<(Expr, i64)>) -> Expr {
     }
     let core = match kept.len() {
         0 => Expr::one(),
-        1 if kept[0].1 == 1 => kept.pop().map(|(b, _)| b).unwrap_or_else(Expr::one),
+        1 if kept[0].1 == 1 => kept.pop().map_or_else(Expr::one, |(b, _)| b),
         _ => Expr::from_node(Node::Mul(kept)),
     };
     extras.iter().fold(core, |acc, x| mul(&acc, x))

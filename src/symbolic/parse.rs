@@ -650,8 +650,8 @@ fn joint_variable(name: &str, ctx: &ParseContext) -> Option<Result<Expr, NameErr
         }
         let actual = ctx.joints[index - 1];
         if let Some(kind) = kind.filter(|k| *k != actual) {
-            let hint = format!("joint {index} is {}: its variable is q{index}", actual);
-            return Some(Err((format!("`{name}` is a {} spelling", kind), Some(hint))));
+            let hint = format!("joint {index} is {actual}: its variable is q{index}");
+            return Some(Err((format!("`{name}` is a {kind} spelling"), Some(hint))));
         }
         let symbol = match role {
             Role::Q => Symbol::Q(index),

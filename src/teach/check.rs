@@ -69,7 +69,7 @@ pub fn target(name: &str) -> Result<Target, TargetError> {
     let (stem, digits) = name.split_at(split);
     let stem = stem.trim_end_matches(['_', ' ']);
     let index: usize =
-        digits.parse().map_err(|_| TargetError::NoLinkNumber { name: name.to_string(), stem: stem.to_string() })?;
+        digits.parse().map_err(|_| TargetError::NoLinkNumber { name: name.clone(), stem: stem.to_string() })?;
     let quantity = match stem {
         "tau" | "τ" | "t" => return Ok(Target::Tau(index)),
         "w" | "omega" | "ω" => Quantity::Omega,
@@ -80,7 +80,7 @@ pub fn target(name: &str) -> Result<Target, TargetError> {
         "N" => Quantity::N,
         "f" => Quantity::f,
         "n" => Quantity::n,
-        _ => return Err(TargetError::UnknownQuantity(name.to_string())),
+        _ => return Err(TargetError::UnknownQuantity(name.clone())),
     };
     Ok(Target::Quantity(quantity, index))
 }

@@ -180,7 +180,7 @@ fn verify_one(robot: &Robot<f64>, answer: &Answer, tol: f64) -> DumpVerdict {
 /// a value that is not a finite number, or no quantity to compare.
 pub fn read_answers(text: &str, n: usize) -> Result<Vec<Answer>, RowError> {
     let start = text.find(|c: char| !c.is_whitespace());
-    let answers = match start.map(|k| &text[k..k + 1]) {
+    let answers = match start.map(|k| &text[k..=k]) {
         None => return Err(RowError::new(1, 1, "the file is empty: there is nothing to verify")),
         Some("{" | "[") => read_json(text, n)?,
         Some(_) => read_csv(text, n)?,
@@ -252,13 +252,12 @@ fn read_csv(text: &str, n: usize) -> Result<Vec<Answer>, RowError> {
         for ((column, value), slot) in all.iter().zip(&columns) {
             let Some((field, k)) = slot else { continue };
             let x = number(value, line, *column, &csv_column(field.key, field.link, *k))?;
-            match given.iter_mut().find(|(f, _)| f == field) {
-                Some((_, v)) => v[*k] = Some(x),
-                None => {
-                    let mut v = vec![None; components(field.key)];
-                    v[*k] = Some(x);
-                    given.push((field.clone(), v));
-                }
+            if let Some((_, v)) = given.iter_mut().find(|(f, _)| f == field) {
+                v[*k] = Some(x)
+            } else {
+                let mut v = vec![None; components(field.key)];
+                v[*k] = Some(x);
+                given.push((field.clone(), v));
             }
         }
         answers.push(Answer { line, state, given });
