@@ -3,9 +3,14 @@
 //!
 //! - the program itself, interpreted, for every bundled robot at 50 random states, with
 //!   the parameters as inputs and with them folded in as numbers;
+//! - both recursions it can record (the notes' and the customized one), interpreted;
 //! - the emitted Rust, compiled with `rustc -O` and run (and the C with `cc -O2 -lm`, the
-//!   Python with `python3`, where those exist), for planar2r, puma560 and stanford;
-//! - operation counts, against upper bounds measured when the emitter was written.
+//!   Python with `python3`), for τ of planar2r, puma560 and stanford, for M, V, G of
+//!   planar2r-rods (against M, V, G taken from the numeric recursion) and for closed forms
+//!   with roots, π, powers and quotients (against the expressions evaluated);
+//! - operation counts: puma560's τ in at most 340 flops (SYMORO's customized Newton–Euler
+//!   for the PUMA takes about 340), counted in the emitted code; the others against upper
+//!   bounds measured when the emitter was written.
 //!
 //! Agreement is to 1e-12 relative to max(|τ|, 1), per component.
 //! Run with `--nocapture` to see the operation counts.
@@ -13,9 +18,11 @@
 mod common;
 
 use common::{Rng, default_range, random_state};
-use nelab::derive::emit::{OperationCount, Program, record_tau};
+use nelab::derive::emit::{OperationCount, Program, Recursion, record_expressions, record_tau, record_tau_by};
+use nelab::derive::{split, tau_newton_euler};
 use nelab::dynamics::{JointKind, JointState, tau};
 use nelab::robot::{BUNDLED, RobotModel, resolve};
+use nelab::symbolic::{Expr, Language, ParseContext, Symbol, parse};
 use std::collections::HashMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -65,6 +72,22 @@ fn the_program_agrees_with_the_recursion_for_every_bundled_robot() {
             for (k, s) in states(&model, 7, 50).iter().enumerate() {
                 let actual = program.eval(&s.q, &s.qd, &s.qdd, &parameters);
                 assert_agrees(&format!("{id} (numeric parameters: {numeric}), state {k}"), &actual, &tau(&robot, s));
+            }
+        }
+    }
+}
+
+#[test]
+fn both_recursions_agree_with_the_recursion_for_every_bundled_robot() {
+    for (id, _) in BUNDLED {
+        let model = model(id);
+        let robot = model.numeric();
+        let parameters = parameter_values(&model);
+        for recursion in [Recursion::Notes, Recursion::Customized] {
+            let program = record_tau_by(&model, false, recursion);
+            for (k, s) in states(&model, 19, 20).iter().enumerate() {
+                let actual = program.eval(&s.q, &s.qd, &s.qdd, &parameters);
+                assert_agrees(&format!("{id} ({recursion:?}), state {k}"), &actual, &tau(&robot, s));
             }
         }
     }
@@ -169,16 +192,16 @@ fn quarter_turn_offsets_of_revolute_joints_are_exact() {
 
 /// (robot, numeric parameters, bound on all operations) as measured: a regression fails.
 const BOUNDS: &[(&str, bool, usize)] = &[
-    ("planar2r", false, 36),
-    ("planar2r", true, 33),
-    ("planar3r", false, 90),
-    ("planar3r", true, 82),
-    ("stanford-rrp", false, 165),
-    ("stanford-rrp", true, 164),
-    ("puma560", false, 505),
-    ("puma560", true, 505),
-    ("stanford", false, 456),
-    ("stanford", true, 456),
+    ("planar2r", false, 34),
+    ("planar2r", true, 28),
+    ("planar3r", false, 82),
+    ("planar3r", true, 59),
+    ("stanford-rrp", false, 127),
+    ("stanford-rrp", true, 100),
+    ("puma560", false, 347),
+    ("puma560", true, 347),
+    ("stanford", false, 293),
+    ("stanford", true, 293),
 ];
 
 #[test]
@@ -191,34 +214,130 @@ fn operation_counts_stay_within_the_measured_bounds() {
     }
 }
 
-/// One emitted function to compile and run: its program, the model and the states.
+/// The arithmetic operators (+, −, ×, /) on the right of the assignments of emitted code.
+fn flops_in(code: &str) -> usize {
+    let comment = |l: &str| ["//", "/*", "#", "  "].iter().any(|c| l.starts_with(c) && !l.starts_with("    "));
+    code.lines()
+        .filter(|l| !comment(l))
+        .filter_map(|l| l.split_once(" = ").map(|(_, rhs)| rhs))
+        .map(|rhs| [" + ", " - ", " * ", " / "].iter().map(|op| rhs.matches(op).count()).sum::<usize>())
+        .sum()
+}
+
+#[test]
+fn puma560_tau_takes_at_most_340_flops() {
+    for id in ["puma560", "stanford"] {
+        let program = record_tau(&model(id), false);
+        let counted = program.operation_count();
+        for language in [Language::Rust, Language::C, Language::Python] {
+            let code = program.to_code("tau", language);
+            let flops = flops_in(&code);
+            assert_eq!(flops, counted.flops(), "{id} {language:?}: the code has {flops} flops, the program {counted}");
+            println!("{id} τ in {language:?}: {flops} flops ({counted})");
+            if id == "puma560" {
+                assert!(flops <= 340, "puma560 τ takes {flops} flops, SYMORO's customized Newton–Euler about 340");
+            }
+        }
+    }
+}
+
+/// One emitted function to compile and run: its program, the arguments after q, q̇, q̈
+/// and, per state, the values it must give.
 struct Case {
     function: String,
     program: Program,
-    model: RobotModel,
+    parameters: Vec<f64>,
     states: Vec<JointState<f64>>,
+    expected: Vec<Vec<f64>>,
 }
 
-/// planar2r, puma560 and stanford, each with parameters as inputs and folded in.
+/// τ of planar2r, puma560 and stanford, each with parameters as inputs and folded in; M, V,
+/// G of planar2r-rods; closed forms with roots, π, powers and quotients.
 fn cases() -> Vec<Case> {
     let mut cases = Vec::new();
     for id in ["planar2r", "puma560", "stanford"] {
         let model = model(id);
+        let robot = model.numeric();
         for numeric in [false, true] {
             let function = format!("tau_{}_{}", id.replace('-', "_"), if numeric { "numeric" } else { "symbolic" });
             let states = states(&model, 3, 5);
-            cases.push(Case { function, program: record_tau(&model, numeric), model: model.clone(), states });
+            let program = record_tau(&model, numeric);
+            let parameters = if numeric { vec![] } else { parameter_values(&model) };
+            let expected = states.iter().map(|s| tau(&robot, s)).collect();
+            cases.push(Case { function, program, parameters, states, expected });
         }
     }
+    cases.push(mvg_case());
+    cases.push(expressions_case());
     cases
+}
+
+/// M, V, G of planar2r-rods with its parameters as inputs; expected from the numeric
+/// recursion: G = τ(q, 0, 0), V = τ(q, q̇, 0) − G, column j of M = τ(q, 0, eⱼ) − G.
+fn mvg_case() -> Case {
+    let model = model("planar2r-rods");
+    let n = model.dof();
+    let mvg = split(&tau_newton_euler(&model));
+    let mut outputs: Vec<Expr> = mvg.m.iter().flatten().cloned().collect();
+    outputs.extend(mvg.v.iter().chain(&mvg.g).cloned());
+    let names = (0..outputs.len()).map(|k| format!("out{k}")).collect();
+    let program = record_expressions(&model, "M, V, G", &outputs, names, false);
+    let robot = model.numeric();
+    let states = states(&model, 23, 5);
+    let expected = states
+        .iter()
+        .map(|s| {
+            let at = |qd: Vec<f64>, qdd: Vec<f64>| tau(&robot, &JointState { q: s.q.clone(), qd, qdd });
+            let g = at(vec![0.0; n], vec![0.0; n]);
+            let minus_g = |t: Vec<f64>| t.iter().zip(&g).map(|(a, b)| a - b).collect::<Vec<f64>>();
+            let columns: Vec<Vec<f64>> = (0..n)
+                .map(|j| minus_g(at(vec![0.0; n], (0..n).map(|k| f64::from(u8::from(k == j))).collect())))
+                .collect();
+            let mut values: Vec<f64> = (0..n).flat_map(|i| columns.iter().map(move |c| c[i])).collect();
+            values.extend(minus_g(at(s.qd.clone(), vec![0.0; n])));
+            values.extend(g);
+            values
+        })
+        .collect();
+    Case { function: "mvg_planar2r_rods".into(), program, parameters: parameter_values(&model), states, expected }
+}
+
+/// Closed forms with shared parts, roots, π, powers (also negative) and quotients, in
+/// planar2r-rods' parameters; expected: each expression evaluated.
+fn expressions_case() -> Case {
+    let model = model("planar2r-rods");
+    let context = ParseContext {
+        parameters: model.parameters.iter().map(|p| p.name.clone()).collect(),
+        joints: model.joint_kinds(),
+    };
+    let inputs = [
+        "m2 l1 l2 c2 qdd1 + m2 l2 g c12 + lc1/(lc1 + lc2)",
+        "m2 l1 l2 s2 qd1^2 + m2 l2 g c12 - (lc1 + lc2)^-2",
+        "sqrt(I1) + pi qd2^3 + l1 l2 m2 c2 s2",
+        "1/3",
+    ];
+    let outputs: Vec<Expr> = inputs.iter().map(|t| parse(t, &context).expect("the test expressions parse")).collect();
+    let names = (0..outputs.len()).map(|k| format!("e{k}")).collect();
+    let program = record_expressions(&model, "test expressions", &outputs, names, false);
+    let states = states(&model, 29, 5);
+    let expected = states
+        .iter()
+        .map(|s| {
+            let env = |symbol: &Symbol| match symbol {
+                Symbol::Param(p) => model.parameters.iter().find(|q| *q.name == **p).map(|q| q.value),
+                Symbol::Q(i) => Some(s.q[i - 1]),
+                Symbol::Qd(i) => Some(s.qd[i - 1]),
+                Symbol::Qdd(i) => Some(s.qdd[i - 1]),
+            };
+            outputs.iter().map(|e| e.eval(&env).expect("the test expressions have values")).collect()
+        })
+        .collect();
+    Case { function: "expressions".into(), program, parameters: parameter_values(&model), states, expected }
 }
 
 /// The arguments after q, q̇, q̈: the parameters' values, unless folded in.
 fn parameter_arguments(case: &Case) -> String {
-    if case.program.parameters().is_empty() {
-        return String::new();
-    }
-    parameter_values(&case.model).iter().map(|v| format!(", {v:?}")).collect()
+    case.parameters.iter().map(|v| format!(", {v:?}")).collect()
 }
 
 fn list(values: &[f64]) -> String {
@@ -251,12 +370,12 @@ fn c_source(cases: &[Case]) -> String {
         "    for (int i = 0; i < n; i++) printf(\" %.17e\", tau[i]);\n    printf(\"\\n\");\n}\n\nint main(void) {\n",
     );
     for c in cases {
-        let n = c.program.dof();
+        let m = c.program.output_names().len();
         for (k, s) in c.states.iter().enumerate() {
             let (q, qd, qdd, p) = (list(&s.q), list(&s.qd), list(&s.qdd), parameter_arguments(c));
             let _ = writeln!(
                 src,
-                "    {{\n        const double q[] = {{{q}}}, qd[] = {{{qd}}}, qdd[] = {{{qdd}}};\n        double out[{n}];\n        {0}(q, qd, qdd{p}, out);\n        show(\"{0}\", {k}, out, {n});\n    }}",
+                "    {{\n        const double q[] = {{{q}}}, qd[] = {{{qd}}}, qdd[] = {{{qdd}}};\n        double out[{m}];\n        {0}(q, qd, qdd{p}, out);\n        show(\"{0}\", {k}, out, {m});\n    }}",
                 c.function
             );
         }
@@ -309,12 +428,11 @@ fn check_output(language: &str, output: &str, cases: &[Case]) {
         printed.insert((name.to_string(), k), values);
     }
     for c in cases {
-        let robot = c.model.numeric();
-        for (k, s) in c.states.iter().enumerate() {
+        for (k, expected) in c.expected.iter().enumerate() {
             let actual = printed
                 .get(&(c.function.clone(), k))
                 .unwrap_or_else(|| panic!("{language}: {} {k} not printed", c.function));
-            assert_agrees(&format!("{language} {}, state {k}", c.function), actual, &tau(&robot, s));
+            assert_agrees(&format!("{language} {}, state {k}", c.function), actual, expected);
         }
     }
 }

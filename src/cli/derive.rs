@@ -1,7 +1,7 @@
 //! `nelab derive ROBOT`: closed forms — τ, M/V/G, or every step — symbolically.
 
 use super::{CliError, Failure, bounded, state::apply_overrides};
-use crate::derive::emit::record_tau;
+use crate::derive::emit::{record_expressions, record_tau};
 use crate::derive::{
     Mvg, christoffel, coriolis, evaluate_constants, skew_defects, split, tau_lagrange, tau_newton_euler, textbook,
     with_parameter_values,
@@ -11,7 +11,7 @@ use crate::report::display::{self, Row, TERMINAL_COLUMNS, latex_width};
 use crate::report::latex::{escape, tag};
 use crate::report::substitute::{Operands, named_latex, substitute};
 use crate::robot::{RobotModel, resolve};
-use crate::symbolic::{Expr, Form, Language, Numbers, budget, code};
+use crate::symbolic::{Expr, Form, Language, Numbers, budget};
 use std::cell::Cell;
 use std::fmt::Write as _;
 use std::io::Write;
@@ -396,14 +396,19 @@ fn derive_text(model: &RobotModel, args: &DeriveArgs, language: Option<Language>
     let joints = model.joint_kinds();
     let result = match (args.format, language) {
         (_, Some(language)) => {
-            let forms: Vec<Form> = items.iter().flat_map(|i| i.values.iter().map(|v| layout.form(v))).collect();
-            let parameters: Vec<String> =
-                if args.numeric { vec![] } else { model.parameters.iter().map(|p| p.name.clone()).collect() };
-            let outputs: Vec<&str> = items.iter().map(|i| i.plain.as_str()).collect();
-            let mut text = format!("{} outputs: {}\n", comment(language), outputs.join(", "));
-            let function = format!("{}_{}", model.id, form_word(args.form));
-            text.push_str(&code(&function, &forms, &parameters, &joints, language));
-            text
+            // Code for machines: the closed forms as one straight-line program (each shared
+            // operation once), as `derive --format rust|c|python` writes τ.
+            let mut names = Vec::new();
+            for i in &items {
+                match i.values.len() {
+                    1 => names.push(i.plain.clone()),
+                    _ => names.extend(["x", "y", "z"].iter().map(|c| format!("{}.{c}", i.plain))),
+                }
+            }
+            let outputs: Vec<Expr> = items.iter().flat_map(|i| i.values.iter().cloned()).collect();
+            let about = format!("{} ({} closed forms)", form_title(args.form), method_word(args.method));
+            let program = record_expressions(model, &about, &outputs, names, args.numeric);
+            program.to_code(&format!("{}_{}", model.id, form_word(args.form)), language)
         }
         (DeriveFormat::Unicode, _) => unicode(model, args, &tau, &items, &joints, &layout),
         (DeriveFormat::Latex, _) => latex(model, args, &tau, &items, &joints, &layout),
@@ -422,10 +427,19 @@ fn derive_text(model: &RobotModel, args: &DeriveArgs, language: Option<Language>
     Ok(result)
 }
 
-fn comment(language: Language) -> &'static str {
-    match language {
-        Language::Python => "#",
-        _ => "//",
+/// What a form's program computes, for the header of the code.
+fn form_title(form: DeriveForm) -> &'static str {
+    match form {
+        DeriveForm::Tau => "τ",
+        DeriveForm::Mvg => "M, V, G",
+        DeriveForm::Trace => "every step of the recursion",
+    }
+}
+
+fn method_word(method: Method) -> &'static str {
+    match method {
+        Method::NewtonEuler => "Newton–Euler",
+        Method::Lagrange => "Euler–Lagrange",
     }
 }
 
@@ -443,10 +457,7 @@ fn heading(model: &RobotModel, args: &DeriveArgs, layout: &Layout) -> String {
         DeriveForm::Mvg => "τ = M(q) q̈ + V(q, q̇) + G(q)",
         DeriveForm::Trace => "every step of the recursion, symbolically",
     };
-    let method = match args.method {
-        Method::NewtonEuler => "Newton–Euler",
-        Method::Lagrange => "Euler–Lagrange",
-    };
+    let method = method_word(args.method);
     let parameters = if args.numeric {
         "parameters substituted".to_string()
     } else {

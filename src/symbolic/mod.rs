@@ -25,6 +25,6 @@ pub use factor::{FactorOrder, factor, term_form};
 pub use fold::fold_angles;
 pub use parse::{MAX_EXPONENT, ParseContext, ParseError, parse, parse_list};
 pub use poly::{Term, terms};
-pub use print::{Form, Language, Numbers, code, comment, form, identifier, parameter_identifiers};
+pub use print::{Form, Language, Numbers, comment, form, identifier, parameter_identifiers};
 pub use rational::{MAX_DECIMAL_DIGITS, Rational};
 pub use zero_test::{Zero, zero_test};

@@ -4,7 +4,13 @@
 //! name the generated code uses, and differs from every other one; a comment never ends its
 //! line or its block early.
 
-use super::Language;
+/// The language of generated code.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Language {
+    Rust,
+    C,
+    Python,
+}
 
 /// Names the generated code itself uses: the joint arrays, the output, the maths library.
 const GENERATED: &[&str] = &["q", "qd", "qdd", "out", "math", "sin", "cos", "tan", "sqrt", "pow", "std", "M_PI"];

@@ -3,16 +3,14 @@
 //! back to the same expression), Unicode (θ̇₁, c₁₂, superscript powers) or LaTeX
 //! (`\dot{\theta}_{1}`, `c_{12}`). Closed forms in textbook layout are `Form`s too.
 
-mod code;
 mod decimal;
 mod identifier;
 mod latex;
 mod plain;
 mod unicode;
 
-pub use code::{Language, code};
 pub use decimal::Numbers;
-pub use identifier::{comment, identifier, parameter_identifiers};
+pub use identifier::{Language, comment, identifier, parameter_identifiers};
 
 use super::expr::{FxMap, Node};
 use super::{Expr, Func, Rational, Symbol, budget};
