@@ -483,3 +483,19 @@ fn emitted_python_runs_and_agrees() {
     check_output("Python", &output, &cases);
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// The emitted τ of puma560 that `benches/dynamics.rs` measures is what nelab emits today.
+#[test]
+fn the_benchmarked_puma560_code_is_current() {
+    let output = Command::new(env!("CARGO_BIN_EXE_nelab"))
+        .args(["derive", "puma560", "--format", "rust"])
+        .output()
+        .expect("nelab runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let emitted = String::from_utf8(output.stdout).expect("the code is text");
+    assert_eq!(
+        emitted,
+        include_str!("../benches/generated/puma560_tau.rs"),
+        "benches/generated/puma560_tau.rs is stale: nelab derive puma560 --format rust > benches/generated/puma560_tau.rs"
+    );
+}
