@@ -1,14 +1,17 @@
 //! The customized Newton–Euler recursion (Khalil & Dombre, *Modeling, identification and
-//! control of robots*, §9.5), written for code generation: the same τ as the recursion of
-//! the notes and Craig, with fewer operations once zeros and ones fold away.
+//! control of robots*, the customized Newton–Euler model and the base inertial
+//! parameters), written for code generation: the same τ as the recursion of the notes and
+//! Craig, with fewer operations once zeros and ones fold away.
 //!
-//! Each link carries its first moment MSᵢ = mᵢ pcᵢ and its inertia about the origin of its
-//! frame, Jᵢ = Icᵢ + mᵢ (pcᵢᵀpcᵢ 1 − pcᵢ pcᵢᵀ) (symmetric: six entries). With
-//! Uᵢ = ω̂̇ᵢ + ω̂ᵢ ω̂ᵢ (so that Uᵢ r = ω̇ᵢ × r + ωᵢ × (ωᵢ × r)):
+//! A standard-DH arm is first rewritten in modified DH (each link in a frame whose z is its
+//! joint axis). Each link carries its first moment MSⱼ = mⱼ pcⱼ and its inertia about the
+//! origin of its frame, Jⱼ = Icⱼ + mⱼ (pcⱼᵀpcⱼ 1 − pcⱼ pcⱼᵀ) (symmetric: six entries),
+//! grouped into the base parameters (see `grouped`). With Uⱼ = ω̂̇ⱼ + ω̂ⱼ ω̂ⱼ (so that
+//! Uⱼ r = ω̇ⱼ × r + ωⱼ × (ωⱼ × r)):
 //!
-//! - Fᵢ = mᵢ v̇ᵢ + Uᵢ MSᵢ, Nᵢ = Jᵢ ω̇ᵢ + ωᵢ × (Jᵢ ωᵢ) + MSᵢ × v̇ᵢ (about the origin of {i}),
-//! - the next origin's acceleration reuses Uᵢ, and the backward pass needs no v̇cᵢ and no
-//!   pcᵢ × Fᵢ: nᵢ₋₁ = Nᵢ + nᵢ + P × fᵢ₋₁.
+//! - v̇ⱼ = ʲRⱼ₋₁ (v̇ⱼ₋₁ + Uⱼ₋₁ Pⱼ): the next origin's acceleration reuses Uⱼ₋₁;
+//! - Fⱼ = mⱼ v̇ⱼ + Uⱼ MSⱼ, Nⱼ = Jⱼ ω̇ⱼ + ωⱼ × (Jⱼ ωⱼ) + MSⱼ × v̇ⱼ (about the origin of {j});
+//! - fⱼ = Fⱼ + ʲRⱼ₊₁ fⱼ₊₁, nⱼ = Nⱼ + ʲRⱼ₊₁ nⱼ₊₁ + Pⱼ₊₁ × ʲRⱼ₊₁ fⱼ₊₁: no v̇cⱼ, no pcⱼ × Fⱼ.
 //!
 //! Written densely: on the recording scalar every product with an exact zero and every
 //! factor of one folds away, so what is recorded is the customized recursion of this arm.
@@ -190,7 +193,7 @@ fn modified_chain<T: Scalar>(robot: &Robot<T>) -> Robot<T> {
 }
 
 /// The grouped (base) inertial parameters of a modified-DH chain, from the last link to the
-/// first (Khalil & Dombre §14.5, as a rule about bodies):
+/// first (Khalil & Dombre's grouping rules, stated about bodies):
 ///
 /// - revolute joint j: the part of link j symmetric about its axis — mass mⱼ, first moment
 ///   MZⱼ ẑ, inertia YYⱼ (x̂x̂ᵀ + ŷŷᵀ) — moves with link j−1 whatever qⱼ is, so it is carried
