@@ -300,4 +300,23 @@ mod tests {
             }
         }
     }
+
+    /// Exactly the recursion's closed form, with the parameters as symbols (grouping included).
+    #[test]
+    fn agrees_exactly_with_the_symbolic_recursion() {
+        for id in [
+            "planar2r",
+            "planar2r-rods",
+            "planar2r-mdh",
+            "planar3r",
+            "stanford-rrp",
+            "scara",
+            "cylindrical",
+            "cartesian",
+        ] {
+            let model = crate::robot::resolve(id).expect("a bundled robot");
+            let (robot, state) = (model.symbolic(), model.symbolic_state());
+            assert_eq!(tau(&robot, &state), crate::dynamics::tau(&robot, &state), "{id}");
+        }
+    }
 }
