@@ -191,7 +191,7 @@ fn omega0_in_euler_is_the_base_frame_angular_velocity_crossed_in_link_axes() {
         for s in states(14, robot.dof()) {
             let right = trace(&robot, &s);
             let (w, wd) = (vector(&right, Quantity::Omega, 2), vector(&right, Quantity::OmegaDot, 2));
-            let inertia = robot.links[1].inertia;
+            let inertia = robot.links[1].inertia();
             let w0 = frames(&robot, &s.q)[2].rotation * w;
             let expected = inertia * wd + w0.cross(&(inertia * w));
             let got = vector(&trace_with(&robot, &s, Mistake::OmegaZeroInEuler), Quantity::N, 2);

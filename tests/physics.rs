@@ -254,7 +254,7 @@ fn jacobians_match_finite_differences_of_forward_kinematics() {
         // Per link, the centre of mass and an arbitrary point of the link (like a tool tip),
         // both as offsets in the link's frame {i}.
         let offsets: Vec<[(&str, Vector3<f64>); 2]> =
-            robot.links.iter().map(|l| [("com", l.p_c), ("point", rng.vector3(-0.5, 0.5))]).collect();
+            robot.links.iter().map(|l| [("com", *l.p_c()), ("point", rng.vector3(-0.5, 0.5))]).collect();
         for j in 0..n {
             // Forward kinematics at q ± h e_j, q ± 2h e_j, combined by the five-point stencil.
             let nudges: Vec<Vec<Pose<f64>>> =
@@ -313,7 +313,7 @@ fn kinetic_energy_matches_finite_difference_velocities() {
             let dr = derivative(|t| frames(robot, &along(t))[i].rotation, 0.0, H);
             let r = poses[i].rotation;
             let w = vee(&(dr * r.transpose()));
-            expected += 0.5 * link.mass * v.norm_squared() + 0.5 * w.dot(&(r * link.inertia * r.transpose() * w));
+            expected += 0.5 * link.mass() * v.norm_squared() + 0.5 * w.dot(&(r * link.inertia() * r.transpose() * w));
         }
         let actual = kinetic_energy(robot, &state.q, &state.qd);
         worst.update(assert_close(&[actual], &[expected], FD_REL, || describe(&case.name, robot, state)));

@@ -154,8 +154,8 @@ fn float_data_reads_back_as_written() {
     assert_eq!(model.parameter("l1"), Some(1.2345678901234567e-30));
     let robot = model.numeric();
     let link = &robot.links[0];
-    assert_eq!((link.a, link.mass), (1.2345678901234567e-30, 1.4761890547323838));
-    let inertia = [link.inertia[(0, 0)], link.inertia[(1, 1)], link.inertia[(2, 2)]];
+    assert_eq!((*link.a(), *link.mass()), (1.2345678901234567e-30, 1.4761890547323838));
+    let inertia = [link.inertia()[(0, 0)], link.inertia()[(1, 1)], link.inertia()[(2, 2)]];
     assert_eq!(inertia, [3.1e-23, 4.2996342683971547e-23, 5e-23]);
     assert_eq!(robot.tip.force.as_slice(), [f64::MAX, 5e-324, 0.0]);
     assert_eq!(robot.gravity[1], -9.80665);
@@ -188,10 +188,10 @@ fn comments_expressions_products_of_inertia_and_a_prismatic_first_joint() {
     assert!(close(model.parameter("h").unwrap(), 0.5f64.sqrt()));
     let robot = model.numeric();
     assert_eq!(robot.gravity.as_slice(), [0.0, 0.0, -9.81]);
-    assert!(close(robot.links[1].a, 1.0), "a = 2*L/3");
-    assert!(close(robot.links[1].mass, 1.0), "mass = m h^2");
-    assert!(close(robot.links[0].theta, -std::f64::consts::FRAC_PI_2));
-    let inertia = robot.links[1].inertia;
+    assert!(close(*robot.links[1].a(), 1.0), "a = 2*L/3");
+    assert!(close(*robot.links[1].mass(), 1.0), "mass = m h^2");
+    assert!(close(*robot.links[0].theta(), -std::f64::consts::FRAC_PI_2));
+    let inertia = robot.links[1].inertia();
     assert_eq!([inertia[(0, 1)], inertia[(1, 0)], inertia[(0, 2)], inertia[(1, 2)]], [-0.05, -0.05, 0.01, -0.02]);
     assert_eq!(model.links[0].qlim, Some((0.0, 1.5)), "a range over a parameter");
     let state = model.default_state();
@@ -219,7 +219,7 @@ fn literal_strings_dotted_keys_and_a_tip_load() {
     assert_eq!(robot.tip.force.as_slice(), [1.0, -2.0, 0.75]);
     assert_eq!(robot.tip.moment.as_slice(), [0.0, 0.0, 0.125]);
     assert_eq!(robot.tip.position.as_slice(), [0.1, 0.0, 0.0]);
-    assert_eq!(robot.links[0].inertia[(2, 2)], 0.005, "dotted keys inertia.zz = …");
+    assert_eq!(robot.links[0].inertia()[(2, 2)], 0.005, "dotted keys inertia.zz = …");
     let (lo, hi) = model.links[0].qlim.expect("a range");
     assert!(close(lo, -std::f64::consts::PI) && close(hi, std::f64::consts::PI));
     let warnings: Vec<String> = model.warnings().iter().map(ToString::to_string).collect();

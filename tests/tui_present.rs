@@ -301,7 +301,7 @@ fn tau_sits_under_the_n_it_is_read_from() {
             // τᵢ is the z component of the n (or f, prismatic) of its column: the same frame.
             assert_eq!(n.frame, step.frame, "{robot}: τ{} under {}", step.link, n.notation());
             let nelab::dynamics::Value::Scalar(t) = step.value else { panic!("τ is a scalar") };
-            let prismatic = a.robot.links[step.link - 1].joint == nelab::dynamics::JointKind::Prismatic;
+            let prismatic = a.robot.links[step.link - 1].joint() == nelab::dynamics::JointKind::Prismatic;
             if !prismatic {
                 assert!((t - v.z).abs() < 1e-12 * (1.0 + t.abs()), "{robot}: τ{} = {t}, n_z = {}", step.link, v.z);
             }

@@ -298,7 +298,7 @@ pub fn links_json(robot: &Robot<f64>, trace: &Trace<f64>) -> serde_json::Value {
         let i = k + 1;
         let mut entry = serde_json::Map::new();
         entry.insert("i".into(), json!(i));
-        entry.insert("joint".into(), json!(link.joint.to_string()));
+        entry.insert("joint".into(), json!(link.joint().to_string()));
         for key in LINK_FIELDS.into_iter().chain(["tau"]) {
             let v = link_field(trace, i, key).unwrap_or_default();
             let value = match key {

@@ -34,12 +34,12 @@ impl<T: Scalar> LinkFrame<T> {
     /// The transform of `link` at joint value `q`.
     #[inline]
     pub fn new(convention: Convention, link: &Link<T>, q: &T) -> Self {
-        let ((sin_theta, cos_theta), d) = match link.joint {
-            JointKind::Revolute => ((link.theta.clone() + q.clone()).sin_cos(), link.d.clone()),
-            JointKind::Prismatic => (link.sin_cos_theta.clone(), link.d.clone() + q.clone()),
+        let ((sin_theta, cos_theta), d) = match link.joint() {
+            JointKind::Revolute => ((link.theta().clone() + q.clone()).sin_cos(), link.d().clone()),
+            JointKind::Prismatic => (link.sin_cos_theta.clone(), link.d().clone() + q.clone()),
         };
         let (sin_alpha, cos_alpha) = link.sin_cos_alpha.clone();
-        LinkFrame { convention, cos_theta, sin_theta, cos_alpha, sin_alpha, a: link.a.clone(), d, twist: link.twist }
+        LinkFrame { convention, cos_theta, sin_theta, cos_alpha, sin_alpha, a: link.a().clone(), d, twist: link.twist }
     }
 
     /// Rz(θ)ᵀ v.

@@ -39,7 +39,7 @@ pub fn joint_axis<T: Scalar>(robot: &Robot<T>, poses: &[Pose<T>], j: usize) -> (
 
 /// The centre of mass of link i (1-based) in the base frame: ^0P_i + ^0R_i ^iP_ci.
 pub fn com_position<T: Scalar>(robot: &Robot<T>, poses: &[Pose<T>], i: usize) -> Vector3<T> {
-    &poses[i].origin + &poses[i].rotation * &robot.links[i - 1].p_c
+    &poses[i].origin + &poses[i].rotation * robot.links[i - 1].p_c()
 }
 
 /// The geometric Jacobian (J_v, J_ω) of a `point` (base frame) carried by link i: column j is
@@ -55,7 +55,7 @@ pub fn jacobian<T: Scalar>(
     let mut angular = DMatrix::zeros(3, n);
     for j in 1..=i {
         let (z, o) = joint_axis(robot, poses, j);
-        let (v, w) = match robot.links[j - 1].joint {
+        let (v, w) = match robot.links[j - 1].joint() {
             JointKind::Revolute => (z.cross(&(point - o)), z),
             JointKind::Prismatic => (z, Vector3::zeros()),
         };
@@ -69,7 +69,7 @@ pub fn jacobian<T: Scalar>(
 pub fn potential_energy<T: Scalar>(robot: &Robot<T>, q: &[T]) -> T {
     let poses = frames(robot, q);
     (1..=robot.dof()).fold(T::zero(), |v, i| {
-        v - robot.gravity.dot(&com_position(robot, &poses, i)) * robot.links[i - 1].mass.clone()
+        v - robot.gravity.dot(&com_position(robot, &poses, i)) * robot.links[i - 1].mass().clone()
     })
 }
 
@@ -82,9 +82,9 @@ pub fn mass_matrix<T: Scalar>(robot: &Robot<T>, q: &[T]) -> DMatrix<T> {
         let link = &robot.links[i - 1];
         let (jv, jw) = jacobian(robot, &poses, i, &com_position(robot, &poses, i));
         let rotation = &poses[i].rotation;
-        let inertia_base = rotation * &link.inertia * rotation.transpose();
+        let inertia_base = rotation * link.inertia() * rotation.transpose();
         let inertia_base = DMatrix::from_iterator(3, 3, inertia_base.iter().cloned());
-        m += jv.transpose() * &jv * link.mass.clone() + jw.transpose() * inertia_base * &jw;
+        m += jv.transpose() * &jv * link.mass().clone() + jw.transpose() * inertia_base * &jw;
     }
     m
 }

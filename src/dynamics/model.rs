@@ -57,29 +57,64 @@ impl std::fmt::Display for Convention {
 /// `a` and `alpha` are a_i, α_i (standard) or a_{i-1}, α_{i-1} (modified).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Link<T> {
-    /// Revolute (qᵢ = θ offset) or prismatic (qᵢ = d offset).
-    pub joint: JointKind,
-    /// The constant part of θ (the whole θ of a prismatic joint).
-    pub theta: T,
-    /// The constant part of d (the whole d of a revolute joint).
-    pub d: T,
-    /// a: aᵢ (standard) or aᵢ₋₁ (modified).
-    pub a: T,
-    /// α: αᵢ (standard) or αᵢ₋₁ (modified).
-    pub alpha: T,
-    /// mᵢ, in kg.
-    pub mass: T,
-    /// ^iP_ci: the centre of mass in frame {i}.
-    pub p_c: Vector3<T>,
-    /// ^{ci}I_i: the inertia tensor about the centre of mass, axes of frame {i}.
-    pub inertia: Matrix3<T>,
-    /// (sin α, cos α), and (sin θ, cos θ) of a prismatic joint's constant θ.
+    joint: JointKind,
+    theta: T,
+    d: T,
+    a: T,
+    alpha: T,
+    mass: T,
+    p_c: Vector3<T>,
+    inertia: Matrix3<T>,
+    /// (sin α, cos α), and (sin θ, cos θ) of a prismatic joint's constant θ: kept with α and
+    /// θ, which is why the fields are private (a changed α would leave them stale).
     pub(crate) sin_cos_alpha: (T, T),
     pub(crate) sin_cos_theta: (T, T),
     /// α = 0 or ±π/2 exactly, so that rotations about x skip their multiplications.
     pub(crate) twist: Twist,
     /// The shape of the mass distribution, so that products with zeros are skipped.
     pub(crate) shape: Shape,
+}
+
+impl<T> Link<T> {
+    /// Revolute (qᵢ = θ offset) or prismatic (qᵢ = d offset).
+    pub fn joint(&self) -> JointKind {
+        self.joint
+    }
+
+    /// The constant part of θ (the whole θ of a prismatic joint).
+    pub fn theta(&self) -> &T {
+        &self.theta
+    }
+
+    /// The constant part of d (the whole d of a revolute joint).
+    pub fn d(&self) -> &T {
+        &self.d
+    }
+
+    /// a: aᵢ (standard) or aᵢ₋₁ (modified).
+    pub fn a(&self) -> &T {
+        &self.a
+    }
+
+    /// α: αᵢ (standard) or αᵢ₋₁ (modified).
+    pub fn alpha(&self) -> &T {
+        &self.alpha
+    }
+
+    /// mᵢ, in kg.
+    pub fn mass(&self) -> &T {
+        &self.mass
+    }
+
+    /// ⁱPcᵢ: the centre of mass in frame {i}.
+    pub fn p_c(&self) -> &Vector3<T> {
+        &self.p_c
+    }
+
+    /// ᶜⁱIᵢ: the inertia tensor about the centre of mass, axes of frame {i}.
+    pub fn inertia(&self) -> &Matrix3<T> {
+        &self.inertia
+    }
 }
 
 /// Which entries of ^iP_ci and ^{ci}I_i are exactly zero (point masses, principal axes).

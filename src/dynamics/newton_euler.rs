@@ -255,7 +255,7 @@ fn notes<T: Scalar, R: Recorder<T>, const M: u8>(
         rec.geometry(i, || (frame.rotation(), frame.origin_in_parent()));
         // ^iR_{i-1} ^{i-1}P_i: the origin of {i} seen from {i-1}, in {i}.
         let p = frame.origin_in_child();
-        let (omega_i, omega_dot_i) = match (link.joint, &mut slips) {
+        let (omega_i, omega_dot_i) = match (link.joint(), &mut slips) {
             (JointKind::Revolute, Some(slips)) if Mistake::BaseAxis.is(M) => {
                 // θ̇ᵢ ⁰Ẑ₀ written in {i−1}: the slip of (11), (12).
                 let axis = slips.base_axis.clone();
@@ -275,7 +275,7 @@ fn notes<T: Scalar, R: Recorder<T>, const M: u8>(
         if let Some(slips) = &mut slips {
             slips.base_axis = frame.to_child(&slips.base_axis);
         }
-        let (eq_w, eq_wd, eq_v) = match link.joint {
+        let (eq_w, eq_wd, eq_v) = match link.joint() {
             JointKind::Revolute => (11, 12, 13),
             JointKind::Prismatic => (14, 15, 16),
         };
@@ -288,7 +288,7 @@ fn notes<T: Scalar, R: Recorder<T>, const M: u8>(
         } else {
             frame.to_child(&v_dot) + omega_dot_i.cross(&p) + omega_i.cross(&omega_i.cross(&p))
         };
-        if link.joint == JointKind::Prismatic {
+        if link.joint() == JointKind::Prismatic {
             // ⁱRᵢ₋₁ ⁱ⁻¹Ẑᵢ₋₁, the joint axis seen from {i}.
             let axis = frame.to_child(&z_times(&T::one()));
             if !Mistake::NoPrismaticCoriolis.is(M) {
@@ -299,7 +299,7 @@ fn notes<T: Scalar, R: Recorder<T>, const M: u8>(
         }
         rec.record(vector(Forward, i, Quantity::VDot, i, Equation::Notes(eq_v), &v_dot_i));
         let v_c_dot = if Mistake::ComFrame.is(M) {
-            &v_dot_i + com_acceleration_at(&(&link.p_c + &p), &omega_i, &omega_dot_i)
+            &v_dot_i + com_acceleration_at(&(link.p_c() + &p), &omega_i, &omega_dot_i)
         } else {
             &v_dot_i + link.com_acceleration(&omega_i, &omega_dot_i)
         };
@@ -316,12 +316,12 @@ fn notes<T: Scalar, R: Recorder<T>, const M: u8>(
     for (k, link) in robot.links.iter().enumerate().rev() {
         let i = k + 1;
         let kin = &ws.links[k];
-        let force = &kin.v_c_dot * link.mass.clone();
+        let force = &kin.v_c_dot * link.mass().clone();
         let moment_i = if Mistake::OmegaZeroInEuler.is(M) {
             let omega_0 = to_base(&ws.links[..k], &kin.frame, &kin.omega);
             link.inertia_times(&kin.omega_dot) + omega_0.cross(&link.inertia_times(&kin.omega))
         } else if Mistake::InertiaAboutJoint.is(M) {
-            let about_joint = parallel_axes(&link.inertia, &link.mass, &(&link.p_c + &kin.position));
+            let about_joint = parallel_axes(link.inertia(), link.mass(), &(link.p_c() + &kin.position));
             &about_joint * &kin.omega_dot + kin.omega.cross(&(&about_joint * &kin.omega))
         } else {
             link.inertia_times(&kin.omega_dot) + kin.omega.cross(&link.inertia_times(&kin.omega))
@@ -332,7 +332,7 @@ fn notes<T: Scalar, R: Recorder<T>, const M: u8>(
         let f_prev_in_i = force + &f;
         // (^iP_ci − ^iP_{i-1}) × f' − ^iP_ci × ^if_i, with ^iP_{i-1} = −position.
         let com_lever = if Mistake::ComFrame.is(M) {
-            (&link.p_c + &kin.position).cross(&(&f_prev_in_i - &f))
+            (link.p_c() + &kin.position).cross(&(&f_prev_in_i - &f))
         } else {
             link.com_cross(&(&f_prev_in_i - &f))
         };
@@ -342,7 +342,7 @@ fn notes<T: Scalar, R: Recorder<T>, const M: u8>(
         moment = kin.frame.to_parent(&n_prev_in_i);
         rec.record(vector(Backward, i, Quantity::f, k, Equation::Notes(20), &f));
         rec.record(vector(Backward, i, Quantity::n, k, Equation::Notes(21), &moment));
-        let (tau, eq) = match link.joint {
+        let (tau, eq) = match link.joint() {
             JointKind::Revolute => (moment[2].clone(), 22),
             JointKind::Prismatic => (f[2].clone(), 23),
         };
@@ -374,7 +374,7 @@ fn craig<T: Scalar, R: Recorder<T>, const M: u8>(
         if let Some(slips) = &mut slips {
             slips.base_axis = frame.to_child(&slips.base_axis);
         }
-        let (omega_i, omega_dot_i, eqs) = match (link.joint, &slips) {
+        let (omega_i, omega_dot_i, eqs) = match (link.joint(), &slips) {
             (JointKind::Revolute, Some(slips)) if Mistake::BaseAxis.is(M) => {
                 // θ̇ᵢ ⁰Ẑ₀ written in {i} in place of θ̇ᵢ ⁱẐᵢ.
                 let rate = &slips.base_axis * s.qd[k].clone();
@@ -397,7 +397,7 @@ fn craig<T: Scalar, R: Recorder<T>, const M: u8>(
         // The lever ⁱ⁻¹Pᵢ, or (slip) its components in {i} read as if in {i−1}.
         let lever = if Mistake::MixedFrames.is(M) { frame.to_child(&p) } else { p.clone() };
         let mut v_dot_i = frame.to_child(&(omega_dot.cross(&lever) + omega.cross(&omega.cross(&lever)) + &v_dot));
-        if link.joint == JointKind::Prismatic {
+        if link.joint() == JointKind::Prismatic {
             if !Mistake::NoPrismaticCoriolis.is(M) {
                 v_dot_i += cross_z(&omega_i, &s.qd[k]) * T::from_i32(2);
             }
@@ -410,7 +410,7 @@ fn craig<T: Scalar, R: Recorder<T>, const M: u8>(
                 || robot.tip.position.clone(),
                 |l| LinkFrame::new(robot.convention, l, &s.q[k + 1]).origin_in_parent(),
             );
-            &link.p_c - next
+            link.p_c() - next
         };
         let v_c_dot = if Mistake::ComFrame.is(M) {
             com_acceleration_at(&misplaced_com(), &omega_i, &omega_dot_i) + &v_dot_i
@@ -418,12 +418,12 @@ fn craig<T: Scalar, R: Recorder<T>, const M: u8>(
             link.com_acceleration(&omega_i, &omega_dot_i) + &v_dot_i
         };
         rec.record(vector(Forward, i, Quantity::VcDot, i, Equation::Craig(Craig::VcDot), &v_c_dot));
-        let force = &v_c_dot * link.mass.clone();
+        let force = &v_c_dot * link.mass().clone();
         let moment = if Mistake::OmegaZeroInEuler.is(M) {
             let omega_0 = to_base(&ws.links[..k], &frame, &omega_i);
             link.inertia_times(&omega_dot_i) + omega_0.cross(&link.inertia_times(&omega_i))
         } else if Mistake::InertiaAboutJoint.is(M) {
-            let about_joint = parallel_axes(&link.inertia, &link.mass, &link.p_c);
+            let about_joint = parallel_axes(link.inertia(), link.mass(), link.p_c());
             &about_joint * &omega_dot_i + omega_i.cross(&(&about_joint * &omega_i))
         } else {
             link.inertia_times(&omega_dot_i) + omega_i.cross(&link.inertia_times(&omega_i))
@@ -450,14 +450,14 @@ fn craig<T: Scalar, R: Recorder<T>, const M: u8>(
         f = &f_next + &kin.force;
         // ⁱP_ci × ⁱFᵢ (slip: ⁱP_ci − ⁱP_{i+1}, the centre of mass measured from the next joint).
         let com_lever = if Mistake::ComFrame.is(M) {
-            (&link.p_c - &next_position).cross(&kin.force)
+            (link.p_c() - &next_position).cross(&kin.force)
         } else {
             link.com_cross(&kin.force)
         };
         moment = &kin.moment + n_next + com_lever + next_position.cross(&f_next);
         rec.record(vector(Backward, i, Quantity::f, i, Equation::Craig(Craig::ForceBalance), &f));
         rec.record(vector(Backward, i, Quantity::n, i, Equation::Craig(Craig::MomentBalance), &moment));
-        let (tau, eq) = match link.joint {
+        let (tau, eq) = match link.joint() {
             JointKind::Revolute => (moment[2].clone(), Craig::TauRevolute),
             JointKind::Prismatic => (f[2].clone(), Craig::TauPrismatic),
         };

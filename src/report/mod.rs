@@ -34,7 +34,7 @@ pub fn unit<T, U>(robot: &Robot<T>, step: &Step<U>) -> Unit {
 
 /// Joint i's kind (1-based; the base's "joint" 0 counts as revolute: only τ asks, and it has i ≥ 1).
 fn joint_kind<T>(robot: &Robot<T>, i: usize) -> JointKind {
-    i.checked_sub(1).and_then(|k| robot.links.get(k)).map_or(JointKind::Revolute, |l| l.joint)
+    i.checked_sub(1).and_then(|k| robot.links.get(k)).map_or(JointKind::Revolute, |l| l.joint())
 }
 
 /// The units of τ₁ … τₙ: N·m at revolute joints, N at prismatic ones.
@@ -46,7 +46,7 @@ pub fn tau_units<T>(robot: &Robot<T>) -> Vec<Unit> {
 /// joints, m, m/s, m/s² at prismatic ones.
 pub fn state_units<T>(robot: &Robot<T>, order: usize) -> Vec<&'static str> {
     let (angle, length) = [("rad", "m"), ("rad/s", "m/s"), ("rad/s²", "m/s²")][order.min(2)];
-    robot.links.iter().map(|l| if l.joint == JointKind::Revolute { angle } else { length }).collect()
+    robot.links.iter().map(|l| if l.joint() == JointKind::Revolute { angle } else { length }).collect()
 }
 
 /// `[a N·m, b N·m, c N]`: values, each with its unit.

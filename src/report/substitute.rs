@@ -92,7 +92,7 @@ impl<T: Scalar> Operands<'_, T> {
         let n = self.robot.dof();
         if let Some(link) = b.strip_prefix('c') {
             let i: usize = link.parse().ok()?;
-            return self.robot.links.get(i.checked_sub(1)?).map(|l| l.p_c.clone());
+            return self.robot.links.get(i.checked_sub(1)?).map(|l| l.p_c().clone());
         }
         if b == "tip" {
             return Some(self.robot.tip.position.clone());
@@ -194,7 +194,7 @@ fn operand<'s, T: Scalar>(
     if let Some(after) = tail.strip_prefix("I_") {
         let (sub, rest) = group(after)?;
         let i: usize = sub.parse().ok()?;
-        let inertia = &ops.robot.links.get(i.checked_sub(1)?)?.inertia;
+        let inertia = &ops.robot.links.get(i.checked_sub(1)?)?.inertia();
         let label = format!("{{}}^{{{frame}}}I_{{{sub}}}");
         return Some((label.clone(), rest, Some((label, Named::Matrix(ops.rows(inertia))))));
     }
@@ -251,7 +251,7 @@ fn scalar_operand<'s, T: Scalar>(ops: &Operands<T>, s: &'s str) -> Option<(Strin
     if let Some(after) = s.strip_prefix("m_") {
         let (sub, rest) = group(after)?;
         let i: usize = sub.parse().ok()?;
-        let mass = &ops.robot.links.get(i.checked_sub(1)?)?.mass;
+        let mass = &ops.robot.links.get(i.checked_sub(1)?)?.mass();
         return Some(((ops.show)(mass), rest));
     }
     None

@@ -237,14 +237,14 @@ impl RobotModel {
     pub fn check_physics(&self) -> Result<(), (usize, [String; 2])> {
         let robot = self.numeric();
         for (k, link) in robot.links.iter().enumerate() {
-            if !link.mass.is_finite() || link.mass < 0.0 {
-                return Err((k + 1, FileMsg::NegativeMass { mass: &link.mass.to_string() }.both()));
+            if !link.mass().is_finite() || *link.mass() < 0.0 {
+                return Err((k + 1, FileMsg::NegativeMass { mass: &link.mass().to_string() }.both()));
             }
-            let inertia = link.inertia;
+            let inertia = link.inertia();
             if inertia.iter().any(|x| !x.is_finite()) {
                 return Err((k + 1, FileMsg::InertiaNotFinite.both()));
             }
-            let eigen = SymmetricEigen::new(inertia).eigenvalues;
+            let eigen = SymmetricEigen::new(*inertia).eigenvalues;
             let scale = inertia.abs().max().max(1e-300);
             if eigen.iter().any(|&e| e < -1e-12 * scale) {
                 let moments = format!("{:.4}, {:.4}, {:.4}", eigen[0], eigen[1], eigen[2]);
@@ -264,7 +264,7 @@ impl RobotModel {
         let reach: f64 = segments.iter().map(|s| length(s)).sum();
         let mut warnings = Vec::new();
         for (k, link) in robot.links.iter().enumerate() {
-            let mut moments: Vec<f64> = SymmetricEigen::new(link.inertia).eigenvalues.iter().copied().collect();
+            let mut moments: Vec<f64> = SymmetricEigen::new(*link.inertia()).eigenvalues.iter().copied().collect();
             moments.sort_by(f64::total_cmp);
             if moments[2] > (moments[0] + moments[1]) * (1.0 + 1e-9) + 1e-15 {
                 warnings.push(Warning {
@@ -276,7 +276,7 @@ impl RobotModel {
                 });
             }
             let segment = &segments[k];
-            let distance = segment.iter().map(|end| distance_to_segment(&link.p_c, end)).fold(f64::INFINITY, f64::min);
+            let distance = segment.iter().map(|end| distance_to_segment(link.p_c(), end)).fold(f64::INFINITY, f64::min);
             let allowed = length(segment).max(0.1 * reach);
             if distance > allowed {
                 warnings.push(Warning {
@@ -311,7 +311,7 @@ impl RobotModel {
     /// link is the segment from the origin to each of these points.
     fn link_segment(&self, robot: &Robot<f64>, k: usize) -> Vec<Vector3<f64>> {
         let ends = |j: usize| -> Vec<f64> {
-            match (robot.links[j].joint, self.links[j].qlim) {
+            match (robot.links[j].joint(), self.links[j].qlim) {
                 (JointKind::Prismatic, Some((lo, hi))) => vec![lo, hi],
                 _ => vec![0.0],
             }

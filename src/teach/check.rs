@@ -485,7 +485,7 @@ pub struct Checker<'m> {
 /// no tip sign without a tip load), run with every step kept or for τ only.
 fn mistaken_runs(model: &RobotModel, steps: bool) -> Vec<(Mistake, Trace<Expr>)> {
     let (robot, state) = (model.symbolic(), model.symbolic_state());
-    let prismatic = robot.links.iter().any(|l| l.joint == JointKind::Prismatic);
+    let prismatic = robot.links.iter().any(|l| l.joint() == JointKind::Prismatic);
     let tip = robot.tip.force.iter().chain(robot.tip.moment.iter()).any(|e| !e.is_zero());
     Mistake::ALL
         .iter()

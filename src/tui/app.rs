@@ -84,8 +84,8 @@ impl Symbolic {
             r.iter().chain(p.iter()).for_each(&mut learn);
         }
         for link in &robot.links {
-            learn(&link.mass);
-            link.p_c.iter().chain(link.inertia.iter()).for_each(&mut learn);
+            learn(link.mass());
+            link.p_c().iter().chain(link.inertia().iter()).for_each(&mut learn);
         }
         let tip = &robot.tip;
         robot
@@ -876,7 +876,7 @@ impl App {
                 let pname = model.parameters[p].name.clone();
                 model.set_parameter(&pname, value).map_err(|e| e.to_string())?;
                 model.check_physics().map_err(|(link, why)| {
-                    let mass = model.numeric().links.get(link - 1).map_or(0.0, |l| l.mass);
+                    let mass = model.numeric().links.get(link - 1).map_or(0.0, |l| *l.mass());
                     if mass.is_finite() && mass >= 0.0 {
                         self.text(&Msg::BadInertia { link, why: self.lang.pick(&why) })
                     } else {

@@ -215,7 +215,7 @@ fn linear_acceleration<T: Scalar + Show>(s: &Sheet<T>, step: &Step<T>) -> Worked
 /// (17), Craig's v̇c.
 fn centre_of_mass<T: Scalar + Show>(s: &Sheet<T>, step: &Step<T>) -> Worked {
     let i = step.link;
-    let pc = s.link_data(i, |l| s.vector(&l.p_c)).unwrap_or_else(|| "?".into());
+    let pc = s.link_data(i, |l| s.vector(&l.p_c())).unwrap_or_else(|| "?".into());
     let (w, wd, vd) = (s.get(Quantity::Omega, i), s.get(Quantity::OmegaDot, i), s.get(Quantity::VDot, i));
     let text = match step.equation {
         Equation::Notes(_) => format!("= {vd} + {wd} × {pc} + {w} × ({w} × {pc})"),
@@ -227,7 +227,7 @@ fn centre_of_mass<T: Scalar + Show>(s: &Sheet<T>, step: &Step<T>) -> Worked {
 /// (18): F = m v̇c.
 fn newton<T: Scalar + Show>(s: &Sheet<T>, step: &Step<T>) -> Worked {
     let i = step.link;
-    let m = s.link_data(i, |l| l.mass.factor(s.notation)).unwrap_or_else(|| "?".into());
+    let m = s.link_data(i, |l| l.mass().factor(s.notation)).unwrap_or_else(|| "?".into());
     worked(format!("= {m}·{}", s.get(Quantity::VcDot, i)), vec![])
 }
 
@@ -236,7 +236,7 @@ fn euler<T: Scalar + Show>(s: &Sheet<T>, step: &Step<T>) -> Worked {
     let i = step.link;
     let name = crate::dynamics::latex_to_unicode(&format!("^{{c{i}}}I_{{{i}}}"));
     let (w, wd) = (s.get(Quantity::Omega, i), s.get(Quantity::OmegaDot, i));
-    let inertia = s.link_data(i, |l| s.matrix(&l.inertia)).unwrap_or(Shown::Text("?".into()));
+    let inertia = s.link_data(i, |l| s.matrix(&l.inertia())).unwrap_or(Shown::Text("?".into()));
     worked(format!("= {name}·{wd} + {w} × {name}·{w}"), vec![Operand { name, value: inertia }])
 }
 
@@ -272,7 +272,7 @@ fn force_balance<T: Scalar + Show>(s: &Sheet<T>, step: &Step<T>) -> Worked {
 /// (21), Craig's inward n.
 fn moment_balance<T: Scalar + Show>(s: &Sheet<T>, step: &Step<T>) -> Worked {
     let i = step.link;
-    let pc = s.link_data(i, |l| s.vector(&l.p_c)).unwrap_or_else(|| "?".into());
+    let pc = s.link_data(i, |l| s.vector(&l.p_c())).unwrap_or_else(|| "?".into());
     let moment = s.get(Quantity::N, i);
     match step.equation {
         Equation::Notes(_) => {

@@ -115,7 +115,7 @@ pub fn random_cases(rng: &mut Rng, convention: Convention, count: usize) -> Vec<
     (0..count)
         .map(|k| {
             let robot = random_robot(rng, convention);
-            let ranges = robot.links.iter().map(|l| default_range(l.joint)).collect();
+            let ranges = robot.links.iter().map(|l| default_range(l.joint())).collect();
             Case { name: format!("random {} #{k} ({})", convention, robot.joints()), robot, ranges }
         })
         .collect()

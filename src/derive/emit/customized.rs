@@ -29,7 +29,7 @@ struct AboutOrigin<T> {
 impl<T: Scalar> AboutOrigin<T> {
     /// MS = m pc and J = Ic + m (pcᵀpc 1 − pc pcᵀ).
     fn of(link: &Link<T>) -> Self {
-        let (m, pc, ic) = (&link.mass, &link.p_c, &link.inertia);
+        let (m, pc, ic) = (link.mass(), link.p_c(), link.inertia());
         let first_moment = pc * m.clone();
         let square = |a: usize, b: usize| first_moment[a].clone() * pc[b].clone();
         let diagonal = |a: usize, b: usize, c: usize| ic[(a, a)].clone() + square(b, b) + square(c, c);
@@ -173,13 +173,18 @@ fn modified_chain<T: Scalar>(robot: &Robot<T>) -> Robot<T> {
     for link in &robot.links {
         let (a, alpha, sin_cos_alpha) = previous;
         let turn = |v: &Vector3<T>| rx(&link.sin_cos_alpha, v);
-        let p_c = turn(&link.p_c) + Vector3::new(link.a.clone(), T::zero(), T::zero());
-        let inertia = rotated(&turn, &link.inertia);
-        let chained =
-            Link::new(link.joint, [link.theta.clone(), link.d.clone(), a, alpha], link.mass.clone(), p_c, inertia)
-                .with_exact_trig(sin_cos_alpha, link.sin_cos_theta.clone());
+        let p_c = turn(link.p_c()) + Vector3::new(link.a().clone(), T::zero(), T::zero());
+        let inertia = rotated(&turn, link.inertia());
+        let chained = Link::new(
+            link.joint(),
+            [link.theta().clone(), link.d().clone(), a, alpha],
+            link.mass().clone(),
+            p_c,
+            inertia,
+        )
+        .with_exact_trig(sin_cos_alpha, link.sin_cos_theta.clone());
         links.push(chained);
-        previous = (link.a.clone(), link.alpha.clone(), link.sin_cos_alpha.clone());
+        previous = (link.a().clone(), link.alpha().clone(), link.sin_cos_alpha.clone());
     }
     let tip = &robot.tip;
     let (last_a, _, last_twist) = previous;
@@ -207,7 +212,7 @@ fn grouped<T: Scalar>(chain: &Robot<T>) -> Vec<AboutOrigin<T>> {
     for j in (0..chain.dof()).rev() {
         let link = &chain.links[j];
         let data = &mut inertials[j];
-        let carried = match link.joint {
+        let carried = match link.joint() {
             JointKind::Revolute => {
                 let yy = data.inertia[3].clone();
                 let part = AboutOrigin {
@@ -242,7 +247,7 @@ fn modified<T: Scalar>(robot: &Robot<T>, inertials: &[AboutOrigin<T>], s: &Joint
         let p = frame.origin_in_parent();
         let mut vd = frame.to_child(&(&v_dot + u.times(&p)));
         let carried = frame.to_child(&omega);
-        let (w, wd) = match link.joint {
+        let (w, wd) = match link.joint() {
             JointKind::Revolute => {
                 let rate = z(&s.qd[k]);
                 let wd = frame.to_child(&omega_dot) + carried.cross(&rate) + z(&s.qdd[k]);
@@ -270,7 +275,7 @@ fn modified<T: Scalar>(robot: &Robot<T>, inertials: &[AboutOrigin<T>], s: &Joint
         let (_, p, [force, moment]) = &links[k];
         n = moment + n_next + next_position.cross(&f_next);
         f = force + f_next;
-        tau[k] = match robot.links[k].joint {
+        tau[k] = match robot.links[k].joint() {
             JointKind::Revolute => n.z.clone(),
             JointKind::Prismatic => f.z.clone(),
         };

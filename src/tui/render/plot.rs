@@ -109,7 +109,7 @@ pub fn render_plot(app: &App, frame: &mut Frame, area: Rect) {
             .style(Style::new().fg(Color::Red))
             .data(&cursor),
     );
-    let kind = app.robot.links.get(k).map_or(JointKind::Revolute, |l| l.joint);
+    let kind = app.robot.links.get(k).map_or(JointKind::Revolute, |l| l.joint());
     let unit = if kind == JointKind::Revolute { "N·m" } else { "N" };
     let sample = &view.samples[view.cursor.min(view.samples.len() - 1)];
     // The values at the cursor, each in its curve's colour: the title is also the legend.
