@@ -43,6 +43,7 @@
 //! | [`batch`] | the recursion over many rows (CSV / JSON lines), streaming and in parallel |
 //! | [`plot`] | τᵢ(t) and its M q̈ / V / G parts as an SVG or PNG figure |
 //! | [`report`] | a trace as a table, JSON, Markdown, LaTeX |
+//! | [`worked`] | a worked step: the equation's formula as a tree of typed operands, their values, the result |
 //! | [`teach`] | lessons, the homework checker, exercises |
 //! | [`suggest`] | "did you mean …?" by edit distance |
 //! | [`cli`] | the command line |
@@ -63,3 +64,4 @@ pub mod symbolic;
 pub mod teach;
 pub mod tui;
 pub mod words;
+pub mod worked;

@@ -561,7 +561,7 @@ fn at_80_columns_the_arm_the_equation_the_result_and_the_current_row_stay() {
             let text = screen(&a, 80, 24);
             let step = &a.trace.steps[k];
             assert!(text.contains("Arm · "), "{robot} step {k}: no arm\n{text}");
-            let formula = step.equation.formula_unicode(step.link, a.dof());
+            let formula = nelab::worked::formula_of(step).unicode();
             let head: String = formula.chars().take(12).collect();
             assert!(text.contains(&head), "{robot} step {k}: no equation `{head}`\n{text}");
             let value = format::value(&step.value, &format::Notation::default());

@@ -9,7 +9,7 @@ use crate::derive::{
 use crate::dynamics::{JointKind, Step, Value, trace};
 use crate::report::display::{self, Row, TERMINAL_COLUMNS, latex_width};
 use crate::report::latex::{escape, tag};
-use crate::report::substitute::{Operands, named_latex, substitute};
+use crate::report::latex::{named_latex, put_in};
 use crate::robot::{RobotModel, resolve};
 use crate::symbolic::{Expr, Form, Language, Numbers, budget, code};
 use std::cell::Cell;
@@ -262,7 +262,6 @@ fn trace_items(model: &RobotModel, args: &DeriveArgs, layout: &Layout) -> Vec<It
         let text = latex_fitted(f, &joints);
         if sum { format!(r"\left({text}\right)") } else { text }
     };
-    let operands = Operands { robot: &robot, state: &state, trace: &result, show: &show };
     result
         .steps
         .iter()
@@ -272,13 +271,13 @@ fn trace_items(model: &RobotModel, args: &DeriveArgs, layout: &Layout) -> Vec<It
                 Value::Scalar(x) => vec![values(model, args, x)],
             };
             let label = step.equation.label();
-            let formula = step.equation.formula_latex(step.link, model.dof());
-            let worked = Some(substitute(&operands, step)).filter(|w| !w.rhs.is_empty());
+            let w = crate::worked::worked(&robot, &state, &result, step);
+            let put = Some(put_in(&w, &show, false, crate::worked::Spelling::LATEX)).filter(|(rhs, _)| !rhs.is_empty());
             let substituted = latex.then(|| {
                 let mut text = String::new();
                 let tag = tag(&label, &mut text);
                 let shown: Vec<String> = values.iter().map(&show).collect();
-                text + &crate::report::latex::worked(&operands, step, &tag, &shown, "")
+                text + &crate::report::latex::worked(&w, &show, &tag, &shown, "")
             });
             Item {
                 plain: format!("{}_{}_{}", step.quantity.name(), step.frame, step.link),
@@ -292,10 +291,10 @@ fn trace_items(model: &RobotModel, args: &DeriveArgs, layout: &Layout) -> Vec<It
                     quantity: step.quantity.name(),
                     frame: step.frame,
                     equation: label,
-                    formula_unicode: step.equation.formula_unicode(step.link, model.dof()),
-                    formula_latex: formula,
-                    substituted: worked.map(|w| {
-                        (w.rhs, w.where_.iter().map(|(name, value)| (name.clone(), named_latex(value))).collect())
+                    formula_unicode: w.unicode(),
+                    formula_latex: w.latex(),
+                    substituted: put.map(|(rhs, where_)| {
+                        (rhs, where_.iter().map(|(name, value)| (name.clone(), named_latex(value))).collect())
                     }),
                 }),
             }

@@ -1,16 +1,13 @@
-//! The equations a trace step comes from: their numbers in the notes (or names in
-//! Craig) and their formulas, written once in LaTeX and rendered to Unicode.
-//!
-//! Formulas use `i`, `i-1`, `i+1`, `ci`, `n`, `n+1` as indices; [`Equation::formula_latex`]
-//! and [`Equation::formula_unicode`] put in the link number.
+//! The equations a trace step comes from: their numbers in the notes (or names in Craig).
+//! Their formulas are trees (`crate::worked`), rendered to LaTeX and Unicode there.
 
 /// Where a step's formula comes from.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
 pub enum Equation {
     /// The initialization of §4.4: ω_0, ω̇_0, v̇_0 (with gravity) and the tip load.
     Init(Init),
-    /// An equation of the notes, by its number (11–23).
-    Notes(u8),
+    /// One of the numbered equations of the notes (11–23, standard DH).
+    Notes(Notes),
     /// A step of Craig's iterative Newton–Euler algorithm (modified DH).
     Craig(Craig),
 }
@@ -24,6 +21,58 @@ pub enum Init {
     /// Notes: ^n f_n (the notes write f_{n+1}); Craig: ^{n+1}f_{n+1}.
     TipForce,
     TipMoment,
+}
+
+/// The numbered equations of the notes (§4.4, standard DH), by what they compute.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+pub enum Notes {
+    /// (11) ω, revolute joint.
+    OmegaRevolute,
+    /// (12) ω̇, revolute joint.
+    OmegaDotRevolute,
+    /// (13) v̇, revolute joint.
+    VDotRevolute,
+    /// (14) ω, prismatic joint.
+    OmegaPrismatic,
+    /// (15) ω̇, prismatic joint.
+    OmegaDotPrismatic,
+    /// (16) v̇, prismatic joint.
+    VDotPrismatic,
+    /// (17) v̇c.
+    VcDot,
+    /// (18) F = m v̇c.
+    Force,
+    /// (19) N = I ω̇ + ω × I ω.
+    Moment,
+    /// (20) f, inward.
+    ForceBalance,
+    /// (21) n, inward.
+    MomentBalance,
+    /// (22) τ = nᵀẐ.
+    TauRevolute,
+    /// (23) τ = fᵀẐ.
+    TauPrismatic,
+}
+
+impl Notes {
+    /// The equation's number in the notes: 11–23.
+    pub fn number(self) -> u8 {
+        match self {
+            Notes::OmegaRevolute => 11,
+            Notes::OmegaDotRevolute => 12,
+            Notes::VDotRevolute => 13,
+            Notes::OmegaPrismatic => 14,
+            Notes::OmegaDotPrismatic => 15,
+            Notes::VDotPrismatic => 16,
+            Notes::VcDot => 17,
+            Notes::Force => 18,
+            Notes::Moment => 19,
+            Notes::ForceBalance => 20,
+            Notes::MomentBalance => 21,
+            Notes::TauRevolute => 22,
+            Notes::TauPrismatic => 23,
+        }
+    }
 }
 
 /// Craig's steps, named as in his summary of the algorithm (§6.5).
@@ -44,91 +93,14 @@ pub enum Craig {
     TauPrismatic,
 }
 
-const V13: &str = r"{}^{i}\dot{v}_{i} = {}^{i}R_{i-1}\,{}^{i-1}\dot{v}_{i-1} + {}^{i}\dot{\omega}_{i} \times {}^{i}R_{i-1}\,{}^{i-1}P_{i} + {}^{i}\omega_{i} \times \left({}^{i}\omega_{i} \times {}^{i}R_{i-1}\,{}^{i-1}P_{i}\right)";
-const V_CRAIG: &str = r"{}^{i}\dot{v}_{i} = {}^{i}R_{i-1}\left({}^{i-1}\dot{\omega}_{i-1} \times {}^{i-1}P_{i} + {}^{i-1}\omega_{i-1} \times \left({}^{i-1}\omega_{i-1} \times {}^{i-1}P_{i}\right) + {}^{i-1}\dot{v}_{i-1}\right)";
-
 impl Equation {
     /// A short citation: `(11)` for the notes, `Craig: outward ω̇ (revolute)` for Craig.
     pub fn label(self) -> String {
         match self {
             Equation::Init(_) => "§4.4".into(),
-            Equation::Notes(k) => format!("({k})"),
+            Equation::Notes(e) => format!("({})", e.number()),
             Equation::Craig(c) => format!("Craig: {}", c.name()),
         }
-    }
-
-    /// The formula in LaTeX (math mode, no delimiters) for iteration `i` of an `n`-link arm.
-    pub fn formula_latex(self, i: usize, n: usize) -> String {
-        fill_indices(&self.template(), i, n)
-    }
-
-    /// The formula in Unicode, as on the board: `²ω₂ = ²R₁ (¹ω₁ + θ̇₂ ¹Ẑ₁)`.
-    pub fn formula_unicode(self, i: usize, n: usize) -> String {
-        latex_to_unicode(&self.formula_latex(i, n))
-    }
-
-    fn template(self) -> String {
-        let s = match self {
-            Equation::Init(Init::Omega) => r"{}^{0}\omega_{0} = 0",
-            Equation::Init(Init::OmegaDot) => r"{}^{0}\dot{\omega}_{0} = 0",
-            Equation::Init(Init::VDot) => r"{}^{0}\dot{v}_{0} = -{}^{0}g",
-            Equation::Init(Init::TipForce) => r"{}^{n}f_{n} = f_{tip}",
-            Equation::Init(Init::TipMoment) => r"{}^{n}n_{n} = n_{tip} + {}^{n}P_{tip} \times f_{tip}",
-            Equation::Notes(11) => {
-                r"{}^{i}\omega_{i} = {}^{i}R_{i-1}\left({}^{i-1}\omega_{i-1} + \dot{\theta}_{i}\,{}^{i-1}\hat{Z}_{i-1}\right)"
-            }
-            Equation::Notes(12) => {
-                r"{}^{i}\dot{\omega}_{i} = {}^{i}R_{i-1}\left({}^{i-1}\dot{\omega}_{i-1} + \ddot{\theta}_{i}\,{}^{i-1}\hat{Z}_{i-1} + {}^{i-1}\omega_{i-1} \times \dot{\theta}_{i}\,{}^{i-1}\hat{Z}_{i-1}\right)"
-            }
-            Equation::Notes(13) => V13,
-            Equation::Notes(14) | Equation::Craig(Craig::OmegaPrismatic) => {
-                r"{}^{i}\omega_{i} = {}^{i}R_{i-1}\,{}^{i-1}\omega_{i-1}"
-            }
-            Equation::Notes(15) | Equation::Craig(Craig::OmegaDotPrismatic) => {
-                r"{}^{i}\dot{\omega}_{i} = {}^{i}R_{i-1}\,{}^{i-1}\dot{\omega}_{i-1}"
-            }
-            Equation::Notes(16) => {
-                return format!(
-                    r"{V13} + 2\,{{}}^{{i}}\omega_{{i}} \times {{}}^{{i}}R_{{i-1}}\,\dot{{d}}_{{i}}\,{{}}^{{i-1}}\hat{{Z}}_{{i-1}} + {{}}^{{i}}R_{{i-1}}\,\ddot{{d}}_{{i}}\,{{}}^{{i-1}}\hat{{Z}}_{{i-1}}"
-                );
-            }
-            Equation::Notes(17) => {
-                r"{}^{i}\dot{v}_{ci} = {}^{i}\dot{v}_{i} + {}^{i}\dot{\omega}_{i} \times {}^{i}P_{ci} + {}^{i}\omega_{i} \times \left({}^{i}\omega_{i} \times {}^{i}P_{ci}\right)"
-            }
-            Equation::Notes(18) | Equation::Craig(Craig::Force) => r"{}^{i}F_{i} = m_{i}\,{}^{i}\dot{v}_{ci}",
-            Equation::Notes(19) | Equation::Craig(Craig::Moment) => {
-                r"{}^{i}N_{i} = {}^{ci}I_{i}\,{}^{i}\dot{\omega}_{i} + {}^{i}\omega_{i} \times {}^{ci}I_{i}\,{}^{i}\omega_{i}"
-            }
-            Equation::Notes(20) => r"{}^{i-1}f_{i-1} = {}^{i-1}R_{i}\left({}^{i}F_{i} + {}^{i}f_{i}\right)",
-            Equation::Notes(21) => {
-                r"{}^{i-1}n_{i-1} = {}^{i-1}R_{i}\left[{}^{i}N_{i} + {}^{i}n_{i} + \left({}^{i}P_{ci} - {}^{i}P_{i-1}\right) \times {}^{i}R_{i-1}\,{}^{i-1}f_{i-1} - {}^{i}P_{ci} \times {}^{i}f_{i}\right]"
-            }
-            Equation::Notes(22) => r"\tau_{i} = {}^{i-1}n_{i-1}^{T}\,{}^{i-1}\hat{Z}_{i-1}",
-            Equation::Notes(23) => r"\tau_{i} = {}^{i-1}f_{i-1}^{T}\,{}^{i-1}\hat{Z}_{i-1}",
-            Equation::Notes(_) => r"\text{(no such equation)}",
-            Equation::Craig(Craig::OmegaRevolute) => {
-                r"{}^{i}\omega_{i} = {}^{i}R_{i-1}\,{}^{i-1}\omega_{i-1} + \dot{\theta}_{i}\,{}^{i}\hat{Z}_{i}"
-            }
-            Equation::Craig(Craig::OmegaDotRevolute) => {
-                r"{}^{i}\dot{\omega}_{i} = {}^{i}R_{i-1}\,{}^{i-1}\dot{\omega}_{i-1} + {}^{i}R_{i-1}\,{}^{i-1}\omega_{i-1} \times \dot{\theta}_{i}\,{}^{i}\hat{Z}_{i} + \ddot{\theta}_{i}\,{}^{i}\hat{Z}_{i}"
-            }
-            Equation::Craig(Craig::VDotRevolute) => V_CRAIG,
-            Equation::Craig(Craig::VDotPrismatic) => {
-                return format!(
-                    r"{V_CRAIG} + 2\,{{}}^{{i}}\omega_{{i}} \times \dot{{d}}_{{i}}\,{{}}^{{i}}\hat{{Z}}_{{i}} + \ddot{{d}}_{{i}}\,{{}}^{{i}}\hat{{Z}}_{{i}}"
-                );
-            }
-            Equation::Craig(Craig::VcDot) => {
-                r"{}^{i}\dot{v}_{ci} = {}^{i}\dot{\omega}_{i} \times {}^{i}P_{ci} + {}^{i}\omega_{i} \times \left({}^{i}\omega_{i} \times {}^{i}P_{ci}\right) + {}^{i}\dot{v}_{i}"
-            }
-            Equation::Craig(Craig::ForceBalance) => r"{}^{i}f_{i} = {}^{i}R_{i+1}\,{}^{i+1}f_{i+1} + {}^{i}F_{i}",
-            Equation::Craig(Craig::MomentBalance) => {
-                r"{}^{i}n_{i} = {}^{i}N_{i} + {}^{i}R_{i+1}\,{}^{i+1}n_{i+1} + {}^{i}P_{ci} \times {}^{i}F_{i} + {}^{i}P_{i+1} \times {}^{i}R_{i+1}\,{}^{i+1}f_{i+1}"
-            }
-            Equation::Craig(Craig::TauRevolute) => r"\tau_{i} = {}^{i}n_{i}^{T}\,{}^{i}\hat{Z}_{i}",
-            Equation::Craig(Craig::TauPrismatic) => r"\tau_{i} = {}^{i}f_{i}^{T}\,{}^{i}\hat{Z}_{i}",
-        };
-        s.to_string()
     }
 }
 
@@ -150,26 +122,6 @@ impl Craig {
             Craig::TauPrismatic => "τ = fᵀẐ",
         }
     }
-}
-
-/// Replaces the index groups `{i}`, `{i-1}`, `{i+1}`, `{ci}`, `{n}`, `{n+1}` of a template
-/// (those right after `^` or `_`) by numbers.
-fn fill_indices(template: &str, i: usize, n: usize) -> String {
-    let groups = [
-        ("i-1", i.saturating_sub(1).to_string()),
-        ("i+1", (i + 1).to_string()),
-        ("i", i.to_string()),
-        ("ci", format!("c{i}")),
-        ("n+1", (n + 1).to_string()),
-        ("n", n.to_string()),
-    ];
-    let mut out = template.to_string();
-    for mark in ['^', '_'] {
-        for (from, to) in &groups {
-            out = out.replace(&format!("{mark}{{{from}}}"), &format!("{mark}{{{to}}}"));
-        }
-    }
-    out
 }
 
 fn superscript(c: char) -> String {
@@ -288,14 +240,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn formulas_read_like_the_board() {
-        assert_eq!(Equation::Notes(11).formula_unicode(2, 2), "²ω₂ = ²R₁(¹ω₁ + θ̇₂ ¹Ẑ₁)");
-        assert_eq!(Equation::Notes(22).formula_unicode(1, 2), "τ₁ = ⁰n₀ᵀ ⁰Ẑ₀");
-        assert_eq!(Equation::Notes(18).formula_unicode(3, 3), "³F₃ = m₃ ³v̇c₃");
-        assert_eq!(Equation::Init(Init::TipForce).formula_unicode(0, 6), "⁶f₆ = fₜᵢₚ");
-        assert_eq!(
-            Equation::Notes(20).formula_latex(2, 2),
-            r"{}^{1}f_{1} = {}^{1}R_{2}\left({}^{2}F_{2} + {}^{2}f_{2}\right)"
-        );
+    fn labels_cite_the_notes_and_craig() {
+        assert_eq!(Equation::Notes(Notes::OmegaRevolute).label(), "(11)");
+        assert_eq!(Equation::Notes(Notes::TauPrismatic).label(), "(23)");
+        assert_eq!(Equation::Init(Init::VDot).label(), "§4.4");
+        assert_eq!(Equation::Craig(Craig::OmegaDotRevolute).label(), "Craig: outward ω̇ (revolute)");
     }
 }

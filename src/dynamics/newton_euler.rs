@@ -5,7 +5,7 @@
 //! ω_0 = ω̇_0 = 0 and v̇_0 = −g, and both take the tip load from [`Tip`](super::Tip).
 
 use super::dh::LinkFrame;
-use super::equation::{Craig, Init};
+use super::equation::{Craig, Init, Notes};
 use super::mistake::Mistake;
 use super::{
     Convention, Equation, JointKind, JointState, Phase, Quantity, Recorder, Robot, Scalar, Step, Trace, Value,
@@ -275,8 +275,8 @@ fn notes<T: Scalar, R: Recorder<T>, const M: u8>(
             slips.base_axis = frame.to_child(&slips.base_axis);
         }
         let (eq_w, eq_wd, eq_v) = match link.joint {
-            JointKind::Revolute => (11, 12, 13),
-            JointKind::Prismatic => (14, 15, 16),
+            JointKind::Revolute => (Notes::OmegaRevolute, Notes::OmegaDotRevolute, Notes::VDotRevolute),
+            JointKind::Prismatic => (Notes::OmegaPrismatic, Notes::OmegaDotPrismatic, Notes::VDotPrismatic),
         };
         rec.record(vector(Forward, i, Quantity::Omega, i, Equation::Notes(eq_w), &omega_i));
         rec.record(vector(Forward, i, Quantity::OmegaDot, i, Equation::Notes(eq_wd), &omega_dot_i));
@@ -302,7 +302,7 @@ fn notes<T: Scalar, R: Recorder<T>, const M: u8>(
         } else {
             &v_dot_i + link.com_acceleration(&omega_i, &omega_dot_i)
         };
-        rec.record(vector(Forward, i, Quantity::VcDot, i, Equation::Notes(17), &v_c_dot));
+        rec.record(vector(Forward, i, Quantity::VcDot, i, Equation::Notes(Notes::VcDot), &v_c_dot));
         let slot = &mut ws.links[k];
         slot.frame = frame;
         slot.position = p;
@@ -325,8 +325,8 @@ fn notes<T: Scalar, R: Recorder<T>, const M: u8>(
         } else {
             link.inertia_times(&kin.omega_dot) + kin.omega.cross(&link.inertia_times(&kin.omega))
         };
-        rec.record(vector(Backward, i, Quantity::F, i, Equation::Notes(18), &force));
-        rec.record(vector(Backward, i, Quantity::N, i, Equation::Notes(19), &moment_i));
+        rec.record(vector(Backward, i, Quantity::F, i, Equation::Notes(Notes::Force), &force));
+        rec.record(vector(Backward, i, Quantity::N, i, Equation::Notes(Notes::Moment), &moment_i));
         // ^iR_{i-1} ^{i-1}f_{i-1} = ^iF_i + ^if_i by (20); ^iP_{i-1} = −position.
         let f_prev_in_i = force + &f;
         // (^iP_ci − ^iP_{i-1}) × f' − ^iP_ci × ^if_i, with ^iP_{i-1} = −position.
@@ -339,11 +339,11 @@ fn notes<T: Scalar, R: Recorder<T>, const M: u8>(
         let n_prev_in_i = moment_i + &moment + levers;
         f = kin.frame.to_parent(&f_prev_in_i);
         moment = kin.frame.to_parent(&n_prev_in_i);
-        rec.record(vector(Backward, i, Quantity::f, k, Equation::Notes(20), &f));
-        rec.record(vector(Backward, i, Quantity::n, k, Equation::Notes(21), &moment));
+        rec.record(vector(Backward, i, Quantity::f, k, Equation::Notes(Notes::ForceBalance), &f));
+        rec.record(vector(Backward, i, Quantity::n, k, Equation::Notes(Notes::MomentBalance), &moment));
         let (tau, eq) = match link.joint {
-            JointKind::Revolute => (moment[2].clone(), 22),
-            JointKind::Prismatic => (f[2].clone(), 23),
+            JointKind::Revolute => (moment[2].clone(), Notes::TauRevolute),
+            JointKind::Prismatic => (f[2].clone(), Notes::TauPrismatic),
         };
         rec.record(torque(i, k, Equation::Notes(eq), &tau));
         ws.tau[k] = tau;

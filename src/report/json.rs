@@ -19,7 +19,7 @@ pub fn json(run: &Run) -> String {
             };
             json!({
                 "phase": s.phase.word(), "i": s.link, "quantity": s.quantity.name(), "frame": s.frame,
-                "equation": s.equation.label(), "formula": s.equation.formula_unicode(s.link, robot.dof()), "value": value,
+                "equation": s.equation.label(), "formula": crate::worked::formula_of(s).unicode(), "value": value,
             })
         })
         .collect();

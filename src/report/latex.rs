@@ -1,9 +1,10 @@
 //! `trace --format latex`: a complete LaTeX document (amsmath) with every step.
 
 use super::display::{Row, align, fits, latex_width, room};
-use super::substitute::{Named, Operands, named_latex, substitute, substitute_named};
 use super::{Run, compact, convention_words, state_units, tau_units, unit, vector_values};
-use crate::dynamics::{Phase, Scalar, Step};
+use crate::dynamics::{Phase, Scalar};
+use crate::worked::{Amount, Operand, Spelling, Worked, latex_name, print};
+use nalgebra::Matrix3;
 use std::fmt::Write;
 
 /// The LaTeX for one non-ASCII symbol of our labels, in math mode.
@@ -104,34 +105,114 @@ fn value_rows(lead: &str, name: &str, values: &[String], suffix: &str, room: f64
         .collect()
 }
 
+/// A 3×3 matrix's entries as text, row by row.
+pub type Rows = [[String; 3]; 3];
+
+/// The value of an operand kept by name and written out below ("where …").
+#[derive(Clone, Debug, PartialEq)]
+pub enum Named {
+    Matrix(Rows),
+    Vector([String; 3]),
+}
+
+/// A worked step's right-hand side with its values put in (LaTeX), and the operands it keeps
+/// by name: rotations and inertias always, vectors too when `named` (a formula too wide with
+/// every value in place). The right-hand side is empty when there is nothing to put in.
+pub fn put_in<T: Scalar>(
+    w: &Worked<T>,
+    show: &dyn Fn(&T) -> String,
+    named: bool,
+    spelling: Spelling,
+) -> (String, Vec<(String, Named)>) {
+    if !w.has_operands() {
+        return (String::new(), Vec::new());
+    }
+    let mut where_: Vec<(String, Named)> = Vec::new();
+    let rhs = print(&w.formula.rhs, spelling, &mut |op| {
+        let name = latex_name(op);
+        let keep = |entry: (String, Named), where_: &mut Vec<(String, Named)>| {
+            if !where_.contains(&entry) {
+                where_.push(entry);
+            }
+        };
+        match (op, w.value(op)) {
+            (Operand::Axis(_), _) => r"\left[0, 0, 1\right]".into(),
+            (_, Some(Amount::Matrix(m))) => {
+                keep((name.clone(), Named::Matrix(rows(m, show))), &mut where_);
+                name
+            }
+            (Operand::JointRate { .. }, Some(Amount::Scalar(x))) => format!(r"\left({}\right)", show(x)),
+            (_, Some(Amount::Scalar(x))) => show(x),
+            (Operand::Gravity, Some(Amount::Vector(v))) => row(&[show(&v[0]), show(&v[1]), show(&v[2])]),
+            (_, Some(Amount::Vector(v))) => {
+                let components = [show(&v[0]), show(&v[1]), show(&v[2])];
+                if named {
+                    keep((name.clone(), Named::Vector(components)), &mut where_);
+                    name
+                } else {
+                    row(&components)
+                }
+            }
+            (_, None) => name,
+        }
+    });
+    (rhs, where_)
+}
+
+/// `\left[x, y, z\right]`.
+fn row(v: &[String; 3]) -> String {
+    format!(r"\left[{}, {}, {}\right]", v[0], v[1], v[2])
+}
+
+/// A matrix's entries as text.
+pub fn rows<T: Scalar>(m: &Matrix3<T>, show: &dyn Fn(&T) -> String) -> Rows {
+    std::array::from_fn(|r| std::array::from_fn(|c| show(&m[(r, c)])))
+}
+
+/// A named value in LaTeX: a matrix by rows, a vector as a column.
+pub fn named_latex(value: &Named) -> String {
+    let lines: Vec<String> = match value {
+        Named::Matrix(rows) => rows.iter().map(|r| r.join(" & ")).collect(),
+        Named::Vector(v) => v.to_vec(),
+    };
+    format!(r"\begin{{bmatrix}} {} \end{{bmatrix}}", lines.join(r" \\ "))
+}
+
 /// One worked step as an `align*` display: the formula (its left-hand side after `tag`), the
 /// same formula with the values put in — vectors in place when the line can be broken to
 /// fit, else kept by name and written out below with the matrices ("where …") — and the
-/// result, `values` with `unit`.
-pub fn worked<T: Scalar>(ops: &Operands<T>, step: &Step<T>, tag: &str, values: &[String], unit: &str) -> String {
-    let formula = step.equation.formula_latex(step.link, ops.robot.dof());
-    let (lhs, rhs) = formula.split_once(" = ").unwrap_or((&formula, ""));
+/// result, `values` (as `show` writes them) with `unit`.
+pub fn worked<T: Scalar>(
+    w: &Worked<T>,
+    show: &dyn Fn(&T) -> String,
+    tag: &str,
+    values: &[String],
+    unit: &str,
+) -> String {
+    let lhs = w.lhs_latex();
+    let rhs = print(&w.formula.rhs, Spelling::LATEX, &mut |op| latex_name(op));
     let head = Row::new(format!("{tag}{lhs}"), format!("= {rhs}"));
     let room = room(latex_width(&head.lhs));
-    let inline = substitute(ops, step);
-    let worked = if inline.rhs.is_empty() || fits(&format!("= {}", inline.rhs), room) {
+    let inline = put_in(w, show, false, Spelling::LATEX);
+    let (put, where_) = if inline.0.is_empty() || fits(&format!("= {}", inline.0), room) {
         inline
     } else {
-        substitute_named(ops, step)
+        put_in(w, show, true, Spelling::LATEX)
     };
     let mut rows = vec![head];
-    if !worked.rhs.is_empty() {
-        rows.push(Row::new("", format!("= {}", worked.rhs)));
+    // Every operand kept by name reads as the formula again: say it once.
+    if !put.is_empty() && put != rhs {
+        rows.push(Row::new("", format!("= {put}")));
     }
     let lead = r"\qquad\text{where }";
-    for (name, value) in &worked.where_ {
+    for (name, value) in &where_ {
         match value {
             Named::Vector(v) => rows.extend(value_rows(lead, name, v, "", room, r"\qquad\qquad")),
             Named::Matrix(_) => rows.push(Row::new("", format!("{lead}{name} = {}", named_latex(value)))),
         }
     }
     let suffix = if unit.is_empty() { String::new() } else { format!(r"\;{unit}") };
-    rows.extend(value_rows("", lhs, values, &suffix, room, r"\qquad"));
+    rows.extend(value_rows("", &lhs, values, &suffix, room, r"\qquad"));
     format!("\\begin{{align*}}\n{}\\end{{align*}}\n", align(&rows))
 }
 
@@ -178,7 +259,6 @@ pub fn latex(run: &Run) -> String {
     );
     let _ = writeln!(out, r"\par}}");
     let show = |x: &f64| compact(*x);
-    let operands = Operands { robot, state, trace, show: &show };
     let mut section = None;
     for step in &trace.steps {
         let this = (step.phase, if step.phase == Phase::Init { 0 } else { step.link });
@@ -193,7 +273,8 @@ pub fn latex(run: &Run) -> String {
         }
         let values: Vec<String> = vector_values(&step.value).into_iter().map(compact).collect();
         let tag = tag(&step.equation.label(), &mut out);
-        out.push_str(&worked(&operands, step, &tag, &values, unit(*robot, step).latex));
+        let w = crate::worked::worked(robot, state, trace, step);
+        out.push_str(&worked(&w, &show, &tag, &values, unit(*robot, step).latex));
     }
     let tau: Vec<String> =
         trace.tau.iter().zip(tau_units(robot)).map(|(x, u)| format!(r"{}\,{}", compact(*x), u.latex)).collect();

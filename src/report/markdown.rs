@@ -1,12 +1,14 @@
-//! `trace --format markdown`: a worked solution to hand out, one table per iteration.
+//! `trace --format markdown`: a worked solution to hand out, one table per iteration. The
+//! formulas and the values put in are math (`$…$`, as GitHub and Markdown previews render
+//! it); the results are Unicode, readable anywhere.
 
-use super::substitute::{Operands, named_inline, substitute};
+use super::latex::{Named, put_in};
 use super::{
     Run, compact, compact_list, convention_words, html_safe, state_units, tau_with_units, unit, vector_values,
     with_units,
 };
 use crate::dynamics::Phase;
-use crate::dynamics::latex_to_unicode;
+use crate::worked::{Spelling, latex_name, print};
 use std::fmt::Write;
 
 fn heading(phase: Phase, link: usize) -> String {
@@ -14,6 +16,16 @@ fn heading(phase: Phase, link: usize) -> String {
         Phase::Init => "Initialization".into(),
         Phase::Forward => format!("Forward iteration, i = {link}"),
         Phase::Backward => format!("Backward iteration, i = {link}"),
+    }
+}
+
+/// A named value on one line, in math: `\left[\left[a, b, c\right], …\right]` (no `\\`, which
+/// Markdown would read as an escape).
+fn inline(value: &Named) -> String {
+    let row = |r: &[String]| format!(r"\left[{}\right]", r.join(", "));
+    match value {
+        Named::Matrix(rows) => row(&rows.iter().map(|r| row(r)).collect::<Vec<_>>()),
+        Named::Vector(v) => row(v),
     }
 }
 
@@ -26,7 +38,8 @@ pub fn markdown(run: &Run) -> String {
     if !model.source.is_empty() {
         let _ = writeln!(out, "- source: {}", html_safe(&model.source));
     }
-    let parameters: Vec<String> = model.parameters.iter().map(|p| format!("{} = {}", p.name, p.value)).collect();
+    let parameters: Vec<String> =
+        model.parameters.iter().map(|p| format!("{} = {}", html_safe(&p.name), p.value)).collect();
     let _ =
         writeln!(out, "- parameters: {}", if parameters.is_empty() { "none".into() } else { parameters.join(", ") });
     let _ = writeln!(
@@ -38,7 +51,6 @@ pub fn markdown(run: &Run) -> String {
     );
     let _ = writeln!(out, "- gravity g = {} m/s² in {{0}}, so v̇₀ = −g", compact_list(robot.gravity.as_slice()));
     let show = |x: &f64| compact(*x);
-    let operands = Operands { robot, state, trace, show: &show };
     let mut current = String::new();
     for step in &trace.steps {
         let this = heading(step.phase, step.link);
@@ -48,18 +60,18 @@ pub fn markdown(run: &Run) -> String {
         }
         let values = vector_values(&step.value);
         let value = if values.len() == 1 { compact(values[0]) } else { compact_list(&values) };
-        let formula = step.equation.formula_unicode(step.link, robot.dof());
-        let worked = substitute(&operands, step);
-        let mut with_values =
-            if worked.rhs.is_empty() { String::new() } else { format!("= {}", latex_to_unicode(&worked.rhs)) };
-        for (name, value) in &worked.where_ {
-            let _ = write!(with_values, "; {} = {}", latex_to_unicode(name), named_inline(value));
+        let w = crate::worked::worked(*robot, *state, *trace, step);
+        let side = |t| print(t, Spelling::MARKDOWN, &mut |op| latex_name(op));
+        let formula = format!("${} = {}$", side(&w.formula.lhs), side(&w.formula.rhs));
+        let (rhs, where_) = put_in(&w, &show, false, Spelling::MARKDOWN);
+        let mut with_values = if rhs.is_empty() { String::new() } else { format!("$= {rhs}$") };
+        for (name, value) in &where_ {
+            let _ = write!(with_values, "; ${name} = {}$", inline(value));
         }
         let _ = writeln!(
             out,
-            "| {} | {} | {with_values} | {} = {value} {} |",
+            "| {} | {formula} | {with_values} | {} = {value} {} |",
             step.equation.label(),
-            formula,
             step.notation(),
             unit(*robot, step).unicode
         );

@@ -6,7 +6,6 @@ mod escape;
 mod json;
 pub mod latex;
 mod markdown;
-pub mod substitute;
 mod table;
 
 pub use escape::{html_safe, print_error, terminal_safe};

@@ -1031,7 +1031,6 @@ impl Graded {
 /// a syntax error is reported for its entry and the others are still graded.
 pub fn grade_sheet(model: &RobotModel, sheet: &Sheet, options: &Options, hide_answer: bool) -> Graded {
     let mut checker = Checker::new(model, options);
-    let n = model.dof();
     let position = |symbolic: &Trace<Expr>, t: Target| {
         symbolic.steps.iter().position(|s| match t {
             Target::Tau(i) => s.quantity == Quantity::Tau && s.link == i,
@@ -1051,7 +1050,7 @@ pub fn grade_sheet(model: &RobotModel, sheet: &Sheet, options: &Options, hide_an
             ),
             Ok((t, at)) => {
                 let step = &checker.right.steps[at];
-                let (equation, formula) = (step.equation.label(), step.equation.formula_unicode(step.link, n));
+                let (equation, formula) = (step.equation.label(), crate::worked::formula_of(step).unicode());
                 match checker.check(t, answer, hide_answer) {
                     Ok(v) => (
                         at,

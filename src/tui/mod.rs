@@ -24,7 +24,6 @@ pub mod format;
 pub mod keys;
 pub mod lesson;
 pub mod render;
-pub mod substitute;
 pub mod terminal;
 pub mod theme;
 

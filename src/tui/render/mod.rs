@@ -27,6 +27,7 @@ mod pose;
 mod status;
 mod step;
 mod table;
+mod worked;
 
 pub use lesson::lesson_lines;
 pub use step::step_lines;

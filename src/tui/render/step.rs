@@ -7,9 +7,9 @@
 
 use super::super::app::{App, Mode};
 use super::super::format::{self, Notation, Show};
-use super::super::substitute::{Operand, Sheet, Shown, substitute};
 use super::block;
-use crate::dynamics::{Convention, Craig, Equation, Phase, Quantity, Step};
+use super::worked::{Named, Sheet, Shown};
+use crate::dynamics::{Convention, Craig, Equation, Notes, Phase, Quantity, Step};
 use crate::i18n::{Lang, Load, Msg};
 use crate::report::display_width;
 use ratatui::Frame;
@@ -71,7 +71,7 @@ pub fn describe<T>(step: &Step<T>, convention: Convention, lang: Lang) -> String
         (_, Quantity::f) => at_joint(Load::Force),
         (_, Quantity::n) => at_joint(Load::Moment),
         (_, Quantity::Tau) => match step.equation {
-            Equation::Notes(23) | Equation::Craig(Craig::TauPrismatic) => Msg::TauForce { i },
+            Equation::Notes(Notes::TauPrismatic) | Equation::Craig(Craig::TauPrismatic) => Msg::TauForce { i },
             _ => Msg::TauTorque { i },
         },
     };
@@ -158,11 +158,10 @@ pub fn step_sections(app: &App, width: u16) -> Sections {
         s.heading.push(Line::from(app.text(&Msg::NoSteps)));
         return s;
     };
-    let n = app.dof();
     s.heading.push(Line::styled(heading(step, app.lang), theme.base().add_modifier(Modifier::BOLD)));
     let about = describe(step, app.robot.convention, app.lang);
     s.about.extend(wrap(&about, usize::from(width).max(20), 0).into_iter().map(|l| Line::styled(l, theme.dim())));
-    let formula = step.equation.formula_unicode(step.link, n);
+    let formula = crate::worked::formula_of(step).unicode();
     let indent = formula.find(" = ").map_or(2, |k| display_width(&formula[..k]) + 1);
     let width = usize::from(width).max(20);
     s.formula.extend(wrap_formula(&formula, width, indent + 2).into_iter().map(Line::from));
@@ -174,20 +173,13 @@ pub fn step_sections(app: &App, width: u16) -> Sections {
     let styles = Styles { result: theme.fg(theme.result).add_modifier(Modifier::BOLD), dim: theme.dim() };
     match (app.mode, &app.symbolic) {
         (Mode::Symbolic, Some(sym)) => {
-            let sheet = Sheet {
-                robot: &sym.robot,
-                state: &sym.state,
-                trace: &sym.trace,
-                notation: &sym.notation,
-                lang: app.lang,
-            };
-            worked_lines(&sheet, app.cursor, indent, width, true, app.lang, styles, &mut s);
+            let sheet = Sheet { robot: &sym.robot, trace: &sym.trace, notation: &sym.notation, lang: app.lang };
+            worked_lines(&sheet, &sym.state, app.cursor, indent, width, true, styles, &mut s);
         }
         _ => {
             let plain = Notation::default();
-            let sheet =
-                Sheet { robot: &app.robot, state: &app.state, trace: &app.trace, notation: &plain, lang: app.lang };
-            worked_lines(&sheet, app.cursor, indent, width, false, app.lang, styles, &mut s);
+            let sheet = Sheet { robot: &app.robot, trace: &app.trace, notation: &plain, lang: app.lang };
+            worked_lines(&sheet, &app.state, app.cursor, indent, width, false, styles, &mut s);
         }
     }
     s
@@ -205,16 +197,17 @@ struct Styles {
 #[allow(clippy::too_many_arguments)]
 fn worked_lines<T: crate::dynamics::Scalar + Show>(
     sheet: &Sheet<T>,
+    state: &crate::dynamics::JointState<T>,
     k: usize,
     indent: usize,
     width: usize,
     closed_form: bool,
-    lang: Lang,
     styles: Styles,
     s: &mut Sections,
 ) {
     let Some(step) = sheet.trace.steps.get(k) else { return };
-    let worked = substitute(sheet, k).unwrap_or_default();
+    let lang = sheet.lang;
+    let worked = sheet.put_in(&crate::worked::worked(sheet.robot, state, sheet.trace, step));
     let pad = " ".repeat(indent);
     let value = format::value(&step.value, sheet.notation);
     let style = styles.result;
@@ -247,7 +240,7 @@ fn worked_lines<T: crate::dynamics::Scalar + Show>(
     }
 }
 
-fn operand_lines(lead: &str, op: &Operand, width: usize, dim: Style, lines: &mut Vec<Line<'static>>) {
+fn operand_lines(lead: &str, op: &Named, width: usize, dim: Style, lines: &mut Vec<Line<'static>>) {
     match &op.value {
         Shown::Text(t) => {
             let text = format!("{lead}{} = {t}", op.name);
