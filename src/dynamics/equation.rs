@@ -152,7 +152,7 @@ fn subscript(c: char) -> String {
     s.to_string()
 }
 
-/// Renders the small LaTeX vocabulary of the templates as Unicode.
+/// Renders a small LaTeX vocabulary (scripts `^{…}`, `_{…}`, accents, ω, θ, τ, ×) as Unicode.
 pub fn latex_to_unicode(latex: &str) -> String {
     let chars: Vec<char> = latex.chars().collect();
     let mut out = String::new();

@@ -5,7 +5,7 @@
 //! and the state the recursion ran on; nothing here computes a dynamic quantity. Generic over
 //! the scalar: numbers (`f64`) and closed forms (`Expr`) alike. The stepper, the Markdown and
 //! LaTeX reports and `derive --form trace` render the one [`Worked`] value, each in its own
-//! spelling ([`print`]).
+//! spelling ([`print`](mod@print)).
 
 pub mod print;
 pub mod tree;
