@@ -13,8 +13,7 @@ pub mod tree;
 pub use print::{Spelling, latex_name, print, unicode_name};
 pub use tree::{Formula, Operand, Point, Rate, Term, formula};
 
-use crate::dynamics::JointState;
-use crate::dynamics::{Convention, Robot, Scalar, Step, Trace, Value};
+use crate::dynamics::{Convention, JointState, Robot, Scalar, Step, Trace, Value};
 use nalgebra::{Matrix3, Vector3};
 
 /// An operand's value.
