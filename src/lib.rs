@@ -49,6 +49,7 @@
 //! | [`i18n`] | the words of the interface in pt-BR and en; the language from --lang, LC_ALL, LC_MESSAGES, LANG |
 //! | [`tui`] | the interactive stepper: app state, `update(Action)`, pure rendering |
 //! | [`words`] | counts that agree with their noun |
+//! | [`workbench`] | model + overrides + state → numeric and symbolic arm, trace, poses; numbers typed by a person |
 
 pub mod batch;
 pub mod cli;
@@ -63,3 +64,4 @@ pub mod symbolic;
 pub mod teach;
 pub mod tui;
 pub mod words;
+pub mod workbench;

@@ -27,7 +27,7 @@ fn main() -> ExitCode {
                 theme: cli.theme,
                 play_seconds: Some(cli.play_seconds),
             };
-            return nelab::tui::main(&cli.robots, options, &cli.state);
+            return nelab::tui::main(&cli.robots, options, &cli.state.inputs());
         }
     };
     let mut stdout = std::io::stdout().lock();

@@ -97,7 +97,7 @@ pub(crate) fn row_error(file: Option<&str>, e: &crate::batch::rows::RowError) ->
 }
 
 pub(crate) fn run(args: &BatchArgs, out: &mut dyn Write) -> Result<(), Failure> {
-    let setup = args.arm.state_args().setup(resolve(&args.robot)?)?;
+    let bench = args.arm.state_args().workbench(resolve(&args.robot)?)?;
     let input = open_input(args.file.as_deref())?;
     let columns = match (args.split, args.all) {
         (_, true) => Columns::All,
@@ -120,7 +120,7 @@ pub(crate) fn run(args: &BatchArgs, out: &mut dyn Write) -> Result<(), Failure> 
         }
     };
     let mut writer = std::io::BufWriter::with_capacity(1 << 16, out);
-    let result = batch(&setup.robot, input, &mut writer, &options, &mut progress);
+    let result = batch(bench.robot(), input, &mut writer, &options, &mut progress);
     if shown {
         eprint!("\r\x1b[K");
     }

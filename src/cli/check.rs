@@ -1,10 +1,11 @@
 //! `nelab check ROBOT --tau N 'EXPR' | --quantity NAME 'EXPR' | --answers FILE`.
 
-use super::{CliError, Failure, Status, bounded, state::apply_overrides};
+use super::{CliError, Failure, Status, bounded};
 use crate::robot::{read_text, resolve, resolve_from_sheet};
 use crate::teach::check::{
     CheckError, Kind, Options, Verdict, check_with, grade_sheet, read_assumptions, read_sheet, target,
 };
+use crate::workbench::apply_overrides;
 use std::io::Write;
 use std::path::PathBuf;
 

@@ -1,6 +1,6 @@
 //! `nelab derive ROBOT`: closed forms — τ, M/V/G, or every step — symbolically.
 
-use super::{CliError, Failure, bounded, state::apply_overrides};
+use super::{CliError, Failure, bounded};
 use crate::derive::emit::record_tau;
 use crate::derive::{
     Mvg, christoffel, coriolis, evaluate_constants, skew_defects, split, tau_lagrange, tau_newton_euler, textbook,
@@ -12,6 +12,7 @@ use crate::report::latex::{escape, tag};
 use crate::report::substitute::{Operands, named_latex, substitute};
 use crate::robot::{RobotModel, resolve};
 use crate::symbolic::{Expr, Form, Language, Numbers, budget, code};
+use crate::workbench::apply_overrides;
 use std::cell::Cell;
 use std::fmt::Write as _;
 use std::io::Write;

@@ -20,7 +20,7 @@ pub use check::CheckArgs;
 pub use derive::{DeriveArgs, DeriveForm, DeriveFormat, Method};
 pub use exercise::ExerciseArgs;
 pub use plot::PlotArgs;
-pub use state::{Setup, StateArgs};
+pub use state::StateArgs;
 pub use trajectory::{MoveArgs, RowFormat, TrajectoryArgs};
 pub use verify::VerifyArgs;
 
@@ -231,6 +231,18 @@ pub(crate) enum Failure {
 impl From<CliError> for Failure {
     fn from(e: CliError) -> Self {
         Failure::Input(e)
+    }
+}
+
+impl From<crate::workbench::InputError> for CliError {
+    fn from(e: crate::workbench::InputError) -> Self {
+        CliError { message: e.message, hint: e.hint }
+    }
+}
+
+impl From<crate::workbench::InputError> for Failure {
+    fn from(e: crate::workbench::InputError) -> Self {
+        Failure::Input(e.into())
     }
 }
 

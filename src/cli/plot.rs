@@ -22,12 +22,12 @@ pub struct PlotArgs {
 
 pub(crate) fn run(args: &PlotArgs, out: &mut dyn Write) -> Result<(), Failure> {
     let (model, path) = args.motion.path(&args.arm.set)?;
-    let setup = args.arm.state_args().setup(model)?;
-    let samples = profile(&setup.robot, &path, args.motion.steps);
-    let title = format!("{}: τ(t) = M q̈ + V + G along a quintic move of {} s", setup.model.name, path.duration());
-    draw(&samples, &setup.robot.joint_kinds(), &title, &args.output).map_err(|e| {
+    let bench = args.arm.state_args().workbench(model)?;
+    let samples = profile(bench.robot(), &path, args.motion.steps);
+    let title = format!("{}: τ(t) = M q̈ + V + G along a quintic move of {} s", bench.model().name, path.duration());
+    draw(&samples, &bench.robot().joint_kinds(), &title, &args.output).map_err(|e| {
         CliError::new(format!("cannot draw {}: {}", args.output.display(), e.0)).hint("give -o tau.svg or -o tau.png")
     })?;
-    writeln!(out, "wrote {} ({} samples, {} joints)", args.output.display(), samples.len(), setup.robot.dof())?;
+    writeln!(out, "wrote {} ({} samples, {} joints)", args.output.display(), samples.len(), bench.robot().dof())?;
     Ok(())
 }

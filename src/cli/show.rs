@@ -1,10 +1,11 @@
 //! `nelab show ROBOT`: the DH table, the inertial parameters and the warnings.
 
-use super::{Failure, state::apply_overrides};
+use super::Failure;
 use crate::dynamics::{Convention, JointKind};
 use crate::report::pad;
 use crate::robot::{RobotModel, resolve};
 use crate::symbolic::Expr;
+use crate::workbench::apply_overrides;
 use std::io::Write;
 
 /// An expression, with its number when it is not already one: `l1 (= 1)`.

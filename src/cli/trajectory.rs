@@ -1,11 +1,11 @@
 //! `nelab trajectory ROBOT --from Q --to Q --time T [--steps N]`: a quintic rest-to-rest move
 //! as rows `t,q1..qn,qd1..qdn,qdd1..qddn` (CSV) or JSON lines, the input of `nelab batch`.
 
-use super::state::{joint_values, number};
 use super::{CliError, Failure};
 use crate::batch::rows::{Format, state_columns};
 use crate::dynamics::Quintic;
 use crate::robot::{RobotModel, resolve};
+use crate::workbench::{apply_overrides, flag_number, joint_values};
 use std::io::Write;
 
 /// The move both `trajectory` and `plot` take.
@@ -37,10 +37,10 @@ impl MoveArgs {
     /// The robot does not load, or a flag is malformed.
     pub fn path(&self, set: &[String]) -> Result<(RobotModel, Quintic), CliError> {
         let mut model = resolve(&self.robot)?;
-        super::state::apply_overrides(&mut model, set)?;
+        apply_overrides(&mut model, set)?;
         let from = joint_values(&self.from, "--from", &model, self.deg)?;
         let to = joint_values(&self.to, "--to", &model, self.deg)?;
-        let time = number(&self.time, "--time", &model)?;
+        let time = flag_number(&self.time, "--time", &model)?;
         if self.steps < 2 {
             return Err(CliError::new(format!("--steps {} is too few: the two ends need 2", self.steps))
                 .hint("for example --steps 101"));

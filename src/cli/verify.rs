@@ -67,7 +67,7 @@ pub(crate) fn run(args: &VerifyArgs, out: &mut dyn Write) -> Result<Status, Fail
             .hint("for example --tol 1e-6")
             .into());
     }
-    let setup = args.arm.state_args().setup(resolve(&args.robot)?)?;
+    let bench = args.arm.state_args().workbench(resolve(&args.robot)?)?;
     let mut text = String::new();
     let input = open_input(Some(&args.file))?;
     input
@@ -77,8 +77,8 @@ pub(crate) fn run(args: &VerifyArgs, out: &mut dyn Write) -> Result<Status, Fail
     if text.len() as u64 > MAX_BYTES {
         return Err(CliError::new(format!("{} is larger than {} MiB", args.file, MAX_BYTES >> 20)).into());
     }
-    let answers = read_answers(&text, setup.robot.dof()).map_err(|e| row_error(Some(&args.file), &e))?;
-    let verdicts = verify(&setup.robot, &answers, args.tol);
+    let answers = read_answers(&text, bench.robot().dof()).map_err(|e| row_error(Some(&args.file), &e))?;
+    let verdicts = verify(bench.robot(), &answers, args.tol);
     for (k, v) in verdicts.iter().enumerate() {
         out.write_all(describe(v, k).as_bytes())?;
     }

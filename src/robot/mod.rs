@@ -22,14 +22,22 @@ use std::path::Path;
 /// # Errors
 /// An unknown id (with the near one), an unreadable file, or the file's first problem.
 pub fn resolve(name: &str) -> Result<RobotModel, RobotError> {
-    if let Some((id, text)) = BUNDLED.iter().find(|(id, _)| *id == name) {
-        return load(id, &format!("robots/{id}.toml"), text);
-    }
     let path = Path::new(name);
-    if path.extension().is_some_and(|e| e == "toml") || path.exists() {
+    if !BUNDLED.iter().any(|(id, _)| *id == name) && (path.extension().is_some_and(|e| e == "toml") || path.exists()) {
         let text = read_text(path).map_err(|e| e.hint(&FileMsg::GiveRobot))?;
         let id = path.file_stem().map_or_else(|| name.to_string(), |s| s.to_string_lossy().into_owned());
         return load(&id, name, &text);
+    }
+    bundled(name)
+}
+
+/// The bundled robot `name`, read from the program itself (never from a file).
+///
+/// # Errors
+/// No bundled robot has that name (the near one and the list in the hint).
+pub fn bundled(name: &str) -> Result<RobotModel, RobotError> {
+    if let Some((id, text)) = BUNDLED.iter().find(|(id, _)| *id == name) {
+        return load(id, &format!("robots/{id}.toml"), text);
     }
     let ids = BUNDLED.iter().map(|(id, _)| *id);
     let near = crate::suggest::nearest(name, ids.clone());

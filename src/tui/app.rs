@@ -5,16 +5,16 @@
 //! becomes an [`Action`]; [`update`] applies one. Tests drive the app with actions and
 //! never need a terminal.
 
-use crate::cli::{CliError, StateArgs};
-use crate::derive::exact;
-use crate::dynamics::kinematics::{self, Pose};
+use crate::dynamics::kinematics::Pose;
 use crate::dynamics::{Convention, JointKind, JointState, Phase, Robot, Step, Trace, Value, trace};
 use crate::i18n::{Lang, Msg};
-use crate::robot::{BUNDLED, DEFAULT, RobotModel, resolve};
-use crate::symbolic::{Expr, ParseContext, Symbol, parse};
+use crate::robot::{BUNDLED, DEFAULT, RobotError, RobotModel, bundled, resolve};
+use crate::symbolic::Expr;
 use crate::teach::lesson::{Lesson, LessonStep, lessons_in};
+use crate::workbench::{InputError, Inputs, Loads, NumberError, Workbench, number};
 use nalgebra::Vector3;
 
+use super::camera::{Preset, View};
 use super::format::{self, Notation};
 use super::lesson;
 use super::render::plot::{self, PlotView};
@@ -53,23 +53,9 @@ pub struct Symbolic {
 }
 
 impl Symbolic {
-    /// The symbolic trace of `model` with the command line's overrides (as exact numbers),
-    /// gravity zero when it is off.
-    pub fn new(model: &RobotModel, overrides: &Overrides, gravity_on: bool) -> Symbolic {
-        let exactly = |v: Vector3<f64>| v.map(|x| exact(x).unwrap_or_else(Expr::undefined));
-        let mut robot = model.symbolic();
-        if let Some(g) = overrides.gravity {
-            robot.gravity = exactly(g);
-        }
-        if let Some(f) = overrides.tip_force {
-            robot.tip.force = exactly(f);
-        }
-        if let Some(m) = overrides.tip_moment {
-            robot.tip.moment = exactly(m);
-        }
-        if !gravity_on {
-            robot.gravity = Vector3::zeros();
-        }
+    /// The symbolic trace of the workbench's arm (typed loads exact, gravity zero when it is off).
+    pub fn new(bench: &Workbench) -> Symbolic {
+        let (model, robot) = (bench.model(), bench.symbolic_robot());
         let state = model.symbolic_state();
         let trace = trace(&robot, &state);
         let mut notation = Notation::new(model.joint_kinds());
@@ -109,61 +95,6 @@ pub struct OpenLesson {
     pub scroll: u16,
 }
 
-/// Where the camera looks from, in degrees: azimuth about z0, elevation above the XY plane.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct View {
-    pub azimuth: f64,
-    pub elevation: f64,
-}
-
-/// The named views: a 3-D one and the three coordinate planes of frame {0}.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Preset {
-    Oblique,
-    XY,
-    XZ,
-    YZ,
-}
-
-impl Preset {
-    pub const ALL: [Preset; 4] = [Preset::Oblique, Preset::XY, Preset::XZ, Preset::YZ];
-
-    pub fn view(self) -> View {
-        let (azimuth, elevation) = match self {
-            Preset::Oblique => (-60.0, 25.0),
-            Preset::XY => (-90.0, 90.0),
-            Preset::XZ => (-90.0, 0.0),
-            Preset::YZ => (0.0, 0.0),
-        };
-        View { azimuth, elevation }
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Preset::Oblique => "3-D",
-            Preset::XY => "XY",
-            Preset::XZ => "XZ",
-            Preset::YZ => "YZ",
-        }
-    }
-}
-
-impl View {
-    /// The preset this view is exactly, if any.
-    pub fn preset(self) -> Option<Preset> {
-        Preset::ALL.into_iter().find(|p| p.view() == self)
-    }
-
-    /// (right, up) on the screen of a point of frame {0}.
-    pub fn project(self, p: &Vector3<f64>) -> (f64, f64) {
-        let (sa, ca) = self.azimuth.to_radians().sin_cos();
-        let (se, ce) = self.elevation.to_radians().sin_cos();
-        let right = Vector3::new(-sa, ca, 0.0);
-        let up = Vector3::new(-se * ca, -se * sa, ce);
-        (right.dot(p), up.dot(p))
-    }
-}
-
 /// One robot of the picker: a bundled id or a file named on the command line.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Entry {
@@ -171,6 +102,16 @@ pub struct Entry {
     pub source: String,
     /// `Planar 2R, point masses · RR · standard`, or why it does not load.
     pub label: String,
+    /// The robot, loaded once (for the label) and kept, so choosing it reads nothing again.
+    pub model: Result<RobotModel, RobotError>,
+}
+
+impl Entry {
+    /// `source` loaded (a file is read here, never by [`update`]).
+    fn load(source: &str, lang: Lang) -> Entry {
+        let model = resolve(source);
+        Entry { label: describe(&model, lang), source: source.to_string(), model }
+    }
 }
 
 /// A field of the editor.
@@ -308,76 +249,61 @@ pub const PLAY_SLOWEST: f64 = 10.0;
 /// A slider's range is divided into this many steps (Shift: ten times as many).
 pub const SLIDER_STEPS: f64 = 40.0;
 
-/// Flags of the command line that replace what the robot file says.
-#[derive(Clone, Debug, PartialEq, Default)]
-pub struct Overrides {
-    pub gravity: Option<Vector3<f64>>,
-    pub tip_force: Option<Vector3<f64>>,
-    pub tip_moment: Option<Vector3<f64>>,
-}
-
 /// Everything the stepper shows, as plain data.
 #[derive(Clone, Debug)]
 pub struct App {
-    pub running: bool,
+    pub(super) running: bool,
     /// The robot picker's list: bundled robots, then files from the command line.
-    pub entries: Vec<Entry>,
+    pub(super) entries: Vec<Entry>,
     /// The entry of the robot shown.
-    pub current: usize,
-    /// The robot file, with `--set` and edited parameters applied.
-    pub model: RobotModel,
-    pub overrides: Overrides,
+    pub(super) current: usize,
+    /// The robot (`--set` and edited parameters applied, typed loads) in its state: the
+    /// numeric arm as the recursion ran it (gravity zero when it is off), its every step,
+    /// frames {0} … {n} in the base frame.
+    pub(super) bench: Workbench,
     /// Revolute joint values are edited in degrees (`--deg`).
-    pub degrees: bool,
-    pub gravity_on: bool,
-    /// The numeric arm as the recursion ran it (gravity zero when it is off).
-    pub robot: Robot<f64>,
-    pub state: JointState<f64>,
-    /// The recursion's every step for `robot` and `state`.
-    pub trace: Trace<f64>,
-    /// Frames {0} … {n} in the base frame, for the drawing.
-    pub poses: Vec<Pose<f64>>,
+    pub(super) degrees: bool,
     /// The index of the current step in `trace.steps`.
-    pub cursor: usize,
-    pub mode: Mode,
+    pub(super) cursor: usize,
+    pub(super) mode: Mode,
     /// The symbolic trace of the current robot and gravity, once symbolic mode asked for it.
-    pub symbolic: Option<Symbolic>,
+    pub(super) symbolic: Option<Symbolic>,
     /// The lessons in the user's language (`LANG`), and why there are none if they did not load.
-    pub lessons: Vec<Lesson>,
-    pub lessons_error: Option<String>,
+    pub(super) lessons: Vec<Lesson>,
+    pub(super) lessons_error: Option<String>,
     /// The lesson shown beside the step pane.
-    pub lesson: Option<OpenLesson>,
-    pub view: View,
+    pub(super) lesson: Option<OpenLesson>,
+    pub(super) view: View,
     /// Arrow keys turn the view instead of stepping.
-    pub view_mode: bool,
-    pub overlay: Overlay,
+    pub(super) view_mode: bool,
+    pub(super) overlay: Overlay,
     /// Lines scrolled in the step pane, columns in the table, lines in the overlay.
-    pub scroll_step: u16,
-    pub scroll_table: i32,
-    pub scroll_overlay: u16,
+    pub(super) scroll_step: u16,
+    pub(super) scroll_table: i32,
+    pub(super) scroll_overlay: u16,
     /// A one-line message for the status bar, until the next action.
-    pub notice: Option<String>,
+    pub(super) notice: Option<String>,
     /// The language of every word on screen.
-    pub lang: Lang,
-    pub theme: ThemeName,
+    pub(super) lang: Lang,
+    pub(super) theme: ThemeName,
     /// `NO_COLOR` is set: highlights by reverse video.
-    pub no_color: bool,
+    pub(super) no_color: bool,
     /// The arm alone on the screen (`a`).
-    pub arm_only: bool,
+    pub(super) arm_only: bool,
     /// Auto-play, one step every `play_seconds`.
-    pub playing: bool,
-    pub play_seconds: f64,
+    pub(super) playing: bool,
+    pub(super) play_seconds: f64,
     /// Quiz mode: a step shows its formula first, its numbers after the next →.
-    pub quiz: bool,
-    pub revealed: bool,
+    pub(super) quiz: bool,
+    pub(super) revealed: bool,
     /// The parameters as the robot file gives them, before `--set` and the editor.
-    pub file_parameters: Vec<(String, f64)>,
+    pub(super) file_parameters: Vec<(String, f64)>,
     /// The commands `x` printed, written to stdout when the stepper ends.
-    pub commands: Vec<String>,
+    pub(super) commands: Vec<String>,
     /// The plot view (`t`), when open.
-    pub plot: Option<PlotView>,
+    pub(super) plot: Option<PlotView>,
     /// The plot's goal pose q*, once set in the editor.
-    pub goal: Option<Vec<f64>>,
+    pub(super) goal: Option<Vec<f64>>,
 }
 
 impl App {
@@ -385,7 +311,7 @@ impl App {
     pub fn with_lang(mut self, lang: Lang) -> App {
         self.lang = lang;
         for e in &mut self.entries {
-            e.label = describe(&e.source, lang);
+            e.label = describe(&e.model, lang);
         }
         match lessons_in(lang.code()) {
             Ok(l) => (self.lessons, self.lessons_error) = (l, None),
@@ -404,20 +330,13 @@ impl App {
         msg.text(self.lang)
     }
 
-    /// The stepper on the first of `robots` (default `planar2r`) with the command line's state flags.
+    /// The stepper on the first of `robots` (default `planar2r`) with the command line's state
+    /// flags. Every robot of the picker is loaded here, once.
     ///
     /// # Errors
     /// The robot does not load, or a flag is malformed (the messages of `nelab trace`).
-    pub fn new(robots: &[String], args: &StateArgs) -> Result<App, CliError> {
+    pub fn new(robots: &[String], inputs: &Inputs) -> Result<App, StartError> {
         let first = robots.first().map_or(DEFAULT, String::as_str);
-        let file = resolve(first)?;
-        let file_parameters = file.parameters.iter().map(|p| (p.name.clone(), p.value)).collect();
-        let setup = args.setup(file)?;
-        let overrides = Overrides {
-            gravity: args.gravity.is_some().then_some(setup.robot.gravity),
-            tip_force: args.tip_force.is_some().then_some(setup.robot.tip.force),
-            tip_moment: args.tip_moment.is_some().then_some(setup.robot.tip.moment),
-        };
         let mut sources: Vec<String> = BUNDLED.iter().map(|(id, _)| (*id).to_string()).collect();
         for r in robots {
             if !sources.contains(r) {
@@ -425,32 +344,29 @@ impl App {
             }
         }
         let current = sources.iter().position(|s| s == first).unwrap_or(0);
-        let entries =
-            sources.into_iter().map(|source| Entry { label: describe(&source, Lang::default()), source }).collect();
+        let entries: Vec<Entry> = sources.iter().map(|source| Entry::load(source, Lang::default())).collect();
+        let file = entries[current].model.clone()?;
+        let file_parameters = file.parameters.iter().map(|p| (p.name.clone(), p.value)).collect();
+        let bench = Workbench::new(file, inputs)?;
         let lang = Lang::detect(None);
         let (lessons, lessons_error) = match lessons_in(lang.code()) {
             Ok(l) => (l, None),
             Err(e) => (Vec::new(), Some(e)),
         };
-        let mut app = App {
+        let view = Preset::suited_to(bench.poses()).view();
+        Ok(App {
             running: true,
             entries,
             current,
-            robot: setup.robot.clone(),
-            model: setup.model,
-            overrides,
-            degrees: args.deg,
-            gravity_on: true,
-            state: setup.state,
-            trace: Trace::with_capacity(0),
-            poses: Vec::new(),
+            bench,
+            degrees: inputs.deg,
             cursor: 0,
             mode: Mode::Numeric,
             symbolic: None,
             lessons,
             lessons_error,
             lesson: None,
-            view: Preset::Oblique.view(),
+            view,
             view_mode: false,
             overlay: Overlay::None,
             scroll_step: 0,
@@ -469,20 +385,45 @@ impl App {
             commands: Vec::new(),
             plot: None,
             goal: None,
-        };
-        app.recompute();
-        app.view = default_view(&app.poses).view();
-        Ok(app)
+        })
+    }
+
+    /// The robot model: the file with `--set` and edited parameters applied.
+    pub fn model(&self) -> &RobotModel {
+        self.bench.model()
+    }
+
+    /// The numeric arm as the recursion ran it (gravity zero when it is off).
+    pub fn robot(&self) -> &Robot<f64> {
+        self.bench.robot()
+    }
+
+    pub fn state(&self) -> &JointState<f64> {
+        self.bench.state()
+    }
+
+    /// The recursion's every step for [`App::robot`] in [`App::state`].
+    pub fn trace(&self) -> &Trace<f64> {
+        self.bench.trace()
+    }
+
+    /// Frames {0} … {n} in the base frame, for the drawing.
+    pub fn poses(&self) -> &[Pose<f64>] {
+        self.bench.poses()
+    }
+
+    pub fn gravity_on(&self) -> bool {
+        self.bench.gravity_on()
     }
 
     /// The step the stepper stands on.
     pub fn step(&self) -> Option<&Step<f64>> {
-        self.trace.steps.get(self.cursor)
+        self.trace().steps.get(self.cursor)
     }
 
     /// The number of joints n.
     pub fn dof(&self) -> usize {
-        self.robot.dof()
+        self.robot().dof()
     }
 
     /// The editor's fields, in order: q, q̇, q̈ per joint, then the parameters.
@@ -492,14 +433,14 @@ impl App {
             .map(Field::Q)
             .chain((0..n).map(Field::Qd))
             .chain((0..n).map(Field::Qdd))
-            .chain((0..self.model.parameters.len()).map(Field::Parameter))
+            .chain((0..self.model().parameters.len()).map(Field::Parameter))
             .chain((0..n).map(Field::Goal))
             .collect()
     }
 
     /// A field's name as on the board (`q₁`, `q̇₂`, `l1`) and its unit note.
     pub fn field_name(&self, field: Field) -> String {
-        let unit = |k: usize| match self.model.links.get(k).map(|l| l.joint) {
+        let unit = |k: usize| match self.model().links.get(k).map(|l| l.joint) {
             Some(JointKind::Revolute) if self.degrees => " (°)",
             _ => "",
         };
@@ -507,57 +448,47 @@ impl App {
             Field::Q(k) => format!("q{}{}", format::sub(k + 1), unit(k)),
             Field::Qd(k) => format!("q̇{}{}", format::sub(k + 1), unit(k)),
             Field::Qdd(k) => format!("q̈{}{}", format::sub(k + 1), unit(k)),
-            Field::Parameter(p) => self.model.parameters.get(p).map(|p| p.name.clone()).unwrap_or_default(),
+            Field::Parameter(p) => self.model().parameters.get(p).map(|p| p.name.clone()).unwrap_or_default(),
             Field::Goal(k) => format!("q{}*{}", format::sub(k + 1), unit(k)),
         }
     }
 
     /// A field's current value, in the unit it is edited in.
     pub fn field_value(&self, field: Field) -> f64 {
-        let shown = |k: usize, v: f64| match self.model.links.get(k).map(|l| l.joint) {
+        let shown = |k: usize, v: f64| match self.model().links.get(k).map(|l| l.joint) {
             Some(JointKind::Revolute) if self.degrees => v.to_degrees(),
             _ => v,
         };
         let at = |v: &[f64], k: usize| v.get(k).copied().unwrap_or(f64::NAN);
         match field {
-            Field::Q(k) => shown(k, at(&self.state.q, k)),
-            Field::Qd(k) => shown(k, at(&self.state.qd, k)),
-            Field::Qdd(k) => shown(k, at(&self.state.qdd, k)),
-            Field::Parameter(p) => self.model.parameters.get(p).map_or(f64::NAN, |p| p.value),
+            Field::Q(k) => shown(k, at(&self.state().q, k)),
+            Field::Qd(k) => shown(k, at(&self.state().qd, k)),
+            Field::Qdd(k) => shown(k, at(&self.state().qdd, k)),
+            Field::Parameter(p) => self.model().parameters.get(p).map_or(f64::NAN, |p| p.value),
             Field::Goal(k) => shown(k, at(&self.goal.clone().unwrap_or_else(|| plot::default_goal(self)), k)),
         }
     }
 
     /// The gravity the robot has when gravity is on (the file's, or `--gravity`).
     pub fn gravity(&self) -> Vector3<f64> {
-        self.overrides.gravity.unwrap_or_else(|| self.model.numeric().gravity)
+        self.bench.gravity()
     }
 
-    /// Runs the recursion and the forward kinematics for the current model and state.
-    fn recompute(&mut self) {
-        let mut robot = self.model.numeric();
-        if let Some(g) = self.overrides.gravity {
-            robot.gravity = g;
-        }
-        if let Some(f) = self.overrides.tip_force {
-            robot.tip.force = f;
-        }
-        if let Some(m) = self.overrides.tip_moment {
-            robot.tip.moment = m;
-        }
-        if !self.gravity_on {
-            robot.gravity = Vector3::zeros();
-        }
-        self.trace = trace(&robot, &self.state);
-        self.poses = kinematics::frames(&robot, &self.state.q);
-        self.robot = robot;
-        self.cursor = self.cursor.min(self.trace.steps.len().saturating_sub(1));
+    /// The cursor stays on a step of the trace after it ran again.
+    fn recomputed(&mut self) {
+        self.cursor = self.cursor.min(self.trace().steps.len().saturating_sub(1));
     }
 
     /// Puts the arm in `state` and runs the recursion again.
     pub(crate) fn set_state(&mut self, state: JointState<f64>) {
-        self.state = state;
-        self.recompute();
+        self.bench.set_state(state);
+        self.recomputed();
+    }
+
+    /// Changes the state in place and runs the recursion again.
+    fn edit_state(&mut self, edit: impl FnOnce(&mut JointState<f64>)) {
+        self.bench.edit_state(edit);
+        self.recomputed();
     }
 
     /// Samples the open plot view again (new goal, parameters or gravity), from the same start.
@@ -576,7 +507,7 @@ impl App {
 
     /// (phase, link) of step k: the iteration it belongs to (all of the initialization is one).
     fn group(&self, k: usize) -> Option<(Phase, usize)> {
-        self.trace.steps.get(k).map(|s| (s.phase, if s.phase == Phase::Init { 0 } else { s.link }))
+        self.trace().steps.get(k).map(|s| (s.phase, if s.phase == Phase::Init { 0 } else { s.link }))
     }
 
     fn group_start(&self, k: usize) -> usize {
@@ -589,7 +520,7 @@ impl App {
     }
 
     fn last(&self) -> usize {
-        self.trace.steps.len().saturating_sub(1)
+        self.trace().steps.len().saturating_sub(1)
     }
 
     fn go(&mut self, k: usize) {
@@ -603,25 +534,22 @@ impl App {
     }
 
     fn load(&mut self, entry: usize) -> Result<(), String> {
-        let source = self.entries.get(entry).map(|e| e.source.clone()).ok_or("no such entry")?;
-        let model = resolve(&source).map_err(|e| e.text(self.lang))?;
+        let loaded = self.entries.get(entry).map(|e| e.model.clone()).ok_or("no such entry")?;
+        let model = loaded.map_err(|e| e.text(self.lang))?;
         self.install(entry, model, None);
         Ok(())
     }
 
     /// Puts `model` (the robot of `entry`) on the screen in `state` (else its default state).
     fn install(&mut self, entry: usize, model: RobotModel, state: Option<JointState<f64>>) {
-        self.state = state.unwrap_or_else(|| model.default_state());
+        let state = state.unwrap_or_else(|| model.default_state());
         self.file_parameters = model.parameters.iter().map(|p| (p.name.clone(), p.value)).collect();
-        self.model = model;
-        self.overrides = Overrides::default();
-        self.gravity_on = true;
+        self.bench = Workbench::at(model, state);
         self.current = entry;
         self.cursor = 0;
         self.plot = None;
         self.goal = None;
-        self.recompute();
-        self.view = default_view(&self.poses).view();
+        self.view = Preset::suited_to(self.poses()).view();
         self.go(0);
         self.symbolic = None;
         if self.mode == Mode::Symbolic && !self.refresh_symbolic() {
@@ -629,12 +557,14 @@ impl App {
         }
     }
 
-    /// The entry of a robot source, added to the picker's list if it is not there.
+    /// The entry of a robot source, added to the picker's list if it is not there (every
+    /// bundled robot is listed, so what is added is a name that is not one: no file is read).
     fn entry_of(&mut self, source: &str) -> usize {
         if let Some(k) = self.entries.iter().position(|e| e.source == source) {
             return k;
         }
-        self.entries.push(Entry { label: describe(source, self.lang), source: source.to_string() });
+        let model = bundled(source);
+        self.entries.push(Entry { label: describe(&model, self.lang), source: source.to_string(), model });
         self.entries.len() - 1
     }
 
@@ -646,7 +576,7 @@ impl App {
             return false;
         }
         if self.symbolic.is_none() {
-            self.symbolic = Some(Symbolic::new(&self.model, &self.overrides, self.gravity_on));
+            self.symbolic = Some(Symbolic::new(&self.bench));
         }
         true
     }
@@ -655,7 +585,7 @@ impl App {
     pub fn symbolic_refusal(&self) -> String {
         self.text(&Msg::SymbolicRefused {
             max: SYMBOLIC_LINKS,
-            robot: &self.model.id,
+            robot: &self.model().id,
             links: self.dof(),
             source: self.source(),
         })
@@ -663,20 +593,20 @@ impl App {
 
     /// What the robot was loaded from (a bundled id or a path).
     pub fn source(&self) -> &str {
-        self.entries.get(self.current).map_or(self.model.id.as_str(), |e| e.source.as_str())
+        self.entries.get(self.current).map_or(self.model().id.as_str(), |e| e.source.as_str())
     }
 
     /// A slider's range for `field`, in SI units: q within `qlim` (else ±π rad, ±1 m), q̇
     /// within ±π rad/s (±1 m/s), q̈ within ±2π rad/s² (±2 m/s²).
     pub fn slider_range(&self, field: Field) -> (f64, f64) {
-        let kind = |k: usize| self.model.links.get(k).map_or(JointKind::Revolute, |l| l.joint);
+        let kind = |k: usize| self.model().links.get(k).map_or(JointKind::Revolute, |l| l.joint);
         let sym = |revolute: f64, prismatic: f64, k: usize| {
             let r = if kind(k) == JointKind::Revolute { revolute } else { prismatic };
             (-r, r)
         };
         let pi = std::f64::consts::PI;
         match field {
-            Field::Q(k) => self.model.links.get(k).and_then(|l| l.qlim).unwrap_or_else(|| sym(pi, 1.0, k)),
+            Field::Q(k) => self.model().links.get(k).and_then(|l| l.qlim).unwrap_or_else(|| sym(pi, 1.0, k)),
             Field::Qd(k) => sym(pi, 1.0, k),
             Field::Qdd(k) => sym(2.0 * pi, 2.0, k),
             Field::Parameter(_) | Field::Goal(_) => (f64::NEG_INFINITY, f64::INFINITY),
@@ -686,23 +616,26 @@ impl App {
     /// A joint value in SI units.
     fn joint_value(&self, field: Field) -> Option<f64> {
         match field {
-            Field::Q(k) => self.state.q.get(k).copied(),
-            Field::Qd(k) => self.state.qd.get(k).copied(),
-            Field::Qdd(k) => self.state.qdd.get(k).copied(),
+            Field::Q(k) => self.state().q.get(k).copied(),
+            Field::Qd(k) => self.state().qd.get(k).copied(),
+            Field::Qdd(k) => self.state().qdd.get(k).copied(),
             Field::Parameter(_) | Field::Goal(_) => None,
         }
     }
 
+    /// Sets a joint value (SI units) and runs the recursion again.
     fn set_joint_value(&mut self, field: Field, value: f64) {
-        let slot = match field {
-            Field::Q(k) => self.state.q.get_mut(k),
-            Field::Qd(k) => self.state.qd.get_mut(k),
-            Field::Qdd(k) => self.state.qdd.get_mut(k),
-            Field::Parameter(_) | Field::Goal(_) => None,
-        };
-        if let Some(v) = slot {
-            *v = value;
-        }
+        self.edit_state(|state| {
+            let slot = match field {
+                Field::Q(k) => state.q.get_mut(k),
+                Field::Qd(k) => state.qd.get_mut(k),
+                Field::Qdd(k) => state.qdd.get_mut(k),
+                Field::Parameter(_) | Field::Goal(_) => None,
+            };
+            if let Some(v) = slot {
+                *v = value;
+            }
+        });
     }
 
     /// Moves a slider by a step of its range (a tenth of one when `fine`), kept within the range.
@@ -714,13 +647,12 @@ impl App {
         // A value outside the range (typed in the editor) moves back towards it, never further out.
         let moved = if (lo..=hi).contains(&v) { moved.clamp(lo, hi) } else { moved };
         self.set_joint_value(field, moved);
-        self.recompute();
     }
 
     /// The joints whose q lies outside their `qlim`: (field name, value, range) as shown.
     pub fn outside_limits(&self) -> Vec<(String, f64, (f64, f64))> {
-        self.model
-            .outside_limits(&self.state.q)
+        self.model()
+            .outside_limits(&self.state().q)
             .into_iter()
             .map(|(k, q, range)| (self.field_name(Field::Q(k)), q, range))
             .collect()
@@ -729,21 +661,17 @@ impl App {
     /// What differs from the robot file: edited or `--set` parameters, gravity, tip loads.
     pub fn changes(&self) -> Vec<String> {
         let mut out: Vec<String> = self
-            .model
+            .model()
             .parameters
             .iter()
             .filter(|p| self.file_parameters.iter().find(|(n, _)| *n == p.name).is_none_or(|(_, v)| *v != p.value))
             .map(|p| format!("{} = {}", p.name, format::number(p.value)))
             .collect();
-        let v = |x: &Vector3<f64>| format::list(x.as_slice());
-        if let Some(g) = &self.overrides.gravity {
-            out.push(format!("g⃗ = {}", v(g)));
-        }
-        if let Some(f) = &self.overrides.tip_force {
-            out.push(format!("f_tip = {}", v(f)));
-        }
-        if let Some(m) = &self.overrides.tip_moment {
-            out.push(format!("n_tip = {}", v(m)));
+        let loads = self.bench.loads();
+        for (name, load) in [("g⃗", &loads.gravity), ("f_tip", &loads.tip_force), ("n_tip", &loads.tip_moment)] {
+            if let Some(l) = load {
+                out.push(format!("{name} = {}", format::list(l.value.as_slice())));
+            }
         }
         out
     }
@@ -755,21 +683,19 @@ impl App {
         let mut cmd = format!(
             "nelab trace {} --q {} --qd {} --qdd {}",
             shell_word(self.source()),
-            list(&self.state.q),
-            list(&self.state.qd),
-            list(&self.state.qdd)
+            list(&self.state().q),
+            list(&self.state().qd),
+            list(&self.state().qdd)
         );
-        for p in &self.model.parameters {
+        for p in &self.model().parameters {
             if self.file_parameters.iter().find(|(n, _)| *n == p.name).is_none_or(|(_, v)| *v != p.value) {
                 cmd.push_str(&format!(" --set {}={}", shell_word(&p.name), p.value));
             }
         }
-        let gravity = if self.gravity_on { self.overrides.gravity } else { Some(Vector3::zeros()) };
-        for (flag, v) in [
-            ("--gravity", gravity),
-            ("--tip-force", self.overrides.tip_force),
-            ("--tip-moment", self.overrides.tip_moment),
-        ] {
+        let Loads { gravity, tip_force, tip_moment } = self.bench.loads();
+        let value = |l: &Option<crate::workbench::Load>| l.as_ref().map(|l| l.value);
+        let gravity = if self.gravity_on() { value(gravity) } else { Some(Vector3::zeros()) };
+        for (flag, v) in [("--gravity", gravity), ("--tip-force", value(tip_force)), ("--tip-moment", value(tip_moment))] {
             if let Some(v) = v {
                 cmd.push_str(&format!(" {flag} {}", list(v.as_slice())));
             }
@@ -829,24 +755,25 @@ impl App {
         let model = if current.as_deref() == Some(robot) {
             None
         } else {
-            Some(resolve(robot).map_err(|e| self.text(&Msg::RobotFailed { robot, why: &e.text(self.lang) }))?)
+            let listed = self.entries.iter().find(|e| e.source == robot).map(|e| e.model.clone());
+            let loaded = listed.unwrap_or_else(|| bundled(robot));
+            Some(loaded.map_err(|e| self.text(&Msg::RobotFailed { robot, why: &e.text(self.lang) }))?)
         };
-        let state = lesson::state(step, model.as_ref().unwrap_or(&self.model), self.lang)?;
+        let state = lesson::state(step, model.as_ref().unwrap_or(&self.model()), self.lang)?;
         let mode = self.mode;
         if let Some(model) = model {
             let entry = self.entry_of(robot);
             self.install(entry, model, Some(state));
-            self.notice = Some(self.text(&Msg::StepOnRobot { name: &self.model.name, robot: &self.model.id }));
+            self.notice = Some(self.text(&Msg::StepOnRobot { name: &self.model().name, robot: &self.model().id }));
         } else {
-            self.state = state;
-            self.recompute();
+            self.set_state(state);
         }
         if mode == Mode::Symbolic && self.mode == Mode::Numeric {
             self.notice = Some(self.symbolic_refusal());
         }
         let (phase, link, quantity) = target;
-        let at = lesson::find(&self.trace, target).ok_or_else(|| {
-            self.text(&Msg::NoSuchStep { robot: &self.model.id, phase, i: link, quantity: quantity.name() })
+        let at = lesson::find(&self.trace(), target).ok_or_else(|| {
+            self.text(&Msg::NoSuchStep { robot: &self.model().id, phase, i: link, quantity: quantity.name() })
         })?;
         self.go(at);
         Ok(())
@@ -861,18 +788,27 @@ impl App {
         }
         let fields = self.fields();
         let Some(&field) = fields.get(editor.selected) else { return Ok(()) };
-        let value = evaluate(&text, &self.model, self.lang)?;
+        let value = evaluate(&text, &self.model(), self.lang)?;
         let name = self.field_name(field);
-        let radians = |k: usize, v: f64| match self.model.links.get(k).map(|l| l.joint) {
+        let radians = |k: usize, v: f64| match self.model().links.get(k).map(|l| l.joint) {
             Some(JointKind::Revolute) if self.degrees => v.to_radians(),
             _ => v,
         };
         match field {
-            Field::Q(k) => self.state.q[k] = radians(k, value),
-            Field::Qd(k) => self.state.qd[k] = radians(k, value),
-            Field::Qdd(k) => self.state.qdd[k] = radians(k, value),
+            Field::Q(k) => {
+                let v = radians(k, value);
+                self.edit_state(|s| s.q[k] = v);
+            }
+            Field::Qd(k) => {
+                let v = radians(k, value);
+                self.edit_state(|s| s.qd[k] = v);
+            }
+            Field::Qdd(k) => {
+                let v = radians(k, value);
+                self.edit_state(|s| s.qdd[k] = v);
+            }
             Field::Parameter(p) => {
-                let mut model = self.model.clone();
+                let mut model = self.model().clone();
                 let pname = model.parameters[p].name.clone();
                 model.set_parameter(&pname, value)?;
                 model.check_physics().map_err(|(link, why)| {
@@ -883,7 +819,8 @@ impl App {
                         self.text(&Msg::NegativeMass { link, mass: &format::number(mass) })
                     }
                 })?;
-                self.model = model;
+                self.bench.set_model(model);
+                self.recomputed();
             }
             Field::Goal(k) => {
                 let mut goal = self.goal.clone().unwrap_or_else(|| plot::default_goal(self));
@@ -891,8 +828,7 @@ impl App {
                 self.goal = Some(goal);
             }
         }
-        self.recompute();
-        let (value, tau) = (format::number(value), format::list(&self.trace.tau));
+        let (value, tau) = (format::number(value), format::list(&self.trace().tau));
         self.refresh_plot();
         self.notice = Some(self.text(&Msg::Applied { name: &name, value: &value, tau: &tau }));
         Ok(())
@@ -927,28 +863,31 @@ impl App {
     }
 }
 
-/// A text typed in the editor: a number or an expression over `pi` and the parameters.
+/// A text typed in the editor (or a lesson's front matter): a [`number`] read against the
+/// model's parameters, its error in the stepper's language.
 ///
 /// # Errors
 /// The parser's message (with a caret under the place), an unknown name, a value that is not finite.
 pub fn evaluate(text: &str, model: &RobotModel, lang: Lang) -> Result<f64, String> {
-    let names = model.parameters.iter().map(|p| p.name.clone()).collect();
-    let ctx = ParseContext { parameters: names, joints: vec![] };
-    let expr = parse(text.trim(), &ctx).map_err(|e| match lang {
-        Lang::En => e.to_string(),
+    number(text, model).map_err(|e| match (e, lang) {
         // The parser speaks English: in Portuguese, where it stops, with the caret under it.
-        Lang::Pt => {
+        (NumberError::Syntax(e), Lang::Pt) => {
             let caret = " ".repeat(e.at);
             format!("{}\n  {}\n  {caret}^", Msg::SyntaxAt { at: e.at + 1 }.text(lang), e.input)
         }
-    })?;
-    let value = expr
-        .eval(&|s| match s {
-            Symbol::Param(p) => model.parameter(p),
-            _ => None,
-        })
-        .map_err(|e| e.to_string())?;
-    if value.is_finite() { Ok(value) } else { Err(Msg::NotFinite { text, value: &value.to_string() }.text(lang)) }
+        (NumberError::Syntax(e), Lang::En) => e.to_string(),
+        (NumberError::Undefined { why, .. }, _) => why.to_string(),
+        (NumberError::NotFinite { text, value }, _) => Msg::NotFinite { text: &text, value: &value.to_string() }.text(lang),
+    })
+}
+
+/// Why the stepper does not start: the robot does not load, or a typed value is refused.
+#[derive(Debug, thiserror::Error)]
+pub enum StartError {
+    #[error(transparent)]
+    Robot(#[from] RobotError),
+    #[error(transparent)]
+    Input(#[from] InputError),
 }
 
 /// `word` as one shell word: as it is when it is plain, else in single quotes.
@@ -960,19 +899,12 @@ fn shell_word(word: &str) -> String {
     }
 }
 
-/// A picker line for a robot source.
-fn describe(source: &str, lang: Lang) -> String {
-    match resolve(source) {
+/// A picker line for a loaded robot source.
+fn describe(loaded: &Result<RobotModel, RobotError>, lang: Lang) -> String {
+    match loaded {
         Ok(m) => format!("{} · {} · {}", m.name, m.joints(), Msg::Convention(m.convention).text(lang)),
         Err(e) => Msg::DoesNotLoad { why: e.text(lang).lines().next().unwrap_or_default() }.text(lang),
     }
-}
-
-/// A planar arm (every frame in the XY plane of {0}, every z parallel to z0) is seen from
-/// above its plane; any other from an oblique 3-D view.
-fn default_view(poses: &[Pose<f64>]) -> Preset {
-    let planar = poses.iter().all(|p| p.origin.z.abs() < 1e-9 && p.rotation[(2, 2)].abs() > 1.0 - 1e-9);
-    if planar { Preset::XY } else { Preset::Oblique }
 }
 
 /// Applies one action. The only place the app changes.
@@ -1039,7 +971,7 @@ pub fn update(app: &mut App, action: Action) {
         Action::Previous => app.go(app.cursor.saturating_sub(1)),
         Action::NextLink => {
             let g = app.group(app.cursor);
-            let next = (app.cursor + 1..app.trace.steps.len()).find(|&k| app.group(k) != g);
+            let next = (app.cursor + 1..app.trace().steps.len()).find(|&k| app.group(k) != g);
             app.go(next.unwrap_or(app.last()));
         }
         Action::PreviousLink => {
@@ -1095,20 +1027,19 @@ pub fn update(app: &mut App, action: Action) {
             }
         }
         Action::ToggleGravity => {
-            app.gravity_on = !app.gravity_on;
+            app.bench.set_gravity_on(!app.gravity_on());
+            app.recomputed();
             app.symbolic = None;
             if app.mode == Mode::Symbolic {
                 app.refresh_symbolic();
             }
-            app.recompute();
-            let tau = format::list(&app.trace.tau);
+            let tau = format::list(&app.trace().tau);
             app.refresh_plot();
-            app.notice = Some(app.text(&Msg::GravityToggled { on: app.gravity_on, tau: &tau }));
+            app.notice = Some(app.text(&Msg::GravityToggled { on: app.gravity_on(), tau: &tau }));
         }
         Action::ToggleViewMode => app.view_mode = !app.view_mode,
         Action::Turn { azimuth, elevation } => {
-            let az = (app.view.azimuth + azimuth + 180.0).rem_euclid(360.0) - 180.0;
-            app.view = View { azimuth: az, elevation: (app.view.elevation + elevation).clamp(-90.0, 90.0) };
+            app.view = app.view.turned(azimuth, elevation);
         }
         Action::Preset(p) => app.view = p.view(),
         Action::Scroll(Scroll::Step, d) => app.scroll_step = app.scroll_step.saturating_add_signed(clamp16(d)),
@@ -1156,7 +1087,6 @@ fn update_pose(app: &mut App, action: Action) {
             if let Some(f) = field {
                 let (lo, hi) = app.slider_range(f);
                 app.set_joint_value(f, if action == Action::First { lo } else { hi });
-                app.recompute();
             }
         }
         // Stepping and auto-play go on under the sliders.
@@ -1199,10 +1129,10 @@ fn update_picker(app: &mut App, action: Action) {
         Action::Confirm => match app.load(selected) {
             Ok(()) => {
                 app.overlay = Overlay::None;
-                app.notice = Some(app.text(&Msg::Loaded { robot: &app.model.id }));
+                app.notice = Some(app.text(&Msg::Loaded { robot: &app.model().id }));
                 if mode == Mode::Symbolic && app.mode == Mode::Numeric {
                     let why = app.symbolic_refusal();
-                    app.notice = Some(app.text(&Msg::LoadedNumeric { robot: &app.model.id, why: &why }));
+                    app.notice = Some(app.text(&Msg::LoadedNumeric { robot: &app.model().id, why: &why }));
                 }
             }
             Err(why) => app.overlay = Overlay::Picker { selected, error: Some(why) },
@@ -1279,10 +1209,10 @@ fn update_editor(app: &mut App, action: Action) {
 /// The origin and orientation in {0} of the frame a step's value is expressed in
 /// (Craig's tip frame {n+1} is {n} moved to the tip position).
 pub fn frame_pose(app: &App, frame: usize) -> Option<(Vector3<f64>, nalgebra::Matrix3<f64>)> {
-    if let Some(p) = app.poses.get(frame) {
+    if let Some(p) = app.poses().get(frame) {
         return Some((p.origin, p.rotation));
     }
-    let last = app.poses.last()?;
-    (app.robot.convention == Convention::Modified && frame == app.poses.len())
-        .then(|| (last.origin + last.rotation * app.robot.tip.position, last.rotation))
+    let last = app.poses().last()?;
+    (app.robot().convention == Convention::Modified && frame == app.poses().len())
+        .then(|| (last.origin + last.rotation * app.robot().tip.position, last.rotation))
 }

@@ -1,7 +1,8 @@
 //! Terminal events → [`Action`]s. The mapping depends only on what is open (an overlay,
 //! view mode, a lesson) and, for the mouse wheel, on which pane lies under the pointer.
 
-use super::app::{Action, App, Overlay, Preset, Scroll};
+use super::app::{Action, App, Overlay, Scroll};
+use super::camera::Preset;
 use super::render::regions;
 use crossterm::event::{Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseEvent, MouseEventKind};
 use ratatui::layout::{Position, Rect};

@@ -20,6 +20,7 @@
 //! text beside the step pane and takes the stepper there, robot and state included.
 
 pub mod app;
+pub mod camera;
 pub mod format;
 pub mod keys;
 pub mod lesson;
@@ -32,7 +33,7 @@ pub use app::{Action, App, Mode, update};
 pub use render::render;
 pub use theme::ThemeName;
 
-use crate::cli::StateArgs;
+use crate::workbench::Inputs;
 use crate::i18n::{Lang, Msg};
 use crossterm::event;
 use ratatui::layout::Rect;
@@ -52,9 +53,9 @@ pub struct Options<'a> {
 /// `nelab [ROBOT…] [--lang pt|en] [--theme T] [--play-seconds S] [STATE]`: loads the first
 /// robot, checks for a terminal, runs the stepper; on exit writes the commands `x` printed to
 /// stdout. Exit status 0 on quit; 2 on bad input or without a terminal (messages on stderr).
-pub fn main(robots: &[String], options: Options, args: &StateArgs) -> ExitCode {
+pub fn main(robots: &[String], options: Options, inputs: &Inputs) -> ExitCode {
     let lang = Lang::detect(options.lang);
-    let mut app = match App::new(robots, args) {
+    let mut app = match App::new(robots, inputs) {
         Ok(app) => app.with_lang(lang),
         Err(e) => {
             crate::report::print_error(&e);
@@ -74,7 +75,7 @@ pub fn main(robots: &[String], options: Options, args: &StateArgs) -> ExitCode {
         app.play_seconds = s;
     }
     if !(io::stdin().is_terminal() && io::stdout().is_terminal()) {
-        crate::report::print_error(&Msg::NoTerminal { robot: &app.model.id }.text(lang));
+        crate::report::print_error(&Msg::NoTerminal { robot: &app.model().id }.text(lang));
         return ExitCode::from(2);
     }
     let mut commands = Vec::new();

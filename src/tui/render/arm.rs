@@ -8,7 +8,8 @@
 //! cells (a dot is half a cell) with links three dots thick, frame axes and arrows two, the
 //! joints' numbers in a 3×5-dot font and the axes of the current step's frame named x, y, z.
 
-use super::super::app::{App, View, frame_pose};
+use super::super::app::{App, frame_pose};
+use super::super::camera::View;
 use super::super::format;
 use super::super::theme::Theme;
 use super::block;
@@ -145,7 +146,7 @@ fn loads(app: &App) -> Option<(&Step<f64>, &Step<f64>)> {
     if step.phase != Phase::Backward {
         return None;
     }
-    let upto = &app.trace.steps[..=app.cursor];
+    let upto = &app.trace().steps[..=app.cursor];
     let f = upto.iter().rev().find(|s| s.quantity == Quantity::f)?;
     let n = upto.iter().rev().find(|s| s.quantity == Quantity::n)?;
     Some((f, n))
@@ -153,12 +154,12 @@ fn loads(app: &App) -> Option<(&Step<f64>, &Step<f64>)> {
 
 /// The largest |f| and |n| of the trace: the arrows' common scale.
 fn scale(app: &App, quantity: Quantity) -> f64 {
-    app.trace.steps.iter().filter(|s| s.quantity == quantity).map(|s| norm(&s.value)).fold(0.0, f64::max)
+    app.trace().steps.iter().filter(|s| s.quantity == quantity).map(|s| norm(&s.value)).fold(0.0, f64::max)
 }
 
 fn reach(app: &App) -> f64 {
-    let base = app.poses.first().map_or_else(Vector3::zeros, |p| p.origin);
-    let r = app.poses.iter().map(|p| (p.origin - base).norm()).fold(0.0, f64::max);
+    let base = app.poses().first().map_or_else(Vector3::zeros, |p| p.origin);
+    let r = app.poses().iter().map(|p| (p.origin - base).norm()).fold(0.0, f64::max);
     if r.is_finite() && r > 1e-6 { r } else { 1.0 }
 }
 
@@ -169,7 +170,7 @@ fn scene(app: &App, theme: &Theme) -> Scene {
     let project = |p: &Vector3<f64>| view.project(p);
     let reach = reach(app);
     let current = app.step().map(|s| (s.link, s.frame, s.phase));
-    let poses = &app.poses;
+    let poses = &app.poses();
     let n = app.dof();
 
     // Frame axes and numbers.
@@ -189,14 +190,14 @@ fn scene(app: &App, theme: &Theme) -> Scene {
     }
 
     // Links: o_{i-1} → (d along z_{i-1}, standard; a along x_{i-1}, modified) → o_i.
-    let link_of_segment = |i: usize| match app.robot.convention {
+    let link_of_segment = |i: usize| match app.robot().convention {
         Convention::Standard => i,
         Convention::Modified => i - 1,
     };
     for i in 1..poses.len() {
         let (prev, here) = (&poses[i - 1], &poses[i]);
-        let Some((_, p)) = app.trace.geometry.get(i - 1) else { continue };
-        let bend = match app.robot.convention {
+        let Some((_, p)) = app.trace().geometry.get(i - 1) else { continue };
+        let bend = match app.robot().convention {
             Convention::Standard => Vector3::new(0.0, 0.0, p.z),
             Convention::Modified => Vector3::new(p.x, 0.0, 0.0),
         };
@@ -210,17 +211,17 @@ fn scene(app: &App, theme: &Theme) -> Scene {
         scene.segment(project(&prev.origin), project(&elbow), color, true);
         scene.segment(project(&elbow), project(&here.origin), color, true);
     }
-    if app.robot.convention == Convention::Modified
+    if app.robot().convention == Convention::Modified
         && let Some(last) = poses.last()
     {
-        let tip = last.origin + last.rotation * app.robot.tip.position;
+        let tip = last.origin + last.rotation * app.robot().tip.position;
         let color = if current.is_some_and(|c| c.0 == n && c.2 != Phase::Init) { current_color } else { link_color };
         scene.segment(project(&last.origin), project(&tip), color, true);
     }
 
     // Joints: on z_{i-1} at o_{i-1} (standard), at o_i (modified).
     for i in 1..=n {
-        let at = match app.robot.convention {
+        let at = match app.robot().convention {
             Convention::Standard => poses.get(i - 1),
             Convention::Modified => poses.get(i),
         };
@@ -237,7 +238,7 @@ fn scene(app: &App, theme: &Theme) -> Scene {
     // sight, so the drawing does not rescale from step to step.
     let shown = loads(app);
     let (top_f, top_n) = (scale(app, Quantity::f), scale(app, Quantity::n));
-    for (k, step) in app.trace.steps.iter().enumerate() {
+    for (k, step) in app.trace().steps.iter().enumerate() {
         let (color, double, top) = match step.quantity {
             Quantity::f => (theme.force, false, top_f),
             Quantity::n => (theme.moment, true, top_n),
@@ -252,7 +253,7 @@ fn scene(app: &App, theme: &Theme) -> Scene {
         let radius = ARC * reach * (norm(&step.value) / top).sqrt().max(0.3);
         let (o, t) = (project(&origin), project(&tip));
         scene.extent.extend([t, (o.0 - radius, o.1 - radius), (o.0 + radius, o.1 + radius)]);
-        if shown.is_some_and(|(f, n)| std::ptr::eq(f, &app.trace.steps[k]) || std::ptr::eq(n, &app.trace.steps[k])) {
+        if shown.is_some_and(|(f, n)| std::ptr::eq(f, &app.trace().steps[k]) || std::ptr::eq(n, &app.trace().steps[k])) {
             let head = if app.arm_only { 0.1 } else { 0.06 };
             scene.arrow(o, t, color, double, head * reach);
             if double {

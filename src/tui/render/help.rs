@@ -153,7 +153,7 @@ pub(super) fn render_editor(app: &App, editor: &Editor, frame: &mut Frame, area:
     let top = lines_u16((at + error_lines + 1).saturating_sub(rows).min(at));
     let mut shown: Vec<Line> = lines.into_iter().skip(usize::from(top)).take(rows).collect();
     shown.push(Line::styled(
-        format!("τ = {}", format::list(&app.trace.tau)),
+        format!("τ = {}", format::list(&app.trace().tau)),
         theme.fg(theme.result).add_modifier(Modifier::BOLD),
     ));
     let block = overlay_block(&theme, app.text(&Msg::EditorTitle));

@@ -81,9 +81,9 @@ fn place(app: &App, l: &Lesson, step: &LessonStep, lang: Lang) -> String {
     let robot = step.robot.as_deref().unwrap_or(&l.robot);
     match lesson::target(step, lang) {
         Ok((phase, link, quantity)) => {
-            let notation = lesson::find(&app.trace, (phase, link, quantity))
+            let notation = lesson::find(&app.trace(), (phase, link, quantity))
                 .filter(|_| same_robot(app, robot))
-                .and_then(|k| app.trace.steps.get(k))
+                .and_then(|k| app.trace().steps.get(k))
                 .map_or_else(|| quantity.symbol().to_string(), crate::dynamics::Step::notation);
             let word = Msg::Phase(phase).text(lang);
             match phase {
@@ -103,7 +103,7 @@ fn same_robot(app: &App, robot: &str) -> bool {
 fn on_step(app: &App, l: &Lesson, step: &LessonStep) -> bool {
     let robot = step.robot.as_deref().unwrap_or(&l.robot);
     same_robot(app, robot)
-        && lesson::target(step, app.lang).ok().and_then(|t| lesson::find(&app.trace, t)) == Some(app.cursor)
+        && lesson::target(step, app.lang).ok().and_then(|t| lesson::find(&app.trace(), t)) == Some(app.cursor)
 }
 
 /// A lesson's Markdown, lightly: headings bold, paragraphs joined and wrapped, list items and

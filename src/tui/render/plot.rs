@@ -32,20 +32,20 @@ pub struct PlotView {
 /// The goal q* when none was set: 45° further on every revolute joint, 0.1 on every prismatic one.
 pub fn default_goal(app: &App) -> Vec<f64> {
     let step = |kind| if kind == JointKind::Revolute { std::f64::consts::FRAC_PI_4 } else { 0.1 };
-    app.state.q.iter().zip(app.robot.joint_kinds()).map(|(q, k)| q + step(k)).collect()
+    app.state().q.iter().zip(app.robot().joint_kinds()).map(|(q, k)| q + step(k)).collect()
 }
 
 impl PlotView {
     /// The move from the current pose to the goal, sampled on the arm as the stepper runs it.
     pub fn open(app: &App) -> Option<PlotView> {
-        PlotView::from_start(app, app.state.q.clone())
+        PlotView::from_start(app, app.state().q.clone())
     }
 
     /// The move from `start` to the goal.
     pub fn from_start(app: &App, start: Vec<f64>) -> Option<PlotView> {
         let goal = app.goal.clone().unwrap_or_else(|| default_goal(app));
         let path = Quintic::new(start, goal, DURATION).ok()?;
-        let samples = profile(&app.robot, &path, SAMPLES);
+        let samples = profile(&app.robot(), &path, SAMPLES);
         Some(PlotView { path, samples, cursor: 0, joint: 0 })
     }
 
@@ -109,7 +109,7 @@ pub fn render_plot(app: &App, frame: &mut Frame, area: Rect) {
             .style(Style::new().fg(Color::Red))
             .data(&cursor),
     );
-    let kind = app.robot.links.get(k).map_or(JointKind::Revolute, |l| l.joint);
+    let kind = app.robot().links.get(k).map_or(JointKind::Revolute, |l| l.joint);
     let unit = if kind == JointKind::Revolute { "N·m" } else { "N" };
     let sample = &view.samples[view.cursor.min(view.samples.len() - 1)];
     // The values at the cursor, each in its curve's colour: the title is also the legend.

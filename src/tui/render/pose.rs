@@ -42,9 +42,9 @@ pub(super) fn render_pose(app: &App, selected: usize, frame: &mut Frame, area: R
         let range = app.slider_range(field);
         let value = app.field_value(field);
         let si = match field {
-            Field::Q(j) => app.state.q.get(j).copied(),
-            Field::Qd(j) => app.state.qd.get(j).copied(),
-            Field::Qdd(j) => app.state.qdd.get(j).copied(),
+            Field::Q(j) => app.state().q.get(j).copied(),
+            Field::Qd(j) => app.state().qd.get(j).copied(),
+            Field::Qdd(j) => app.state().qdd.get(j).copied(),
             Field::Parameter(_) | Field::Goal(_) => None,
         }
         .unwrap_or(f64::NAN);
@@ -70,7 +70,7 @@ pub(super) fn render_pose(app: &App, selected: usize, frame: &mut Frame, area: R
     let top = (selected + 2).saturating_sub(rows);
     let mut shown: Vec<Line> = lines.into_iter().skip(top).take(rows).collect();
     shown.push(Line::styled(
-        format!("τ = {}", format::list(&app.trace.tau)),
+        format!("τ = {}", format::list(&app.trace().tau)),
         theme.fg(theme.result).add_modifier(Modifier::BOLD),
     ));
     frame.render_widget(Clear, area);

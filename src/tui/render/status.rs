@@ -18,10 +18,10 @@ const NOTICE_LINES: usize = 3;
 
 pub(super) fn render_status(app: &App, frame: &mut Frame, area: Rect) {
     let theme = app.colors();
-    let gravity = if app.gravity_on {
+    let gravity = if app.gravity_on() {
         let g = match (app.mode, &app.symbolic) {
             (Mode::Symbolic, Some(s)) => format::vector(&s.robot.gravity, &s.notation),
-            _ => format::vector(&app.robot.gravity, &Notation::default()),
+            _ => format::vector(&app.robot().gravity, &Notation::default()),
         };
         app.text(&Msg::GravityOn { g: &g })
     } else {
@@ -30,8 +30,8 @@ pub(super) fn render_status(app: &App, frame: &mut Frame, area: Rect) {
     let view = if app.view_mode { app.text(&Msg::ViewMode) } else { String::new() };
     let info = format!(
         " · {} · {} · {} · {gravity}{view}",
-        app.robot.joints(),
-        app.text(&Msg::Dh(app.robot.convention)),
+        app.robot().joints(),
+        app.text(&Msg::Dh(app.robot().convention)),
         app.mode.word(app.lang)
     );
     let mut place = String::new();
@@ -43,10 +43,10 @@ pub(super) fn render_status(app: &App, frame: &mut Frame, area: Rect) {
         place.push_str(&app.text(&Msg::QuizOn));
         place.push_str("  ");
     }
-    place.push_str(&app.text(&Msg::StepOf { k: app.cursor + 1, n: app.trace.steps.len() }));
-    let used = 1 + display_width(&app.model.id) + display_width(&info);
+    place.push_str(&app.text(&Msg::StepOf { k: app.cursor + 1, n: app.trace().steps.len() }));
+    let used = 1 + display_width(&app.model().id) + display_width(&info);
     let mut first = vec![
-        Span::styled(format!(" {}", app.model.id), theme.fg(theme.code).add_modifier(Modifier::BOLD)),
+        Span::styled(format!(" {}", app.model().id), theme.fg(theme.code).add_modifier(Modifier::BOLD)),
         Span::raw(info),
     ];
     // Where the stepper stands goes right-aligned, after at least two blanks, when there is
@@ -101,9 +101,9 @@ fn pack(items: impl IntoIterator<Item = String>, width: u16) -> Vec<String> {
 fn state_lines(app: &App, width: u16) -> Vec<String> {
     pack(
         [
-            format!("q {}", format::list(&app.state.q)),
-            format!("q̇ {}", format::list(&app.state.qd)),
-            format!("q̈ {}", format::list(&app.state.qdd)),
+            format!("q {}", format::list(&app.state().q)),
+            format!("q̇ {}", format::list(&app.state().qd)),
+            format!("q̈ {}", format::list(&app.state().qdd)),
         ],
         width,
     )

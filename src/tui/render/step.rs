@@ -20,7 +20,7 @@ use ratatui::widgets::Paragraph;
 
 pub(super) fn render_step(app: &App, frame: &mut Frame, area: Rect) {
     let theme = app.colors();
-    let title = app.text(&Msg::StepTitle { k: app.cursor + 1, n: app.trace.steps.len() });
+    let title = app.text(&Msg::StepTitle { k: app.cursor + 1, n: app.trace().steps.len() });
     let mut b = block(&theme, title, false);
     let inner = b.inner(area);
     let lines = fit(step_sections(app, inner.width), inner.height);
@@ -160,7 +160,7 @@ pub fn step_sections(app: &App, width: u16) -> Sections {
     };
     let n = app.dof();
     s.heading.push(Line::styled(heading(step, app.lang), theme.base().add_modifier(Modifier::BOLD)));
-    let about = describe(step, app.robot.convention, app.lang);
+    let about = describe(step, app.robot().convention, app.lang);
     s.about.extend(wrap(&about, usize::from(width).max(20), 0).into_iter().map(|l| Line::styled(l, theme.dim())));
     let formula = step.equation.formula_unicode(step.link, n);
     let indent = formula.find(" = ").map_or(2, |k| display_width(&formula[..k]) + 1);
@@ -186,7 +186,7 @@ pub fn step_sections(app: &App, width: u16) -> Sections {
         _ => {
             let plain = Notation::default();
             let sheet =
-                Sheet { robot: &app.robot, state: &app.state, trace: &app.trace, notation: &plain, lang: app.lang };
+                Sheet { robot: &app.robot(), state: &app.state(), trace: &app.trace(), notation: &plain, lang: app.lang };
             worked_lines(&sheet, app.cursor, indent, width, false, app.lang, styles, &mut s);
         }
     }
