@@ -10,15 +10,15 @@
 //! - and, for scale, what the `s` key costs once: planar3r's symbolic trace and its layout.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use nelab::cli::StateArgs;
-use nelab::tui::app::{Overrides, Symbolic};
+use nelab::tui::app::Symbolic;
+use nelab::workbench::{Inputs, Workbench};
 use nelab::tui::{Action, App, ThemeName, render, update};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use std::hint::black_box;
 
 fn app(robot: &str, actions: &[Action]) -> App {
-    let mut app = App::new(&[robot.to_string()], &StateArgs::default()).expect("bundled");
+    let mut app = App::new(&[robot.to_string()], &Inputs::default()).expect("bundled");
     for a in actions {
         update(&mut app, a.clone());
     }
@@ -37,8 +37,7 @@ fn bench(c: &mut Criterion) {
     });
 
     for theme in ThemeName::ALL {
-        let mut themed = puma.clone();
-        themed.theme = theme;
+        let themed = puma.clone().with_theme(theme);
         c.bench_function(&format!("tui/render/puma560-{}/120x40", theme.word()), |b| {
             b.iter(|| {
                 terminal
@@ -71,16 +70,15 @@ fn bench(c: &mut Criterion) {
     });
 
     let planar3r = app("planar3r", &[Action::ToggleMode, Action::Last, Action::Previous]);
-    assert!(planar3r.symbolic.is_some(), "planar3r is small enough for symbolic mode");
+    assert!(planar3r.symbolic().is_some(), "planar3r is small enough for symbolic mode");
     c.bench_function("tui/render/planar3r-symbolic/120x40", |b| {
         b.iter(|| {
             terminal.draw(|frame| render(black_box(&planar3r), frame)).expect("drawing on a test backend never fails");
         })
     });
 
-    c.bench_function("tui/symbolic-trace/planar3r", |b| {
-        b.iter(|| Symbolic::new(black_box(&planar3r.model), &Overrides::default(), true))
-    });
+    let bench = Workbench::at(planar3r.model().clone(), planar3r.state().clone());
+    c.bench_function("tui/symbolic-trace/planar3r", |b| b.iter(|| Symbolic::new(black_box(&bench))));
 }
 
 criterion_group!(benches, bench);

@@ -5,7 +5,7 @@
 mod common;
 
 use nelab::batch::profile;
-use nelab::cli::StateArgs;
+use nelab::workbench::Inputs;
 use nelab::dynamics::{JointState, Quintic, tau};
 use nelab::tui::{Action, App, render, update};
 use ratatui::Terminal;
@@ -110,11 +110,11 @@ fn screen(app: &App, width: u16, height: u16) -> String {
 
 #[test]
 fn the_plot_view_moves_the_stepper_along_the_trajectory() {
-    let args = StateArgs {
+    let args = Inputs {
         q: Some("0.2,-0.4".into()),
         qd: Some("0,0".into()),
         qdd: Some("0,0".into()),
-        ..StateArgs::default()
+        ..Inputs::default()
     };
     let mut app = App::new(&["planar2r".to_string()], &args).unwrap();
     // The goal q* from the editor's last two fields.
@@ -132,20 +132,20 @@ fn the_plot_view_moves_the_stepper_along_the_trajectory() {
     }
     update(&mut app, Action::Confirm);
     update(&mut app, Action::Close);
-    assert_eq!(app.goal, Some(vec![1.2, 0.6]));
+    assert_eq!(app.goal(), Some(&[1.2, 0.6][..]));
     update(&mut app, Action::Plot);
-    let view = app.plot.clone().expect("the plot view opens");
+    let view = app.plot().cloned().expect("the plot view opens");
     let path = Quintic::new(vec![0.2, -0.4], vec![1.2, 0.6], 2.0).unwrap();
-    assert_eq!(view.samples, profile(&app.robot, &path, 101));
+    assert_eq!(view.samples, profile(app.robot(), &path, 101));
     for _ in 0..30 {
         update(&mut app, Action::PlotCursor(1));
     }
     update(&mut app, Action::PlotJoint(1));
     let t = 30.0 * 2.0 / 100.0;
     let expected: JointState<f64> = path.at(t);
-    assert_eq!(app.state, expected, "the stepper's state is the trajectory's at t = {t}");
-    assert_eq!(app.trace.tau, tau(&app.robot, &expected), "and the recursion ran there");
-    assert_eq!(app.trace.tau, view.samples[30].tau);
+    assert_eq!(app.state(), &expected, "the stepper's state is the trajectory's at t = {t}");
+    assert_eq!(app.trace().tau, tau(app.robot(), &expected), "and the recursion ran there");
+    assert_eq!(app.trace().tau, view.samples[30].tau);
     let text = screen(&app, 100, 30);
     let title = format!("joint 2 t = {} s:", nelab::tui::format::number(t));
     assert!(text.contains(&title), "{text}");
@@ -153,5 +153,5 @@ fn the_plot_view_moves_the_stepper_along_the_trajectory() {
     assert!(text.contains(&tau2), "{tau2}\n{text}");
     common::snapshot("plot_view_planar2r_100x30", &text);
     update(&mut app, Action::Plot);
-    assert!(app.plot.is_none());
+    assert!(app.plot().is_none());
 }

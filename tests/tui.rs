@@ -5,14 +5,15 @@
 
 mod common;
 
-use nelab::cli::StateArgs;
+use nelab::workbench::{Inputs, Workbench};
 use nelab::derive::{tau_newton_euler, textbook};
 use nelab::dynamics::{Equation, Phase, Quantity, tau};
 use nelab::i18n::Lang;
 use nelab::robot::{BUNDLED, resolve};
 use nelab::symbolic::Symbol;
 use nelab::teach::lesson::{Exercise, Lesson, LessonStep, lessons_in};
-use nelab::tui::app::{Field, OpenLesson, Overlay, Preset, Scroll};
+use nelab::tui::app::{Field, OpenLesson, Overlay, Scroll};
+use nelab::tui::camera::Preset;
 use nelab::tui::{Action, App, Mode, format, keys, render, update};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
@@ -21,7 +22,15 @@ use std::process::{Command, Stdio};
 
 /// The stepper in English, whatever the locale of the test run.
 fn app(robot: &str) -> App {
-    App::new(&[robot.to_string()], &StateArgs::default()).expect("bundled robots load").with_lang(Lang::En)
+    App::new(&[robot.to_string()], &Inputs::default()).expect("bundled robots load").with_lang(Lang::En)
+}
+
+/// Takes the stepper to step `k` the way a person does: the first step, then → k times.
+fn go(app: &mut App, k: usize) {
+    update(app, Action::First);
+    for _ in 0..k {
+        update(app, Action::Next);
+    }
 }
 
 fn act(app: &mut App, actions: &[Action]) {
@@ -55,9 +64,9 @@ fn snapshot(name: &str, app: &App, width: u16, height: u16) {
 }
 
 /// τ by the recursion's fast path for `planar2r` with these flags.
-fn tau_for(args: StateArgs) -> Vec<f64> {
-    let setup = args.setup(resolve("planar2r").expect("bundled")).expect("valid flags");
-    tau(&setup.robot, &setup.state)
+fn tau_for(args: Inputs) -> Vec<f64> {
+    let bench = Workbench::new(resolve("planar2r").expect("bundled"), &args).expect("valid flags");
+    tau(bench.robot(), bench.state())
 }
 
 fn close(a: &[f64], b: &[f64]) -> bool {
@@ -74,7 +83,7 @@ fn next_walks_the_steps_in_the_order_of_the_notes() {
     // 5 initial values, then ω ω̇ v̇ v̇c of link 1: the tenth step is ²ω₂ by (11).
     act(&mut a, &times(Action::Next, 9));
     let s = a.step().expect("step 10");
-    assert_eq!((a.cursor, s.phase, s.link, s.quantity), (9, Phase::Forward, 2, Quantity::Omega));
+    assert_eq!((a.cursor(), s.phase, s.link, s.quantity), (9, Phase::Forward, 2, Quantity::Omega));
     assert_eq!(s.equation, Equation::Notes(11));
     act(&mut a, &[Action::Previous]);
     assert_eq!(a.step().map(|s| (s.link, s.quantity)), Some((1, Quantity::VcDot)));
@@ -92,7 +101,7 @@ fn page_keys_move_a_whole_iteration() {
     act(&mut a, &[Action::PreviousLink]);
     assert_eq!(a.step().map(|s| (s.phase, s.link, s.quantity)), Some((Phase::Forward, 2, Quantity::Omega)));
     act(&mut a, &[Action::First, Action::PreviousLink]);
-    assert_eq!(a.cursor, 0);
+    assert_eq!(a.cursor(), 0);
 }
 
 #[test]
@@ -101,12 +110,12 @@ fn end_is_the_last_torque_and_stepping_stops_there() {
     act(&mut a, &[Action::Last]);
     let s = a.step().expect("a last step");
     assert_eq!((s.phase, s.link, s.quantity, s.equation), (Phase::Backward, 1, Quantity::Tau, Equation::Notes(22)));
-    let last = a.cursor;
+    let last = a.cursor();
     act(&mut a, &[Action::Next, Action::NextLink]);
-    assert_eq!(a.cursor, last);
-    assert_eq!(last + 1, a.trace.steps.len());
+    assert_eq!(a.cursor(), last);
+    assert_eq!(last + 1, a.trace().steps.len());
     act(&mut a, &[Action::First, Action::Previous]);
-    assert_eq!(a.cursor, 0);
+    assert_eq!(a.cursor(), 0);
 }
 
 // ---- editing --------------------------------------------------------------------------------
@@ -114,26 +123,26 @@ fn end_is_the_last_torque_and_stepping_stops_there() {
 #[test]
 fn edit_refuses_a_broken_expression_in_place_and_accepts_pi_over_4() {
     let mut a = app("planar2r");
-    let (q_before, tau_before) = (a.state.q.clone(), a.trace.tau.clone());
+    let (q_before, tau_before) = (a.state().q.clone(), a.trace().tau.clone());
     act(&mut a, &[Action::Edit]);
     act(&mut a, &typed("pi/"));
     act(&mut a, &[Action::Confirm]);
-    let Overlay::Editor(editor) = &a.overlay else { panic!("the editor stays open") };
+    let Overlay::Editor(editor) = a.overlay() else { panic!("the editor stays open") };
     let why = editor.error.clone().expect("`pi/` is refused with a reason");
     assert!(why.contains("pi/") && why.contains('^'), "the reason shows the input and a caret: {why}");
-    assert_eq!((&a.state.q, &a.trace.tau), (&q_before, &tau_before), "nothing changed");
+    assert_eq!((&a.state().q, &a.trace().tau), (&q_before, &tau_before), "nothing changed");
     let shown = screen(&a, 120, 40);
     assert!(shown.contains("refused"), "the reason is on screen:\n{shown}");
 
     act(&mut a, &[Action::ClearInput]);
     act(&mut a, &typed("pi/4"));
     act(&mut a, &[Action::Confirm]);
-    let Overlay::Editor(editor) = &a.overlay else { panic!("the editor stays open") };
+    let Overlay::Editor(editor) = a.overlay() else { panic!("the editor stays open") };
     assert_eq!(editor.error, None);
-    assert!((a.state.q[0] - PI / 4.0).abs() < 1e-15);
-    let expected = tau_for(StateArgs { q: Some("pi/4,pi/4".into()), ..StateArgs::default() });
-    assert!(close(&a.trace.tau, &expected), "τ recomputed: {:?} vs {expected:?}", a.trace.tau);
-    assert_ne!(a.trace.tau, tau_before);
+    assert!((a.state().q[0] - PI / 4.0).abs() < 1e-15);
+    let expected = tau_for(Inputs { q: Some("pi/4,pi/4".into()), ..Inputs::default() });
+    assert!(close(&a.trace().tau, &expected), "τ recomputed: {:?} vs {expected:?}", a.trace().tau);
+    assert_ne!(a.trace().tau, tau_before);
 }
 
 #[test]
@@ -143,28 +152,28 @@ fn edit_moves_between_fields_and_refuses_an_unphysical_parameter() {
     let fields = a.fields();
     let m2 = fields
         .iter()
-        .position(|f| matches!(f, Field::Parameter(p) if a.model.parameters[*p].name == "m2"))
+        .position(|f| matches!(f, Field::Parameter(p) if a.model().parameters[*p].name == "m2"))
         .expect("planar2r has m2");
     act(&mut a, &times(Action::Down, m2));
     act(&mut a, &typed("-1"));
     act(&mut a, &[Action::Down]);
-    let Overlay::Editor(editor) = &a.overlay else { panic!("the editor stays open") };
+    let Overlay::Editor(editor) = a.overlay() else { panic!("the editor stays open") };
     assert_eq!(editor.selected, m2, "a refused input keeps the field");
     assert!(editor.error.as_deref().is_some_and(|e| e.contains("link 2") && e.contains("mass")), "{editor:?}");
     act(&mut a, &[Action::ClearInput]);
     act(&mut a, &typed("2*m1"));
     act(&mut a, &[Action::Confirm, Action::Close]);
-    assert_eq!(a.overlay, Overlay::None);
-    let expected = tau_for(StateArgs { set: vec!["m2=4".into()], ..StateArgs::default() });
-    assert!(close(&a.trace.tau, &expected), "{:?} vs {expected:?}", a.trace.tau);
+    assert_eq!(a.overlay(), &Overlay::None);
+    let expected = tau_for(Inputs { set: vec!["m2=4".into()], ..Inputs::default() });
+    assert!(close(&a.trace().tau, &expected), "{:?} vs {expected:?}", a.trace().tau);
 }
 
 #[test]
 fn an_empty_input_changes_nothing() {
     let mut a = app("planar2r");
-    let before = a.trace.tau.clone();
+    let before = a.trace().tau.clone();
     act(&mut a, &[Action::Edit, Action::Confirm, Action::Down, Action::Up]);
-    assert_eq!(a.trace.tau, before);
+    assert_eq!(a.trace().tau, before);
 }
 
 // ---- toggles --------------------------------------------------------------------------------
@@ -172,19 +181,19 @@ fn an_empty_input_changes_nothing() {
 #[test]
 fn gravity_off_gives_the_torques_with_zero_gravity() {
     let mut a = app("planar2r");
-    let with = a.trace.tau.clone();
+    let with = a.trace().tau.clone();
     act(&mut a, &[Action::ToggleGravity]);
-    assert!(!a.gravity_on);
-    let expected = tau_for(StateArgs { gravity: Some("0,0,0".into()), ..StateArgs::default() });
-    assert!(close(&a.trace.tau, &expected), "{:?} vs {expected:?}", a.trace.tau);
-    assert_eq!(a.trace.steps[2].value, nelab::dynamics::Value::Vector(nalgebra::Vector3::zeros()), "v̇₀ = 0");
+    assert!(!a.gravity_on());
+    let expected = tau_for(Inputs { gravity: Some("0,0,0".into()), ..Inputs::default() });
+    assert!(close(&a.trace().tau, &expected), "{:?} vs {expected:?}", a.trace().tau);
+    assert_eq!(a.trace().steps[2].value, nelab::dynamics::Value::Vector(nalgebra::Vector3::zeros()), "v̇₀ = 0");
     act(&mut a, &[Action::ToggleGravity]);
-    assert!(close(&a.trace.tau, &with));
+    assert!(close(&a.trace().tau, &with));
 }
 
 /// The index of the step computing `quantity` in iteration `link` (not the initialization).
 fn step_of(a: &App, quantity: Quantity, link: usize) -> usize {
-    a.trace
+    a.trace()
         .steps
         .iter()
         .position(|s| s.quantity == quantity && s.link == link && s.phase != Phase::Init)
@@ -195,8 +204,9 @@ fn step_of(a: &App, quantity: Quantity, link: usize) -> usize {
 fn symbolic_mode_shows_the_closed_forms_as_on_the_board() {
     let mut a = app("planar2r");
     act(&mut a, &[Action::ToggleMode]);
-    assert_eq!(a.mode, Mode::Symbolic);
-    a.cursor = step_of(&a, Quantity::Omega, 2);
+    assert_eq!(a.mode(), Mode::Symbolic);
+    let k = step_of(&a, Quantity::Omega, 2);
+    go(&mut a, k);
     let shown = screen(&a, 120, 40);
     assert!(shown.contains("²ω₂ = [0, 0, θ̇₁ + θ̇₂]"), "{shown}");
     assert!(shown.contains("from  ²R₁([0, 0, θ̇₁] + θ̇₂·[0, 0, 1])"), "what was put in:\n{shown}");
@@ -210,14 +220,16 @@ fn symbolic_mode_shows_the_closed_forms_as_on_the_board() {
     let model = resolve("planar2r").expect("bundled");
     let tau2 = &tau_newton_euler(&model)[1];
     let text = textbook(tau2).unicode(&model.joint_kinds());
-    a.cursor = step_of(&a, Quantity::Tau, 2);
+    let k = step_of(&a, Quantity::Tau, 2);
+    go(&mut a, k);
     let shown = screen(&a, 200, 40);
     assert!(shown.contains(&format!("τ₂ = {text}")), "τ₂ = {text}\n{shown}");
-    assert_eq!(a.symbolic.as_ref().map(|s| &s.trace.tau[1]), Some(tau2), "the trace is the derived τ");
+    assert_eq!(a.symbolic().as_ref().map(|s| &s.trace.tau[1]), Some(tau2), "the trace is the derived τ");
 
     act(&mut a, &[Action::ToggleMode]);
-    assert_eq!(a.mode, Mode::Numeric);
-    a.cursor = step_of(&a, Quantity::Omega, 2);
+    assert_eq!(a.mode(), Mode::Numeric);
+    let k = step_of(&a, Quantity::Omega, 2);
+    go(&mut a, k);
     let shown = screen(&a, 120, 40);
     assert!(shown.contains("= [0, 0, 0.2]") && !shown.contains("θ̇₁ + θ̇₂"), "numbers again:\n{shown}");
 }
@@ -240,9 +252,9 @@ fn symbolic_mode_refuses_an_arm_of_more_than_three_links() {
     for robot in ["puma560", "scara"] {
         let mut a = app(robot);
         act(&mut a, &[Action::ToggleMode]);
-        assert_eq!(a.mode, Mode::Numeric, "{robot} stays numeric");
-        assert!(a.symbolic.is_none());
-        let notice = a.notice.clone().expect("a notice");
+        assert_eq!(a.mode(), Mode::Numeric, "{robot} stays numeric");
+        assert!(a.symbolic().is_none());
+        let notice = a.notice().clone().expect("a notice");
         assert!(notice.contains("symbolic mode is for arms of up to 3 links"), "{notice}");
         assert!(notice.contains(&format!("nelab derive {robot} --form trace")), "{notice}");
         assert!(screen(&a, 200, 40).contains("symbolic mode is for arms of up to 3 links"));
@@ -253,86 +265,85 @@ fn symbolic_mode_refuses_an_arm_of_more_than_three_links() {
 fn the_symbolic_trace_is_computed_once_per_robot_and_gravity() {
     let mut a = app("planar2r");
     act(&mut a, &[Action::ToggleMode]);
-    // A mark in the kept trace: it survives until the trace is computed again.
-    a.symbolic.as_mut().expect("computed on the toggle").trace.tau.push(nelab::symbolic::Expr::param("mark"));
-    let computed = |a: &App| a.symbolic.as_ref().map(|s| s.trace.tau.len());
-    let first = computed(&a).expect("kept");
+    let computed = |a: &App| a.symbolic_runs();
+    let first = computed(&a);
+    assert_eq!(first, 1, "computed on the toggle");
     // Stepping, a new state, a new parameter value, a trip to numbers and back: the same trace.
     act(&mut a, &[Action::Next, Action::Edit]);
     act(&mut a, &typed("pi/3"));
     act(&mut a, &[Action::Confirm, Action::Close, Action::ToggleMode, Action::ToggleMode]);
-    let m2 = a.fields().iter().position(|f| matches!(f, Field::Parameter(p) if a.model.parameters[*p].name == "m2"));
+    let m2 = a.fields().iter().position(|f| matches!(f, Field::Parameter(p) if a.model().parameters[*p].name == "m2"));
     act(&mut a, &[Action::Edit]);
     act(&mut a, &times(Action::Down, m2.expect("planar2r has m2")));
     act(&mut a, &typed("3"));
     act(&mut a, &[Action::Confirm, Action::Close]);
-    assert!((a.state.q[0] - PI / 3.0).abs() < 1e-15 && a.model.parameter("m2") == Some(3.0));
-    assert_eq!(computed(&a), Some(first), "not computed again");
+    assert!((a.state().q[0] - PI / 3.0).abs() < 1e-15 && a.model().parameter("m2") == Some(3.0));
+    assert_eq!(computed(&a), first, "not computed again");
     // Gravity off: computed again, and g is gone from every torque.
     act(&mut a, &[Action::ToggleGravity]);
-    assert_ne!(computed(&a), Some(first));
+    assert_eq!(computed(&a), first + 1);
     let g = Symbol::param("g");
-    let tau = &a.symbolic.as_ref().expect("still symbolic").trace.tau;
+    let tau = &a.symbolic().as_ref().expect("still symbolic").trace.tau;
     assert!(tau.iter().all(|t| !t.contains(&g)), "{tau:?}");
     assert!(screen(&a, 120, 40).contains("gravity OFF"));
     // Another robot: computed for it; one of six links: back to numbers, with the reason.
     act(&mut a, &[Action::Picker, Action::First]);
-    let index = |a: &App, id: &str| a.entries.iter().position(|e| e.source == id).expect("listed");
+    let index = |a: &App, id: &str| a.entries().iter().position(|e| e.source == id).expect("listed");
     let k = index(&a, "planar3r");
     act(&mut a, &times(Action::Down, k));
     act(&mut a, &[Action::Confirm]);
-    assert_eq!((a.mode, a.symbolic.as_ref().map(|s| s.trace.tau.len())), (Mode::Symbolic, Some(3)));
+    assert_eq!((a.mode(), a.symbolic().as_ref().map(|s| s.trace.tau.len())), (Mode::Symbolic, Some(3)));
     act(&mut a, &[Action::Picker, Action::First]);
     let k = index(&a, "puma560");
     act(&mut a, &times(Action::Down, k));
     act(&mut a, &[Action::Confirm]);
-    assert_eq!((a.mode, a.symbolic.is_none()), (Mode::Numeric, true));
-    assert!(a.notice.as_deref().is_some_and(|n| n.contains("puma560 loaded") && n.contains("up to 3 links")));
+    assert_eq!((a.mode(), a.symbolic().is_none()), (Mode::Numeric, true));
+    assert!(a.notice().as_deref().is_some_and(|n| n.contains("puma560 loaded") && n.contains("up to 3 links")));
 }
 
 #[test]
 fn the_picker_loads_another_robot() {
     let mut a = app("planar2r");
     act(&mut a, &[Action::Last, Action::Picker]);
-    let puma = a.entries.iter().position(|e| e.source == "puma560").expect("puma560 is listed");
-    assert_eq!(a.entries.len(), BUNDLED.len());
+    let puma = a.entries().iter().position(|e| e.source == "puma560").expect("puma560 is listed");
+    assert_eq!(a.entries().len(), BUNDLED.len());
     act(&mut a, &[Action::First]);
     act(&mut a, &times(Action::Down, puma));
     act(&mut a, &[Action::Confirm]);
-    assert_eq!((a.model.id.as_str(), a.dof(), a.cursor, &a.overlay), ("puma560", 6, 0, &Overlay::None));
-    assert_eq!(a.trace.steps.len(), 5 + 4 * 6 + 5 * 6, "5 initial values, 4 forward and 5 backward per link");
+    assert_eq!((a.model().id.as_str(), a.dof(), a.cursor(), a.overlay()), ("puma560", 6, 0, &Overlay::None));
+    assert_eq!(a.trace().steps.len(), 5 + 4 * 6 + 5 * 6, "5 initial values, 4 forward and 5 backward per link");
 }
 
 #[test]
 fn a_file_named_on_the_command_line_joins_the_picker() {
     let path = format!("{}/robots/planar2r.toml", env!("CARGO_MANIFEST_DIR"));
-    let a = App::new(std::slice::from_ref(&path), &StateArgs::default()).expect("the file loads");
-    assert_eq!(a.entries.len(), BUNDLED.len() + 1);
-    assert_eq!(a.entries[a.current].source, path);
+    let a = App::new(std::slice::from_ref(&path), &Inputs::default()).expect("the file loads");
+    assert_eq!(a.entries().len(), BUNDLED.len() + 1);
+    assert_eq!(a.entries()[a.current()].source, path);
 }
 
 #[test]
 fn view_turns_and_snaps_to_presets() {
     let mut a = app("puma560");
-    assert_eq!(a.view, Preset::Oblique.view());
+    assert_eq!(a.view(), Preset::Oblique.view());
     act(&mut a, &[Action::ToggleViewMode, Action::Turn { azimuth: 15.0, elevation: 100.0 }]);
-    assert_eq!((a.view.azimuth, a.view.elevation), (-45.0, 90.0));
+    assert_eq!((a.view().azimuth, a.view().elevation), (-45.0, 90.0));
     act(&mut a, &[Action::Preset(Preset::XZ)]);
-    assert_eq!(a.view.preset(), Some(Preset::XZ));
-    assert_eq!(app("planar2r").view.preset(), Some(Preset::XY), "a planar arm is seen from above its plane");
+    assert_eq!(a.view().preset(), Some(Preset::XZ));
+    assert_eq!(app("planar2r").view().preset(), Some(Preset::XY), "a planar arm is seen from above its plane");
 }
 
 #[test]
 fn quit_help_and_scroll() {
     let mut a = app("planar2r");
     act(&mut a, &[Action::Help]);
-    assert_eq!(a.overlay, Overlay::Help);
+    assert_eq!(a.overlay(), &Overlay::Help);
     act(&mut a, &[Action::Scroll(Scroll::Overlay, 3), Action::Close]);
-    assert_eq!(a.overlay, Overlay::None);
+    assert_eq!(a.overlay(), &Overlay::None);
     act(&mut a, &[Action::Scroll(Scroll::Step, -5), Action::Scroll(Scroll::Table, 2)]);
-    assert_eq!((a.scroll_step, a.scroll_table), (0, 2));
+    assert_eq!((a.scroll_step(), a.scroll_table()), (0, 2));
     act(&mut a, &[Action::Quit]);
-    assert!(!a.running);
+    assert!(!a.running());
 }
 
 #[test]
@@ -381,9 +392,9 @@ fn every_robot_renders_at_every_size_without_panicking() {
         [(0, 0), (1, 1), (20, 5), (59, 15), (60, 16), (61, 40), (89, 24), (90, 16), (100, 30), (120, 40), (240, 70)];
     for (id, _) in BUNDLED {
         let mut a = app(id);
-        let last = a.trace.steps.len() - 1;
+        let last = a.trace().steps.len() - 1;
         for cursor in [0, last / 2, last] {
-            a.cursor = cursor;
+            go(&mut a, cursor);
             for (w, h) in sizes {
                 let _ = screen(&a, w, h);
             }
@@ -403,8 +414,8 @@ fn every_robot_renders_at_every_size_without_panicking() {
     }
     // Symbolic mode and a lesson, on every arm small enough, at every size.
     for (id, _) in BUNDLED {
-        let mut a = app(id);
-        a.lessons = vec![lesson()];
+        let a = app(id);
+        let mut a = a.with_lessons(vec![lesson()]);
         act(&mut a, &[Action::ToggleMode, Action::Last, Action::Lessons, Action::Confirm, Action::LessonNext]);
         act(
             &mut a,
@@ -461,18 +472,18 @@ fn snapshot_symbolic_mode() {
 
 #[test]
 fn snapshot_lesson_pane() {
-    let mut a = app("planar2r");
-    a.lessons = vec![lesson()];
+    let a = app("planar2r");
+    let mut a = a.with_lessons(vec![lesson()]);
     act(&mut a, &[Action::Lessons, Action::Confirm]);
     snapshot("lesson_pane", &a, 100, 30);
 }
 
 #[test]
 fn snapshot_lesson_list() {
-    let mut a = app("planar2r");
+    let a = app("planar2r");
     let mut other = lesson();
     (other.id, other.section, other.title) = ("backward".into(), "4.2".into(), "Backward iterations".into());
-    a.lessons = vec![lesson(), other];
+    let mut a = a.with_lessons(vec![lesson(), other]);
     act(&mut a, &[Action::Lessons, Action::Down]);
     snapshot("lesson_list", &a, 100, 30);
 }
@@ -677,18 +688,18 @@ fn at(a: &App) -> (Phase, usize, Quantity) {
 
 #[test]
 fn a_lesson_takes_the_stepper_to_its_steps() {
-    let mut a = app("planar3r");
-    a.lessons = vec![lesson()];
+    let a = app("planar3r");
+    let mut a = a.with_lessons(vec![lesson()]);
     act(&mut a, &[Action::Lessons]);
-    assert_eq!(a.overlay, Overlay::Lessons { selected: 0 });
+    assert_eq!(a.overlay(), &Overlay::Lessons { selected: 0 });
     assert!(screen(&a, 100, 30).contains("forward §4.1 Forward iterations (planar2r · 3 steps)"));
     act(&mut a, &[Action::Confirm]);
-    assert_eq!(a.overlay, Overlay::None);
-    assert_eq!(a.lesson, Some(OpenLesson { index: 0, step: 0, scroll: 0 }));
-    assert_eq!((a.model.id.as_str(), at(&a)), ("planar2r", (Phase::Forward, 2, Quantity::Omega)));
-    assert_eq!(a.state.q, vec![0.5, PI / 4.0], "the lesson's q, read like the editor reads it");
+    assert_eq!(a.overlay(), &Overlay::None);
+    assert_eq!(a.lesson(), Some(OpenLesson { index: 0, step: 0, scroll: 0 }));
+    assert_eq!((a.model().id.as_str(), at(&a)), ("planar2r", (Phase::Forward, 2, Quantity::Omega)));
+    assert_eq!(a.state().q, vec![0.5, PI / 4.0], "the lesson's q, read like the editor reads it");
     assert_eq!(
-        a.state.qd,
+        a.state().qd,
         resolve("planar2r").expect("bundled").default_state().qd,
         "the file's q̇ where none is given"
     );
@@ -698,17 +709,17 @@ fn a_lesson_takes_the_stepper_to_its_steps() {
     assert!(shown.contains("The angular velocities add up"), "{shown}");
 
     act(&mut a, &[Action::LessonNext]);
-    assert_eq!((a.model.id.as_str(), at(&a)), ("planar3r", (Phase::Backward, 1, Quantity::Tau)), "another robot");
-    assert_eq!(a.state.qd, vec![1.0, 0.0, -0.5], "and another state");
-    assert_eq!(a.lesson.map(|l| l.step), Some(1));
+    assert_eq!((a.model().id.as_str(), at(&a)), ("planar3r", (Phase::Backward, 1, Quantity::Tau)), "another robot");
+    assert_eq!(a.state().qd, vec![1.0, 0.0, -0.5], "and another state");
+    assert_eq!(a.lesson().map(|l| l.step), Some(1));
     act(&mut a, &[Action::LessonNext]);
-    assert_eq!((a.model.id.as_str(), at(&a)), ("planar2r", (Phase::Init, 0, Quantity::VDot)));
+    assert_eq!((a.model().id.as_str(), at(&a)), ("planar2r", (Phase::Init, 0, Quantity::VDot)));
     act(&mut a, &[Action::LessonNext]);
-    assert_eq!(a.lesson.map(|l| l.step), Some(2), "the last step stays");
-    assert!(a.notice.as_deref().is_some_and(|n| n.contains("last step")));
+    assert_eq!(a.lesson().map(|l| l.step), Some(2), "the last step stays");
+    assert!(a.notice().as_deref().is_some_and(|n| n.contains("last step")));
     act(&mut a, &[Action::LessonPrevious, Action::LessonPrevious]);
     assert_eq!(
-        (a.model.id.as_str(), at(&a), a.state.q.clone()),
+        (a.model().id.as_str(), at(&a), a.state().q.clone()),
         ("planar2r", (Phase::Forward, 2, Quantity::Omega), vec![0.5, PI / 4.0])
     );
 
@@ -736,19 +747,19 @@ fn a_lesson_takes_the_stepper_to_its_steps() {
     }
     let esc = keys::key_action(&a, &key(KeyCode::Esc)).expect("Esc does something");
     act(&mut a, &[esc]);
-    assert_eq!((a.lesson, a.running, at(&a)), (None, true, (Phase::Forward, 2, Quantity::OmegaDot)));
+    assert_eq!((a.lesson(), a.running(), at(&a)), (None, true, (Phase::Forward, 2, Quantity::OmegaDot)));
     assert!(!screen(&a, 120, 40).contains("Lesson §"));
     // One Esc too many never quits: it says what quits.
     assert_eq!(keys::key_action(&a, &key(KeyCode::Esc)), Some(Action::Close));
     act(&mut a, &[Action::Close]);
-    assert!(a.running && a.notice.as_deref().is_some_and(|n| n.contains("q quits")), "{:?}", a.notice);
+    assert!(a.running() && a.notice().as_deref().is_some_and(|n| n.contains("q quits")), "{:?}", a.notice());
     assert_eq!(keys::key_action(&a, &key(KeyCode::Char('n'))), None, "n is a lesson's key");
 }
 
 #[test]
 fn the_lesson_pane_shows_the_body_and_the_exercises_with_their_check_command() {
-    let mut a = app("planar2r");
-    a.lessons = vec![lesson()];
+    let a = app("planar2r");
+    let mut a = a.with_lessons(vec![lesson()]);
     act(&mut a, &[Action::Lessons, Action::Confirm]);
     let lines: Vec<String> = nelab::tui::render::lesson_lines(&a, 46)
         .iter()
@@ -769,15 +780,15 @@ fn the_lesson_pane_shows_the_body_and_the_exercises_with_their_check_command() {
     assert!(lines.iter().all(|l| nelab::report::display_width(l) <= 46), "wrapped to the pane:\n{text}");
     // The pane scrolls (J, the wheel), and a new lesson step starts at its top.
     act(&mut a, &[Action::Scroll(Scroll::Lesson, 4)]);
-    assert_eq!(a.lesson.map(|l| l.scroll), Some(4));
+    assert_eq!(a.lesson().map(|l| l.scroll), Some(4));
     act(&mut a, &[Action::LessonNext]);
-    assert_eq!(a.lesson.map(|l| l.scroll), Some(0));
+    assert_eq!(a.lesson().map(|l| l.scroll), Some(0));
 }
 
 #[test]
 fn on_a_narrow_screen_the_lesson_takes_the_tables_place() {
-    let mut a = app("planar2r");
-    a.lessons = vec![lesson()];
+    let a = app("planar2r");
+    let mut a = a.with_lessons(vec![lesson()]);
     act(&mut a, &[Action::Lessons, Action::Confirm]);
     let area = ratatui::layout::Rect::new(0, 0, 80, 30);
     let r = nelab::tui::render::regions(&a, area).expect("large enough");
@@ -793,47 +804,46 @@ fn on_a_narrow_screen_the_lesson_takes_the_tables_place() {
 
 #[test]
 fn lessons_say_so_when_there_are_none_or_a_step_is_wrong() {
-    let mut a = app("planar2r");
-    a.lessons = vec![];
-    a.lessons_error = None;
+    let a = app("planar2r");
+    let mut a = a.with_lessons(vec![]);
     act(&mut a, &[Action::Lessons]);
-    assert_eq!(a.overlay, Overlay::None);
-    assert!(a.notice.as_deref().is_some_and(|n| n.contains("no lessons are bundled yet")), "{:?}", a.notice);
+    assert_eq!(a.overlay(), &Overlay::None);
+    assert!(a.notice().as_deref().is_some_and(|n| n.contains("no lessons are bundled yet")), "{:?}", a.notice());
 
     let mut broken = lesson();
     broken.steps[0].quantity = "omegaa".into();
     broken.steps[1].q = Some(vec![toml::Value::String("pi/".into()); 3]);
     broken.steps[2].robot = Some("nosuchrobot".into());
-    a.lessons = vec![broken];
-    let before = (a.cursor, a.state.clone());
+    let mut a = a.with_lessons(vec![broken]);
+    let before = (a.cursor(), a.state().clone());
     act(&mut a, &[Action::Lessons, Action::Confirm]);
     assert!(
-        a.notice.as_deref().is_some_and(|n| n.contains("lesson step 1/3") && n.contains("unknown quantity `omegaa`")),
+        a.notice().as_deref().is_some_and(|n| n.contains("lesson step 1/3") && n.contains("unknown quantity `omegaa`")),
         "{:?}",
-        a.notice
+        a.notice()
     );
-    assert_eq!((a.cursor, &a.state), (before.0, &before.1), "nothing moved");
+    assert_eq!((a.cursor(), a.state()), (before.0, &before.1), "nothing moved");
     act(&mut a, &[Action::LessonNext]);
-    assert!(a.notice.as_deref().is_some_and(|n| n.contains("q[1]") && n.contains("pi/")), "{:?}", a.notice);
-    assert_eq!(a.model.id, "planar2r", "the robot is not changed by a step that does not read");
+    assert!(a.notice().as_deref().is_some_and(|n| n.contains("q[1]") && n.contains("pi/")), "{:?}", a.notice());
+    assert_eq!(a.model().id, "planar2r", "the robot is not changed by a step that does not read");
     act(&mut a, &[Action::LessonNext]);
-    assert!(a.notice.as_deref().is_some_and(|n| n.contains("nosuchrobot")), "{:?}", a.notice);
+    assert!(a.notice().as_deref().is_some_and(|n| n.contains("nosuchrobot")), "{:?}", a.notice());
     let _ = screen(&a, 100, 30);
 }
 
 #[test]
 fn a_lesson_in_symbolic_mode_keeps_it_where_the_arm_is_small_enough() {
-    let mut a = app("planar2r");
+    let a = app("planar2r");
     let mut l = lesson();
     l.steps[1].robot = Some("puma560".into());
     l.steps[1].qd = None;
-    a.lessons = vec![l];
+    let mut a = a.with_lessons(vec![l]);
     act(&mut a, &[Action::ToggleMode, Action::Lessons, Action::Confirm]);
-    assert_eq!(a.mode, Mode::Symbolic);
+    assert_eq!(a.mode(), Mode::Symbolic);
     assert!(screen(&a, 120, 40).contains("²ω₂ = [0, 0, θ̇₁ + θ̇₂]"));
     act(&mut a, &[Action::LessonNext]);
-    assert_eq!((a.model.id.as_str(), a.mode), ("puma560", Mode::Numeric));
-    assert!(a.notice.as_deref().is_some_and(|n| n.contains("up to 3 links")), "{:?}", a.notice);
+    assert_eq!((a.model().id.as_str(), a.mode()), ("puma560", Mode::Numeric));
+    assert!(a.notice().as_deref().is_some_and(|n| n.contains("up to 3 links")), "{:?}", a.notice());
 }
 
 #[test]
@@ -841,8 +851,8 @@ fn every_step_of_every_bundled_lesson_can_be_selected_in_the_stepper() {
     for lang in ["pt", "en"] {
         let lessons = lessons_in(lang).expect("the bundled lessons parse");
         for (index, l) in lessons.iter().enumerate() {
-            let mut a = app("planar2r");
-            a.lessons = lessons.clone();
+            let a = app("planar2r");
+            let mut a = a.with_lessons(lessons.clone());
             act(&mut a, &[Action::Lessons, Action::First]);
             act(&mut a, &times(Action::Down, index));
             act(&mut a, &[Action::Confirm]);
@@ -851,14 +861,14 @@ fn every_step_of_every_bundled_lesson_can_be_selected_in_the_stepper() {
                     act(&mut a, &[Action::LessonNext]);
                 }
                 let place = format!("{lang}/{} step {}", l.id, k + 1);
-                assert_eq!(a.lesson.map(|o| o.step), Some(k), "{place}");
+                assert_eq!(a.lesson().map(|o| o.step), Some(k), "{place}");
                 let robot = step.robot.as_deref().unwrap_or(&l.robot);
-                assert_eq!(a.entries[a.current].source, robot, "{place}: {:?}", a.notice);
+                assert_eq!(a.entries()[a.current()].source, robot, "{place}: {:?}", a.notice());
                 let target =
                     nelab::tui::lesson::target(step, nelab::i18n::Lang::En).expect("a known phase and quantity");
-                assert_eq!(at(&a).0, target.0, "{place}: {:?}", a.notice);
-                assert_eq!(at(&a).2, target.2, "{place}: {:?}", a.notice);
-                assert!(!a.notice.as_deref().is_some_and(|n| n.starts_with("lesson step")), "{place}: {:?}", a.notice);
+                assert_eq!(at(&a).0, target.0, "{place}: {:?}", a.notice());
+                assert_eq!(at(&a).2, target.2, "{place}: {:?}", a.notice());
+                assert!(!a.notice().as_deref().is_some_and(|n| n.starts_with("lesson step")), "{place}: {:?}", a.notice());
                 assert!(
                     screen(&a, 120, 40).contains(step.text.split_whitespace().next().unwrap_or_default()),
                     "{place}"
@@ -883,7 +893,7 @@ fn symbolic_mode_on_a_long_arm_points_to_the_numbers() {
     std::fs::write(&path, file).expect("written");
     let mut a = app(path.to_str().expect("utf-8"));
     act(&mut a, &[Action::ToggleMode]);
-    let notice = a.notice.clone().expect("a notice");
+    let notice = a.notice().clone().expect("a notice");
     let _ = std::fs::remove_file(&path);
     assert!(notice.contains("closed forms of 9 links are too large") && notice.contains("nelab trace"), "{notice}");
     assert!(!notice.contains("nelab derive"), "{notice}");

@@ -8,7 +8,7 @@
 
 mod common;
 
-use nelab::cli::StateArgs;
+use nelab::workbench::{Inputs, Workbench};
 use nelab::robot::resolve;
 use nelab::tui::format;
 use std::process::{Command, Output};
@@ -106,8 +106,8 @@ fn the_stepper_steps_in_a_terminal_and_restores_it_on_q() {
 
     tmux.keys(&["End"]);
     let screen = tmux.wait("the last step", |s| s.contains("Step 23/23"));
-    let setup = StateArgs::default().setup(resolve("planar2r").expect("bundled")).expect("its state");
-    let tau1 = format::number(nelab::dynamics::tau(&setup.robot, &setup.state)[0]);
+    let bench = Workbench::new(resolve("planar2r").expect("bundled"), &Inputs::default()).expect("its state");
+    let tau1 = format::number(nelab::dynamics::tau(bench.robot(), bench.state())[0]);
     assert!(screen.contains("eq. (22)") && screen.contains(&format!("= {tau1}")), "τ₁ = {tau1}:\n{screen}");
 
     tmux.keys(&["?"]);

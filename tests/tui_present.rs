@@ -8,7 +8,7 @@ mod common;
 
 use common::foreign;
 
-use nelab::cli::StateArgs;
+use nelab::workbench::Inputs;
 use nelab::dynamics::{JointState, Phase, Quantity, tau};
 use nelab::i18n::{HelpKey, Lang, Msg};
 use nelab::tui::app::{Field, Overlay, PLAY_SECONDS, SLIDER_STEPS};
@@ -20,12 +20,20 @@ use ratatui::style::Color;
 use std::collections::BTreeMap;
 use std::process::Command;
 
-fn app_with(robot: &str, args: &StateArgs, lang: Lang) -> App {
+fn app_with(robot: &str, args: &Inputs, lang: Lang) -> App {
     App::new(&[robot.to_string()], args).expect("bundled robots load").with_lang(lang)
 }
 
 fn app(robot: &str, lang: Lang) -> App {
-    app_with(robot, &StateArgs::default(), lang)
+    app_with(robot, &Inputs::default(), lang)
+}
+
+/// Takes the stepper to step `k` the way a person does: the first step, then → k times.
+fn go(app: &mut App, k: usize) {
+    update(app, Action::First);
+    for _ in 0..k {
+        update(app, Action::Next);
+    }
 }
 
 fn act(app: &mut App, actions: &[Action]) {
@@ -77,8 +85,8 @@ fn screens(lang: Lang) -> Vec<(String, String)> {
     };
     for robot in ["planar2r", "planar2r-mdh", "stanford", "cartesian"] {
         let mut a = app(robot, lang);
-        for k in 0..a.trace.steps.len() {
-            a.cursor = k;
+        for k in 0..a.trace().steps.len() {
+            go(&mut a, k);
             shot(&mut out, &format!("{robot} step {}", k + 1), &a, 120, 40);
         }
         shot(&mut out, &format!("{robot} at 80×24"), &a, 80, 24);
@@ -88,7 +96,7 @@ fn screens(lang: Lang) -> Vec<(String, String)> {
     shot(&mut out, "help", &a, 120, 60);
     act(&mut a, &[Action::Close, Action::Picker]);
     // The picker's labels are the robot files' names (data, in English): only the frame is checked.
-    let labels: Vec<String> = a.entries.iter().map(|e| e.label.clone()).collect();
+    let labels: Vec<String> = a.entries().iter().map(|e| e.label.clone()).collect();
     let mut picker = screen(&a, 120, 40);
     for l in &labels {
         picker = picker.replace(l.as_str(), "");
@@ -114,7 +122,7 @@ fn screens(lang: Lang) -> Vec<(String, String)> {
     act(&mut a, &[Action::Lessons]);
     // Lesson ids are the same in every language (`nelab lesson forward`): only the rest is checked.
     let mut list = screen(&a, 120, 40);
-    for l in &a.lessons {
+    for l in a.lessons() {
         list = list.replace(&format!(" {} ", l.id), " ");
     }
     out.push(("lesson list".into(), list));
@@ -154,7 +162,7 @@ fn screens(lang: Lang) -> Vec<(String, String)> {
     let mut a = app("puma560", lang);
     act(&mut a, &[Action::ToggleMode]);
     shot(&mut out, "symbolic refused", &a, 120, 40);
-    let args = StateArgs { q: Some("0,0,-1,0,0,0".into()), set: vec!["g=9.8".into()], ..StateArgs::default() };
+    let args = Inputs { q: Some("0,0,-1,0,0,0".into()), set: vec!["g=9.8".into()], ..Inputs::default() };
     let a = app_with("stanford", &args, lang);
     shot(&mut out, "outside qlim, --set", &a, 80, 24);
     shot(&mut out, "too small", &a, 40, 10);
@@ -233,35 +241,35 @@ fn esc_never_quits_from_the_main_view() {
     for _ in 0..5 {
         let action = nelab::tui::keys::key_action(&a, &esc).expect("Esc does something");
         act(&mut a, &[action]);
-        assert!(a.running, "Esc quit");
+        assert!(a.running(), "Esc quit");
     }
     act(&mut a, &[Action::ToggleArmOnly]);
     let action = nelab::tui::keys::key_action(&a, &esc).expect("Esc closes the arm view");
     act(&mut a, &[action]);
-    assert!(a.running && !a.arm_only);
+    assert!(a.running() && !a.arm_only());
     act(&mut a, &[Action::Quit]);
-    assert!(!a.running, "q quits");
+    assert!(!a.running(), "q quits");
 }
 
 #[test]
 fn the_editor_moves_on_after_a_refused_value() {
     let mut a = app("planar2r", Lang::En);
     act(&mut a, &[Action::Edit, Action::Input('x'), Action::Input('/'), Action::Down]);
-    let Overlay::Editor(e) = &a.overlay else { panic!("the editor stays open") };
+    let Overlay::Editor(e) = a.overlay() else { panic!("the editor stays open") };
     assert!(e.error.is_some() && e.selected == 0, "the first Tab shows why: {e:?}");
     act(&mut a, &[Action::Down]);
-    let Overlay::Editor(e) = &a.overlay else { panic!("the editor stays open") };
+    let Overlay::Editor(e) = a.overlay() else { panic!("the editor stays open") };
     assert_eq!((e.selected, e.input.as_str(), e.error.is_none()), (1, "", true), "the second Tab moves on");
     act(&mut a, &[Action::Input('1'), Action::Down, Action::Up]);
-    let Overlay::Editor(e) = &a.overlay else { panic!("the editor stays open") };
+    let Overlay::Editor(e) = a.overlay() else { panic!("the editor stays open") };
     assert_eq!(e.selected, 1);
-    assert_eq!(a.state.q[1], 1.0, "q₂ = 1 applied by Tab");
+    assert_eq!(a.state().q[1], 1.0, "q₂ = 1 applied by Tab");
 }
 
 #[test]
 fn the_status_shows_every_change_and_never_collides_at_80_columns() {
     let args =
-        StateArgs { set: vec!["l1=1.2".into(), "m2=2".into()], gravity: Some("0,0,0".into()), ..Default::default() };
+        Inputs { set: vec!["l1=1.2".into(), "m2=2".into()], gravity: Some("0,0,0".into()), ..Default::default() };
     let mut a = app_with("planar2r", &args, Lang::En);
     let text = screen(&a, 80, 24);
     assert!(text.contains("changed: l1 = 1.2  m2 = 2  g⃗ = [0, 0, 0]"), "{text}");
@@ -292,16 +300,16 @@ fn tau_sits_under_the_n_it_is_read_from() {
             act(&mut a, &[Action::Last]);
             a
         };
-        let grid = nelab::tui::render::grid(&a.trace);
+        let grid = nelab::tui::render::grid(&a.trace());
         let row = |q: Quantity| Quantity::ALL.iter().position(|&x| x == q).expect("a row");
-        for (k, step) in a.trace.steps.iter().enumerate().filter(|(_, s)| s.quantity == Quantity::Tau) {
+        for (k, step) in a.trace().steps.iter().enumerate().filter(|(_, s)| s.quantity == Quantity::Tau) {
             let column = grid.cells[row(Quantity::Tau)].iter().position(|&c| c == Some(k)).expect("τ is placed");
-            let n = grid.cells[row(Quantity::n)][column].map(|j| &a.trace.steps[j]).expect("an n above τ");
+            let n = grid.cells[row(Quantity::n)][column].map(|j| &a.trace().steps[j]).expect("an n above τ");
             let nelab::dynamics::Value::Vector(v) = &n.value else { panic!("n is a vector") };
             // τᵢ is the z component of the n (or f, prismatic) of its column: the same frame.
             assert_eq!(n.frame, step.frame, "{robot}: τ{} under {}", step.link, n.notation());
             let nelab::dynamics::Value::Scalar(t) = step.value else { panic!("τ is a scalar") };
-            let prismatic = a.robot.links[step.link - 1].joint == nelab::dynamics::JointKind::Prismatic;
+            let prismatic = a.robot().links[step.link - 1].joint == nelab::dynamics::JointKind::Prismatic;
             if !prismatic {
                 assert!((t - v.z).abs() < 1e-12 * (1.0 + t.abs()), "{robot}: τ{} = {t}, n_z = {}", step.link, v.z);
             }
@@ -321,43 +329,43 @@ fn tau_sits_under_the_n_it_is_read_from() {
 // ---- sliders --------------------------------------------------------------------------------
 
 fn fast_tau(a: &App) -> Vec<f64> {
-    tau(&a.robot, &JointState { q: a.state.q.clone(), qd: a.state.qd.clone(), qdd: a.state.qdd.clone() })
+    tau(&a.robot(), &JointState { q: a.state().q.clone(), qd: a.state().qd.clone(), qdd: a.state().qdd.clone() })
 }
 
 #[test]
 fn sliders_move_q_within_qlim_and_the_trace_follows() {
     let mut a = app("stanford", Lang::En);
-    let (lo, hi) = a.model.links[2].qlim.expect("stanford's d₃ has a qlim");
+    let (lo, hi) = a.model().links[2].qlim.expect("stanford's d₃ has a qlim");
     act(&mut a, &[Action::Pose, Action::Down, Action::Down]);
-    assert_eq!(a.overlay, Overlay::Pose { selected: 2 });
-    let start = a.state.q[2];
+    assert_eq!(a.overlay(), &Overlay::Pose { selected: 2 });
+    let start = a.state().q[2];
     act(&mut a, &[Action::Slide { direction: 1, fine: false }]);
     let step = (hi - lo) / SLIDER_STEPS;
-    assert!((a.state.q[2] - (start + step).min(hi)).abs() < 1e-12, "one step of the range");
+    assert!((a.state().q[2] - (start + step).min(hi)).abs() < 1e-12, "one step of the range");
     act(&mut a, &[Action::Slide { direction: -1, fine: true }]);
-    assert!((a.state.q[2] - (start + step).min(hi) + step / 10.0).abs() < 1e-12, "Shift: a tenth");
+    assert!((a.state().q[2] - (start + step).min(hi) + step / 10.0).abs() < 1e-12, "Shift: a tenth");
     for _ in 0..100 {
         act(&mut a, &[Action::Slide { direction: 1, fine: false }]);
     }
-    assert_eq!(a.state.q[2], hi, "held at the top of qlim");
-    assert_eq!(a.trace.tau, fast_tau(&a), "the trace is the new state's");
+    assert_eq!(a.state().q[2], hi, "held at the top of qlim");
+    assert_eq!(a.trace().tau, fast_tau(&a), "the trace is the new state's");
     for _ in 0..100 {
         act(&mut a, &[Action::Slide { direction: -1, fine: false }]);
     }
-    assert_eq!(a.state.q[2], lo);
+    assert_eq!(a.state().q[2], lo);
     act(&mut a, &[Action::Last]);
-    assert_eq!(a.state.q[2], hi, "End: the top of the range");
+    assert_eq!(a.state().q[2], hi, "End: the top of the range");
     // q̇ and q̈ have sliders too: q̇₁ within ±π rad/s.
-    let before = a.state.qd[0];
+    let before = a.state().qd[0];
     act(&mut a, &[Action::Down, Action::Down, Action::Down, Action::Down, Action::Slide { direction: 1, fine: false }]);
-    assert_eq!(a.overlay, Overlay::Pose { selected: 6 });
+    assert_eq!(a.overlay(), &Overlay::Pose { selected: 6 });
     assert_eq!(a.fields()[6], Field::Qd(0));
-    assert!((a.state.qd[0] - (before + 2.0 * std::f64::consts::PI / SLIDER_STEPS)).abs() < 1e-12);
+    assert!((a.state().qd[0] - (before + 2.0 * std::f64::consts::PI / SLIDER_STEPS)).abs() < 1e-12);
     act(&mut a, &[Action::Down, Action::Slide { direction: -1, fine: false }]);
-    assert!((a.state.qd[0] - (before + 2.0 * std::f64::consts::PI / SLIDER_STEPS)).abs() < 1e-12, "untouched");
-    assert_eq!(a.trace.tau, fast_tau(&a));
+    assert!((a.state().qd[0] - (before + 2.0 * std::f64::consts::PI / SLIDER_STEPS)).abs() < 1e-12, "untouched");
+    assert_eq!(a.trace().tau, fast_tau(&a));
     let text = screen(&a, 100, 30);
-    assert!(text.contains("Pose — sliders") && text.contains(&format!("τ = {}", format::list(&a.trace.tau))), "{text}");
+    assert!(text.contains("Pose — sliders") && text.contains(&format!("τ = {}", format::list(&a.trace().tau))), "{text}");
 }
 
 #[test]
@@ -372,9 +380,9 @@ fn snapshot_slider_in_use() {
 
 #[test]
 fn outside_qlim_is_accepted_and_flagged() {
-    let args = StateArgs { q: Some("0,0,-1,0,0,0".into()), ..StateArgs::default() };
+    let args = Inputs { q: Some("0,0,-1,0,0,0".into()), ..Inputs::default() };
     let a = app_with("stanford", &args, Lang::En);
-    assert_eq!(a.state.q[2], -1.0, "accepted");
+    assert_eq!(a.state().q[2], -1.0, "accepted");
     let text = screen(&a, 80, 24);
     assert!(text.contains("⚠ q₃ = -1 outside qlim [0.3048, 1.27]"), "{text}");
     let out = Command::new(env!("CARGO_BIN_EXE_nelab"))
@@ -418,27 +426,27 @@ fn the_printed_command_reproduces_the_state_exactly() {
     }
     act(&mut a, &"1/3".chars().map(Action::Input).collect::<Vec<_>>());
     act(&mut a, &[Action::Confirm, Action::Close, Action::PrintCommand]);
-    let command = a.commands.last().expect("kept for stdout").clone();
-    assert!(a.notice.as_deref().is_some_and(|n| n.contains(&command)), "shown too");
+    let command = a.commands().last().expect("kept for stdout").clone();
+    assert!(a.notice().as_deref().is_some_and(|n| n.contains(&command)), "shown too");
     assert!(command.contains("--set l1=0.3333333333333333") && command.contains("--gravity 0,0,0"), "{command}");
-    assert_eq!(trace_tau(&command), a.trace.tau, "{command}");
+    assert_eq!(trace_tau(&command), a.trace().tau, "{command}");
 }
 
 #[test]
 fn auto_play_steps_once_a_tick_and_stops_at_the_end() {
     let mut a = app("planar2r", Lang::En);
-    assert_eq!(a.play_seconds, PLAY_SECONDS);
+    assert_eq!(a.play_seconds(), PLAY_SECONDS);
     act(&mut a, &[Action::TogglePlay, Action::Tick, Action::Tick, Action::Tick]);
-    assert_eq!((a.playing, a.cursor), (true, 3));
+    assert_eq!((a.playing(), a.cursor()), (true, 3));
     act(&mut a, &[Action::Faster]);
-    assert_eq!(a.play_seconds, PLAY_SECONDS / 2.0);
-    let n = a.trace.steps.len();
+    assert_eq!(a.play_seconds(), PLAY_SECONDS / 2.0);
+    let n = a.trace().steps.len();
     for _ in 0..n {
         act(&mut a, &[Action::Tick]);
     }
-    assert_eq!((a.playing, a.cursor), (false, n - 1), "stops on the last step");
+    assert_eq!((a.playing(), a.cursor()), (false, n - 1), "stops on the last step");
     act(&mut a, &[Action::TogglePlay]);
-    assert_eq!((a.playing, a.cursor), (true, 0), "starts again from the top");
+    assert_eq!((a.playing(), a.cursor()), (true, 0), "starts again from the top");
 }
 
 #[test]
@@ -448,13 +456,13 @@ fn the_quiz_shows_the_formula_before_the_numbers() {
     for _ in 0..9 {
         act(&mut a, &[Action::Next, Action::Next]);
     }
-    assert_eq!(a.cursor, 9);
+    assert_eq!(a.cursor(), 9);
     assert!(a.hidden());
     let hidden = screen(&a, 100, 30);
     assert!(hidden.contains("²ω₂ = ²R₁(¹ω₁ + θ̇₂ ¹Ẑ₁)") && hidden.contains("= ?"), "{hidden}");
     assert!(!hidden.contains("[0, 0, 0.2]"), "the result is hidden, in the pane and the table:\n{hidden}");
     act(&mut a, &[Action::Next]);
-    assert_eq!((a.cursor, a.hidden()), (9, false), "→ reveals, on the same step");
+    assert_eq!((a.cursor(), a.hidden()), (9, false), "→ reveals, on the same step");
     assert!(screen(&a, 100, 30).contains("= [0, 0, 0.2]"));
 }
 
@@ -474,8 +482,8 @@ fn every_theme_colour_contrasts_with_its_background() {
     }
     // The screen itself: every drawn cell has a colour of the theme on the theme's background.
     for name in ThemeName::ALL {
-        let mut a = app("puma560", Lang::En);
-        a.theme = name;
+        let a = app("puma560", Lang::En);
+        let mut a = a.with_theme(name);
         act(&mut a, &vec![Action::NextLink; 8]);
         let t = a.colors();
         let terminal = draw(&a, 120, 40);
@@ -502,8 +510,8 @@ fn without_colours_the_highlights_keep_reverse_video() {
         assert!(t.highlight().add_modifier.contains(Modifier::REVERSED | Modifier::BOLD), "{}", name.word());
         assert!(t.current().add_modifier.contains(Modifier::UNDERLINED | Modifier::BOLD), "{}", name.word());
     }
-    let mut a = app("planar2r", Lang::En);
-    a.no_color = true;
+    let a = app("planar2r", Lang::En);
+    let mut a = a.with_no_color(true);
     act(&mut a, &[Action::Next]);
     let terminal = draw(&a, 100, 30);
     let reversed =
@@ -530,8 +538,8 @@ fn snapshots_of_the_main_view() {
         (ThemeName::Light, (100, 30), Lang::En),
         (ThemeName::HighContrast, (80, 24), Lang::Pt),
     ] {
-        let mut a = backward("stanford", lang);
-        a.theme = name;
+        let a = backward("stanford", lang);
+        let a = a.with_theme(name);
         common::snapshot(&format!("present_theme_{}_{w}x{h}_{lang}", name.word()), &styled_screen(&a, w, h));
     }
 }
@@ -556,10 +564,10 @@ fn the_arm_only_view_gives_the_drawing_the_screen() {
 fn at_80_columns_the_arm_the_equation_the_result_and_the_current_row_stay() {
     for robot in ["planar2r", "stanford", "puma560"] {
         let mut a = app(robot, Lang::En);
-        for k in 0..a.trace.steps.len() {
-            a.cursor = k;
+        for k in 0..a.trace().steps.len() {
+            go(&mut a, k);
             let text = screen(&a, 80, 24);
-            let step = &a.trace.steps[k];
+            let step = &a.trace().steps[k];
             assert!(text.contains("Arm · "), "{robot} step {k}: no arm\n{text}");
             let formula = step.equation.formula_unicode(step.link, a.dof());
             let head: String = formula.chars().take(12).collect();
@@ -600,15 +608,15 @@ fn a_robot_file_that_does_not_load_is_explained_in_the_chosen_language() {
         std::fs::write(&path, text).expect("a temporary file");
         let path = path.display().to_string();
         for lang in Lang::ALL {
-            let mut a = App::new(&["planar2r".to_string(), path.clone()], &StateArgs::default())
+            let mut a = App::new(&["planar2r".to_string(), path.clone()], &Inputs::default())
                 .expect("the first robot loads")
                 .with_lang(lang);
-            let k = a.entries.iter().position(|e| e.source == path).expect("the file is in the picker");
-            let listed = a.entries[k].label.clone();
+            let k = a.entries().iter().position(|e| e.source == path).expect("the file is in the picker");
+            let listed = a.entries()[k].label.clone();
             act(&mut a, &[Action::Picker]);
             act(&mut a, &std::iter::repeat_n(Action::Down, k).collect::<Vec<_>>());
             act(&mut a, &[Action::Confirm]);
-            let Overlay::Picker { error: Some(why), .. } = &a.overlay else {
+            let Overlay::Picker { error: Some(why), .. } = a.overlay() else {
                 panic!("{name}: loading a broken file leaves the picker open with its error")
             };
             assert!(why.contains(&path), "{name}: the error names the file:\n{why}");

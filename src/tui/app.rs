@@ -268,6 +268,8 @@ pub struct App {
     pub(super) mode: Mode,
     /// The symbolic trace of the current robot and gravity, once symbolic mode asked for it.
     pub(super) symbolic: Option<Symbolic>,
+    /// How many times a symbolic trace was computed (each robot and gravity setting once).
+    pub(super) symbolic_runs: usize,
     /// The lessons in the user's language (`LANG`), and why there are none if they did not load.
     pub(super) lessons: Vec<Lesson>,
     pub(super) lessons_error: Option<String>,
@@ -320,6 +322,24 @@ impl App {
         self
     }
 
+    /// The same stepper with these lessons instead of the bundled ones (none: "no lessons").
+    pub fn with_lessons(mut self, lessons: Vec<Lesson>) -> App {
+        (self.lessons, self.lessons_error) = (lessons, None);
+        self
+    }
+
+    /// The same stepper in colour theme `theme`.
+    pub fn with_theme(mut self, theme: ThemeName) -> App {
+        self.theme = theme;
+        self
+    }
+
+    /// The same stepper with highlights by reverse video only (as under `NO_COLOR`), or not.
+    pub fn with_no_color(mut self, no_color: bool) -> App {
+        self.no_color = no_color;
+        self
+    }
+
     /// The colours of the screen.
     pub fn colors(&self) -> Theme {
         Theme::of(self.theme, self.no_color)
@@ -363,6 +383,7 @@ impl App {
             cursor: 0,
             mode: Mode::Numeric,
             symbolic: None,
+            symbolic_runs: 0,
             lessons,
             lessons_error,
             lesson: None,
@@ -414,6 +435,128 @@ impl App {
 
     pub fn gravity_on(&self) -> bool {
         self.bench.gravity_on()
+    }
+
+    /// Until [`Action::Quit`].
+    pub fn running(&self) -> bool {
+        self.running
+    }
+
+    /// The robot picker's list: bundled robots, then files from the command line.
+    pub fn entries(&self) -> &[Entry] {
+        &self.entries
+    }
+
+    /// The entry of the robot shown.
+    pub fn current(&self) -> usize {
+        self.current
+    }
+
+    /// The index of the current step in [`App::trace`]'s steps.
+    pub fn cursor(&self) -> usize {
+        self.cursor
+    }
+
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    /// The symbolic trace of the current robot and gravity, once symbolic mode asked for it.
+    pub fn symbolic(&self) -> Option<&Symbolic> {
+        self.symbolic.as_ref()
+    }
+
+    /// How many times a symbolic trace was computed since the stepper started.
+    pub fn symbolic_runs(&self) -> usize {
+        self.symbolic_runs
+    }
+
+    /// The lessons in the stepper's language.
+    pub fn lessons(&self) -> &[Lesson] {
+        &self.lessons
+    }
+
+    /// The lesson shown beside the step pane.
+    pub fn lesson(&self) -> Option<OpenLesson> {
+        self.lesson
+    }
+
+    /// Where the arm view's camera looks from.
+    pub fn view(&self) -> View {
+        self.view
+    }
+
+    /// Arrow keys turn the view instead of stepping.
+    pub fn view_mode(&self) -> bool {
+        self.view_mode
+    }
+
+    /// Lines scrolled in the step pane.
+    pub fn scroll_step(&self) -> u16 {
+        self.scroll_step
+    }
+
+    /// Columns scrolled in the table.
+    pub fn scroll_table(&self) -> i32 {
+        self.scroll_table
+    }
+
+    /// Lines scrolled in the overlay.
+    pub fn scroll_overlay(&self) -> u16 {
+        self.scroll_overlay
+    }
+
+    pub fn overlay(&self) -> &Overlay {
+        &self.overlay
+    }
+
+    /// The one-line message of the status bar, until the next action.
+    pub fn notice(&self) -> Option<&str> {
+        self.notice.as_deref()
+    }
+
+    /// The language of every word on screen.
+    pub fn lang(&self) -> Lang {
+        self.lang
+    }
+
+    pub fn theme(&self) -> ThemeName {
+        self.theme
+    }
+
+    /// The arm alone on the screen (`a`).
+    pub fn arm_only(&self) -> bool {
+        self.arm_only
+    }
+
+    /// Auto-play is on.
+    pub fn playing(&self) -> bool {
+        self.playing
+    }
+
+    /// Auto-play's interval, in seconds.
+    pub fn play_seconds(&self) -> f64 {
+        self.play_seconds
+    }
+
+    /// Quiz mode: a step shows its formula first, its numbers after the next →.
+    pub fn quiz(&self) -> bool {
+        self.quiz
+    }
+
+    /// The commands `x` printed, written to stdout when the stepper ends.
+    pub fn commands(&self) -> &[String] {
+        &self.commands
+    }
+
+    /// The plot view (`t`), when open.
+    pub fn plot(&self) -> Option<&PlotView> {
+        self.plot.as_ref()
+    }
+
+    /// The plot's goal pose q*, once set in the editor.
+    pub fn goal(&self) -> Option<&[f64]> {
+        self.goal.as_deref()
     }
 
     /// The step the stepper stands on.
@@ -577,6 +720,7 @@ impl App {
         }
         if self.symbolic.is_none() {
             self.symbolic = Some(Symbolic::new(&self.bench));
+            self.symbolic_runs += 1;
         }
         true
     }
