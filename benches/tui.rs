@@ -11,8 +11,8 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use nelab::tui::app::Symbolic;
-use nelab::workbench::{Inputs, Workbench};
 use nelab::tui::{Action, App, ThemeName, render, update};
+use nelab::workbench::{Inputs, Workbench};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use std::hint::black_box;

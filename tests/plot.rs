@@ -5,9 +5,9 @@
 mod common;
 
 use nelab::batch::profile;
-use nelab::workbench::Inputs;
 use nelab::dynamics::{JointState, Quintic, tau};
 use nelab::tui::{Action, App, render, update};
+use nelab::workbench::Inputs;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use std::process::Command;
@@ -110,12 +110,8 @@ fn screen(app: &App, width: u16, height: u16) -> String {
 
 #[test]
 fn the_plot_view_moves_the_stepper_along_the_trajectory() {
-    let args = Inputs {
-        q: Some("0.2,-0.4".into()),
-        qd: Some("0,0".into()),
-        qdd: Some("0,0".into()),
-        ..Inputs::default()
-    };
+    let args =
+        Inputs { q: Some("0.2,-0.4".into()), qd: Some("0,0".into()), qdd: Some("0,0".into()), ..Inputs::default() };
     let mut app = App::new(&["planar2r".to_string()], &args).unwrap();
     // The goal q* from the editor's last two fields.
     update(&mut app, Action::Edit);

@@ -828,7 +828,7 @@ fn symbolic_trace(id: &str) -> (RobotModel, Trace<Expr>) {
 /// The vector `quantity` of iteration `link` equals the hand-derived components.
 #[track_caller]
 fn vector_is(model: &RobotModel, trace: &Trace<Expr>, quantity: Quantity, link: usize, expected: [&str; 3]) {
-    let step = trace.find(quantity, link).unwrap_or_else(|| panic!("no {quantity:?} for link {link}"));
+    let step = trace.get(quantity, link).unwrap_or_else(|| panic!("no {quantity:?} for link {link}"));
     let Value::Vector(v) = &step.value else { panic!("{quantity:?} is not a vector") };
     for (k, text) in expected.iter().enumerate() {
         let want = parse_in(text, &model_ctx(model));

@@ -27,7 +27,7 @@ fn stanford_trace_snapshot_and_its_numbers() {
         let omega_base = &jw * DVector::from_column_slice(&state.qd);
         let expected =
             poses[i].rotation.transpose() * nalgebra::Vector3::new(omega_base[0], omega_base[1], omega_base[2]);
-        let Some(Value::Vector(shown)) = result.find(Quantity::Omega, i).map(|s| s.value.clone()) else {
+        let Some(Value::Vector(shown)) = result.get(Quantity::Omega, i).map(|s| s.value.clone()) else {
             panic!("ω{i} missing")
         };
         assert!((shown - expected).norm() < 1e-12, "ω{i}: trace {shown:?} vs kinematics {expected:?}");

@@ -5,7 +5,6 @@
 
 mod common;
 
-use nelab::workbench::{Inputs, Workbench};
 use nelab::derive::{tau_newton_euler, textbook};
 use nelab::dynamics::{Equation, Phase, Quantity, tau};
 use nelab::i18n::Lang;
@@ -15,6 +14,7 @@ use nelab::teach::lesson::{Exercise, Lesson, LessonStep, lessons_in};
 use nelab::tui::app::{Field, OpenLesson, Overlay, Scroll};
 use nelab::tui::camera::Preset;
 use nelab::tui::{Action, App, Mode, format, keys, render, update};
+use nelab::workbench::{Inputs, Workbench};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use std::f64::consts::PI;
@@ -866,9 +866,13 @@ fn every_step_of_every_bundled_lesson_can_be_selected_in_the_stepper() {
                 assert_eq!(a.entries()[a.current()].source, robot, "{place}: {:?}", a.notice());
                 let target =
                     nelab::tui::lesson::target(step, nelab::i18n::Lang::En).expect("a known phase and quantity");
-                assert_eq!(at(&a).0, target.0, "{place}: {:?}", a.notice());
-                assert_eq!(at(&a).2, target.2, "{place}: {:?}", a.notice());
-                assert!(!a.notice().as_deref().is_some_and(|n| n.starts_with("lesson step")), "{place}: {:?}", a.notice());
+                assert_eq!(at(&a).0, target.phase, "{place}: {:?}", a.notice());
+                assert_eq!(at(&a).2, target.quantity, "{place}: {:?}", a.notice());
+                assert!(
+                    !a.notice().as_deref().is_some_and(|n| n.starts_with("lesson step")),
+                    "{place}: {:?}",
+                    a.notice()
+                );
                 assert!(
                     screen(&a, 120, 40).contains(step.text.split_whitespace().next().unwrap_or_default()),
                     "{place}"

@@ -8,9 +8,9 @@
 
 mod common;
 
-use nelab::workbench::{Inputs, Workbench};
 use nelab::robot::resolve;
 use nelab::tui::format;
+use nelab::workbench::{Inputs, Workbench};
 use std::process::{Command, Output};
 use std::thread::sleep;
 use std::time::{Duration, Instant};

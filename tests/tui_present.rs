@@ -8,12 +8,12 @@ mod common;
 
 use common::foreign;
 
-use nelab::workbench::Inputs;
 use nelab::dynamics::{JointState, Phase, Quantity, tau};
 use nelab::i18n::{HelpKey, Lang, Msg};
 use nelab::tui::app::{Field, Overlay, PLAY_SECONDS, SLIDER_STEPS};
 use nelab::tui::theme::{Theme, contrast};
 use nelab::tui::{Action, App, ThemeName, format, render, update};
+use nelab::workbench::Inputs;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::style::Color;
@@ -365,7 +365,10 @@ fn sliders_move_q_within_qlim_and_the_trace_follows() {
     assert!((a.state().qd[0] - (before + 2.0 * std::f64::consts::PI / SLIDER_STEPS)).abs() < 1e-12, "untouched");
     assert_eq!(a.trace().tau, fast_tau(&a));
     let text = screen(&a, 100, 30);
-    assert!(text.contains("Pose — sliders") && text.contains(&format!("τ = {}", format::list(&a.trace().tau))), "{text}");
+    assert!(
+        text.contains("Pose — sliders") && text.contains(&format!("τ = {}", format::list(&a.trace().tau))),
+        "{text}"
+    );
 }
 
 #[test]

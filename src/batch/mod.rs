@@ -165,7 +165,7 @@ pub fn link_field(trace: &Trace<f64>, link: usize, key: &str) -> Option<Vec<f64>
         "p" => Some(p.iter().copied().collect()),
         _ => {
             let quantity = Quantity::ALL.into_iter().find(|q| q.json_key() == key)?;
-            match &trace.find(quantity, link)?.value {
+            match &trace.get(quantity, link)?.value {
                 Value::Vector(v) => Some(v.iter().copied().collect()),
                 Value::Scalar(x) => Some(vec![*x]),
             }

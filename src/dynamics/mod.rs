@@ -19,5 +19,5 @@ pub use mistake::Mistake;
 pub use model::{Convention, JointKind, JointState, Link, Robot, Tip};
 pub use newton_euler::{Workspace, inverse_dynamics, inverse_dynamics_with, tau, tau_with, trace, trace_with};
 pub use scalar::Scalar;
-pub use trace::{Phase, Quantity, Recorder, Step, Trace, Unit, Value};
+pub use trace::{Phase, Quantity, Recorder, Step, StepId, Trace, Unit, Value};
 pub use trajectory::Quintic;

@@ -145,6 +145,16 @@ pub enum Value<T> {
     Scalar(T),
 }
 
+/// Where a step stands in the recursion: its phase, its iteration's link i (0 for the base
+/// values of the initialization, n for the tip load) and its quantity. One id names one step
+/// of a trace (the lessons name steps so, and the stepper goes to them).
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+pub struct StepId {
+    pub phase: Phase,
+    pub link: usize,
+    pub quantity: Quantity,
+}
+
 /// One computed quantity.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Step<T> {
@@ -159,6 +169,11 @@ pub struct Step<T> {
 }
 
 impl<T> Step<T> {
+    /// The step's place: phase, link, quantity.
+    pub fn id(&self) -> StepId {
+        StepId { phase: self.phase, link: self.link, quantity: self.quantity }
+    }
+
     /// The quantity as on the board: `²ω̇₂`, `⁰f₀`, and `τ₁` (τ has no frame, only its joint).
     pub fn notation(&self) -> String {
         match self.quantity {
@@ -198,9 +213,32 @@ impl<T> Trace<T> {
         Trace { geometry: Vec::with_capacity(n), steps: Vec::with_capacity(5 + 10 * n), tau: Vec::new() }
     }
 
-    /// The step that computed `quantity` in iteration `link`, if any.
-    pub fn find(&self, quantity: Quantity, link: usize) -> Option<&Step<T>> {
+    /// The step that computed `quantity` in iteration `link` (forward or backward; not the
+    /// initialization's values), if any.
+    pub fn get(&self, quantity: Quantity, link: usize) -> Option<&Step<T>> {
         self.steps.iter().find(|s| s.quantity == quantity && s.link == link && s.phase != Phase::Init)
+    }
+
+    /// The index of the step `id` names. The initialization's steps are also found by their
+    /// quantity alone (their link is 0 for the base values, n for the tip load).
+    pub fn position(&self, id: StepId) -> Option<usize> {
+        let exact = self.steps.iter().position(|s| s.id() == id);
+        exact.or_else(|| {
+            (id.phase == Phase::Init)
+                .then(|| self.steps.iter().position(|s| s.phase == id.phase && s.quantity == id.quantity))?
+        })
+    }
+
+    /// The index of the first step of `quantity` expressed in frame `frame` (`²ω₂`; Craig's
+    /// tip load is in frame n + 1).
+    pub fn position_in_frame(&self, quantity: Quantity, frame: usize) -> Option<usize> {
+        self.steps.iter().position(|s| s.quantity == quantity && s.frame == frame)
+    }
+
+    /// The last step of `quantity` at or before index `at` (the latest f while the backward
+    /// iterations run).
+    pub fn latest(&self, quantity: Quantity, at: usize) -> Option<&Step<T>> {
+        self.steps.get(..=at)?.iter().rev().find(|s| s.quantity == quantity)
     }
 }
 

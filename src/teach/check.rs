@@ -11,7 +11,9 @@
 //! are rendered from it.
 
 use crate::derive::{factor_order, textbook};
-use crate::dynamics::{JointKind, JointState, Mistake, Quantity, Trace, Value, tau_with, trace, trace_with};
+use crate::dynamics::{
+    JointKind, JointState, Mistake, Phase, Quantity, StepId, Trace, Value, tau_with, trace, trace_with,
+};
 use crate::robot::RobotModel;
 use crate::symbolic::{
     Env, Expr, ParseContext, ParseError, Rational, Symbol, Term, Zero, fold_angles, parse, parse_list, term_form,
@@ -399,7 +401,7 @@ pub fn reference(model: &RobotModel, symbolic: &Trace<Expr>, target: Target) -> 
             .map(|t| vec![t.clone()])
             .ok_or_else(|| format!("`{}` has {n} joints: τ1 … τ{n}", model.id)),
         Target::Quantity(q, frame) => {
-            let step = symbolic.steps.iter().find(|s| s.quantity == q && s.frame == frame);
+            let step = symbolic.position_in_frame(q, frame).map(|k| &symbolic.steps[k]);
             match step.map(|s| &s.value) {
                 Some(Value::Vector(v)) => Ok(v.iter().cloned().collect()),
                 Some(Value::Scalar(x)) => Ok(vec![x.clone()]),
@@ -1032,11 +1034,9 @@ impl Graded {
 pub fn grade_sheet(model: &RobotModel, sheet: &Sheet, options: &Options, hide_answer: bool) -> Graded {
     let mut checker = Checker::new(model, options);
     let n = model.dof();
-    let position = |symbolic: &Trace<Expr>, t: Target| {
-        symbolic.steps.iter().position(|s| match t {
-            Target::Tau(i) => s.quantity == Quantity::Tau && s.link == i,
-            Target::Quantity(q, frame) => s.quantity == q && s.frame == frame,
-        })
+    let position = |symbolic: &Trace<Expr>, t: Target| match t {
+        Target::Tau(i) => symbolic.position(StepId { phase: Phase::Backward, link: i, quantity: Quantity::Tau }),
+        Target::Quantity(q, frame) => symbolic.position_in_frame(q, frame),
     };
     let mut graded: Vec<(usize, Entry)> = Vec::new();
     for (key, answer) in &sheet.answers {

@@ -119,7 +119,7 @@ pub fn answer_key(model: &RobotModel) -> String {
         let _ = writeln!(out, "# τ{} = {}", k + 1, crate::derive::textbook(t).unicode(&joints));
     }
     for q in [crate::dynamics::Quantity::Omega, crate::dynamics::Quantity::VDot] {
-        if let Some(Value::Vector(v)) = result.find(q, n).map(|s| &s.value) {
+        if let Some(Value::Vector(v)) = result.get(q, n).map(|s| &s.value) {
             let _ = writeln!(out, "# {} = {}", q.notation(n), crate::report::fixed_list(v.as_slice()));
         }
     }

@@ -6,7 +6,7 @@
 //! never need a terminal.
 
 use crate::dynamics::kinematics::Pose;
-use crate::dynamics::{Convention, JointKind, JointState, Phase, Robot, Step, Trace, Value, trace};
+use crate::dynamics::{Convention, JointKind, JointState, Phase, Robot, Step, StepId, Trace, Value, trace};
 use crate::i18n::{Lang, Msg};
 use crate::robot::{BUNDLED, DEFAULT, RobotError, RobotModel, bundled, resolve};
 use crate::symbolic::Expr;
@@ -839,7 +839,9 @@ impl App {
         let Loads { gravity, tip_force, tip_moment } = self.bench.loads();
         let value = |l: &Option<crate::workbench::Load>| l.as_ref().map(|l| l.value);
         let gravity = if self.gravity_on() { value(gravity) } else { Some(Vector3::zeros()) };
-        for (flag, v) in [("--gravity", gravity), ("--tip-force", value(tip_force)), ("--tip-moment", value(tip_moment))] {
+        for (flag, v) in
+            [("--gravity", gravity), ("--tip-force", value(tip_force)), ("--tip-moment", value(tip_moment))]
+        {
             if let Some(v) = v {
                 cmd.push_str(&format!(" {flag} {}", list(v.as_slice())));
             }
@@ -915,8 +917,8 @@ impl App {
         if mode == Mode::Symbolic && self.mode == Mode::Numeric {
             self.notice = Some(self.symbolic_refusal());
         }
-        let (phase, link, quantity) = target;
-        let at = lesson::find(&self.trace(), target).ok_or_else(|| {
+        let at = self.trace().position(target).ok_or_else(|| {
+            let StepId { phase, link, quantity } = target;
             self.text(&Msg::NoSuchStep { robot: &self.model().id, phase, i: link, quantity: quantity.name() })
         })?;
         self.go(at);
@@ -1021,7 +1023,9 @@ pub fn evaluate(text: &str, model: &RobotModel, lang: Lang) -> Result<f64, Strin
         }
         (NumberError::Syntax(e), Lang::En) => e.to_string(),
         (NumberError::Undefined { why, .. }, _) => why.to_string(),
-        (NumberError::NotFinite { text, value }, _) => Msg::NotFinite { text: &text, value: &value.to_string() }.text(lang),
+        (NumberError::NotFinite { text, value }, _) => {
+            Msg::NotFinite { text: &text, value: &value.to_string() }.text(lang)
+        }
     })
 }
 

@@ -1,21 +1,18 @@
-//! A lesson's steps as places in the stepper: the (phase, link, quantity) a step names, the
-//! joint state it asks for (read like the editor reads a field: a number or an expression
-//! over `pi` and the parameters), and the step of the trace that matches.
+//! A lesson's steps as places in the stepper: the step id (phase, link, quantity) a step
+//! names and the joint state it asks for (read like the editor reads a field: a number or an
+//! expression over `pi` and the parameters).
 
 use super::app::evaluate;
-use crate::dynamics::{JointState, Phase, Quantity, Trace};
+use crate::dynamics::{JointState, Phase, Quantity, StepId};
 use crate::i18n::{Lang, Msg};
 use crate::robot::RobotModel;
 use crate::teach::lesson::LessonStep;
-
-/// What a lesson step points at: phase, link i and quantity.
-pub type Target = (Phase, usize, Quantity);
 
 /// The phase, link and quantity a lesson step names.
 ///
 /// # Errors
 /// An unknown phase or quantity, with the names understood.
-pub fn target(step: &LessonStep, lang: Lang) -> Result<Target, String> {
+pub fn target(step: &LessonStep, lang: Lang) -> Result<StepId, String> {
     let phase = match step.phase.as_str() {
         "init" => Phase::Init,
         "forward" => Phase::Forward,
@@ -26,7 +23,7 @@ pub fn target(step: &LessonStep, lang: Lang) -> Result<Target, String> {
         let names: Vec<&str> = Quantity::ALL.iter().map(|q| q.name()).collect();
         Msg::UnknownQuantity { quantity: &step.quantity, names: &names.join(", ") }.text(lang)
     })?;
-    Ok((phase, step.link, quantity))
+    Ok(StepId { phase, link: step.link, quantity })
 }
 
 /// The joint state a lesson step asks for on `model`: its q, q̇, q̈ where given, the robot's
@@ -56,13 +53,4 @@ pub fn state(step: &LessonStep, model: &RobotModel, lang: Lang) -> Result<JointS
         }
     }
     Ok(state)
-}
-
-/// The index of the step of `trace` that `target` names. The initialization's steps are
-/// found by their quantity alone (their link is 0 for the base values, n for the tip load).
-pub fn find<T>(trace: &Trace<T>, (phase, link, quantity): Target) -> Option<usize> {
-    let exact = trace.steps.iter().position(|s| s.phase == phase && s.link == link && s.quantity == quantity);
-    exact.or_else(|| {
-        (phase == Phase::Init).then(|| trace.steps.iter().position(|s| s.phase == phase && s.quantity == quantity))?
-    })
 }

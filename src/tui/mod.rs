@@ -33,8 +33,8 @@ pub use app::{Action, App, Mode, update};
 pub use render::render;
 pub use theme::ThemeName;
 
-use crate::workbench::Inputs;
 use crate::i18n::{Lang, Msg};
+use crate::workbench::Inputs;
 use crossterm::event;
 use ratatui::layout::Rect;
 use std::io::{self, IsTerminal, Write};

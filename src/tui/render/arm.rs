@@ -146,9 +146,8 @@ fn loads(app: &App) -> Option<(&Step<f64>, &Step<f64>)> {
     if step.phase != Phase::Backward {
         return None;
     }
-    let upto = &app.trace().steps[..=app.cursor];
-    let f = upto.iter().rev().find(|s| s.quantity == Quantity::f)?;
-    let n = upto.iter().rev().find(|s| s.quantity == Quantity::n)?;
+    let f = app.trace().latest(Quantity::f, app.cursor)?;
+    let n = app.trace().latest(Quantity::n, app.cursor)?;
     Some((f, n))
 }
 
@@ -253,7 +252,8 @@ fn scene(app: &App, theme: &Theme) -> Scene {
         let radius = ARC * reach * (norm(&step.value) / top).sqrt().max(0.3);
         let (o, t) = (project(&origin), project(&tip));
         scene.extent.extend([t, (o.0 - radius, o.1 - radius), (o.0 + radius, o.1 + radius)]);
-        if shown.is_some_and(|(f, n)| std::ptr::eq(f, &app.trace().steps[k]) || std::ptr::eq(n, &app.trace().steps[k])) {
+        if shown.is_some_and(|(f, n)| std::ptr::eq(f, &app.trace().steps[k]) || std::ptr::eq(n, &app.trace().steps[k]))
+        {
             let head = if app.arm_only { 0.1 } else { 0.06 };
             scene.arrow(o, t, color, double, head * reach);
             if double {

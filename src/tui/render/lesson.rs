@@ -6,7 +6,7 @@ use super::super::app::App;
 use super::super::lesson;
 use super::block;
 use super::step::{wrap, wrap_formula};
-use crate::dynamics::Phase;
+use crate::dynamics::{Phase, StepId};
 use crate::i18n::{Lang, Msg};
 use crate::report::display_width;
 use crate::teach::lesson::{Lesson, LessonStep};
@@ -80,8 +80,11 @@ pub fn lesson_lines(app: &App, width: u16) -> Vec<Line<'static>> {
 fn place(app: &App, l: &Lesson, step: &LessonStep, lang: Lang) -> String {
     let robot = step.robot.as_deref().unwrap_or(&l.robot);
     match lesson::target(step, lang) {
-        Ok((phase, link, quantity)) => {
-            let notation = lesson::find(&app.trace(), (phase, link, quantity))
+        Ok(id) => {
+            let StepId { phase, link, quantity } = id;
+            let notation = app
+                .trace()
+                .position(id)
                 .filter(|_| same_robot(app, robot))
                 .and_then(|k| app.trace().steps.get(k))
                 .map_or_else(|| quantity.symbol().to_string(), crate::dynamics::Step::notation);
@@ -103,7 +106,7 @@ fn same_robot(app: &App, robot: &str) -> bool {
 fn on_step(app: &App, l: &Lesson, step: &LessonStep) -> bool {
     let robot = step.robot.as_deref().unwrap_or(&l.robot);
     same_robot(app, robot)
-        && lesson::target(step, app.lang).ok().and_then(|t| lesson::find(&app.trace(), t)) == Some(app.cursor)
+        && lesson::target(step, app.lang).ok().and_then(|t| app.trace().position(t)) == Some(app.cursor)
 }
 
 /// A lesson's Markdown, lightly: headings bold, paragraphs joined and wrapped, list items and
