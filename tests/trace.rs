@@ -62,3 +62,31 @@ fn stanford_trace_snapshot_and_its_numbers() {
         );
     }
 }
+
+#[test]
+fn steps_are_found_by_their_id() {
+    use nelab::dynamics::{Phase, StepId};
+    // Craig's form: the tip load is an initial value of link n, expressed in frame n + 1.
+    let model = resolve("planar2r-mdh").expect("bundled");
+    let (robot, state) = (model.numeric(), model.default_state());
+    let result = trace(&robot, &state);
+    let id = |phase, link, quantity| StepId { phase, link, quantity };
+    let tip = result.position(id(Phase::Init, 2, Quantity::f)).expect("the tip force");
+    assert_eq!(result.steps[tip].id(), id(Phase::Init, 2, Quantity::f));
+    assert_eq!(result.steps[tip].value, Value::Vector(robot.tip.force));
+    assert_eq!(result.position(id(Phase::Init, 0, Quantity::f)), Some(tip), "an initial value by its quantity alone");
+    assert_eq!(result.position_in_frame(Quantity::f, 3), Some(tip), "³f₃ is the tip's");
+    assert_eq!(result.position(id(Phase::Forward, 3, Quantity::Omega)), None, "two links: no ω₃");
+    for i in 1..=2 {
+        let k = result.position(id(Phase::Backward, i, Quantity::Tau)).expect("τᵢ");
+        assert_eq!(result.get(Quantity::Tau, i), Some(&result.steps[k]));
+        assert_eq!(result.steps[k].value, Value::Scalar(result.tau[i - 1]));
+        // Just after f₁ is computed, the latest f is f₁ and the latest n is link 2's.
+        let f = result.position(id(Phase::Backward, i, Quantity::f)).expect("fᵢ");
+        assert_eq!(result.latest(Quantity::f, f).map(|s| s.link), Some(i));
+        assert_eq!(
+            result.latest(Quantity::n, f).map(|s| (s.phase, s.link)),
+            Some((Phase::Backward, i + 1)).filter(|_| i < 2).or(Some((Phase::Init, 2)))
+        );
+    }
+}

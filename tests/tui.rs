@@ -254,7 +254,7 @@ fn symbolic_mode_refuses_an_arm_of_more_than_three_links() {
         act(&mut a, &[Action::ToggleMode]);
         assert_eq!(a.mode(), Mode::Numeric, "{robot} stays numeric");
         assert!(a.symbolic().is_none());
-        let notice = a.notice().clone().expect("a notice");
+        let notice = a.notice().expect("a notice");
         assert!(notice.contains("symbolic mode is for arms of up to 3 links"), "{notice}");
         assert!(notice.contains(&format!("nelab derive {robot} --form trace")), "{notice}");
         assert!(screen(&a, 200, 40).contains("symbolic mode is for arms of up to 3 links"));
@@ -298,7 +298,7 @@ fn the_symbolic_trace_is_computed_once_per_robot_and_gravity() {
     act(&mut a, &times(Action::Down, k));
     act(&mut a, &[Action::Confirm]);
     assert_eq!((a.mode(), a.symbolic().is_none()), (Mode::Numeric, true));
-    assert!(a.notice().as_deref().is_some_and(|n| n.contains("puma560 loaded") && n.contains("up to 3 links")));
+    assert!(a.notice().is_some_and(|n| n.contains("puma560 loaded") && n.contains("up to 3 links")));
 }
 
 #[test]
@@ -716,7 +716,7 @@ fn a_lesson_takes_the_stepper_to_its_steps() {
     assert_eq!((a.model().id.as_str(), at(&a)), ("planar2r", (Phase::Init, 0, Quantity::VDot)));
     act(&mut a, &[Action::LessonNext]);
     assert_eq!(a.lesson().map(|l| l.step), Some(2), "the last step stays");
-    assert!(a.notice().as_deref().is_some_and(|n| n.contains("last step")));
+    assert!(a.notice().is_some_and(|n| n.contains("last step")));
     act(&mut a, &[Action::LessonPrevious, Action::LessonPrevious]);
     assert_eq!(
         (a.model().id.as_str(), at(&a), a.state().q.clone()),
@@ -752,7 +752,7 @@ fn a_lesson_takes_the_stepper_to_its_steps() {
     // One Esc too many never quits: it says what quits.
     assert_eq!(keys::key_action(&a, &key(KeyCode::Esc)), Some(Action::Close));
     act(&mut a, &[Action::Close]);
-    assert!(a.running() && a.notice().as_deref().is_some_and(|n| n.contains("q quits")), "{:?}", a.notice());
+    assert!(a.running() && a.notice().is_some_and(|n| n.contains("q quits")), "{:?}", a.notice());
     assert_eq!(keys::key_action(&a, &key(KeyCode::Char('n'))), None, "n is a lesson's key");
 }
 
@@ -808,7 +808,7 @@ fn lessons_say_so_when_there_are_none_or_a_step_is_wrong() {
     let mut a = a.with_lessons(vec![]);
     act(&mut a, &[Action::Lessons]);
     assert_eq!(a.overlay(), &Overlay::None);
-    assert!(a.notice().as_deref().is_some_and(|n| n.contains("no lessons are bundled yet")), "{:?}", a.notice());
+    assert!(a.notice().is_some_and(|n| n.contains("no lessons are bundled yet")), "{:?}", a.notice());
 
     let mut broken = lesson();
     broken.steps[0].quantity = "omegaa".into();
@@ -818,16 +818,16 @@ fn lessons_say_so_when_there_are_none_or_a_step_is_wrong() {
     let before = (a.cursor(), a.state().clone());
     act(&mut a, &[Action::Lessons, Action::Confirm]);
     assert!(
-        a.notice().as_deref().is_some_and(|n| n.contains("lesson step 1/3") && n.contains("unknown quantity `omegaa`")),
+        a.notice().is_some_and(|n| n.contains("lesson step 1/3") && n.contains("unknown quantity `omegaa`")),
         "{:?}",
         a.notice()
     );
     assert_eq!((a.cursor(), a.state()), (before.0, &before.1), "nothing moved");
     act(&mut a, &[Action::LessonNext]);
-    assert!(a.notice().as_deref().is_some_and(|n| n.contains("q[1]") && n.contains("pi/")), "{:?}", a.notice());
+    assert!(a.notice().is_some_and(|n| n.contains("q[1]") && n.contains("pi/")), "{:?}", a.notice());
     assert_eq!(a.model().id, "planar2r", "the robot is not changed by a step that does not read");
     act(&mut a, &[Action::LessonNext]);
-    assert!(a.notice().as_deref().is_some_and(|n| n.contains("nosuchrobot")), "{:?}", a.notice());
+    assert!(a.notice().is_some_and(|n| n.contains("nosuchrobot")), "{:?}", a.notice());
     let _ = screen(&a, 100, 30);
 }
 
@@ -843,7 +843,7 @@ fn a_lesson_in_symbolic_mode_keeps_it_where_the_arm_is_small_enough() {
     assert!(screen(&a, 120, 40).contains("²ω₂ = [0, 0, θ̇₁ + θ̇₂]"));
     act(&mut a, &[Action::LessonNext]);
     assert_eq!((a.model().id.as_str(), a.mode()), ("puma560", Mode::Numeric));
-    assert!(a.notice().as_deref().is_some_and(|n| n.contains("up to 3 links")), "{:?}", a.notice());
+    assert!(a.notice().is_some_and(|n| n.contains("up to 3 links")), "{:?}", a.notice());
 }
 
 #[test]
@@ -868,11 +868,7 @@ fn every_step_of_every_bundled_lesson_can_be_selected_in_the_stepper() {
                     nelab::tui::lesson::target(step, nelab::i18n::Lang::En).expect("a known phase and quantity");
                 assert_eq!(at(&a).0, target.phase, "{place}: {:?}", a.notice());
                 assert_eq!(at(&a).2, target.quantity, "{place}: {:?}", a.notice());
-                assert!(
-                    !a.notice().as_deref().is_some_and(|n| n.starts_with("lesson step")),
-                    "{place}: {:?}",
-                    a.notice()
-                );
+                assert!(!a.notice().is_some_and(|n| n.starts_with("lesson step")), "{place}: {:?}", a.notice());
                 assert!(
                     screen(&a, 120, 40).contains(step.text.split_whitespace().next().unwrap_or_default()),
                     "{place}"
@@ -897,7 +893,7 @@ fn symbolic_mode_on_a_long_arm_points_to_the_numbers() {
     std::fs::write(&path, file).expect("written");
     let mut a = app(path.to_str().expect("utf-8"));
     act(&mut a, &[Action::ToggleMode]);
-    let notice = a.notice().clone().expect("a notice");
+    let notice = a.notice().expect("a notice");
     let _ = std::fs::remove_file(&path);
     assert!(notice.contains("closed forms of 9 links are too large") && notice.contains("nelab trace"), "{notice}");
     assert!(!notice.contains("nelab derive"), "{notice}");

@@ -300,7 +300,7 @@ fn tau_sits_under_the_n_it_is_read_from() {
             act(&mut a, &[Action::Last]);
             a
         };
-        let grid = nelab::tui::render::grid(&a.trace());
+        let grid = nelab::tui::render::grid(a.trace());
         let row = |q: Quantity| Quantity::ALL.iter().position(|&x| x == q).expect("a row");
         for (k, step) in a.trace().steps.iter().enumerate().filter(|(_, s)| s.quantity == Quantity::Tau) {
             let column = grid.cells[row(Quantity::Tau)].iter().position(|&c| c == Some(k)).expect("τ is placed");
@@ -329,7 +329,7 @@ fn tau_sits_under_the_n_it_is_read_from() {
 // ---- sliders --------------------------------------------------------------------------------
 
 fn fast_tau(a: &App) -> Vec<f64> {
-    tau(&a.robot(), &JointState { q: a.state().q.clone(), qd: a.state().qd.clone(), qdd: a.state().qdd.clone() })
+    tau(a.robot(), &JointState { q: a.state().q.clone(), qd: a.state().qd.clone(), qdd: a.state().qdd.clone() })
 }
 
 #[test]
@@ -430,7 +430,7 @@ fn the_printed_command_reproduces_the_state_exactly() {
     act(&mut a, &"1/3".chars().map(Action::Input).collect::<Vec<_>>());
     act(&mut a, &[Action::Confirm, Action::Close, Action::PrintCommand]);
     let command = a.commands().last().expect("kept for stdout").clone();
-    assert!(a.notice().as_deref().is_some_and(|n| n.contains(&command)), "shown too");
+    assert!(a.notice().is_some_and(|n| n.contains(&command)), "shown too");
     assert!(command.contains("--set l1=0.3333333333333333") && command.contains("--gravity 0,0,0"), "{command}");
     assert_eq!(trace_tau(&command), a.trace().tau, "{command}");
 }

@@ -28,11 +28,6 @@ pub fn with_parameter_values(model: &RobotModel, e: &Expr) -> Expr {
     })
 }
 
-/// The exact rational a float prints as (0.1 → 1/10).
-pub fn exact(x: f64) -> Option<Expr> {
-    Rational::from_f64(x).map(Expr::num)
-}
-
 /// The terms of one monomial (its factors other than functions of constants), collected.
 struct Collected {
     factors: Vec<(Expr, i64)>,
@@ -88,8 +83,8 @@ pub fn evaluate_constants(e: &Expr) -> Expr {
             if total.abs() <= 1e-12 * size {
                 continue;
             }
-            match exact(total) {
-                Some(k) => k,
+            match Rational::from_f64(total) {
+                Some(k) => Expr::num(k),
                 None => return Expr::undefined(),
             }
         };

@@ -905,7 +905,7 @@ impl App {
             let loaded = listed.unwrap_or_else(|| bundled(robot));
             Some(loaded.map_err(|e| self.text(&Msg::RobotFailed { robot, why: &e.text(self.lang) }))?)
         };
-        let state = lesson::state(step, model.as_ref().unwrap_or(&self.model()), self.lang)?;
+        let state = lesson::state(step, model.as_ref().unwrap_or(self.model()), self.lang)?;
         let mode = self.mode;
         if let Some(model) = model {
             let entry = self.entry_of(robot);
@@ -934,7 +934,7 @@ impl App {
         }
         let fields = self.fields();
         let Some(&field) = fields.get(editor.selected) else { return Ok(()) };
-        let value = evaluate(&text, &self.model(), self.lang)?;
+        let value = evaluate(&text, self.model(), self.lang)?;
         let name = self.field_name(field);
         let radians = |k: usize, v: f64| match self.model().links.get(k).map(|l| l.joint) {
             Some(JointKind::Revolute) if self.degrees => v.to_radians(),

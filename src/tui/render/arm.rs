@@ -169,7 +169,7 @@ fn scene(app: &App, theme: &Theme) -> Scene {
     let project = |p: &Vector3<f64>| view.project(p);
     let reach = reach(app);
     let current = app.step().map(|s| (s.link, s.frame, s.phase));
-    let poses = &app.poses();
+    let poses = app.poses();
     let n = app.dof();
 
     // Frame axes and numbers.

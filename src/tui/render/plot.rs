@@ -45,7 +45,7 @@ impl PlotView {
     pub fn from_start(app: &App, start: Vec<f64>) -> Option<PlotView> {
         let goal = app.goal.clone().unwrap_or_else(|| default_goal(app));
         let path = Quintic::new(start, goal, DURATION).ok()?;
-        let samples = profile(&app.robot(), &path, SAMPLES);
+        let samples = profile(app.robot(), &path, SAMPLES);
         Some(PlotView { path, samples, cursor: 0, joint: 0 })
     }
 

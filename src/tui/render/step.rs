@@ -185,13 +185,8 @@ pub fn step_sections(app: &App, width: u16) -> Sections {
         }
         _ => {
             let plain = Notation::default();
-            let sheet = Sheet {
-                robot: &app.robot(),
-                state: &app.state(),
-                trace: &app.trace(),
-                notation: &plain,
-                lang: app.lang,
-            };
+            let sheet =
+                Sheet { robot: app.robot(), state: app.state(), trace: app.trace(), notation: &plain, lang: app.lang };
             worked_lines(&sheet, app.cursor, indent, width, false, app.lang, styles, &mut s);
         }
     }

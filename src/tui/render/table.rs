@@ -84,7 +84,7 @@ pub(super) fn render_table(app: &App, frame: &mut Frame, area: Rect) {
             let cap = share.saturating_sub(GAP).max(MIN_CELL);
             table_lines(&s.trace, &s.notation, cap, &view)
         }
-        _ => table_lines(&app.trace(), &Notation::default(), usize::MAX, &view),
+        _ => table_lines(app.trace(), &Notation::default(), usize::MAX, &view),
     };
     let title = match shown {
         Some((a, b, last)) => app.text(&Msg::QuantitiesScrolled { a, b, last }),
