@@ -1,9 +1,10 @@
 //! The stepper's state and its only mutation.
 //!
-//! [`App`] is plain data: the robot, the state, the trace computed from them (once per
-//! change, never per frame), where the stepper stands and what is open. Every input
-//! becomes an [`Action`]; [`update`] applies one. Tests drive the app with actions and
-//! never need a terminal.
+//! [`App`] is plain data: the robot in its state and the trace computed from them (a
+//! [`Workbench`], once per change, never per frame), where the stepper stands and what is
+//! open. Every input becomes an [`Action`]; [`update`] applies one and never reads a file.
+//! The fields are private to the stepper: tests drive the app with actions, read it through
+//! its accessors, and never need a terminal.
 
 use crate::dynamics::kinematics::Pose;
 use crate::dynamics::{Convention, JointKind, JointState, Phase, Robot, Step, StepId, Trace, Value, trace};
