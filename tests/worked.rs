@@ -255,7 +255,7 @@ fn every_format_shows_the_same_operands_with_the_same_values() {
         let tex = latex_displays(&nelab(&[args.as_slice(), &["--format", "latex"]].concat()));
         let state_args =
             StateArgs { tip_force: Some("0,-10,0".into()), tip_moment: Some("0,0,1.5".into()), ..StateArgs::default() };
-        let mut app = App::new(&[robot.to_string()], &state_args).expect("bundled");
+        let mut app = App::new(&[robot.to_string()], &state_args.inputs()).expect("bundled");
         let model = nelab::robot::resolve(robot).expect("bundled");
         let mut numeric = model.numeric();
         numeric.tip.force = Vector3::new(0.0, -10.0, 0.0);
@@ -325,8 +325,8 @@ fn worked_steps_snapshot(robot: &str) -> String {
         serde_json::from_str(&nelab(&["derive", robot, "--form", "trace", "--format", "json"])).expect("JSON");
     let state_args =
         StateArgs { tip_force: Some("0,-10,0".into()), tip_moment: Some("0,0,1.5".into()), ..StateArgs::default() };
-    let mut app = App::new(&[robot.to_string()], &state_args).expect("bundled");
-    let mut symbolic = App::new(&[robot.to_string()], &StateArgs::default()).expect("bundled");
+    let mut app = App::new(&[robot.to_string()], &state_args.inputs()).expect("bundled");
+    let mut symbolic = App::new(&[robot.to_string()], &StateArgs::default().inputs()).expect("bundled");
     update(&mut symbolic, Action::ToggleMode);
     let model = nelab::robot::resolve(robot).expect("bundled");
     let t = trace(&model.numeric(), &model.default_state());
