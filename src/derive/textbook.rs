@@ -1,45 +1,75 @@
 //! Textbook form: a closed-form torque laid out the way Craig writes Example 6.6 —
 //!
-//! τ₁ = m₂ l₂² (θ̈₁ + θ̈₂) + m₂ l₁ l₂ c₂ (2θ̈₁ + θ̈₂) + (m₁ + m₂) l₁² θ̈₁ − m₂ l₁ l₂ s₂ θ̇₂² − …
+//! τ₁ = m₂ l₁ l₂ c₂ (2θ̈₁ + θ̈₂) + (m₁ + m₂) l₁² θ̈₁ + m₂ l₂² (θ̈₁ + θ̈₂) − m₂ l₁ l₂ s₂ θ̇₂² − …
 //!
-//! Angle sums are folded (c₁c₂ − s₁s₂ → c₁₂); terms with the same static part (masses,
-//! lengths, g, sin and cos) are grouped over their joint rates, (2θ̈₁ + θ̈₂); groups with the
-//! same rates and the same sin/cos are merged and their static parts factored, (m₁ + m₂) l₁².
-//! Acceleration terms come first, then velocity products, then gravity.
+//! Angle sums are folded (c₁c₂ − s₁s₂ → c₁₂), sin² kept where it is shorter than 1 − cos²
+//! and perfect squares folded ((θ̇₁ + θ̇₂)², (d₃ + pc₃z)²). Terms with the same static part
+//! (masses, lengths, g, sin and cos) are grouped over their joint rates, (2θ̈₁ + θ̈₂); groups
+//! with the same rates and the same sin/cos are merged and their static parts factored,
+//! (m₁ + m₂) l₁². Acceleration terms come first, then velocity products, then gravity
+//! (Craig's order). A layout longer than the terms written out one by one (in that order)
+//! is not used: the terms are.
 
-use crate::symbolic::{Expr, Form, Node, Rational, Symbol, Term, budget, factor, fold_angles, term_form, terms};
+use crate::symbolic::{
+    Expr, Form, Node, Rational, Symbol, Term, budget, factor, fold_angles, fold_sine_squares, fold_squares,
+    term_form, terms, whole_content,
+};
 use std::collections::BTreeMap;
 
-/// Display order inside a product: numbers, masses, other parameters, g, sin/cos, q̇, q̈.
+/// Display order inside a product: numbers, masses, joint variables, other parameters, g,
+/// squared sums of lengths, sin/cos, q̇, q̈.
 pub fn factor_order(e: &Expr) -> String {
     match e.node() {
         Node::Sym(Symbol::Param(p)) if &**p == "g" => "2g".into(),
         Node::Sym(Symbol::Param(p)) if p.starts_with('m') => format!("0{p}"),
         Node::Sym(Symbol::Param(p)) => format!("1{p}"),
-        Node::Sym(Symbol::Q(i)) => format!("3q{i:03}"),
+        // A prismatic joint's d₃ first among the lengths: (d₃ + pc₃z).
+        Node::Sym(Symbol::Q(i)) => format!("1!{i:03}"),
         Node::Func(..) => format!("3{e}"),
         Node::Sym(Symbol::Qd(i)) => format!("4{i:03}"),
         Node::Sym(Symbol::Qdd(i)) => format!("5{i:03}"),
+        Node::Add(..) => match rate_kind(e) {
+            Some(class) => format!("{}~{e}", 5 - class),
+            None => format!("2~{e}"),
+        },
         _ => format!("6{e}"),
     }
 }
 
+/// 0 for an acceleration (or a sum of them), 1 for a velocity (or a sum of them).
+fn rate_kind(base: &Expr) -> Option<u8> {
+    let of = |e: &Expr| match e.node() {
+        Node::Sym(Symbol::Qdd(_)) => Some(0),
+        Node::Sym(Symbol::Qd(_)) => Some(1),
+        _ => None,
+    };
+    match base.node() {
+        Node::Add(c, ts) if c.is_zero() => {
+            let kinds: Option<Vec<u8>> = ts.iter().map(|(m, _)| of(m)).collect();
+            kinds?.into_iter().min()
+        }
+        _ => of(base),
+    }
+}
+
 fn is_rate(base: &Expr) -> bool {
-    matches!(base.node(), Node::Sym(Symbol::Qd(_) | Symbol::Qdd(_)))
+    rate_kind(base).is_some()
 }
 
 fn is_trig(base: &Expr) -> bool {
     matches!(base.node(), Node::Func(..))
 }
 
-/// Divides every term by the sum's rational content (negative when all terms are).
+/// Craig's order of a term: accelerations (0), velocity products (1), the rest (2).
+fn class(factors: &[(Expr, i64)]) -> u8 {
+    factors.iter().filter_map(|(b, _)| rate_kind(b)).min().unwrap_or(2)
+}
+
+/// Divides every term by the sum's content ([`whole_content`]; negative when the first
+/// term is).
 fn primitive(mut ts: Vec<Term>) -> (Rational, Vec<Term>) {
     let negative = ts.first().is_some_and(|t| t.coefficient.is_negative());
-    // Leading coefficient positive and, where all are integers, their gcd pulled out.
-    // Fractions (numeric parameters) stay in the terms: only the sign comes out.
-    let all_integers = ts.iter().all(|t| t.coefficient.is_integer());
-    let g = ts.iter().fold(Rational::ZERO, |g, t| g.gcd(&t.coefficient));
-    let k = if all_integers && !g.is_zero() { g } else { Rational::ONE };
+    let k = whole_content(&ts);
     let k = if negative { -k } else { k };
     for t in &mut ts {
         if let Some(c) = t.coefficient.checked_div(&k) {
@@ -49,19 +79,15 @@ fn primitive(mut ts: Vec<Term>) -> (Rational, Vec<Term>) {
     (k, ts)
 }
 
-/// Sorting class of a rate sum: accelerations (by joint), velocities, none.
-fn rate_class(rates: &[Term]) -> (u8, String) {
+/// Sorting class of a rate sum: its class (accelerations, velocities, none), its lowest
+/// joint, its text.
+fn rate_class(rates: &[Term]) -> (u8, usize, String) {
     let text = Form::sum(rates.iter().map(|t| term_form(t, &factor_order)).collect()).plain();
-    let has = |f: fn(&Symbol) -> bool| {
-        rates.iter().any(|t| t.factors.iter().any(|(b, _)| matches!(b.node(), Node::Sym(s) if f(s))))
-    };
-    if has(|s| matches!(s, Symbol::Qdd(_))) {
-        (0, text)
-    } else if has(|s| matches!(s, Symbol::Qd(_))) {
-        (1, text)
-    } else {
-        (2, text)
-    }
+    let joint = rates.iter().flat_map(|t| &t.factors).flat_map(|(b, _)| b.symbols()).filter_map(|s| match s {
+        Symbol::Qd(i) | Symbol::Qdd(i) => Some(i),
+        _ => None,
+    });
+    (rates.iter().map(|t| class(&t.factors)).min().unwrap_or(2), joint.min().unwrap_or(0), text)
 }
 
 /// Factors as (base, exponent).
@@ -77,25 +103,47 @@ pub fn textbook(e: &Expr) -> Form {
     if budget::exhausted() {
         return Form::Undefined;
     }
-    // Group terms by their static part: static key → (static factors, rate terms).
-    let mut by_static: BTreeMap<Key, (Factors, Vec<Term>)> = BTreeMap::new();
-    for t in fold_angles(terms(e)) {
+    let terms = fold_squares(fold_sine_squares(fold_angles(terms(e))));
+    let grouped = grouped(&terms);
+    let flat = flat(terms);
+    if grouped.operation_count() <= flat.operation_count() { grouped } else { flat }
+}
+
+/// The terms one by one, in Craig's order.
+fn flat(mut terms: Vec<Term>) -> Form {
+    terms.sort_by_cached_key(|t| {
         let (rates, statics): (Factors, Factors) = t.factors.iter().cloned().partition(|(b, _)| is_rate(b));
-        let key = Term { coefficient: Rational::ONE, factors: statics.clone() }.key();
+        let text = |factors: Factors| term_form(&Term { coefficient: Rational::ONE, factors }, &factor_order).plain();
+        (class(&t.factors), text(rates), text(statics))
+    });
+    Form::sum(terms.iter().map(|t| term_form(t, &factor_order)).collect())
+}
+
+/// Grouped over the joint rates and factored (see the module docs).
+fn grouped(terms: &[Term]) -> Form {
+    // Group terms by their class and static part: key → (static factors, rate terms).
+    let mut by_static: BTreeMap<(u8, Key), (Factors, Vec<Term>)> = BTreeMap::new();
+    for t in terms {
+        let (rates, statics): (Factors, Factors) = t.factors.iter().cloned().partition(|(b, _)| is_rate(b));
+        let key = (class(&rates), Term { coefficient: Rational::ONE, factors: statics.clone() }.key());
         let entry = by_static.entry(key).or_insert_with(|| (statics, Vec::new()));
-        entry.1.push(Term { coefficient: t.coefficient, factors: rates });
+        entry.1.push(Term { coefficient: t.coefficient.clone(), factors: rates });
     }
-    // Merge groups with the same rate sum and the same sin/cos: (rates, trig) → static terms.
-    // (rate class, rate text, sin/cos key) → (rate terms, static terms).
-    let mut merged: BTreeMap<(u8, String, Key), RatesAndStatics> = BTreeMap::new();
+    // Merge groups with the same rate sum — and for gravity the same sin/cos, as Craig
+    // keeps (m₁ + m₂) l₁ g c₁ + m₂ l₂ g c₁₂ apart: (rate class, rate text, sin/cos key) →
+    // (rate terms, static terms).
+    let mut merged: BTreeMap<(u8, usize, String, Key), RatesAndStatics> = BTreeMap::new();
     for (_, (statics, rates)) in by_static {
         let (k, mut rates) = primitive(rates);
         rates.sort_by_cached_key(|t| rate_class(std::slice::from_ref(t)));
-        let (class, text) = rate_class(&rates);
-        let trig =
+        let (class, joint, text) = rate_class(&rates);
+        let trig = if class < 2 {
+            Key::new()
+        } else {
             Term { coefficient: Rational::ONE, factors: statics.iter().filter(|(b, _)| is_trig(b)).cloned().collect() }
-                .key();
-        let entry = merged.entry((class, text, trig)).or_insert_with(|| (rates, Vec::new()));
+                .key()
+        };
+        let entry = merged.entry((class, joint, text, trig)).or_insert_with(|| (rates, Vec::new()));
         entry.1.push(Term { coefficient: k, factors: statics });
     }
     let groups: Vec<Form> = merged

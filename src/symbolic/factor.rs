@@ -9,11 +9,24 @@ use super::{Expr, Rational, budget};
 /// How factors are ordered inside a product (and which factor wins a tie): lowest key first.
 pub type FactorOrder<'a> = &'a dyn Fn(&Expr) -> String;
 
-/// The rational content: gcd of numerators over lcm of denominators, negative when every
-/// coefficient is.
-fn content(terms: &[Term]) -> Rational {
+/// The largest multiple of the gcd that a sum of numeric coefficients has pulled out:
+/// 0.0585 (θ̈₂ + 2θ̈₃), but 0.0004321 θ̈₂ + 0.001244 θ̈₃ as it is.
+const SMALL_MULTIPLE: i128 = 12;
+
+/// The part of the coefficients' gcd that reads well outside a sum: the gcd when they are
+/// all integers or all small multiples of it (1/2, 1/3 → 1/6), else 1 (decimal data).
+pub fn whole_content(terms: &[Term]) -> Rational {
     let g = terms.iter().fold(Rational::ZERO, |g, t| g.gcd(&t.coefficient));
-    let positive = if g.is_zero() { Rational::ONE } else { g };
+    let small = |t: &Term| {
+        t.coefficient.checked_div(&g).and_then(|m| m.small()).is_some_and(|(n, d)| d == 1 && n.abs() <= SMALL_MULTIPLE)
+    };
+    let whole = terms.iter().all(|t| t.coefficient.is_integer()) || terms.iter().all(small);
+    if whole && !g.is_zero() { g } else { Rational::ONE }
+}
+
+/// The rational content ([`whole_content`]), negative when every coefficient is.
+fn content(terms: &[Term]) -> Rational {
+    let positive = whole_content(terms);
     if terms.iter().all(|t| t.coefficient.is_negative()) { -positive } else { positive }
 }
 

@@ -16,15 +16,17 @@ mod poly;
 mod print;
 mod rational;
 mod scalar;
+mod squares;
 mod trig;
 mod zero_test;
 
 pub use calculus::Env;
 pub use expr::{EvalError, Expr, Func, Node, Symbol};
-pub use factor::{FactorOrder, factor, term_form};
+pub use factor::{FactorOrder, factor, term_form, whole_content};
 pub use fold::fold_angles;
 pub use parse::{MAX_EXPONENT, ParseContext, ParseError, parse, parse_list};
 pub use poly::{Term, terms};
 pub use print::{Form, Language, Numbers, code, comment, form, identifier, parameter_identifiers};
 pub use rational::{MAX_DECIMAL_DIGITS, Rational};
+pub use squares::{fold_sine_squares, fold_squares};
 pub use zero_test::{Zero, zero_test};

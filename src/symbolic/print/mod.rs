@@ -156,7 +156,7 @@ impl Form {
                                 Form::Product(more) => factors.splice(k..k, more).for_each(drop),
                                 t => factors.insert(k.min(factors.len()), t),
                             }
-                            let term = Form::product(merge_numbers(factors));
+                            let term = Form::product(merge_powers(merge_numbers(factors)));
                             if negative { term.negate() } else { term }
                         })
                         .collect(),
@@ -190,6 +190,23 @@ fn merge_numbers(factors: Vec<Form>) -> Vec<Form> {
         _ => acc,
     });
     std::iter::once(Form::Num(product)).chain(decimals).chain(rest).collect()
+}
+
+/// Equal factors of a product as one power, where the first stands: c₂ s₂ c₂ → c₂² s₂.
+fn merge_powers(factors: Vec<Form>) -> Vec<Form> {
+    let mut out: Vec<(Form, i64)> = Vec::with_capacity(factors.len());
+    for f in factors {
+        let (base, n) = match f {
+            Form::Power(b, n) => (*b, n),
+            f => (f, 1),
+        };
+        let numeric = matches!(base, Form::Num(_) | Form::Decimal(_));
+        match out.iter_mut().find(|(b, _)| !numeric && *b == base) {
+            Some(slot) => slot.1 += n,
+            None => out.push((base, n)),
+        }
+    }
+    out.into_iter().filter(|(_, n)| *n != 0).map(|(b, n)| if n == 1 { b } else { Form::Power(Box::new(b), n) }).collect()
 }
 
 /// Writes a sum in print order: `minus` before a negative first term, ` minus ` or ` + `
