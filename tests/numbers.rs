@@ -103,7 +103,8 @@ fn decimal_data_print_as_exact_decimals_that_parse_back_to_the_same_tau() {
         assert_eq!(printed.len(), model.dof());
         if robot == "puma560" {
             // The example: 12428185949θ̈₁/8000000000 is 1.553523243625 θ̈₁.
-            assert!(printed[0].starts_with("1.553523243625*qdd1 "), "{}", &printed[0][..80]);
+            // In Craig's order M₁₁ θ̈₁ leads, its constant first: (1.553523243625 + …)*qdd1.
+            assert!(printed[0].starts_with("(1.553523243625 + "), "{}", &printed[0][..80]);
             assert!(!plain.contains("/8000000000"), "no fraction of decimal data is left");
             continue; // six links: the parser's budget is for answers, not the PUMA's τ
         }
@@ -207,12 +208,12 @@ fn exact_prints_the_rationals_as_before() {
         }
     }
     let puma = nelab(&["derive", "puma560", "--exact"]);
-    assert!(puma.contains("τ₁ = 12428185949θ̈₁/8000000000 − "), "{}", &puma[..300]);
+    assert!(puma.contains("τ₁ = 12428185949θ̈₁/8000000000"), "{}", &puma[..300]);
     // A closed form of symbols has only a formula's own numbers: --exact changes nothing.
     assert_eq!(nelab(&["derive", "planar2r-rods", "--exact"]), nelab(&["derive", "planar2r-rods"]));
     let tilted = nelab(&["derive", TILTED]);
     assert!(
-        tilted.contains("θ̈₁/3") && tilted.contains("0.05 m₂"),
+        tilted.contains("θ̈₁/3") && tilted.contains("0.05 ("),
         "m l²/3 stays a fraction, d = 0.05 a decimal:\n{tilted}"
     );
     let clash = Command::new(env!("CARGO_BIN_EXE_nelab"))
@@ -260,7 +261,7 @@ fn numeric_evaluates_functions_of_constants() {
     assert!(exact.contains("cos(3/10)") && exact.contains("sin(1/5)"), "{exact}");
     let symbolic = nelab(&["derive", TILTED]);
     assert!(
-        symbolic.contains("cos(tilt)") && symbolic.contains("cos(0.2)") && symbolic.contains("0.05 m₂"),
+        symbolic.contains("cos(tilt)") && symbolic.contains("cos(0.2)") && symbolic.contains("0.05 ("),
         "{symbolic}"
     );
     // --numeric evaluates them: no function of a constant is left, only c₂, s₂.

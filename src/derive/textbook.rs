@@ -11,8 +11,8 @@
 //! is not used: the terms are.
 
 use crate::symbolic::{
-    Expr, Form, Node, Rational, Symbol, Term, budget, factor, fold_angles, fold_sine_squares, fold_squares,
-    term_form, terms, whole_content,
+    Expr, Form, Node, Rational, Symbol, Term, budget, factor, fold_angles, fold_sine_squares, fold_squares, term_form,
+    terms, whole_content,
 };
 use std::collections::BTreeMap;
 

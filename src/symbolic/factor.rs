@@ -114,9 +114,26 @@ fn factor_sum(terms: &[Term], order: FactorOrder) -> Form {
                 Form::Num(r) if r.is_zero() => {}
                 rest => parts.push(rest),
             }
+            // A number leads, as a textbook writes M₁₁ = 1.554 + 1.926 c₂² + ….
+            if let Some(at) = parts
+                .iter()
+                .position(|p| matches!(p, Form::Num(_)) || matches!(p, Form::Neg(x) if matches!(**x, Form::Num(_))))
+            {
+                let number = parts.remove(at);
+                parts.insert(0, number);
+            }
             Form::sum(parts)
         }
-        _ => Form::sum(terms.iter().map(|t| term_form(t, order)).collect()),
+        _ => {
+            // Nothing shared: the terms in display order, (d₃ + pc₃z).
+            let mut sorted: Vec<&Term> = terms.iter().collect();
+            sorted.sort_by_cached_key(|t| {
+                let mut keys: Vec<String> = t.factors.iter().map(|(b, _)| order(b)).collect();
+                keys.sort();
+                keys
+            });
+            Form::sum(sorted.into_iter().map(|t| term_form(t, order)).collect())
+        }
     }
 }
 

@@ -206,7 +206,10 @@ fn merge_powers(factors: Vec<Form>) -> Vec<Form> {
             None => out.push((base, n)),
         }
     }
-    out.into_iter().filter(|(_, n)| *n != 0).map(|(b, n)| if n == 1 { b } else { Form::Power(Box::new(b), n) }).collect()
+    out.into_iter()
+        .filter(|(_, n)| *n != 0)
+        .map(|(b, n)| if n == 1 { b } else { Form::Power(Box::new(b), n) })
+        .collect()
 }
 
 /// Writes a sum in print order: `minus` before a negative first term, ` minus ` or ` + `
