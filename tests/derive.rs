@@ -53,11 +53,16 @@ fn random_parameters(rng: &mut Rng, model: &RobotModel) -> RobotModel {
 /// evaluates it at ≥ 100 random states and parameter values against the numeric recursion.
 fn prove(model: &RobotModel, tau_symbolic: &[Expr], seed: u64) {
     let ctx = context(model);
+    // Term by term (the sum of the parsed terms), so that a six-link τ fits the parser's
+    // budget for one answer.
     let printed: Vec<Expr> = tau_symbolic
         .iter()
         .map(|t| {
-            parse(&textbook(t).plain(), &ctx)
-                .unwrap_or_else(|e| panic!("{}: the textbook form does not parse: {e}", model.id))
+            top_level_terms(&textbook(t).plain()).iter().fold(Expr::zero(), |sum, term| {
+                let e = parse(term, &ctx)
+                    .unwrap_or_else(|e| panic!("{}: the textbook term {term} does not parse: {e}", model.id));
+                sum + e
+            })
         })
         .collect();
     for (k, (p, t)) in printed.iter().zip(tau_symbolic).enumerate() {
@@ -75,6 +80,30 @@ fn prove(model: &RobotModel, tau_symbolic: &[Expr], seed: u64) {
             assert!(error <= 1e-9, "{} case {case}: τ{} closed form {value} vs recursion {n}", model.id, k + 1);
         }
     }
+}
+
+/// The top-level terms of a plain sum, each with its sign: "a*(b + c) - d" → ["a*(b + c)", "-d"].
+fn top_level_terms(text: &str) -> Vec<String> {
+    let mut terms = vec![String::new()];
+    let mut depth = 0;
+    let chars: Vec<char> = text.chars().collect();
+    for (k, &c) in chars.iter().enumerate() {
+        match c {
+            '(' => depth += 1,
+            ')' => depth -= 1,
+            '+' | '-' if depth == 0 && k > 0 && chars[k - 1] == ' ' && chars.get(k + 1) == Some(&' ') => {
+                terms.push(String::new());
+            }
+            _ => {}
+        }
+        terms.last_mut().expect("one term").push(c);
+    }
+    let signed = |t: &str| match (t.strip_prefix("+ "), t.strip_prefix("- ")) {
+        (Some(rest), _) => rest.to_string(),
+        (_, Some(rest)) => format!("-({rest})"),
+        _ => t.to_string(),
+    };
+    terms.iter().map(|t| signed(t.trim())).filter(|t| !t.is_empty()).collect()
 }
 
 fn closed_form_text(model: &RobotModel, tau_symbolic: &[Expr]) -> String {
@@ -213,4 +242,115 @@ fn stanford_six_link_closed_form_completes_and_agrees() {
     }
     let ops: usize = t.iter().map(|e| textbook(e).operation_count()).sum();
     println!("stanford: textbook form {ops} operations");
+}
+
+/// The bundled arms of `robots/`.
+fn bundled_ids() -> Vec<String> {
+    let mut ids: Vec<String> = std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/robots"))
+        .expect("robots/")
+        .filter_map(|e| e.ok()?.path().file_stem()?.to_str().map(str::to_string))
+        .collect();
+    ids.sort();
+    ids
+}
+
+fn unicode_tau(id: &str) -> Vec<String> {
+    let model = small_arms().into_iter().find(|m| m.id == id).expect("listed arm");
+    let joints = model.joint_kinds();
+    tau_newton_euler(&model).iter().map(|t| textbook(t).unicode(&joints)).collect()
+}
+
+#[test]
+fn perfect_squares_are_folded_where_the_textbooks_fold_them() {
+    // Craig's ²v̇₂ of the planar 2R: −l₂(θ̇₁ + θ̇₂)², a step of the recursion.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_nelab"))
+        .args(["derive", "planar2r", "--form", "trace"])
+        .output()
+        .expect("nelab runs");
+    let trace = String::from_utf8(out.stdout).expect("utf-8");
+    assert!(trace.contains("l₁ s₂ θ̈₁ − l₂ (θ̇₁ + θ̇₂)² − l₁ c₂ θ̇₁²"), "{trace}");
+    assert!(!trace.contains("2θ̇₁ θ̇₂ + θ̇₁² + θ̇₂²"), "{trace}");
+    // Planar 3R, τ₃: the centripetal term of link 2's rate.
+    let planar3r = unicode_tau("planar3r");
+    assert!(planar3r[2].contains("m₃ l₂ lc₃ s₃ (θ̇₁ + θ̇₂)²"), "{}", planar3r[2]);
+    // Stanford RRP, τ₁: the link inertias about the base axis, Paul's m₃ (d₃ + pc₃z)².
+    let stanford = unicode_tau("stanford-rrp");
+    for square in ["m₃ (d₃ + pc₃z)²", "m₃ (a₃ − d₂)²", "m₂ (d₂ + pc₂y)²"] {
+        assert!(stanford[0].contains(square), "τ₁ = {} lacks {square}", stanford[0]);
+    }
+    assert!(!stanford[0].contains("2d₃") && !stanford[0].contains("2d₂"), "{}", stanford[0]);
+}
+
+#[test]
+fn sine_squared_is_kept_where_it_is_shorter_than_one_minus_cosine_squared() {
+    // Stanford RRP τ₃ = … − (d₃ + pc₃z) m₃ (s₂² θ̇₁² + θ̇₂²) …, as Paul writes −d₃ s₂² θ̇₁²:
+    // not (d₃ + pc₃z) m₃ c₂² θ̇₁² − (d₃ + pc₃z) m₃ (θ̇₁² + θ̇₂²).
+    let stanford = unicode_tau("stanford-rrp");
+    assert!(stanford[2].contains("− (d₃ + pc₃z) m₃ s₂² θ̇₁²"), "{}", stanford[2]);
+    assert!(!stanford[2].contains("c₂²"), "{}", stanford[2]);
+    // τ₁: the inertias that turn with link 2 multiply s₂², not (1 − c₂²).
+    assert!(stanford[0].contains("(m₃ (d₃ + pc₃z)² + I₂xx + I₃yy) s₂²"), "{}", stanford[0]);
+}
+
+#[test]
+fn textbook_forms_are_in_craigs_order_accelerations_velocities_gravity() {
+    for model in small_arms() {
+        let joints = model.joint_kinds();
+        for (k, t) in tau_newton_euler(&model).iter().enumerate() {
+            let nelab::symbolic::Form::Sum(groups) = textbook(t) else { continue };
+            let class = |g: &nelab::symbolic::Form| {
+                let text = g.unicode(&joints);
+                if text.contains('\u{308}') {
+                    0 // a second derivative (combining diaeresis): q̈
+                } else if text.contains('\u{307}') {
+                    1
+                } else {
+                    2
+                }
+            };
+            let classes: Vec<u8> = groups.iter().map(class).collect();
+            assert!(classes.is_sorted(), "{} τ{}: groups out of Craig's order {classes:?}", model.id, k + 1);
+        }
+    }
+}
+
+#[test]
+fn textbook_forms_are_no_longer_than_before_nor_than_expanded() {
+    // The operation counts of the issue (before this pass); planar 3R and Stanford RRP shorter.
+    let before = [
+        ("planar2r", 62, false),
+        ("planar2r-rods", 68, false),
+        ("planar3r", 253, true),
+        ("stanford-rrp", 184, true),
+        ("scara[1..3]", 69, false),
+    ];
+    for model in small_arms() {
+        let t = tau_newton_euler(&model);
+        let count: usize = t.iter().map(|e| textbook(e).operation_count()).sum();
+        let expanded: usize = t.iter().map(Expr::operation_count).sum();
+        assert!(count <= expanded, "{}: {count} in textbook form, {expanded} expanded", model.id);
+        if let Some((_, bound, shorter)) = before.iter().find(|(id, ..)| *id == model.id) {
+            assert!(count <= *bound, "{}: {count} operations, {bound} before", model.id);
+            assert!(!shorter || count < *bound, "{}: {count} operations, not below {bound}", model.id);
+        }
+    }
+    // Every bundled arm as `nelab derive` reports it, six links included.
+    for id in bundled_ids() {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_nelab")).args(["derive", &id]).output().expect("runs");
+        let text = String::from_utf8(out.stdout).expect("utf-8");
+        let line = text.lines().find(|l| l.starts_with("operations: ")).unwrap_or_else(|| panic!("{id}: {text}"));
+        let numbers: Vec<usize> = line.split(|c: char| !c.is_ascii_digit()).filter_map(|w| w.parse().ok()).collect();
+        let [count, expanded] = numbers[..] else { panic!("{id}: {line}") };
+        assert!(count <= expanded, "{id}: {line}");
+    }
+}
+
+#[test]
+fn six_link_textbook_forms_read_back_as_tau() {
+    // The PUMA 560 with its numbers as exact rationals, and the Stanford arm's symbols.
+    for (seed, id) in ["puma560", "stanford"].iter().enumerate() {
+        let model = resolve(id).expect("bundled");
+        let t = tau_newton_euler(&model);
+        prove(&model, &t, 100 + seed as u64);
+    }
 }
