@@ -43,6 +43,7 @@
 //! | [`batch`] | the recursion over many rows (CSV / JSON lines), streaming and in parallel |
 //! | [`plot`] | τᵢ(t) and its M q̈ / V / G parts as an SVG or PNG figure |
 //! | [`report`] | a trace as a table, JSON, Markdown, LaTeX |
+//! | [`worked`] | a worked step: the equation's formula as a tree of typed operands, their values, the result |
 //! | [`teach`] | lessons, the homework checker, exercises |
 //! | [`scripts`] | Unicode super- and subscripts, both ways (`2` ↔ `²` ↔ `₂`) |
 //! | [`suggest`] | "did you mean …?" by edit distance |
@@ -50,6 +51,7 @@
 //! | [`i18n`] | the words of the interface in pt-BR and en; the language from --lang, LC_ALL, LC_MESSAGES, LANG |
 //! | [`tui`] | the interactive stepper: app state, `update(Action)`, pure rendering |
 //! | [`words`] | counts that agree with their noun |
+//! | [`workbench`] | model + overrides + state → numeric and symbolic arm, trace, poses; numbers typed by a person |
 
 pub mod batch;
 pub mod cli;
@@ -65,3 +67,5 @@ pub mod symbolic;
 pub mod teach;
 pub mod tui;
 pub mod words;
+pub mod workbench;
+pub mod worked;

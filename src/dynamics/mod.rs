@@ -14,10 +14,10 @@ mod trace;
 mod trajectory;
 
 pub use dh::{LinkFrame, link_transform};
-pub use equation::{Craig, Equation, Init, latex_to_unicode};
+pub use equation::{Craig, Equation, Init, Notes, latex_to_unicode};
 pub use mistake::Mistake;
 pub use model::{Convention, JointKind, JointState, Link, Robot, Tip};
 pub use newton_euler::{Workspace, inverse_dynamics, inverse_dynamics_with, tau, tau_with, trace, trace_with};
 pub use scalar::Scalar;
-pub use trace::{Phase, Quantity, Recorder, Step, Trace, Unit, Value};
+pub use trace::{Phase, Quantity, Recorder, Step, StepId, Trace, Unit, Value};
 pub use trajectory::{Quintic, TrajectoryError};

@@ -1,19 +1,16 @@
-//! A lesson's steps as places in the stepper: the (phase, link, quantity) a step names, the
-//! joint state it asks for (read like the editor reads a field: a number or an expression
-//! over `pi` and the parameters), and the step of the trace that matches.
+//! A lesson's steps as places in the stepper: the step id (phase, link, quantity) a step
+//! names and the joint state it asks for (read like the editor reads a field: a number or an
+//! expression over `pi` and the parameters).
 
 use super::app::evaluate;
-use crate::dynamics::{JointState, Phase, Quantity, Trace};
+use crate::dynamics::{JointState, Phase, Quantity, StepId};
 use crate::i18n::{Lang, Msg};
 use crate::robot::RobotModel;
 use crate::teach::lesson::LessonStep;
 
-/// What a lesson step points at: phase, link i and quantity.
-pub type Target = (Phase, usize, Quantity);
-
-/// The phase, link and quantity a lesson step names (checked when the lesson was read).
-pub fn target(step: &LessonStep) -> Target {
-    (step.phase, step.link, step.quantity)
+/// The step a lesson step names (its phase and quantity were checked when the lesson was read).
+pub fn target(step: &LessonStep) -> StepId {
+    StepId { phase: step.phase, link: step.link, quantity: step.quantity }
 }
 
 /// The joint state a lesson step asks for on `model`: its q, q̇, q̈ where given, the robot's
@@ -43,13 +40,4 @@ pub fn state(step: &LessonStep, model: &RobotModel, lang: Lang) -> Result<JointS
         }
     }
     Ok(state)
-}
-
-/// The index of the step of `trace` that `target` names. The initialization's steps are
-/// found by their quantity alone (their link is 0 for the base values, n for the tip load).
-pub fn find<T>(trace: &Trace<T>, (phase, link, quantity): Target) -> Option<usize> {
-    let exact = trace.steps.iter().position(|s| s.phase == phase && s.link == link && s.quantity == quantity);
-    exact.or_else(|| {
-        (phase == Phase::Init).then(|| trace.steps.iter().position(|s| s.phase == phase && s.quantity == quantity))?
-    })
 }

@@ -6,7 +6,7 @@ use super::super::app::App;
 use super::super::lesson;
 use super::block;
 use super::step::{wrap, wrap_formula};
-use crate::dynamics::Phase;
+use crate::dynamics::{Phase, StepId};
 use crate::i18n::{Lang, Msg};
 use crate::report::display_width;
 use crate::teach::lesson::{Lesson, LessonStep};
@@ -79,10 +79,13 @@ pub fn lesson_lines(app: &App, width: u16) -> Vec<Line<'static>> {
 /// `²ω₂ (forward, i = 2)`: where the step takes the stepper (the status bar names the robot).
 fn place(app: &App, l: &Lesson, step: &LessonStep, lang: Lang) -> String {
     let robot = step.robot.as_deref().unwrap_or(&l.robot);
-    let (phase, link, quantity) = lesson::target(step);
-    let notation = lesson::find(&app.trace, (phase, link, quantity))
+    let id = lesson::target(step);
+    let StepId { phase, link, quantity } = id;
+    let notation = app
+        .trace()
+        .position(id)
         .filter(|_| same_robot(app, robot))
-        .and_then(|k| app.trace.steps.get(k))
+        .and_then(|k| app.trace().steps.get(k))
         .map_or_else(|| quantity.symbol().to_string(), crate::dynamics::Step::notation);
     let word = Msg::Phase(phase).text(lang);
     match phase {
@@ -98,7 +101,7 @@ fn same_robot(app: &App, robot: &str) -> bool {
 /// Whether the stepper stands on the step the lesson step names.
 fn on_step(app: &App, l: &Lesson, step: &LessonStep) -> bool {
     let robot = step.robot.as_deref().unwrap_or(&l.robot);
-    same_robot(app, robot) && lesson::find(&app.trace, lesson::target(step)) == Some(app.cursor)
+    same_robot(app, robot) && app.trace().position(lesson::target(step)) == Some(app.cursor)
 }
 
 /// A lesson's Markdown, lightly: headings bold, paragraphs joined and wrapped, list items and
