@@ -31,7 +31,7 @@ fn bench(c: &mut Criterion) {
     let (q, qd, qdd) = (array(&state.q), array(&state.qd), array(&state.qdd));
     let g = model.parameter("g").expect("puma560 has the parameter g");
     c.bench_function("tau_emitted/puma560", |b| {
-        b.iter(|| generated::puma560_tau(black_box(&q), black_box(&qd), black_box(&qdd), black_box(g))[0])
+        b.iter(|| generated::puma560_tau(black_box(&q), black_box(&qd), black_box(&qdd), black_box(g))[0]);
     });
 }
 

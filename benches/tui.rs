@@ -33,31 +33,31 @@ fn bench(c: &mut Criterion) {
     c.bench_function("tui/render/puma560/120x40", |b| {
         b.iter(|| {
             terminal.draw(|frame| render(black_box(&puma), frame)).expect("drawing on a test backend never fails");
-        })
+        });
     });
 
     for theme in ThemeName::ALL {
         let themed = puma.clone().with_theme(theme);
-        c.bench_function(&format!("tui/render/puma560-{}/120x40", theme), |b| {
+        c.bench_function(&format!("tui/render/puma560-{theme}/120x40"), |b| {
             b.iter(|| {
                 terminal
                     .draw(|frame| render(black_box(&themed), frame))
                     .expect("drawing on a test backend never fails");
-            })
+            });
         });
         let mut arm = themed.clone();
         update(&mut arm, Action::ToggleArmOnly);
-        c.bench_function(&format!("tui/render/puma560-arm-only-{}/120x40", theme), |b| {
+        c.bench_function(&format!("tui/render/puma560-arm-only-{theme}/120x40"), |b| {
             b.iter(|| {
                 terminal.draw(|frame| render(black_box(&arm), frame)).expect("drawing on a test backend never fails");
-            })
+            });
         });
     }
     let mut pose = app("stanford", &[Action::Pose, Action::Down, Action::Down]);
     c.bench_function("tui/render/stanford-sliders/120x40", |b| {
         b.iter(|| {
             terminal.draw(|frame| render(black_box(&pose), frame)).expect("drawing on a test backend never fails");
-        })
+        });
     });
     // One slider step: the recursion, the poses and a full render, as the class sees it.
     c.bench_function("tui/slide-and-render/stanford/120x40", |b| {
@@ -66,7 +66,7 @@ fn bench(c: &mut Criterion) {
             direction = -direction;
             update(&mut pose, Action::Slide { direction, fine: false });
             terminal.draw(|frame| render(black_box(&pose), frame)).expect("drawing on a test backend never fails");
-        })
+        });
     });
 
     let planar3r = app("planar3r", &[Action::ToggleMode, Action::Last, Action::Previous]);
@@ -74,7 +74,7 @@ fn bench(c: &mut Criterion) {
     c.bench_function("tui/render/planar3r-symbolic/120x40", |b| {
         b.iter(|| {
             terminal.draw(|frame| render(black_box(&planar3r), frame)).expect("drawing on a test backend never fails");
-        })
+        });
     });
 
     let bench = Workbench::at(planar3r.model().clone(), planar3r.state().clone());

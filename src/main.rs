@@ -14,21 +14,15 @@ fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
-    let command = match cli.command {
-        Some(command) => command,
-        // `nelab [ROBOT] [STATE]`: the interactive stepper.
-        None => {
-            if let Some(e) = cli.robots.first().and_then(|word| nelab::cli::mistyped_subcommand(word)) {
-                eprintln!("error: {e}");
-                return ExitCode::from(2);
-            }
-            let options = nelab::tui::Options {
-                lang: cli.lang.as_deref(),
-                theme: cli.theme,
-                play_seconds: Some(cli.play_seconds),
-            };
-            return nelab::tui::main(&cli.robots, options, &cli.state.inputs());
+    // `nelab [ROBOT] [STATE]`: the interactive stepper.
+    let Some(command) = cli.command else {
+        if let Some(e) = cli.robots.first().and_then(|word| nelab::cli::mistyped_subcommand(word)) {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
         }
+        let options =
+            nelab::tui::Options { lang: cli.lang.as_deref(), theme: cli.theme, play_seconds: Some(cli.play_seconds) };
+        return nelab::tui::main(&cli.robots, options, &cli.state.inputs());
     };
     let mut stdout = std::io::stdout().lock();
     match run(&command, &mut stdout) {

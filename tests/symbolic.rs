@@ -13,9 +13,11 @@
 
 mod common;
 
+use common::Rng;
 use nelab::dynamics::{self, JointKind, JointState, Quantity, Trace, Value};
 use nelab::robot::{BUNDLED, RobotModel, resolve};
 use nelab::symbolic::{Env, EvalError, Expr, Form, Func, ParseContext, Rational, Symbol, parse};
+use std::collections::HashMap;
 use std::f64::consts::PI;
 
 // ---------------------------------------------------------------------------------------
@@ -93,38 +95,18 @@ fn refused(input: &str, at: usize, message: &str) {
     assert!(e.message.contains(message), "message of `{input}`:\n{e}");
 }
 
-/// A small deterministic generator (SplitMix64) for test points.
-struct Rng(u64);
-
-impl Rng {
-    fn unit(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-
-    fn state(&mut self, n: usize) -> JointState<f64> {
-        JointState {
-            q: (0..n).map(|_| self.uniform(-PI, PI)).collect(),
-            qd: (0..n).map(|_| self.uniform(-2.0, 2.0)).collect(),
-            qdd: (0..n).map(|_| self.uniform(-2.0, 2.0)).collect(),
-        }
-    }
+/// q ∈ [−π, π), q̇ ∈ [−2, 2), q̈ ∈ [−3, 3): a state for test points.
+fn state(rng: &mut Rng, n: usize) -> JointState<f64> {
+    common::random_state(rng, &vec![(-PI, PI); n])
 }
 
 /// An environment for the test context: parameters and a state, all given.
 fn env_at(rng: &mut Rng) -> Env {
-    let mut env = Env { parameters: Default::default(), q: vec![], qd: vec![], qdd: vec![] };
+    let mut env = Env { parameters: HashMap::default(), q: vec![], qd: vec![], qdd: vec![] };
     for name in ctx().parameters {
         env.parameters.insert(name, rng.uniform(0.5, 2.0));
     }
-    let state = rng.state(4);
+    let state = state(rng, 4);
     (env.q, env.qd, env.qdd) = (state.q, state.qd, state.qdd);
     env
 }
@@ -459,7 +441,7 @@ fn big_numbers_are_exact() {
         "1000000000000000000000000000011000000000000000000000000000016/1000000000000000000000000000016000000000000000000000000000063"
     );
     // Substitute numbers for everything and the result is the number eval gives.
-    let mut rng = Rng(7);
+    let mut rng = Rng::new(7);
     let env = env_at(&mut rng);
     let all = |s: &Symbol| env.get(s).and_then(|x| Rational::from_decimal(&format!("{x:.3}"))).map(Expr::num);
     let poly = p("(a + b q1)^3 - 2 a qd2 qdd3 + m1/m2");
@@ -470,7 +452,7 @@ fn big_numbers_are_exact() {
 
 #[test]
 fn evaluation() {
-    let mut rng = Rng(11);
+    let mut rng = Rng::new(11);
     for _ in 0..20 {
         let env = env_at(&mut rng);
         let get = |name: &str| env.parameters[name];
@@ -689,8 +671,8 @@ const CRAIG_TAU: [&str; 2] = [
 
 #[test]
 fn planar2r_link_by_link_in_the_notes_frames() {
-    let (model, t) = symbolic_trace("planar2r");
     use Quantity::*;
+    let (model, t) = symbolic_trace("planar2r");
     vector_is(&model, &t, Omega, 1, ["0", "0", "qd1"]);
     vector_is(&model, &t, OmegaDot, 1, ["0", "0", "qdd1"]);
     // Eq. 13 with v̇0 = −g = [0, g, 0], ¹R0 = Rz(q1)ᵀ and ¹P = [l1, 0, 0]:
@@ -730,8 +712,8 @@ fn planar2r_link_by_link_in_the_notes_frames() {
 
 #[test]
 fn planar2r_mdh_link_by_link_in_craigs_frames() {
-    let (model, t) = symbolic_trace("planar2r-mdh");
     use Quantity::*;
+    let (model, t) = symbolic_trace("planar2r-mdh");
     // Craig, Example 6.6, the outward iterations.
     vector_is(&model, &t, Omega, 1, ["0", "0", "thd1"]);
     vector_is(&model, &t, OmegaDot, 1, ["0", "0", "thdd1"]);
@@ -831,14 +813,14 @@ fn the_recursion_agrees_with_lagrange_structurally() {
 
 #[test]
 fn symbolic_tau_evaluates_to_the_numeric_tau_for_every_bundled_robot() {
-    let mut rng = Rng(2024);
+    let mut rng = Rng::new(2024);
     for (id, _) in BUNDLED {
         let model = resolve(id).unwrap();
         let symbolic = dynamics::tau(&model.symbolic(), &model.symbolic_state());
         let numeric_robot = model.numeric();
         let n = model.dof();
         for _ in 0..20 {
-            let state = rng.state(n);
+            let state = state(&mut rng, n);
             let env = model.env(&state);
             let numeric = dynamics::tau(&numeric_robot, &state);
             for i in 0..n {

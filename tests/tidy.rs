@@ -108,6 +108,22 @@ fn the_engine_never_imports_a_user_interface() {
 }
 
 #[test]
+fn the_stepper_never_imports_the_command_line() {
+    let files = rust_files(&root().join("src/tui"));
+    assert!(files.len() >= 10, "src/tui was found");
+    let found: Vec<String> = files
+        .iter()
+        .flat_map(|file| {
+            code_lines(file)
+                .into_iter()
+                .filter(|(_, line)| line.contains("crate::cli") || line.contains("super::cli"))
+                .map(move |(k, _)| format!("{}:{k}", file.display()))
+        })
+        .collect();
+    assert!(found.is_empty(), "tui takes workbench::Inputs, never the command line's types:\n{}", found.join("\n"));
+}
+
+#[test]
 fn dynamics_never_names_expr() {
     let files = rust_files(&root().join("src/dynamics"));
     assert!(files.len() >= 8, "src/dynamics was found");
@@ -123,23 +139,27 @@ fn dynamics_never_names_expr() {
     assert!(found.is_empty(), "dynamics is generic over the scalar and knows no Expr:\n{}", found.join("\n"));
 }
 
+/// Lints are silenced with `#[expect(lint, reason = "…")]`, which also fails when the lint
+/// no longer fires; `#[allow]` only where an expectation cannot hold (a module shared by test
+/// crates that use different parts of it), and then with its reason too. Generated code
+/// (`benches/generated/`) is nelab's output, not its source.
 #[test]
 fn lints_are_silenced_only_with_a_reason() {
     let mut found = Vec::new();
     for dir in ["src", "tests", "benches", "examples"] {
-        for file in rust_files(&root().join(dir)) {
+        for file in rust_files(&root().join(dir)).into_iter().filter(|f| !f.to_string_lossy().contains("/generated/")) {
             for (line_no, line) in code_lines(&file) {
                 let attribute = line.trim_start();
-                let silences = attribute.starts_with("#[allow(") || attribute.starts_with("#![allow(");
-                let expects_without_reason = attribute.starts_with("#[expect(") && !attribute.contains("reason");
+                let silences =
+                    ["#[allow(", "#![allow(", "#[expect(", "#![expect("].iter().any(|a| attribute.starts_with(a));
                 // Generated code is written as text: `writeln!(out, "#[allow(…)]")` is not an attribute.
-                if silences || expects_without_reason {
+                if silences && !attribute.contains("reason = ") {
                     found.push(format!("{}:{line_no}: {}", file.display(), attribute.trim_end()));
                 }
             }
         }
     }
-    assert!(found.is_empty(), "use #[expect(lint, reason = \"…\")], not #[allow]:\n{}", found.join("\n"));
+    assert!(found.is_empty(), "silence a lint with #[expect(lint, reason = \"…\")]:\n{}", found.join("\n"));
 }
 
 /// The paths ARCHITECTURE.md's codemap names, such as `src/robot/load.rs` or `src/tui/`.

@@ -64,8 +64,8 @@ fn snapshot(name: &str, app: &App, width: u16, height: u16) {
 }
 
 /// τ by the recursion's fast path for `planar2r` with these flags.
-fn tau_for(args: Inputs) -> Vec<f64> {
-    let bench = Workbench::new(resolve("planar2r").expect("bundled"), &args).expect("valid flags");
+fn tau_for(args: &Inputs) -> Vec<f64> {
+    let bench = Workbench::new(resolve("planar2r").expect("bundled"), args).expect("valid flags");
     tau(bench.robot(), bench.state())
 }
 
@@ -143,7 +143,7 @@ fn edit_refuses_a_broken_expression_in_place_and_accepts_pi_over_4() {
     let Overlay::Editor(editor) = a.overlay() else { panic!("the editor stays open") };
     assert_eq!(editor.error, None);
     assert!((a.state().q[0] - PI / 4.0).abs() < 1e-15);
-    let expected = tau_for(Inputs { q: Some("pi/4,pi/4".into()), ..Inputs::default() });
+    let expected = tau_for(&Inputs { q: Some("pi/4,pi/4".into()), ..Inputs::default() });
     assert!(close(&a.trace().tau, &expected), "τ recomputed: {:?} vs {expected:?}", a.trace().tau);
     assert_ne!(a.trace().tau, tau_before);
 }
@@ -167,7 +167,7 @@ fn edit_moves_between_fields_and_refuses_an_unphysical_parameter() {
     act(&mut a, &typed("2*m1"));
     act(&mut a, &[Action::Confirm, Action::Close]);
     assert_eq!(a.overlay(), &Overlay::None);
-    let expected = tau_for(Inputs { set: vec!["m2=4".into()], ..Inputs::default() });
+    let expected = tau_for(&Inputs { set: vec!["m2=4".into()], ..Inputs::default() });
     assert!(close(&a.trace().tau, &expected), "{:?} vs {expected:?}", a.trace().tau);
 }
 
@@ -187,7 +187,7 @@ fn gravity_off_gives_the_torques_with_zero_gravity() {
     let with = a.trace().tau.clone();
     act(&mut a, &[Action::ToggleGravity]);
     assert!(!a.gravity_on());
-    let expected = tau_for(Inputs { gravity: Some("0,0,0".into()), ..Inputs::default() });
+    let expected = tau_for(&Inputs { gravity: Some("0,0,0".into()), ..Inputs::default() });
     assert!(close(&a.trace().tau, &expected), "{:?} vs {expected:?}", a.trace().tau);
     assert_eq!(a.trace().steps[2].value, nelab::dynamics::Value::Vector(nalgebra::Vector3::zeros()), "v̇₀ = 0");
     act(&mut a, &[Action::ToggleGravity]);
@@ -691,6 +691,7 @@ fn at(a: &App) -> (Phase, usize, Quantity) {
 
 #[test]
 fn a_lesson_takes_the_stepper_to_its_steps() {
+    use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
     let a = app("planar3r");
     let mut a = a.with_lessons(vec![lesson()]);
     act(&mut a, &[Action::Lessons]);
@@ -734,7 +735,6 @@ fn a_lesson_takes_the_stepper_to_its_steps() {
     assert_eq!(at(&a), (Phase::Forward, 2, Quantity::OmegaDot), "p on the first step stays");
 
     // Esc closes the lesson (and only then quits); the stepper stays where it is.
-    use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
     let key = |code| KeyEvent::new(code, KeyModifiers::NONE);
     for (code, action) in [
         (KeyCode::Char('n'), Action::LessonNext),

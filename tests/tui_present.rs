@@ -480,7 +480,7 @@ fn every_theme_colour_contrasts_with_its_background() {
             assert!(ratio >= 4.5, "{}: {role} {color:?} on {:?} is {ratio:.2}:1", name, t.background);
         }
         let ratio = contrast(t.highlight_fg, t.highlight_bg).expect("RGB");
-        assert!(ratio >= 7.0, "{}: the highlight is {ratio:.2}:1", name);
+        assert!(ratio >= 7.0, "{name}: the highlight is {ratio:.2}:1");
         assert!(!matches!(t.link, Color::White | Color::Gray | Color::DarkGray), "links have a colour of their own");
     }
     // The screen itself: every drawn cell has a colour of the theme on the theme's background.
@@ -543,7 +543,7 @@ fn snapshots_of_the_main_view() {
     ] {
         let a = backward("stanford", lang);
         let a = a.with_theme(name);
-        common::snapshot(&format!("present_theme_{}_{w}x{h}_{lang}", name), &styled_screen(&a, w, h));
+        common::snapshot(&format!("present_theme_{name}_{w}x{h}_{lang}"), &styled_screen(&a, w, h));
     }
 }
 

@@ -606,16 +606,8 @@ fn latex(
     if let Some((_, check)) = skew_check(args, tau) {
         let _ = writeln!(body, "\\[ {check} \\]");
     }
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "\\documentclass[11pt]{{article}}\n\\usepackage[utf8]{{inputenc}}\n\\usepackage{{amsmath}}\n\\allowdisplaybreaks\n\\begin{{document}}"
-    );
     // The heading after the body is laid out: it says whether the numbers were rounded.
-    let _ = writeln!(out, "\\section*{{\\raggedright {}}}", escape(&heading(model, args, layout)));
-    out.push_str(&body);
-    let _ = writeln!(out, "\\end{{document}}");
-    out
+    crate::report::latex::document(&escape(&heading(model, args, layout)), &body)
 }
 
 fn json(model: &RobotModel, args: &DeriveArgs, tau: &[Expr], items: &[Item], layout: &Layout) -> String {

@@ -228,17 +228,25 @@ pub fn tag(label: &str, out: &mut String) -> String {
     }
 }
 
-/// The trace as a LaTeX document.
-pub fn latex(run: &Run) -> String {
-    let Run { model, robot, state, trace } = run;
+/// The one LaTeX document nelab writes: article, 11 pt (the width `display` lays out for),
+/// amsmath, displays that may break across pages; `heading` is LaTeX already escaped.
+pub fn document(heading: &str, body: &str) -> String {
     let mut out = String::new();
     let _ = writeln!(out, r"\documentclass[11pt]{{article}}");
     let _ = writeln!(out, r"\usepackage[utf8]{{inputenc}}");
     let _ = writeln!(out, r"\usepackage{{amsmath}}");
     let _ = writeln!(out, r"\allowdisplaybreaks");
     let _ = writeln!(out, r"\begin{{document}}");
-    let _ =
-        writeln!(out, r"\section*{{\raggedright Newton--Euler: {} --- {}}}", escape(&model.id), escape(&model.name));
+    let _ = writeln!(out, r"\section*{{\raggedright {heading}}}");
+    out.push_str(body);
+    let _ = writeln!(out, r"\end{{document}}");
+    out
+}
+
+/// The trace as a LaTeX document.
+pub fn latex(run: &Run) -> String {
+    let Run { model, robot, state, trace } = run;
+    let mut out = String::new();
     let _ = writeln!(out, r"{{\raggedright Convention: {}.\\", escape(convention_words(robot.convention)));
     let vector = |v: &[f64]| format!("({})", v.iter().map(|x| compact(*x)).collect::<Vec<_>>().join(r",\allowbreak "));
     let with_units = |v: &[f64], order: usize| {
@@ -280,6 +288,5 @@ pub fn latex(run: &Run) -> String {
         trace.tau.iter().zip(tau_units(robot)).map(|(x, u)| format!(r"{}\,{}", compact(*x), u.latex)).collect();
     let _ = writeln!(out, r"\subsection*{{Result}}");
     let _ = writeln!(out, r"{{\raggedright $\tau = ({})$\par}}", tau.join(r",\allowbreak "));
-    let _ = writeln!(out, r"\end{{document}}");
-    out
+    document(&format!("Newton--Euler: {} --- {}", escape(&model.id), escape(&model.name)), &out)
 }

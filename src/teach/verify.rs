@@ -253,7 +253,7 @@ fn read_csv(text: &str, n: usize) -> Result<Vec<Answer>, RowError> {
             let Some((field, k)) = slot else { continue };
             let x = number(value, line, *column, &csv_column(field.key, field.link, *k))?;
             if let Some((_, v)) = given.iter_mut().find(|(f, _)| f == field) {
-                v[*k] = Some(x)
+                v[*k] = Some(x);
             } else {
                 let mut v = vec![None; components(field.key)];
                 v[*k] = Some(x);

@@ -6,7 +6,7 @@
 
 // Each integration test is its own crate; one that uses only part of this module
 // must not trip `dead_code`.
-#![allow(dead_code)]
+#![allow(dead_code, reason = "each test crate uses a different part of the helpers")]
 
 use nalgebra::{Matrix3, Vector3};
 use nelab::dynamics::{Convention, JointKind, JointState, Link, Robot, Tip};

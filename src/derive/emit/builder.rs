@@ -387,7 +387,11 @@ impl Builder {
 
 /// k when `c` is the double nearest k·π/2 (|k| ≤ 64): how `pi/2`, `-pi/2`, `3*pi/2` of a
 /// robot file evaluate. Only exact equality counts; nothing is snapped.
-#[allow(clippy::cast_possible_truncation, clippy::float_cmp)]
+#[expect(
+    clippy::cast_possible_truncation,
+    clippy::float_cmp,
+    reason = "k is rounded and |k| ≤ 64 is checked; only an exact match of the double counts"
+)]
 fn quarter_turns(c: f64) -> Option<i64> {
     let k = (c / FRAC_PI_2).round();
     (k.abs() <= 64.0 && k * FRAC_PI_2 == c).then_some(k as i64)
