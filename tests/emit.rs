@@ -83,7 +83,7 @@ fn both_recursions_agree_with_the_recursion_for_every_bundled_robot() {
         let model = model(id);
         let robot = model.numeric();
         let parameters = parameter_values(&model);
-        for recursion in [Recursion::Notes, Recursion::Customized] {
+        for recursion in [Recursion::General, Recursion::Customized] {
             let program = record_tau_by(&model, false, recursion);
             for (k, s) in states(&model, 19, 20).iter().enumerate() {
                 let actual = program.eval(&s.q, &s.qd, &s.qdd, &parameters);

@@ -112,8 +112,8 @@ fn run<'w, T: Scalar, R: Recorder<T>, const M: u8>(
         "state and workspace must have one entry per joint ({n})"
     );
     match robot.convention {
-        Convention::Standard => notes::<T, R, M>(robot, state, ws, rec),
-        Convention::Modified => craig::<T, R, M>(robot, state, ws, rec),
+        Convention::Standard => standard_dh::<T, R, M>(robot, state, ws, rec),
+        Convention::Modified => modified_dh::<T, R, M>(robot, state, ws, rec),
     }
     &ws.tau
 }
@@ -236,7 +236,7 @@ fn com_acceleration_at<T: Scalar>(p_c: &Vector3<T>, omega: &Vector3<T>, omega_do
 }
 
 /// The notes, §4.4: standard DH, eqs 11–23.
-fn notes<T: Scalar, R: Recorder<T>, const M: u8>(
+fn standard_dh<T: Scalar, R: Recorder<T>, const M: u8>(
     robot: &Robot<T>,
     s: &JointState<T>,
     ws: &mut Workspace<T>,
@@ -352,7 +352,7 @@ fn notes<T: Scalar, R: Recorder<T>, const M: u8>(
 }
 
 /// Craig §6.5: modified DH, F and N outward, f and n inward.
-fn craig<T: Scalar, R: Recorder<T>, const M: u8>(
+fn modified_dh<T: Scalar, R: Recorder<T>, const M: u8>(
     robot: &Robot<T>,
     s: &JointState<T>,
     ws: &mut Workspace<T>,

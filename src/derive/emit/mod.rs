@@ -66,15 +66,15 @@ use tape::{expression, record, tape_robot, tape_state};
 /// ```
 pub fn record_tau(model: &RobotModel, numeric_parameters: bool) -> Program {
     let customized = record_tau_by(model, numeric_parameters, Recursion::Customized);
-    let notes = record_tau_by(model, numeric_parameters, Recursion::Notes);
-    if customized.operation_count().total() <= notes.operation_count().total() { customized } else { notes }
+    let general = record_tau_by(model, numeric_parameters, Recursion::General);
+    if customized.operation_count().total() <= general.operation_count().total() { customized } else { general }
 }
 
 /// Which recursion [`record_tau_by`] records.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Recursion {
     /// The recursion of the notes (standard DH) or Craig's (modified DH), as `nelab trace` runs it.
-    Notes,
+    General,
     /// The customized recursion: first moments MSᵢ = mᵢ pcᵢ and inertias about the frame origins.
     Customized,
 }
@@ -86,14 +86,14 @@ pub fn record_tau_by(model: &RobotModel, numeric_parameters: bool, recursion: Re
         let robot = tape_robot(model, numeric_parameters);
         let state = tape_state(n);
         match recursion {
-            Recursion::Notes => inverse_dynamics(&robot, &state, &mut Workspace::new(n), &mut ()).to_vec(),
+            Recursion::General => inverse_dynamics(&robot, &state, &mut Workspace::new(n), &mut ()).to_vec(),
             Recursion::Customized => customized::tau(&robot, &state),
         }
     });
     let parameters =
         if numeric_parameters { Vec::new() } else { model.parameters.iter().map(|p| p.name.clone()).collect() };
     let how = match recursion {
-        Recursion::Notes => "the Newton–Euler recursion",
+        Recursion::General => "the Newton–Euler recursion",
         Recursion::Customized => "the customized Newton–Euler recursion",
     };
     let names = (1..=n).map(|k| format!("tau{k}")).collect();
