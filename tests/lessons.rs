@@ -345,3 +345,18 @@ fn a_step_naming_no_quantity_is_refused_when_the_lesson_is_read() {
         assert!(e.contains(wrong) && e.contains(right), "names `{wrong}` and the right names: {e}");
     }
 }
+
+/// build.rs refuses a lesson whose step names no phase or quantity; its two lists are the
+/// names the types read.
+#[test]
+fn the_build_checks_steps_against_the_names_the_types_read() {
+    let build = include_str!("../build.rs");
+    let list = |name: &str| -> Vec<String> {
+        let line = build.lines().find(|l| l.starts_with(&format!("const {name}"))).expect("the list in build.rs");
+        line.split('"').skip(1).step_by(2).map(str::to_string).collect()
+    };
+    let phases: Vec<String> = [Phase::Init, Phase::Forward, Phase::Backward].iter().map(|p| p.name().to_string()).collect();
+    let quantities: Vec<String> = Quantity::ALL.iter().map(|q| q.name().to_string()).collect();
+    assert_eq!(list("PHASES"), phases);
+    assert_eq!(list("QUANTITIES"), quantities);
+}
