@@ -43,7 +43,9 @@ pub struct Inputs {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error("{message}{}", hint.as_ref().map(|h| format!("\n  hint: {h}")).unwrap_or_default())]
 pub struct InputError {
+    /// What is wrong, naming the flag or field.
     pub message: String,
+    /// What would read, when there is something to suggest.
     pub hint: Option<String>,
 }
 
@@ -66,10 +68,20 @@ pub enum NumberError {
     Syntax(ParseError),
     /// It reads, but its value is undefined (a name without a value, a division by zero).
     #[error("`{text}`: {why}")]
-    Undefined { text: String, why: EvalError },
+    Undefined {
+        /// What was typed.
+        text: String,
+        /// Why it has no value.
+        why: EvalError,
+    },
     /// It reads, but its value is ±∞ or NaN.
     #[error("`{text}` is {value}, not a finite number")]
-    NotFinite { text: String, value: f64 },
+    NotFinite {
+        /// What was typed.
+        text: String,
+        /// Its value: ±∞ or NaN.
+        value: f64,
+    },
 }
 
 /// A number typed by a person: a plain decimal is the f64 it writes (`1e-39`, 17 digits, no
@@ -221,7 +233,9 @@ fn not_finite(model: &RobotModel) -> Option<String> {
 /// same exactly (each component as written when that reads as the same double).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Load {
+    /// The vector as doubles.
     pub value: Vector3<f64>,
+    /// The same exactly: each component as written when that reads as the same double.
     pub exact: Vector3<Expr>,
 }
 
@@ -244,8 +258,11 @@ impl Load {
 /// The loads typed in place of the robot file's: gravity and the tip's force and moment.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Loads {
+    /// `--gravity`: g in frame {0}.
     pub gravity: Option<Load>,
+    /// `--tip-force`: the force the last link exerts on the environment, in the last frame.
     pub tip_force: Option<Load>,
+    /// `--tip-moment`: the moment the last link exerts on the environment, in the last frame.
     pub tip_moment: Option<Load>,
 }
 
@@ -324,6 +341,7 @@ impl Workbench {
         &self.robot
     }
 
+    /// q, q̇, q̈.
     pub fn state(&self) -> &JointState<f64> {
         &self.state
     }
@@ -338,6 +356,7 @@ impl Workbench {
         &self.poses
     }
 
+    /// Gravity is on (the stepper's `g` turns it off).
     pub fn gravity_on(&self) -> bool {
         self.gravity_on
     }

@@ -17,6 +17,7 @@ use std::cell::Cell;
 use std::fmt::Write as _;
 use std::io::Write;
 
+#[expect(missing_docs, reason = "clap reads doc comments as help text: the variants' docs are the help")]
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum DeriveForm {
     /// The joint torques τ.
@@ -27,6 +28,7 @@ pub enum DeriveForm {
     Trace,
 }
 
+#[expect(missing_docs, reason = "clap reads doc comments as help text: the variants' docs are the help")]
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Method {
     /// The recursion of the notes (Craig's for modified DH).
@@ -35,6 +37,7 @@ pub enum Method {
     Lagrange,
 }
 
+#[expect(missing_docs, reason = "clap reads doc comments as help text: the format names need none")]
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum DeriveFormat {
     Unicode,

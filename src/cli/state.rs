@@ -5,6 +5,7 @@ use super::CliError;
 use crate::robot::RobotModel;
 use crate::workbench::{Inputs, Workbench};
 
+#[expect(missing_docs, reason = "clap reads doc comments as help text: a flattened group has none of its own")]
 #[derive(clap::Args, Debug, Clone, Default, PartialEq)]
 pub struct StateArgs {
     /// Joint positions q: n comma-separated numbers or expressions (`pi/4,-0.5`).

@@ -7,8 +7,11 @@ use crate::symbolic::{Expr, Symbol};
 /// The mass matrix, the velocity terms and the gravity terms of τ.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Mvg {
+    /// M(q): Mᵢⱼ = ∂τᵢ/∂q̈ⱼ, n × n.
     pub m: Vec<Vec<Expr>>,
+    /// V(q, q̇): the centrifugal and Coriolis terms, quadratic in q̇.
     pub v: Vec<Expr>,
+    /// G(q): the gravity terms, τ at q̇ = q̈ = 0.
     pub g: Vec<Expr>,
 }
 

@@ -184,7 +184,7 @@ fn attach(statics: Form, rates: Form) -> Form {
     let mut factors: Vec<Form> = fs.iter().chain(&fr).filter(|f| is_number(f)).cloned().collect();
     factors.extend(fs.into_iter().chain(fr).filter(|f| !is_number(f)));
     let product = Form::product(factors);
-    if neg_s != neg_r { product.negate() } else { product }
+    if neg_s == neg_r { product } else { product.negate() }
 }
 
 /// A sum whose terms share a parenthesized factor S: A·S + B·S → (A + B)·S, repeatedly.

@@ -15,11 +15,15 @@ pub enum Equation {
 /// The initial values.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
 pub enum Init {
+    /// ⁰ω₀ = 0: the base does not rotate.
     Omega,
+    /// ⁰ω̇₀ = 0.
     OmegaDot,
+    /// ⁰v̇₀ = −g: gravity, as an upward acceleration of the base.
     VDot,
     /// Notes: ^n f_n (the notes write f_{n+1}); Craig: ^{n+1}f_{n+1}.
     TipForce,
+    /// The tip moment: notes ⁿnₙ, Craig ⁿ⁺¹nₙ₊₁, as for `TipForce`.
     TipMoment,
 }
 
@@ -78,18 +82,31 @@ impl Notes {
 /// Craig's steps, named as in his summary of the algorithm (§6.5).
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
 pub enum Craig {
+    /// Outward ω, revolute joint.
     OmegaRevolute,
+    /// Outward ω, prismatic joint.
     OmegaPrismatic,
+    /// Outward ω̇, revolute joint.
     OmegaDotRevolute,
+    /// Outward ω̇, prismatic joint.
     OmegaDotPrismatic,
+    /// Outward v̇, revolute joint.
     VDotRevolute,
+    /// Outward v̇, prismatic joint.
     VDotPrismatic,
+    /// Outward v̇c, the acceleration of the centre of mass.
     VcDot,
+    /// Outward F = m v̇c.
     Force,
+    /// Outward N = ᶜI ω̇ + ω × ᶜI ω (Euler).
     Moment,
+    /// Inward f: the force balance of link i.
     ForceBalance,
+    /// Inward n: the moment balance of link i.
     MomentBalance,
+    /// τ = nᵀẐ, revolute joint.
     TauRevolute,
+    /// τ = fᵀẐ, prismatic joint.
     TauPrismatic,
 }
 
@@ -105,6 +122,7 @@ impl Equation {
 }
 
 impl Craig {
+    /// The step's name in Craig's summary (`outward ω̇ (revolute)`).
     pub fn name(self) -> &'static str {
         match self {
             Craig::OmegaRevolute => "outward ω (revolute)",
@@ -124,32 +142,14 @@ impl Craig {
     }
 }
 
+/// `c` raised (`2` → `²`), or `^c` where Unicode has no superscript.
 fn superscript(c: char) -> String {
-    let s = match c {
-        '0'..='9' => ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'][c as usize - '0' as usize],
-        '+' => '⁺',
-        '-' => '⁻',
-        'i' => 'ⁱ',
-        'n' => 'ⁿ',
-        'c' => 'ᶜ',
-        'T' => 'ᵀ',
-        _ => return format!("^{c}"),
-    };
-    s.to_string()
+    crate::scripts::superscript(c).map_or_else(|| format!("^{c}"), String::from)
 }
 
+/// `c` lowered (`2` → `₂`), or `c` itself where Unicode has no subscript.
 fn subscript(c: char) -> String {
-    let s = match c {
-        '0'..='9' => ['₀', '₁', '₂', '₃', '₄', '₅', '₆', '₇', '₈', '₉'][c as usize - '0' as usize],
-        '+' => '₊',
-        '-' => '₋',
-        'i' => 'ᵢ',
-        'n' => 'ₙ',
-        't' => 'ₜ',
-        'p' => 'ₚ',
-        _ => return c.to_string(),
-    };
-    s.to_string()
+    crate::scripts::subscript(c).unwrap_or(c).to_string()
 }
 
 /// Renders a small LaTeX vocabulary (scripts `^{…}`, `_{…}`, accents, ω, θ, τ, ×) as Unicode.
@@ -217,7 +217,7 @@ pub fn latex_to_unicode(latex: &str) -> String {
 /// The content of the `{…}` group (or the single character) at `k`, and the index after it.
 fn group(chars: &[char], k: usize) -> (String, usize) {
     if chars.get(k) != Some(&'{') {
-        return (chars.get(k).map(|c| c.to_string()).unwrap_or_default(), k + 1);
+        return (chars.get(k).map(ToString::to_string).unwrap_or_default(), k + 1);
     }
     let mut depth = 0;
     for (j, &c) in chars.iter().enumerate().skip(k) {

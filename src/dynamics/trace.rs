@@ -175,8 +175,11 @@ pub enum Value<T> {
 /// of a trace (the lessons name steps so, and the stepper goes to them).
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
 pub struct StepId {
+    /// The phase: initialization, outward or inward iteration.
     pub phase: Phase,
+    /// The iteration's link i (0 for the base values, n for the tip load).
     pub link: usize,
+    /// What the step computes (ω, ω̇, v̇, …).
     pub quantity: Quantity,
 }
 

@@ -322,12 +322,16 @@ pub fn unicode_lines(lead: &str, rhs: &str, columns: usize, hang: usize) -> Vec<
 /// lines start with (`\quad`, …).
 #[derive(Clone, Debug)]
 pub struct Row {
+    /// The left-hand side (LaTeX), may be empty.
     pub lhs: String,
+    /// The right-hand side: what follows `&`.
     pub rhs: String,
+    /// The space continuation lines start with (`\quad`, …).
     pub hang: &'static str,
 }
 
 impl Row {
+    /// `lhs & rhs`, its continuation lines hung by `\quad`.
     pub fn new(lhs: impl Into<String>, rhs: impl Into<String>) -> Row {
         Row { lhs: lhs.into(), rhs: rhs.into(), hang: r"\quad" }
     }

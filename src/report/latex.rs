@@ -33,7 +33,7 @@ pub fn escape(text: &str) -> String {
             Some('\u{302}') => Some(r"\hat"),
             _ => None,
         };
-        let base = math_symbol(c).map(str::to_string).unwrap_or_else(|| c.to_string());
+        let base = math_symbol(c).map_or_else(|| c.to_string(), str::to_string);
         if let Some(accent) = accent {
             let _ = write!(out, "${accent}{{{base}}}$");
             k += 2;
@@ -111,7 +111,9 @@ pub type Rows = [[String; 3]; 3];
 /// The value of an operand kept by name and written out below ("where …").
 #[derive(Clone, Debug, PartialEq)]
 pub enum Named {
+    /// A 3×3 matrix (a rotation R or an inertia I), row by row.
     Matrix(Rows),
+    /// A 3-vector's entries.
     Vector([String; 3]),
 }
 

@@ -20,9 +20,13 @@ use nalgebra::Vector3;
 
 /// One numeric run of the recursion and what it ran on.
 pub struct Run<'a> {
+    /// The arm as its file describes it.
     pub model: &'a RobotModel,
+    /// The arm with numbers: its links' DH parameters, masses and inertias, and gravity.
     pub robot: &'a Robot<f64>,
+    /// q, q̇, q̈.
     pub state: &'a JointState<f64>,
+    /// Every step of the recursion, and τ.
     pub trace: &'a Trace<f64>,
 }
 
@@ -33,7 +37,7 @@ pub fn unit<T, U>(robot: &Robot<T>, step: &Step<U>) -> Unit {
 
 /// Joint i's kind (1-based; the base's "joint" 0 counts as revolute: only τ asks, and it has i ≥ 1).
 fn joint_kind<T>(robot: &Robot<T>, i: usize) -> JointKind {
-    i.checked_sub(1).and_then(|k| robot.links.get(k)).map_or(JointKind::Revolute, |l| l.joint())
+    i.checked_sub(1).and_then(|k| robot.links.get(k)).map_or(JointKind::Revolute, crate::dynamics::Link::joint)
 }
 
 /// The units of τ₁ … τₙ: N·m at revolute joints, N at prismatic ones.
@@ -95,6 +99,7 @@ pub fn fixed_list(values: &[f64]) -> String {
     format!("[{}]", values.iter().map(|x| fixed(*x)).collect::<Vec<_>>().join(", "))
 }
 
+/// A value's entries: a vector's three, or a scalar alone.
 pub fn vector_values(v: &Value<f64>) -> Vec<f64> {
     match v {
         Value::Vector(v) => v.iter().copied().collect(),
@@ -102,6 +107,7 @@ pub fn vector_values(v: &Value<f64>) -> Vec<f64> {
     }
 }
 
+/// (x, y, z) of a vector.
 pub fn vec3(v: &Vector3<f64>) -> [f64; 3] {
     [v.x, v.y, v.z]
 }

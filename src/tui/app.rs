@@ -27,12 +27,14 @@ pub const SYMBOLIC_LINKS: usize = 3;
 /// Numbers, or closed forms (parameters and q, q̇, q̈ kept as symbols).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Mode {
+    /// Every step's value as numbers, for the state and parameters typed.
     Numeric,
     /// The symbolic trace ([`App::symbolic`]) is shown; only for arms of up to [`SYMBOLIC_LINKS`] links.
     Symbolic,
 }
 
 impl Mode {
+    /// The mode's name in `lang` (for the status bar).
     pub fn word(self, lang: Lang) -> String {
         match self {
             Mode::Numeric => Msg::Numeric.text(lang),
@@ -47,9 +49,13 @@ impl Mode {
 /// computes it again.
 #[derive(Clone, Debug)]
 pub struct Symbolic {
+    /// The arm, its parameters as symbols (mᵢ, lᵢ, …).
     pub robot: Robot<Expr>,
+    /// q, q̇, q̈ as symbols.
     pub state: JointState<Expr>,
+    /// Every step's closed form.
     pub trace: Trace<Expr>,
+    /// The steps' textbook text, laid out once.
     pub notation: Notation,
 }
 
@@ -91,8 +97,11 @@ impl Symbolic {
 /// steps the stepper was taken to, and how far its pane is scrolled.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct OpenLesson {
+    /// Which lesson: an index into [`App::lessons`].
     pub index: usize,
+    /// The lesson's step the stepper was taken to.
     pub step: usize,
+    /// Lines scrolled in the lesson pane.
     pub scroll: u16,
 }
 
@@ -118,8 +127,11 @@ impl Entry {
 /// A field of the editor.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Field {
+    /// qₖ, joint k (0-based).
     Q(usize),
+    /// q̇ₖ, joint k.
     Qd(usize),
+    /// q̈ₖ, joint k.
     Qdd(usize),
     /// Index into the model's parameters.
     Parameter(usize),
@@ -130,7 +142,9 @@ pub enum Field {
 /// The editor of q, q̇, q̈ and the parameters: the selected field and what is typed there.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Editor {
+    /// The selected field: an index into [`App::fields`].
     pub selected: usize,
+    /// What is typed in it, not yet applied.
     pub input: String,
     /// Why the last input was refused (shown in place, under the field).
     pub error: Option<String>,
@@ -139,19 +153,27 @@ pub struct Editor {
 /// What covers part of the screen and takes the keys.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Overlay {
+    /// Nothing: the keys go to the stepper.
     None,
+    /// The keys (`?`).
     Help,
+    /// The robot picker (`r`).
     Picker {
+        /// The highlighted entry: an index into [`App::entries`].
         selected: usize,
+        /// Why the last robot chosen does not load.
         error: Option<String>,
     },
+    /// The editor of q, q̇, q̈ and the parameters (`e`).
     Editor(Editor),
     /// The list of lessons (`L`).
     Lessons {
+        /// The highlighted lesson: an index into [`App::lessons`].
         selected: usize,
     },
     /// The sliders (`m`): `selected` indexes the first 3n [`App::fields`] (q, q̇, q̈).
     Pose {
+        /// The selected slider.
         selected: usize,
     },
 }
@@ -172,11 +194,17 @@ pub enum Scroll {
 /// Every input, as one value.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Action {
+    /// The next step (in a quiz, first its numbers).
     Next,
+    /// The previous step.
     Previous,
+    /// The first step of the next iteration (link).
     NextLink,
+    /// The first step of this iteration, or of the one before.
     PreviousLink,
+    /// The first step (or entry).
     First,
+    /// The last step (or entry).
     Last,
     /// Opens or closes the key overlay.
     Help,
@@ -190,25 +218,34 @@ pub enum Action {
     Lessons,
     /// The open lesson's next / previous step (the stepper goes there).
     LessonNext,
+    /// See [`Action::LessonNext`].
     LessonPrevious,
+    /// Gravity on ↔ off.
     ToggleGravity,
     /// Arrows turn the view until the mode is left.
     ToggleViewMode,
     /// Turns the view by these degrees.
     Turn {
+        /// About the vertical, degrees.
         azimuth: f64,
+        /// Up or down, degrees.
         elevation: f64,
     },
+    /// Goes to a named view.
     Preset(Preset),
+    /// Scrolls a pane by this much (lines or columns; negative: up or left).
     Scroll(Scroll, i32),
     /// In an overlay: the previous / next entry or field.
     Up,
+    /// See [`Action::Up`].
     Down,
     /// In an overlay: load the robot, apply the input.
     Confirm,
     /// Closes the overlay (or leaves view mode, or closes the lesson).
     Close,
+    /// A character typed into the editor.
     Input(char),
+    /// Deletes the input's last character.
     Backspace,
     /// Clears the input.
     ClearInput,
@@ -222,13 +259,18 @@ pub enum Action {
     Pose,
     /// In the sliders: moves the selected value by one step (`fine`: a tenth of one) in `direction` (±1).
     Slide {
+        /// +1 or −1.
         direction: i8,
+        /// A tenth of a step.
         fine: bool,
     },
     /// Auto-play on / off; a tick of its clock (one step); faster, slower.
     TogglePlay,
+    /// See [`Action::TogglePlay`].
     Tick,
+    /// See [`Action::TogglePlay`].
     Faster,
+    /// See [`Action::TogglePlay`].
     Slower,
     /// Shows the `nelab trace …` command of this robot and state (and keeps it for stdout).
     PrintCommand,
@@ -240,12 +282,15 @@ pub enum Action {
     PlotCursor(i32),
     /// Shows the plot of another joint.
     PlotJoint(i32),
+    /// Leaves the stepper.
     Quit,
 }
 
 /// Auto-play's interval: default, shortest, longest (seconds).
 pub const PLAY_SECONDS: f64 = 1.0;
+/// See [`PLAY_SECONDS`].
 pub const PLAY_FASTEST: f64 = 0.25;
+/// See [`PLAY_SECONDS`].
 pub const PLAY_SLOWEST: f64 = 10.0;
 /// A slider's range is divided into this many steps (Shift: ten times as many).
 pub const SLIDER_STEPS: f64 = 40.0;
@@ -420,6 +465,7 @@ impl App {
         self.bench.robot()
     }
 
+    /// q, q̇, q̈ the recursion ran on.
     pub fn state(&self) -> &JointState<f64> {
         self.bench.state()
     }
@@ -434,6 +480,7 @@ impl App {
         self.bench.poses()
     }
 
+    /// Gravity is on (`g` toggles it).
     pub fn gravity_on(&self) -> bool {
         self.bench.gravity_on()
     }
@@ -458,6 +505,7 @@ impl App {
         self.cursor
     }
 
+    /// Numbers or closed forms.
     pub fn mode(&self) -> Mode {
         self.mode
     }
@@ -507,6 +555,7 @@ impl App {
         self.scroll_overlay
     }
 
+    /// What covers part of the screen and takes the keys.
     pub fn overlay(&self) -> &Overlay {
         &self.overlay
     }
@@ -521,6 +570,7 @@ impl App {
         self.lang
     }
 
+    /// The colour theme.
     pub fn theme(&self) -> ThemeName {
         self.theme
     }
@@ -1033,8 +1083,10 @@ pub fn evaluate(text: &str, model: &RobotModel, lang: Lang) -> Result<f64, Strin
 /// Why the stepper does not start: the robot does not load, or a typed value is refused.
 #[derive(Debug, thiserror::Error)]
 pub enum StartError {
+    /// The robot does not load.
     #[error(transparent)]
     Robot(#[from] RobotError),
+    /// A typed value (q, q̇, q̈, a parameter) is refused.
     #[error(transparent)]
     Input(#[from] InputError),
 }
@@ -1062,10 +1114,10 @@ pub fn update(app: &mut App, action: Action) {
         app.notice = None;
     }
     match &app.overlay {
-        Overlay::Help => return update_help(app, action),
-        Overlay::Picker { .. } => return update_picker(app, action),
-        Overlay::Editor(_) => return update_editor(app, action),
-        Overlay::Lessons { .. } => return update_lessons(app, action),
+        Overlay::Help => return update_help(app, &action),
+        Overlay::Picker { .. } => return update_picker(app, &action),
+        Overlay::Editor(_) => return update_editor(app, &action),
+        Overlay::Lessons { .. } => return update_lessons(app, &action),
         Overlay::Pose { .. } => return update_pose(app, action),
         Overlay::None => {}
     }
@@ -1254,8 +1306,8 @@ fn clamp16(d: i32) -> i16 {
     i16::try_from(d.clamp(i32::from(i16::MIN), i32::from(i16::MAX))).unwrap_or(0)
 }
 
-fn update_help(app: &mut App, action: Action) {
-    match action {
+fn update_help(app: &mut App, action: &Action) {
+    match *action {
         Action::Help | Action::Close => app.overlay = Overlay::None,
         Action::Quit => app.running = false,
         Action::Scroll(_, d) => app.scroll_overlay = app.scroll_overlay.saturating_add_signed(clamp16(d)),
@@ -1265,11 +1317,11 @@ fn update_help(app: &mut App, action: Action) {
     }
 }
 
-fn update_picker(app: &mut App, action: Action) {
+fn update_picker(app: &mut App, action: &Action) {
     let Overlay::Picker { selected, .. } = &app.overlay else { return };
     let (selected, count, mode) = (*selected, app.entries.len(), app.mode);
     let select = |app: &mut App, k: usize| app.overlay = Overlay::Picker { selected: k, error: None };
-    match action {
+    match *action {
         Action::Up => select(app, selected.saturating_sub(1)),
         Action::Down => select(app, (selected + 1).min(count.saturating_sub(1))),
         Action::Scroll(_, d) => select(app, selected.saturating_add_signed(d as isize).min(count.saturating_sub(1))),
@@ -1292,11 +1344,11 @@ fn update_picker(app: &mut App, action: Action) {
     }
 }
 
-fn update_lessons(app: &mut App, action: Action) {
+fn update_lessons(app: &mut App, action: &Action) {
     let Overlay::Lessons { selected } = app.overlay else { return };
     let last = app.lessons.len().saturating_sub(1);
     let select = |app: &mut App, k: usize| app.overlay = Overlay::Lessons { selected: k.min(last) };
-    match action {
+    match *action {
         Action::Up => select(app, selected.saturating_sub(1)),
         Action::Down => select(app, selected + 1),
         Action::Scroll(_, d) => select(app, selected.saturating_add_signed(d as isize)),
@@ -1312,8 +1364,8 @@ fn update_lessons(app: &mut App, action: Action) {
     }
 }
 
-fn update_editor(app: &mut App, action: Action) {
-    match action {
+fn update_editor(app: &mut App, action: &Action) {
+    match *action {
         Action::Input(c) => {
             if let Some(e) = app.editor_mut() {
                 e.input.push(c);

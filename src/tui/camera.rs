@@ -8,22 +8,30 @@ use nalgebra::Vector3;
 /// Where the camera looks from, in degrees: azimuth about z0, elevation above the XY plane.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct View {
+    /// Degrees about z₀, from x₀.
     pub azimuth: f64,
+    /// Degrees above the XY plane.
     pub elevation: f64,
 }
 
 /// The named views: a 3-D one and the three coordinate planes of frame {0}.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Preset {
+    /// The 3-D view: from azimuth −60°, elevation 25°.
     Oblique,
+    /// The XY plane, from above: azimuth −90°, elevation 90°.
     XY,
+    /// The XZ plane, edge-on: azimuth −90°, elevation 0°.
     XZ,
+    /// The YZ plane, edge-on: azimuth 0°, elevation 0°.
     YZ,
 }
 
 impl Preset {
+    /// Every named view, in the order of the keys `0`–`3`.
     pub const ALL: [Preset; 4] = [Preset::Oblique, Preset::XY, Preset::XZ, Preset::YZ];
 
+    /// Where the named view looks from.
     pub fn view(self) -> View {
         let (azimuth, elevation) = match self {
             Preset::Oblique => (-60.0, 25.0),
@@ -34,6 +42,7 @@ impl Preset {
         View { azimuth, elevation }
     }
 
+    /// `3-D`, `XY`, `XZ` or `YZ`.
     pub fn name(self) -> &'static str {
         match self {
             Preset::Oblique => "3-D",

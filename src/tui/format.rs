@@ -17,11 +17,13 @@ use std::collections::HashMap;
 /// textbook text of the expressions already laid out. Numbers need nothing of it.
 #[derive(Clone, Debug, Default)]
 pub struct Notation {
+    /// Joint i's kind, for θᵢ or dᵢ.
     pub joints: Vec<JointKind>,
     texts: HashMap<Expr, String>,
 }
 
 impl Notation {
+    /// The notation of an arm with these joints, nothing laid out yet.
     pub fn new(joints: Vec<JointKind>) -> Notation {
         Notation { joints, texts: HashMap::new() }
     }
@@ -42,6 +44,7 @@ impl Notation {
         self.texts.len()
     }
 
+    /// No expression is laid out.
     pub fn is_empty(&self) -> bool {
         self.texts.is_empty()
     }
@@ -49,6 +52,7 @@ impl Notation {
 
 /// How a step's value reads on screen.
 pub trait Show {
+    /// The value as text: a number, a vector `[a, b, c]` or a closed form.
     fn show(&self, notation: &Notation) -> String;
 
     /// As a factor in a product: negative values and sums in parentheses, `(-0.3)·[0, 0, 1]`.
@@ -112,7 +116,11 @@ pub fn number(x: f64) -> String {
         return format!("{}e{exponent}", trim_zeros(mantissa));
     }
     // log10 of a number in [1e-4, 1e5) lies in [-4, 5): the cast cannot overflow.
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "3 − ⌊log10 a⌋ is a small integer, clamped to 0…7 before the cast to usize"
+    )]
     let decimals = (3 - a.log10().floor() as i32).clamp(0, 7) as usize;
     let s = trim_zeros(&format!("{x:.decimals$}"));
     if s == "-0" { "0".into() } else { s }

@@ -14,7 +14,7 @@ pub const TURN: f64 = 15.0;
 pub fn action(app: &App, event: &Event, area: Rect) -> Option<Action> {
     match event {
         Event::Key(key) if key.kind != KeyEventKind::Release => key_action(app, key),
-        Event::Mouse(mouse) => mouse_action(app, mouse, area),
+        Event::Mouse(mouse) => mouse_action(app, *mouse, area),
         Event::Resize(..) => Some(Action::Resize),
         _ => None,
     }
@@ -185,7 +185,7 @@ fn editor_key(key: &KeyEvent, ctrl: bool) -> Option<Action> {
 }
 
 /// The wheel scrolls the pane under the pointer (an open overlay takes it wherever it is).
-fn mouse_action(app: &App, mouse: &MouseEvent, area: Rect) -> Option<Action> {
+fn mouse_action(app: &App, mouse: MouseEvent, area: Rect) -> Option<Action> {
     let delta = match mouse.kind {
         MouseEventKind::ScrollDown | MouseEventKind::ScrollRight => 1,
         MouseEventKind::ScrollUp | MouseEventKind::ScrollLeft => -1,

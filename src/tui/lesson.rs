@@ -3,7 +3,7 @@
 //! expression over `pi` and the parameters).
 
 use super::app::evaluate;
-use crate::dynamics::{JointState, Phase, Quantity, StepId};
+use crate::dynamics::{JointState, StepId};
 use crate::i18n::{Lang, Msg};
 use crate::robot::RobotModel;
 use crate::teach::lesson::LessonStep;

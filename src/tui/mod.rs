@@ -43,7 +43,9 @@ use std::time::{Duration, Instant};
 /// How the stepper starts: `--lang`, `--theme`, `--play-seconds`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Options<'a> {
+    /// `--lang`: `pt` or `en` (default: from the environment).
     pub lang: Option<&'a str>,
+    /// `--theme`: the colour theme.
     pub theme: ThemeName,
     /// Auto-play's interval in seconds (default [`app::PLAY_SECONDS`]).
     pub play_seconds: Option<f64>,

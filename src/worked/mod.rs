@@ -19,8 +19,11 @@ use nalgebra::{Matrix3, Vector3};
 /// An operand's value.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Amount<T> {
+    /// A scalar: mᵢ, τᵢ, a joint rate.
     Scalar(T),
+    /// A 3-vector: ω, v̇, P, g, ….
     Vector(Vector3<T>),
+    /// A 3×3 matrix: a rotation R or an inertia I.
     Matrix(Matrix3<T>),
 }
 
@@ -28,8 +31,11 @@ pub enum Amount<T> {
 /// order of appearance, each once; `None` for one the trace does not have), and the result.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Worked<'a, T> {
+    /// The step of the trace worked out.
     pub step: &'a Step<T>,
+    /// Its formula, `lhs = rhs`.
     pub formula: Formula,
+    /// The right-hand side's operands with their values, in order of appearance.
     pub operands: Vec<(Operand, Option<Amount<T>>)>,
 }
 
@@ -102,7 +108,7 @@ fn amount<T: Scalar>(robot: &Robot<T>, state: &JointState<T>, trace: &Trace<T>, 
         }
         Operand::Rotation { .. } => None,
         Operand::Position { frame, of } => match of {
-            Point::Com(i) => link(i).and_then(|l| vector(&l.p_c())),
+            Point::Com(i) => link(i).and_then(|l| vector(l.p_c())),
             Point::Tip => vector(&robot.tip.position),
             Point::Origin(b) if b == frame + 1 => match trace.geometry.get(frame) {
                 Some((_, p)) => vector(p),

@@ -10,7 +10,9 @@ use crate::dynamics::{Quantity, latex_to_unicode};
 /// with nothing between.
 #[derive(Clone, Copy, Debug)]
 pub struct Spelling {
+    /// LaTeX (else Unicode).
     pub latex: bool,
+    /// What stands between two factors side by side.
     pub juxtapose: &'static str,
 }
 

@@ -17,7 +17,9 @@ pub enum Point {
 /// The order of a joint rate: q̇ or q̈.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
 pub enum Rate {
+    /// q̇.
     Velocity,
+    /// q̈.
     Acceleration,
 }
 
@@ -25,19 +27,41 @@ pub enum Rate {
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
 pub enum Operand {
     /// ^a q_a: a quantity of the recursion expressed in (and indexed by) frame a.
-    Vector { quantity: Quantity, frame: usize },
+    Vector {
+        /// q: ω, ω̇, v̇, v̇c, F, N, f or n.
+        quantity: Quantity,
+        /// a.
+        frame: usize,
+    },
     /// τᵢ.
     Tau(usize),
     /// ^a R_b, b = a ± 1.
-    Rotation { frame: usize, of: usize },
+    Rotation {
+        /// a.
+        frame: usize,
+        /// b.
+        of: usize,
+    },
     /// ^a P_b: where a point is, seen from {a}.
-    Position { frame: usize, of: Point },
+    Position {
+        /// a.
+        frame: usize,
+        /// The point.
+        of: Point,
+    },
     /// ^{ci}Iᵢ: the inertia of link i about its centre of mass.
     Inertia(usize),
     /// mᵢ.
     Mass(usize),
     /// θ̇ᵢ, θ̈ᵢ (revolute) or ḋᵢ, d̈ᵢ (prismatic).
-    JointRate { rate: Rate, joint: usize, prismatic: bool },
+    JointRate {
+        /// q̇ or q̈.
+        rate: Rate,
+        /// i.
+        joint: usize,
+        /// Joint i is prismatic (ḋᵢ, d̈ᵢ), else revolute (θ̇ᵢ, θ̈ᵢ).
+        prismatic: bool,
+    },
     /// ^aẐ_a: the unit z axis of frame a, [0, 0, 1].
     Axis(usize),
     /// ⁰g.
@@ -51,14 +75,19 @@ pub enum Operand {
 /// A formula's term.
 #[derive(Clone, PartialEq, Debug)]
 pub enum Term {
+    /// An operand.
     Leaf(Operand),
+    /// 0 (a zero vector, e.g. ⁰ω₀).
     Zero,
+    /// An integer factor.
     Number(i32),
     /// Terms with their signs (`true`: subtracted); a first negative term reads `-x`.
     Sum(Vec<(bool, Term)>),
     /// Factors side by side: `ⁱRᵢ₋₁ ⁱ⁻¹ωᵢ₋₁`.
     Product(Vec<Term>),
+    /// a × b.
     Cross(Box<Term>, Box<Term>),
+    /// xᵀ.
     Transpose(Box<Term>),
     /// `( … )`.
     Paren(Box<Term>),
@@ -69,7 +98,9 @@ pub enum Term {
 /// `lhs = rhs`.
 #[derive(Clone, PartialEq, Debug)]
 pub struct Formula {
+    /// The left-hand side: the step's quantity.
     pub lhs: Term,
+    /// The right-hand side.
     pub rhs: Term,
 }
 

@@ -8,13 +8,21 @@ use std::fmt;
 /// How many operations of each kind a program performs.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct OperationCount {
+    /// Additions a + b.
     pub adds: usize,
+    /// Subtractions a − b.
     pub subs: usize,
+    /// Multiplications a · b.
     pub muls: usize,
+    /// Divisions a / b.
     pub divs: usize,
+    /// Negations −a.
     pub negs: usize,
+    /// Sines sin a.
     pub sins: usize,
+    /// Cosines cos a.
     pub coss: usize,
+    /// Square roots √a.
     pub sqrts: usize,
 }
 
@@ -58,6 +66,7 @@ pub struct Program {
 
 impl Program {
     /// The program the outputs of a recording reach (dead code dropped).
+    #[expect(clippy::needless_pass_by_value, reason = "the recording is used up: the program keeps only its live part")]
     pub(super) fn new(
         about: String,
         dof: usize,

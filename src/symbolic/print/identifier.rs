@@ -7,8 +7,11 @@
 /// The language of generated code.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Language {
+    /// Rust: a `pub fn` over `&[f64]`.
     Rust,
+    /// C: a function over `const double *` (`math.h`).
     C,
+    /// Python: a `def` over sequences (`math`).
     Python,
 }
 

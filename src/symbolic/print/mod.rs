@@ -22,22 +22,29 @@ use crate::dynamics::JointKind;
 pub enum Form {
     /// A non-negative number (negatives are `Neg`).
     Num(Rational),
+    /// A symbol: qᵢ, q̇ᵢ, q̈ᵢ or a parameter (mᵢ, lᵢ, g, …).
     Sym(Symbol),
+    /// π.
     Pi,
+    /// f(x): sin, cos, √, ….
     Call(Func, Box<Form>),
     /// Terms; a `Neg` term prints as `− …`.
     Sum(Vec<Form>),
     /// Factors; a negative power prints in the denominator.
     Product(Vec<Form>),
+    /// xᵏ, k an integer.
     Power(Box<Form>, i64),
+    /// −x.
     Neg(Box<Form>),
     /// A non-negative number written as a decimal, e.g. `2.23`: exact, or rounded for
     /// people ([`Numbers`]).
     Decimal(String),
+    /// No value (a division by zero), or what is left once the layout budget runs out.
     Undefined,
 }
 
 impl Form {
+    /// The product of `factors`, 1s dropped: 1 for none, the factor itself for one.
     pub fn product(mut factors: Vec<Form>) -> Form {
         factors.retain(|f| *f != Form::Num(Rational::ONE));
         match factors.len() {
@@ -47,6 +54,7 @@ impl Form {
         }
     }
 
+    /// The sum of `terms`: 0 for none, the term itself for one.
     pub fn sum(mut terms: Vec<Form>) -> Form {
         match terms.len() {
             0 => Form::Num(Rational::ZERO),
@@ -164,14 +172,17 @@ impl Form {
         }
     }
 
+    /// As plain ASCII text.
     pub fn plain(&self) -> String {
         plain::print(self)
     }
 
+    /// As Unicode, qᵢ written θᵢ or dᵢ by joint i's kind.
     pub fn unicode(&self, joints: &[JointKind]) -> String {
         unicode::print(self, joints)
     }
 
+    /// As LaTeX math, qᵢ written θᵢ or dᵢ by joint i's kind.
     pub fn latex(&self, joints: &[JointKind]) -> String {
         latex::print(self, joints)
     }

@@ -237,7 +237,7 @@ fn scene(app: &App, theme: &Theme) -> Scene {
     // sight, so the drawing does not rescale from step to step.
     let shown = loads(app);
     let (top_f, top_n) = (scale(app, Quantity::f), scale(app, Quantity::n));
-    for (k, step) in app.trace().steps.iter().enumerate() {
+    for step in &app.trace().steps {
         let (color, double, top) = match step.quantity {
             Quantity::f => (theme.force, false, top_f),
             Quantity::n => (theme.moment, true, top_n),
@@ -252,8 +252,7 @@ fn scene(app: &App, theme: &Theme) -> Scene {
         let radius = ARC * reach * (norm(&step.value) / top).sqrt().max(0.3);
         let (o, t) = (project(&origin), project(&tip));
         scene.extent.extend([t, (o.0 - radius, o.1 - radius), (o.0 + radius, o.1 + radius)]);
-        if shown.is_some_and(|(f, n)| std::ptr::eq(f, &app.trace().steps[k]) || std::ptr::eq(n, &app.trace().steps[k]))
-        {
+        if shown.is_some_and(|(f, n)| std::ptr::eq(f, step) || std::ptr::eq(n, step)) {
             let head = if app.arm_only { 0.1 } else { 0.06 };
             scene.arrow(o, t, color, double, head * reach);
             if double {
@@ -275,7 +274,7 @@ fn bounds(scene: &Scene, reach: f64, area: Rect) -> ([f64; 2], [f64; 2]) {
         (x0, x1, y0, y1) = (-1.0, 1.0, -1.0, 1.0);
     }
     let margin = 0.05 * reach;
-    let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+    let (cx, cy) = (f64::midpoint(x0, x1), f64::midpoint(y0, y1));
     let (w, h) = (f64::from(area.width.max(1)), f64::from(area.height.max(1)));
     let unit = ((x1 - x0 + 2.0 * margin) / w).max((y1 - y0 + 2.0 * margin) / (2.0 * h)).max(1e-9);
     let (hx, hy) = (unit * w / 2.0, unit * h);

@@ -44,11 +44,13 @@ use ratatui::widgets::{Block, Paragraph, Wrap};
 
 /// The smallest screen the stepper draws on.
 pub const MIN_WIDTH: u16 = 60;
+/// See [`MIN_WIDTH`].
 pub const MIN_HEIGHT: u16 = 16;
 /// From this width on, the arm takes 2/5 of the width beside the step.
 pub const ARM_WIDTH: u16 = 90;
 /// From this width on, a narrower arm ([`SMALL_ARM`] columns) is drawn beside the step.
 pub const SMALL_ARM_WIDTH: u16 = 80;
+/// The narrower arm's width, in columns (see [`SMALL_ARM_WIDTH`]).
 pub const SMALL_ARM: u16 = 26;
 /// The table: a header, nine quantities, two borders.
 pub const TABLE_HEIGHT: u16 = 12;
@@ -56,6 +58,7 @@ pub const TABLE_HEIGHT: u16 = 12;
 /// Where each region goes on a screen of size `area`; `None` when it is too small.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Regions {
+    /// The arm view, when there is room for it.
     pub arm: Option<Rect>,
     /// The step pane.
     pub right: Rect,
@@ -63,6 +66,7 @@ pub struct Regions {
     pub lesson: Option<Rect>,
     /// The quantity table (a lesson takes its place on a narrow screen).
     pub table: Option<Rect>,
+    /// The status bar, the last line.
     pub status: Rect,
 }
 

@@ -17,13 +17,17 @@ use ratatui::widgets::{Axis, Chart, Dataset, GraphType, LegendPosition};
 
 /// Samples along the move; the duration T.
 pub const SAMPLES: usize = 101;
+/// See [`SAMPLES`]: T in seconds.
 pub const DURATION: f64 = 2.0;
 
 /// The open plot view: the move, its samples, the cursor's sample and the joint shown.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlotView {
+    /// The move q(t): a quintic from the start pose to the goal q*.
     pub path: Quintic,
+    /// τ(t) along the move, [`SAMPLES`] of them.
     pub samples: Vec<Sample>,
+    /// The cursor's sample: the state the stepper shows.
     pub cursor: usize,
     /// 0-based.
     pub joint: usize,
@@ -49,6 +53,7 @@ impl PlotView {
         Some(PlotView { path, samples, cursor: 0, joint: 0 })
     }
 
+    /// The time t of the cursor's sample, in seconds.
     pub fn time(&self) -> f64 {
         self.path.time(self.cursor, self.samples.len())
     }
@@ -109,7 +114,7 @@ pub fn render_plot(app: &App, frame: &mut Frame, area: Rect) {
             .style(Style::new().fg(Color::Red))
             .data(&cursor),
     );
-    let kind = app.robot().links.get(k).map_or(JointKind::Revolute, |l| l.joint());
+    let kind = app.robot().links.get(k).map_or(JointKind::Revolute, crate::dynamics::Link::joint);
     let unit = if kind == JointKind::Revolute { "N·m" } else { "N" };
     let sample = &view.samples[view.cursor.min(view.samples.len() - 1)];
     // The values at the cursor, each in its curve's colour: the title is also the legend.

@@ -40,7 +40,7 @@ pub fn heading<T>(step: &Step<T>, lang: Lang) -> String {
     let eq = match step.equation {
         Equation::Notes(_) => format!("eq. {}", step.equation.label()),
         Equation::Craig(c) => format!("Craig: {}", Msg::Craig(c).text(lang)),
-        other => other.label(),
+        other @ Equation::Init(_) => other.label(),
     };
     let phase = Msg::Phase(step.phase).text(lang);
     match step.phase {
@@ -171,16 +171,13 @@ pub fn step_sections(app: &App, width: u16) -> Sections {
         return s;
     }
     let styles = Styles { result: theme.fg(theme.result).add_modifier(Modifier::BOLD), dim: theme.dim() };
-    match (app.mode, &app.symbolic) {
-        (Mode::Symbolic, Some(sym)) => {
-            let sheet = Sheet { robot: &sym.robot, trace: &sym.trace, notation: &sym.notation, lang: app.lang };
-            worked_lines(&sheet, &sym.state, app.cursor, indent, width, true, styles, &mut s);
-        }
-        _ => {
-            let plain = Notation::default();
-            let sheet = Sheet { robot: app.robot(), trace: app.trace(), notation: &plain, lang: app.lang };
-            worked_lines(&sheet, app.state(), app.cursor, indent, width, false, styles, &mut s);
-        }
+    if let (Mode::Symbolic, Some(sym)) = (app.mode, &app.symbolic) {
+        let sheet = Sheet { robot: &sym.robot, trace: &sym.trace, notation: &sym.notation, lang: app.lang };
+        worked_lines(&sheet, &sym.state, app.cursor, indent, width, true, styles, &mut s);
+    } else {
+        let plain = Notation::default();
+        let sheet = Sheet { robot: app.robot(), trace: app.trace(), notation: &plain, lang: app.lang };
+        worked_lines(&sheet, app.state(), app.cursor, indent, width, false, styles, &mut s);
     }
     s
 }
@@ -194,7 +191,10 @@ struct Styles {
 
 /// The substituted formula, the result, and the named operands (generic: the symbolic trace
 /// renders through the same lines). `closed_form`: the result first, named (see the module docs).
-#[allow(clippy::too_many_arguments)]
+#[expect(
+    clippy::too_many_arguments,
+    reason = "one private caller passes the sheet, the state, the step, the layout and the styles"
+)]
 fn worked_lines<T: crate::dynamics::Scalar + Show>(
     sheet: &Sheet<T>,
     state: &crate::dynamics::JointState<T>,
@@ -347,7 +347,7 @@ impl<'a> Words<'a> {
                 '(' | '[' => stack.push((k, c)),
                 ')' | ']' => {
                     if let Some((open, '[')) = stack.pop() {
-                        width.insert(open, display_width(&text[open..k + 1]));
+                        width.insert(open, display_width(&text[open..=k]));
                     }
                 }
                 ',' => {

@@ -23,7 +23,9 @@ use ratatui::widgets::Paragraph;
 /// Which step fills each cell: `cells[row][column]`, rows in the order of [`Quantity::ALL`].
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Grid {
+    /// How many columns: one per frame a step is expressed in, {0} up to the highest.
     pub columns: usize,
+    /// `cells[row][column]`: the index of the step in the trace's steps, if any.
     pub cells: Vec<Vec<Option<usize>>>,
 }
 
