@@ -116,11 +116,7 @@ pub fn number(x: f64) -> String {
         return format!("{}e{exponent}", trim_zeros(mantissa));
     }
     // log10 of a number in [1e-4, 1e5) lies in [-4, 5): the cast cannot overflow.
-    #[expect(
-        clippy::cast_possible_truncation,
-        clippy::cast_sign_loss,
-        reason = "3 − ⌊log10 a⌋ is a small integer, clamped to 0…7 before the cast to usize"
-    )]
+    #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "log10 a is in [-4, 5), then clamped")]
     let decimals = (3 - a.log10().floor() as i32).clamp(0, 7) as usize;
     let s = trim_zeros(&format!("{x:.decimals$}"));
     if s == "-0" { "0".into() } else { s }

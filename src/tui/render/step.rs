@@ -191,10 +191,7 @@ struct Styles {
 
 /// The substituted formula, the result, and the named operands (generic: the symbolic trace
 /// renders through the same lines). `closed_form`: the result first, named (see the module docs).
-#[expect(
-    clippy::too_many_arguments,
-    reason = "one private caller passes the sheet, the state, the step, the layout and the styles"
-)]
+#[expect(clippy::too_many_arguments, reason = "one private caller: the sheet, state, step, layout and styles")]
 fn worked_lines<T: crate::dynamics::Scalar + Show>(
     sheet: &Sheet<T>,
     state: &crate::dynamics::JointState<T>,
