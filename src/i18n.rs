@@ -76,7 +76,7 @@ impl fmt::Display for Lang {
 
 /// Which of the two loads at a joint a sentence speaks of.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Load {
+pub enum LoadKind {
     /// The force f.
     Force,
     /// The moment n.
@@ -139,19 +139,19 @@ pub enum Msg<'a> {
         k: usize,
     },
     HandLoad {
-        load: Load,
+        load: LoadKind,
         k: usize,
     },
     HandLoadCraig {
-        load: Load,
+        load: LoadKind,
         k: usize,
     },
     BaseLoad {
-        load: Load,
+        load: LoadKind,
         k: usize,
     },
     JointLoad {
-        load: Load,
+        load: LoadKind,
         i: usize,
         k: usize,
     },
@@ -485,17 +485,17 @@ impl HelpKey {
     }
 }
 
-fn load_pt(load: Load) -> &'static str {
+fn load_pt(load: LoadKind) -> &'static str {
     match load {
-        Load::Force => "a força",
-        Load::Moment => "o momento",
+        LoadKind::Force => "a força",
+        LoadKind::Moment => "o momento",
     }
 }
 
-fn load_en(load: Load) -> &'static str {
+fn load_en(load: LoadKind) -> &'static str {
     match load {
-        Load::Force => "the force",
-        Load::Moment => "the moment",
+        LoadKind::Force => "the force",
+        LoadKind::Moment => "the moment",
     }
 }
 

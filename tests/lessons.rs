@@ -355,7 +355,8 @@ fn the_build_checks_steps_against_the_names_the_types_read() {
         let line = build.lines().find(|l| l.starts_with(&format!("const {name}"))).expect("the list in build.rs");
         line.split('"').skip(1).step_by(2).map(str::to_string).collect()
     };
-    let phases: Vec<String> = [Phase::Init, Phase::Forward, Phase::Backward].iter().map(|p| p.name().to_string()).collect();
+    let phases: Vec<String> =
+        [Phase::Init, Phase::Forward, Phase::Backward].iter().map(|p| p.name().to_string()).collect();
     let quantities: Vec<String> = Quantity::ALL.iter().map(|q| q.name().to_string()).collect();
     assert_eq!(list("PHASES"), phases);
     assert_eq!(list("QUANTITIES"), quantities);

@@ -148,12 +148,16 @@ fn lints_are_silenced_only_with_a_reason() {
     let mut found = Vec::new();
     for dir in ["src", "tests", "benches", "examples"] {
         for file in rust_files(&root().join(dir)).into_iter().filter(|f| !f.to_string_lossy().contains("/generated/")) {
-            for (line_no, line) in code_lines(&file) {
+            let lines = code_lines(&file);
+            for (k, (line_no, line)) in lines.iter().enumerate() {
                 let attribute = line.trim_start();
                 let silences =
                     ["#[allow(", "#![allow(", "#[expect(", "#![expect("].iter().any(|a| attribute.starts_with(a));
+                // The whole attribute, which rustfmt may break over lines: up to the line with `)]`.
+                let end = lines[k..].iter().position(|(_, l)| l.contains(")]")).map_or(lines.len(), |e| k + e + 1);
+                let whole: String = lines[k..end].iter().map(|(_, l)| l.as_str()).collect();
                 // Generated code is written as text: `writeln!(out, "#[allow(…)]")` is not an attribute.
-                if silences && !attribute.contains("reason = ") {
+                if silences && !whole.contains("reason = ") {
                     found.push(format!("{}:{line_no}: {}", file.display(), attribute.trim_end()));
                 }
             }

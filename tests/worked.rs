@@ -11,7 +11,7 @@ use nalgebra::{Matrix3, RowVector3, Vector3};
 use nelab::cli::StateArgs;
 use nelab::dynamics::{Convention, Robot, Value, trace};
 use nelab::tui::{Action, App, format, update};
-use nelab::worked::{Amount, Operand, Term, Worked, unicode_name, worked};
+use nelab::worked::{Amount, Operand, Tree, Worked, unicode_name, worked};
 use std::process::Command;
 
 /// A value of the test's algebra: a scalar, a column, a row (a transposed column), a matrix.
@@ -45,17 +45,17 @@ fn mul(a: V, b: V) -> V {
 }
 
 /// The tree's value with the operands' values from `w`.
-fn eval(t: &Term, w: &Worked<f64>) -> V {
+fn eval(t: &Tree, w: &Worked<f64>) -> V {
     match t {
-        Term::Leaf(op) => match w.value(op) {
+        Tree::Leaf(op) => match w.value(op) {
             Some(Amount::Scalar(x)) => V::S(*x),
             Some(Amount::Vector(v)) => V::C(*v),
             Some(Amount::Matrix(m)) => V::M(*m),
             None => panic!("{op:?} has no value"),
         },
-        Term::Zero => V::C(Vector3::zeros()),
-        Term::Number(k) => V::S(f64::from(*k)),
-        Term::Sum(terms) => {
+        Tree::Zero => V::C(Vector3::zeros()),
+        Tree::Number(k) => V::S(f64::from(*k)),
+        Tree::Sum(terms) => {
             let mut acc: Option<V> = None;
             for (minus, t) in terms {
                 let x = eval(t, w);
@@ -67,16 +67,16 @@ fn eval(t: &Term, w: &Worked<f64>) -> V {
             }
             acc.expect("a sum has terms")
         }
-        Term::Product(factors) => factors.iter().map(|f| eval(f, w)).reduce(mul).expect("a product has factors"),
-        Term::Cross(a, b) => match (eval(a, w), eval(b, w)) {
+        Tree::Product(factors) => factors.iter().map(|f| eval(f, w)).reduce(mul).expect("a product has factors"),
+        Tree::Cross(a, b) => match (eval(a, w), eval(b, w)) {
             (V::C(a), V::C(b)) => V::C(a.cross(&b)),
             (a, b) => panic!("cannot cross {a:?} and {b:?}"),
         },
-        Term::Transpose(t) => match eval(t, w) {
+        Tree::Transpose(t) => match eval(t, w) {
             V::C(v) => V::R(v.transpose()),
             x => panic!("cannot transpose {x:?}"),
         },
-        Term::Paren(t) | Term::Bracket(t) => eval(t, w),
+        Tree::Paren(t) | Tree::Bracket(t) => eval(t, w),
     }
 }
 

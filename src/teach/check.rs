@@ -124,26 +124,40 @@ pub struct CheckOptions {
     pub assume: Vec<(String, Expr)>,
 }
 
+/// An `--assume` relation that does not read: which, and why.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct AssumptionError(pub String);
+
+/// A target the robot does not have: the message names the ones it has.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct NoSuchTarget(pub String);
+
 /// Reads `--assume lc2=l2/2,I2=m2*l2^2/12` (also `;` between relations).
 ///
 /// # Errors
 /// A relation without `=`, an unknown name, or a syntax error in its expression.
-pub fn read_assumptions(model: &RobotModel, text: &str) -> Result<Vec<(String, Expr)>, String> {
+pub fn read_assumptions(model: &RobotModel, text: &str) -> Result<Vec<(String, Expr)>, AssumptionError> {
     let context = context(model);
     text.split([',', ';'])
         .filter(|r| !r.trim().is_empty())
         .map(|relation| {
             let (name, value) = relation
                 .split_once('=')
-                .ok_or_else(|| format!("--assume `{relation}`: expected NAME=EXPR, e.g. lc2=l2/2"))?;
+                .ok_or_else(|| AssumptionError(format!("--assume `{relation}`: expected NAME=EXPR, e.g. lc2=l2/2")))?;
             let name = name.trim();
             if model.parameter(name).is_none() {
                 let names: Vec<&str> = model.parameters.iter().map(|p| p.name.as_str()).collect();
-                return Err(format!("--assume `{name}`: not a parameter of `{}` ({})", model.id, names.join(", ")));
+                return Err(AssumptionError(format!(
+                    "--assume `{name}`: not a parameter of `{}` ({})",
+                    model.id,
+                    names.join(", ")
+                )));
             }
-            let e = parse(value, &context).map_err(|e| format!("--assume {name}: {e}"))?;
+            let e = parse(value, &context).map_err(|e| AssumptionError(format!("--assume {name}: {e}")))?;
             if e.contains(&Symbol::param(name)) {
-                return Err(format!("--assume {name}: the relation uses {name} itself"));
+                return Err(AssumptionError(format!("--assume {name}: the relation uses {name} itself")));
             }
             Ok((name.to_string(), e))
         })
@@ -422,14 +436,14 @@ pub fn context(model: &RobotModel) -> ParseContext {
 ///
 /// # Errors
 /// A target this robot does not have, with the ones it has.
-pub fn reference(model: &RobotModel, symbolic: &Trace<Expr>, target: Target) -> Result<Vec<Expr>, String> {
+pub fn reference(model: &RobotModel, symbolic: &Trace<Expr>, target: Target) -> Result<Vec<Expr>, NoSuchTarget> {
     let n = model.dof();
     match target {
         Target::Tau(i) => symbolic
             .tau
             .get(i.wrapping_sub(1))
             .map(|t| vec![t.clone()])
-            .ok_or_else(|| format!("`{}` has {n} joints: τ1 … τ{n}", model.id)),
+            .ok_or_else(|| NoSuchTarget(format!("`{}` has {n} joints: τ1 … τ{n}", model.id))),
         Target::Quantity(q, frame) => {
             let step = symbolic.position_in_frame(q, frame).map(|k| &symbolic.steps[k]);
             match step.map(|s| &s.value) {
@@ -438,12 +452,12 @@ pub fn reference(model: &RobotModel, symbolic: &Trace<Expr>, target: Target) -> 
                 None => {
                     let frames: Vec<String> =
                         symbolic.steps.iter().filter(|s| s.quantity == q).map(|s| q.notation(s.frame)).collect();
-                    Err(format!(
+                    Err(NoSuchTarget(format!(
                         "`{}` has {n} links, and its trace has no {}; it has {}",
                         model.id,
                         q.notation(frame),
                         frames.join(", ")
-                    ))
+                    )))
                 }
             }
         }
@@ -525,7 +539,7 @@ impl<'m> Checker<'m> {
     /// As [`check`].
     pub fn check(&mut self, target: Target, answer: &str, hide_answer: bool) -> Result<Verdict, CheckError> {
         let model = self.model;
-        let right = reference(model, &self.right, target).map_err(CheckError::Usage)?;
+        let right = reference(model, &self.right, target).map_err(|e| CheckError::Usage(e.0))?;
         let yours = parse_list(answer, &context(model)).map_err(CheckError::Syntax)?;
         if yours.len() != right.len() {
             let shape = |n: usize| match n {
@@ -1079,7 +1093,7 @@ pub fn grade_sheet(model: &RobotModel, sheet: &Sheet, options: &CheckOptions, hi
     for (key, answer) in &sheet.answers {
         let located = target(key).map_err(|e| e.to_string()).and_then(|t| match position(&checker.right, t) {
             Some(at) => Ok((t, at)),
-            None => Err(reference(model, &checker.right, t).err().unwrap_or_default()),
+            None => Err(reference(model, &checker.right, t).err().map(|e| e.0).unwrap_or_default()),
         });
         let entry = match located {
             Err(error) => (

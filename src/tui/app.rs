@@ -35,7 +35,7 @@ pub enum Mode {
 
 impl Mode {
     /// The mode's name in `lang` (for the status bar).
-    pub fn word(self, lang: Lang) -> String {
+    pub fn text(self, lang: Lang) -> String {
         match self {
             Mode::Numeric => Msg::Numeric.text(lang),
             Mode::Symbolic => Msg::Symbolic.text(lang),
@@ -1065,7 +1065,7 @@ impl App {
 ///
 /// # Errors
 /// The parser's message (with a caret under the place), an unknown name, a value that is not finite.
-pub fn evaluate(text: &str, model: &RobotModel, lang: Lang) -> Result<f64, String> {
+pub(super) fn evaluate(text: &str, model: &RobotModel, lang: Lang) -> Result<f64, String> {
     number(text, model).map_err(|e| match (e, lang) {
         // The parser speaks English: in Portuguese, where it stops, with the caret under it.
         (NumberError::Syntax(e), Lang::Pt) => {

@@ -18,7 +18,7 @@ pub fn target(step: &LessonStep) -> StepId {
 ///
 /// # Errors
 /// A list of the wrong length or a value that does not read, naming which.
-pub fn state(step: &LessonStep, model: &RobotModel, lang: Lang) -> Result<JointState<f64>, String> {
+pub(super) fn state(step: &LessonStep, model: &RobotModel, lang: Lang) -> Result<JointState<f64>, String> {
     let mut state = model.default_state();
     let n = model.dof();
     for (name, given, into) in

@@ -11,7 +11,7 @@ pub mod print;
 pub mod tree;
 
 pub use print::{Spelling, latex_name, print, unicode_name};
-pub use tree::{Formula, Operand, Point, Rate, Term, formula};
+pub use tree::{Formula, Operand, Point, Rate, Tree, formula};
 
 use crate::dynamics::{Convention, JointState, Robot, Scalar, Step, Trace, Value};
 use nalgebra::{Matrix3, Vector3};
@@ -57,7 +57,7 @@ impl<T> Worked<'_, T> {
 
     /// The formula in Unicode: `²ω₂ = ²R₁(¹ω₁ + θ̇₂ ¹Ẑ₁)`.
     pub fn unicode(&self) -> String {
-        let side = |t: &Term| print(t, Spelling::UNICODE, &mut |op| unicode_name(op));
+        let side = |t: &Tree| print(t, Spelling::UNICODE, &mut |op| unicode_name(op));
         format!("{} = {}", side(&self.formula.lhs), side(&self.formula.rhs))
     }
 

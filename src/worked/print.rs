@@ -2,7 +2,7 @@
 //! `²ω₂ = ²R₁(¹ω₁ + θ̇₂ ¹Ẑ₁)`. Each leaf is written by a callback: its name for the
 //! formula, its value for the formula with the values put in.
 
-use super::tree::{Operand, Point, Rate, Term};
+use super::tree::{Operand, Point, Rate, Tree};
 use crate::dynamics::{Quantity, latex_to_unicode};
 
 /// How a tree is spelt: LaTeX or Unicode, and what stands between two factors that sit side
@@ -28,23 +28,23 @@ impl Spelling {
 }
 
 /// `term`, its leaves written by `leaf`.
-pub fn print(term: &Term, spelling: Spelling, leaf: &mut dyn FnMut(&Operand) -> String) -> String {
+pub fn print(term: &Tree, spelling: Spelling, leaf: &mut dyn FnMut(&Operand) -> String) -> String {
     let mut out = String::new();
     write(term, spelling, leaf, &mut out);
     out
 }
 
-fn write(term: &Term, s: Spelling, leaf: &mut dyn FnMut(&Operand) -> String, out: &mut String) {
+fn write(term: &Tree, s: Spelling, leaf: &mut dyn FnMut(&Operand) -> String, out: &mut String) {
     let (times, open_paren, close_paren, open_bracket, close_bracket, transpose) = if s.latex {
         (r" \times ", r"\left(", r"\right)", r"\left[", r"\right]", "^{T}")
     } else {
         (" × ", "(", ")", "[", "]", "ᵀ")
     };
     match term {
-        Term::Leaf(op) => out.push_str(&leaf(op)),
-        Term::Zero => out.push('0'),
-        Term::Number(k) => out.push_str(&k.to_string()),
-        Term::Sum(terms) => {
+        Tree::Leaf(op) => out.push_str(&leaf(op)),
+        Tree::Zero => out.push('0'),
+        Tree::Number(k) => out.push_str(&k.to_string()),
+        Tree::Sum(terms) => {
             for (k, (minus, t)) in terms.iter().enumerate() {
                 out.push_str(match (k, minus) {
                     (0, false) => "",
@@ -55,29 +55,29 @@ fn write(term: &Term, s: Spelling, leaf: &mut dyn FnMut(&Operand) -> String, out
                 write(t, s, leaf, out);
             }
         }
-        Term::Product(factors) => {
+        Tree::Product(factors) => {
             for (k, t) in factors.iter().enumerate() {
-                if k > 0 && !matches!(t, Term::Paren(_) | Term::Bracket(_)) {
+                if k > 0 && !matches!(t, Tree::Paren(_) | Tree::Bracket(_)) {
                     out.push_str(s.juxtapose);
                 }
                 write(t, s, leaf, out);
             }
         }
-        Term::Cross(a, b) => {
+        Tree::Cross(a, b) => {
             write(a, s, leaf, out);
             out.push_str(times);
             write(b, s, leaf, out);
         }
-        Term::Transpose(t) => {
+        Tree::Transpose(t) => {
             write(t, s, leaf, out);
             out.push_str(transpose);
         }
-        Term::Paren(t) => {
+        Tree::Paren(t) => {
             out.push_str(open_paren);
             write(t, s, leaf, out);
             out.push_str(close_paren);
         }
-        Term::Bracket(t) => {
+        Tree::Bracket(t) => {
             out.push_str(open_bracket);
             write(t, s, leaf, out);
             out.push_str(close_bracket);

@@ -74,7 +74,7 @@ pub enum Operand {
 
 /// A formula's term.
 #[derive(Clone, PartialEq, Debug)]
-pub enum Term {
+pub enum Tree {
     /// An operand.
     Leaf(Operand),
     /// 0 (a zero vector, e.g. ⁰ω₀).
@@ -82,29 +82,29 @@ pub enum Term {
     /// An integer factor.
     Number(i32),
     /// Terms with their signs (`true`: subtracted); a first negative term reads `-x`.
-    Sum(Vec<(bool, Term)>),
+    Sum(Vec<(bool, Tree)>),
     /// Factors side by side: `ⁱRᵢ₋₁ ⁱ⁻¹ωᵢ₋₁`.
-    Product(Vec<Term>),
+    Product(Vec<Tree>),
     /// a × b.
-    Cross(Box<Term>, Box<Term>),
+    Cross(Box<Tree>, Box<Tree>),
     /// xᵀ.
-    Transpose(Box<Term>),
+    Transpose(Box<Tree>),
     /// `( … )`.
-    Paren(Box<Term>),
+    Paren(Box<Tree>),
     /// `[ … ]`.
-    Bracket(Box<Term>),
+    Bracket(Box<Tree>),
 }
 
 /// `lhs = rhs`.
 #[derive(Clone, PartialEq, Debug)]
 pub struct Formula {
     /// The left-hand side: the step's quantity.
-    pub lhs: Term,
+    pub lhs: Tree,
     /// The right-hand side.
-    pub rhs: Term,
+    pub rhs: Tree,
 }
 
-impl Term {
+impl Tree {
     /// The leaves in order of appearance, each once.
     pub fn operands(&self) -> Vec<Operand> {
         let mut out = Vec::new();
@@ -118,61 +118,61 @@ impl Term {
 
     fn visit(&self, f: &mut impl FnMut(Operand)) {
         match self {
-            Term::Leaf(op) => f(*op),
-            Term::Zero | Term::Number(_) => {}
-            Term::Sum(terms) => terms.iter().for_each(|(_, t)| t.visit(f)),
-            Term::Product(factors) => factors.iter().for_each(|t| t.visit(f)),
-            Term::Cross(a, b) => {
+            Tree::Leaf(op) => f(*op),
+            Tree::Zero | Tree::Number(_) => {}
+            Tree::Sum(terms) => terms.iter().for_each(|(_, t)| t.visit(f)),
+            Tree::Product(factors) => factors.iter().for_each(|t| t.visit(f)),
+            Tree::Cross(a, b) => {
                 a.visit(f);
                 b.visit(f);
             }
-            Term::Transpose(t) | Term::Paren(t) | Term::Bracket(t) => t.visit(f),
+            Tree::Transpose(t) | Tree::Paren(t) | Tree::Bracket(t) => t.visit(f),
         }
     }
 }
 
-fn leaf(op: Operand) -> Term {
-    Term::Leaf(op)
+fn leaf(op: Operand) -> Tree {
+    Tree::Leaf(op)
 }
 
-fn v(quantity: Quantity, frame: usize) -> Term {
+fn v(quantity: Quantity, frame: usize) -> Tree {
     leaf(Operand::Vector { quantity, frame })
 }
 
-fn r(frame: usize, of: usize) -> Term {
+fn r(frame: usize, of: usize) -> Tree {
     leaf(Operand::Rotation { frame, of })
 }
 
-fn p(frame: usize, of: Point) -> Term {
+fn p(frame: usize, of: Point) -> Tree {
     leaf(Operand::Position { frame, of })
 }
 
-fn z(frame: usize) -> Term {
+fn z(frame: usize) -> Tree {
     leaf(Operand::Axis(frame))
 }
 
-fn rate(rate: Rate, joint: usize, prismatic: bool) -> Term {
+fn rate(rate: Rate, joint: usize, prismatic: bool) -> Tree {
     leaf(Operand::JointRate { rate, joint, prismatic })
 }
 
-fn prod(factors: impl Into<Vec<Term>>) -> Term {
-    Term::Product(factors.into())
+fn prod(factors: impl Into<Vec<Tree>>) -> Tree {
+    Tree::Product(factors.into())
 }
 
-fn cross(a: Term, b: Term) -> Term {
-    Term::Cross(Box::new(a), Box::new(b))
+fn cross(a: Tree, b: Tree) -> Tree {
+    Tree::Cross(Box::new(a), Box::new(b))
 }
 
-fn paren(t: Term) -> Term {
-    Term::Paren(Box::new(t))
+fn paren(t: Tree) -> Tree {
+    Tree::Paren(Box::new(t))
 }
 
-fn sum(terms: impl IntoIterator<Item = Term>) -> Term {
-    Term::Sum(terms.into_iter().map(|t| (false, t)).collect())
+fn sum(terms: impl IntoIterator<Item = Tree>) -> Tree {
+    Tree::Sum(terms.into_iter().map(|t| (false, t)).collect())
 }
 
 /// ω̇ × p + ω × (ω × p): the acceleration of a point at p of a rotating frame.
-fn rotating(omega: &Term, omega_dot: &Term, at: &Term) -> [Term; 2] {
+fn rotating(omega: &Tree, omega_dot: &Tree, at: &Tree) -> [Tree; 2] {
     [cross(omega_dot.clone(), at.clone()), cross(omega.clone(), paren(cross(omega.clone(), at.clone())))]
 }
 
@@ -183,9 +183,9 @@ pub fn formula(equation: Equation, link: usize, frame: usize) -> Formula {
     let (lhs, rhs) = match equation {
         Equation::Init(init) => {
             let (q, rhs) = match init {
-                Init::Omega => (Omega, Term::Zero),
-                Init::OmegaDot => (OmegaDot, Term::Zero),
-                Init::VDot => (VDot, Term::Sum(vec![(true, leaf(Operand::Gravity))])),
+                Init::Omega => (Omega, Tree::Zero),
+                Init::OmegaDot => (OmegaDot, Tree::Zero),
+                Init::VDot => (VDot, Tree::Sum(vec![(true, leaf(Operand::Gravity))])),
                 Init::TipForce => (f, leaf(Operand::TipForce)),
                 Init::TipMoment => (
                     n,
@@ -199,14 +199,14 @@ pub fn formula(equation: Equation, link: usize, frame: usize) -> Formula {
             };
             (v(q, frame), rhs)
         }
-        Equation::Notes(eq) => notes(eq, link),
-        Equation::Craig(eq) => craig(eq, link),
+        Equation::Notes(eq) => standard_dh(eq, link),
+        Equation::Craig(eq) => modified_dh(eq, link),
     };
     Formula { lhs, rhs }
 }
 
 /// The notes' eqs 11–23 for iteration i (standard DH).
-fn notes(eq: Notes, i: usize) -> (Term, Term) {
+fn standard_dh(eq: Notes, i: usize) -> (Tree, Tree) {
     use Quantity::{F, N, Omega, OmegaDot, VDot, VcDot, f, n};
     let prev = i.saturating_sub(1);
     let down = || r(i, prev);
@@ -238,7 +238,7 @@ fn notes(eq: Notes, i: usize) -> (Term, Term) {
         Notes::VDotPrismatic => {
             let mut terms = v13();
             terms.push(cross(
-                prod([Term::Number(2), w.clone()]),
+                prod([Tree::Number(2), w.clone()]),
                 prod([down(), rate(Rate::Velocity, i, true), z(prev)]),
             ));
             terms.push(prod([down(), rate(Rate::Acceleration, i, true), z(prev)]));
@@ -252,14 +252,14 @@ fn notes(eq: Notes, i: usize) -> (Term, Term) {
         Notes::Moment => euler(i),
         Notes::ForceBalance => (v(f, prev), prod([r(prev, i), paren(sum([v(F, i), v(f, i)]))])),
         Notes::MomentBalance => {
-            let levers = Term::Sum(vec![(false, com()), (true, p(i, Point::Origin(prev)))]);
-            let inner = Term::Sum(vec![
+            let levers = Tree::Sum(vec![(false, com()), (true, p(i, Point::Origin(prev)))]);
+            let inner = Tree::Sum(vec![
                 (false, v(N, i)),
                 (false, v(n, i)),
                 (false, cross(paren(levers), prod([down(), v(f, prev)]))),
                 (true, cross(com(), v(f, i))),
             ]);
-            (v(n, prev), prod([r(prev, i), Term::Bracket(Box::new(inner))]))
+            (v(n, prev), prod([r(prev, i), Tree::Bracket(Box::new(inner))]))
         }
         Notes::TauRevolute => torque(i, n, prev),
         Notes::TauPrismatic => torque(i, f, prev),
@@ -267,19 +267,19 @@ fn notes(eq: Notes, i: usize) -> (Term, Term) {
 }
 
 /// (19) and Craig's N: N = ^{ci}I ω̇ + ω × ^{ci}I ω.
-fn euler(i: usize) -> (Term, Term) {
+fn euler(i: usize) -> (Tree, Tree) {
     let inertia = || leaf(Operand::Inertia(i));
     let (w, wd) = (v(Quantity::Omega, i), v(Quantity::OmegaDot, i));
     (v(Quantity::N, i), sum([prod([inertia(), wd]), cross(w.clone(), prod([inertia(), w]))]))
 }
 
 /// τᵢ = ^a qᵀ ^aẐ_a.
-fn torque(i: usize, q: Quantity, a: usize) -> (Term, Term) {
-    (leaf(Operand::Tau(i)), prod([Term::Transpose(Box::new(v(q, a))), z(a)]))
+fn torque(i: usize, q: Quantity, a: usize) -> (Tree, Tree) {
+    (leaf(Operand::Tau(i)), prod([Tree::Transpose(Box::new(v(q, a))), z(a)]))
 }
 
 /// Craig's iterative algorithm (§6.5, modified DH) for iteration i.
-fn craig(eq: Craig, i: usize) -> (Term, Term) {
+fn modified_dh(eq: Craig, i: usize) -> (Tree, Tree) {
     use Quantity::{F, N, Omega, OmegaDot, VDot, VcDot, f, n};
     let prev = i.saturating_sub(1);
     let down = || r(i, prev);
@@ -309,7 +309,7 @@ fn craig(eq: Craig, i: usize) -> (Term, Term) {
             v(VDot, i),
             sum([
                 outward_v(),
-                cross(prod([Term::Number(2), w.clone()]), prod([rate(Rate::Velocity, i, true), z(i)])),
+                cross(prod([Tree::Number(2), w.clone()]), prod([rate(Rate::Velocity, i, true), z(i)])),
                 prod([rate(Rate::Acceleration, i, true), z(i)]),
             ]),
         ),

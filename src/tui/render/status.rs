@@ -32,7 +32,7 @@ pub(super) fn render_status(app: &App, frame: &mut Frame, area: Rect) {
         " · {} · {} · {} · {gravity}{view}",
         app.robot().joints(),
         app.text(&Msg::Dh(app.robot().convention)),
-        app.mode.word(app.lang)
+        app.mode.text(app.lang)
     );
     let mut place = String::new();
     if app.playing {

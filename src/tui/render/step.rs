@@ -8,9 +8,9 @@
 use super::super::app::{App, Mode};
 use super::super::format::{self, Notation, Show};
 use super::block;
-use super::worked::{Named, Sheet, Shown};
+use super::worked::{NamedOperand, Shown, Worksheet};
 use crate::dynamics::{Convention, Craig, Equation, Notes, Phase, Quantity, Step};
-use crate::i18n::{Lang, Load, Msg};
+use crate::i18n::{Lang, LoadKind, Msg};
 use crate::report::display_width;
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -52,7 +52,7 @@ pub fn heading<T>(step: &Step<T>, lang: Lang) -> String {
 /// What a step computes, in words: `angular velocity of link 2, in frame {2}`.
 pub fn describe<T>(step: &Step<T>, convention: Convention, lang: Lang) -> String {
     let (i, k) = (step.link, step.frame);
-    let at_joint = |load: Load| match (step.phase, convention) {
+    let at_joint = |load: LoadKind| match (step.phase, convention) {
         (Phase::Init, Convention::Standard) => Msg::HandLoad { load, k },
         (Phase::Init, Convention::Modified) => Msg::HandLoadCraig { load, k },
         _ if i <= 1 => Msg::BaseLoad { load, k },
@@ -68,8 +68,8 @@ pub fn describe<T>(step: &Step<T>, convention: Convention, lang: Lang) -> String
         (_, Quantity::VcDot) => Msg::VcDot { i, k },
         (_, Quantity::F) => Msg::Inertial { i, k },
         (_, Quantity::N) => Msg::EulerMoment { i, k },
-        (_, Quantity::f) => at_joint(Load::Force),
-        (_, Quantity::n) => at_joint(Load::Moment),
+        (_, Quantity::f) => at_joint(LoadKind::Force),
+        (_, Quantity::n) => at_joint(LoadKind::Moment),
         (_, Quantity::Tau) => match step.equation {
             Equation::Notes(Notes::TauPrismatic) | Equation::Craig(Craig::TauPrismatic) => Msg::TauForce { i },
             _ => Msg::TauTorque { i },
@@ -172,11 +172,11 @@ pub fn step_sections(app: &App, width: u16) -> Sections {
     }
     let styles = Styles { result: theme.fg(theme.result).add_modifier(Modifier::BOLD), dim: theme.dim() };
     if let (Mode::Symbolic, Some(sym)) = (app.mode, &app.symbolic) {
-        let sheet = Sheet { robot: &sym.robot, trace: &sym.trace, notation: &sym.notation, lang: app.lang };
+        let sheet = Worksheet { robot: &sym.robot, trace: &sym.trace, notation: &sym.notation, lang: app.lang };
         worked_lines(&sheet, &sym.state, app.cursor, indent, width, true, styles, &mut s);
     } else {
         let plain = Notation::default();
-        let sheet = Sheet { robot: app.robot(), trace: app.trace(), notation: &plain, lang: app.lang };
+        let sheet = Worksheet { robot: app.robot(), trace: app.trace(), notation: &plain, lang: app.lang };
         worked_lines(&sheet, app.state(), app.cursor, indent, width, false, styles, &mut s);
     }
     s
@@ -193,7 +193,7 @@ struct Styles {
 /// renders through the same lines). `closed_form`: the result first, named (see the module docs).
 #[expect(clippy::too_many_arguments, reason = "one private caller: the sheet, state, step, layout and styles")]
 fn worked_lines<T: crate::dynamics::Scalar + Show>(
-    sheet: &Sheet<T>,
+    sheet: &Worksheet<T>,
     state: &crate::dynamics::JointState<T>,
     k: usize,
     indent: usize,
@@ -237,7 +237,7 @@ fn worked_lines<T: crate::dynamics::Scalar + Show>(
     }
 }
 
-fn operand_lines(lead: &str, op: &Named, width: usize, dim: Style, lines: &mut Vec<Line<'static>>) {
+fn operand_lines(lead: &str, op: &NamedOperand, width: usize, dim: Style, lines: &mut Vec<Line<'static>>) {
     match &op.value {
         Shown::Text(t) => {
             let text = format!("{lead}{} = {t}", op.name);

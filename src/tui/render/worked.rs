@@ -9,7 +9,7 @@ use crate::worked::{Amount, Operand, Point, Spelling, Worked, print, unicode_nam
 use nalgebra::Matrix3;
 
 /// What the recursion ran on and how its values read.
-pub struct Sheet<'a, T> {
+pub struct Worksheet<'a, T> {
     pub robot: &'a Robot<T>,
     pub trace: &'a Trace<T>,
     /// How its values read (joints, closed forms laid out once).
@@ -27,7 +27,7 @@ pub enum Shown {
 
 /// A named operand of the substituted formula: `²R₁ = (¹R₂)ᵀ` and its matrix.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Named {
+pub struct NamedOperand {
     pub name: String,
     pub value: Shown,
 }
@@ -37,12 +37,12 @@ pub struct Named {
 pub struct PutIn {
     /// `= …`, or empty when there is nothing to put in (ω₀ = 0).
     pub substituted: String,
-    pub operands: Vec<Named>,
+    pub operands: Vec<NamedOperand>,
 }
 
 const Z: &str = "[0, 0, 1]";
 
-impl<T: Scalar + Show> Sheet<'_, T> {
+impl<T: Scalar + Show> Worksheet<'_, T> {
     fn matrix(&self, m: &Matrix3<T>) -> Shown {
         Shown::Matrix(std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)].show(self.notation))))
     }
@@ -60,7 +60,7 @@ impl<T: Scalar + Show> Sheet<'_, T> {
     }
 
     /// The "where" entry of `op`, if it has one.
-    fn named(&self, w: &Worked<T>, op: &Operand) -> Option<Named> {
+    fn named(&self, w: &Worked<T>, op: &Operand) -> Option<NamedOperand> {
         let name = unicode_name(op);
         let matrix = |value: Option<&Amount<T>>| match value {
             Some(Amount::Matrix(m)) => self.matrix(m),
@@ -68,20 +68,22 @@ impl<T: Scalar + Show> Sheet<'_, T> {
         };
         Some(match *op {
             Operand::Rotation { frame, of } if of == frame + 1 => match self.trace.geometry.get(frame) {
-                Some(_) => Named { name, value: matrix(w.value(op)) },
+                Some(_) => NamedOperand { name, value: matrix(w.value(op)) },
                 // Craig's {n+1}: the tip frame, parallel to {n}.
-                None => Named { name, value: Shown::Text(Msg::TipFrame { tip: of, last: frame }.text(self.lang)) },
+                None => {
+                    NamedOperand { name, value: Shown::Text(Msg::TipFrame { tip: of, last: frame }.text(self.lang)) }
+                }
             },
             Operand::Rotation { frame, of } => {
                 let up = Operand::Rotation { frame: of, of: frame };
                 let transpose = format!("({})ᵀ", unicode_name(&up));
                 if w.operands.iter().any(|(o, _)| *o == up) {
-                    Named { name, value: Shown::Text(transpose) }
+                    NamedOperand { name, value: Shown::Text(transpose) }
                 } else {
-                    Named { name: format!("{name} = {transpose}"), value: matrix(w.value(op)) }
+                    NamedOperand { name: format!("{name} = {transpose}"), value: matrix(w.value(op)) }
                 }
             }
-            Operand::Inertia(_) => Named { name, value: matrix(w.value(op)) },
+            Operand::Inertia(_) => NamedOperand { name, value: matrix(w.value(op)) },
             Operand::Position { frame, of: Point::Origin(b) } if frame == b + 1 => {
                 // ^iP_{i-1} = −^iR_{i-1} ^{i-1}P_i.
                 let down = unicode_name(&Operand::Rotation { frame, of: b });
@@ -90,9 +92,11 @@ impl<T: Scalar + Show> Sheet<'_, T> {
                     self.trace.geometry.get(b).map_or_else(|| "?".into(), |(_, p)| format::vector(p, self.notation));
                 let back = self.in_place(w, op);
                 let text = format!("-{down} {} = -{down}·{p} = {back}", unicode_name(&forward));
-                Named { name, value: Shown::Text(text) }
+                NamedOperand { name, value: Shown::Text(text) }
             }
-            Operand::Gravity => Named { name: "g".into(), value: Shown::Text(Msg::GravityOperand.text(self.lang)) },
+            Operand::Gravity => {
+                NamedOperand { name: "g".into(), value: Shown::Text(Msg::GravityOperand.text(self.lang)) }
+            }
             _ => return None,
         })
     }
