@@ -22,7 +22,7 @@ pub const CURVES: [Curve; 4] = [
 
 /// `τ₂ (N·m)` for a revolute joint, `F₃ (N)` for a prismatic one (the notes' 𝓕ᵢ).
 pub fn axis_label(kind: JointKind, joint: usize) -> String {
-    let sub = crate::dynamics::latex_to_unicode(&format!("_{{{joint}}}"));
+    let sub = crate::scripts::lowered(&joint.to_string());
     match kind {
         JointKind::Revolute => format!("τ{sub} (N·m)"),
         JointKind::Prismatic => format!("F{sub} (N)"),

@@ -94,32 +94,28 @@ fn engine_files() -> Vec<PathBuf> {
 
 #[test]
 fn the_engine_never_imports_a_user_interface() {
-    let mut found = Vec::new();
-    for file in engine_files() {
-        for (line_no, line) in code_lines(&file) {
-            for name in UI_CRATES {
-                if names_crate(&line, name) {
-                    found.push(format!("{}:{line_no}: names `{name}`", file.display()));
-                }
-            }
-        }
-    }
+    let found = offending_lines(&engine_files(), |line| UI_CRATES.iter().any(|name| names_crate(line, name)));
     assert!(found.is_empty(), "the engine must not import clap, ratatui or crossterm:\n{}", found.join("\n"));
+}
+
+/// `file:line` of every code line of `files` that `offends`.
+fn offending_lines(files: &[PathBuf], offends: impl Fn(&str) -> bool) -> Vec<String> {
+    files
+        .iter()
+        .flat_map(|file| {
+            code_lines(file)
+                .into_iter()
+                .filter(|(_, line)| offends(line))
+                .map(move |(k, _)| format!("{}:{k}", file.display()))
+        })
+        .collect()
 }
 
 #[test]
 fn the_stepper_never_imports_the_command_line() {
     let files = rust_files(&root().join("src/tui"));
     assert!(files.len() >= 10, "src/tui was found");
-    let found: Vec<String> = files
-        .iter()
-        .flat_map(|file| {
-            code_lines(file)
-                .into_iter()
-                .filter(|(_, line)| line.contains("crate::cli") || line.contains("super::cli"))
-                .map(move |(k, _)| format!("{}:{k}", file.display()))
-        })
-        .collect();
+    let found = offending_lines(&files, |line| line.contains("crate::cli") || line.contains("super::cli"));
     assert!(found.is_empty(), "tui takes workbench::Inputs, never the command line's types:\n{}", found.join("\n"));
 }
 
@@ -127,15 +123,7 @@ fn the_stepper_never_imports_the_command_line() {
 fn dynamics_never_names_expr() {
     let files = rust_files(&root().join("src/dynamics"));
     assert!(files.len() >= 8, "src/dynamics was found");
-    let found: Vec<String> = files
-        .iter()
-        .flat_map(|file| {
-            code_lines(file)
-                .into_iter()
-                .filter(|(_, line)| names_word(line, "Expr") || names_crate(line, "symbolic"))
-                .map(move |(k, _)| format!("{}:{k}", file.display()))
-        })
-        .collect();
+    let found = offending_lines(&files, |line| names_word(line, "Expr") || names_crate(line, "symbolic"));
     assert!(found.is_empty(), "dynamics is generic over the scalar and knows no Expr:\n{}", found.join("\n"));
 }
 
@@ -145,9 +133,10 @@ fn dynamics_never_names_expr() {
 /// (`benches/generated/`) is nelab's output, not its source.
 #[test]
 fn lints_are_silenced_only_with_a_reason() {
-    let mut found = Vec::new();
+    let (mut found, mut read) = (Vec::new(), 0);
     for dir in ["src", "tests", "benches", "examples"] {
         for file in rust_files(&root().join(dir)).into_iter().filter(|f| !f.to_string_lossy().contains("/generated/")) {
+            read += 1;
             let lines = code_lines(&file);
             for (k, (line_no, line)) in lines.iter().enumerate() {
                 let attribute = line.trim_start();
@@ -163,6 +152,7 @@ fn lints_are_silenced_only_with_a_reason() {
             }
         }
     }
+    assert!(read > 100, "the sources were found ({read} files)");
     assert!(found.is_empty(), "silence a lint with #[expect(lint, reason = \"…\")]:\n{}", found.join("\n"));
 }
 

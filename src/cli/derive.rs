@@ -163,7 +163,7 @@ struct StepFacts {
 
 /// `i` as subscript digits: ₁₂.
 fn sub(i: usize) -> String {
-    crate::dynamics::latex_to_unicode(&format!("_{{{i}}}"))
+    crate::scripts::lowered(&i.to_string())
 }
 
 fn item(plain: String, unicode: String, latex: String, value: Expr) -> Item {

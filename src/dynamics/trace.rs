@@ -146,9 +146,8 @@ impl Quantity {
 
     /// `^{frame}ω_{frame}` in Unicode, e.g. `²ω̇₂`, `⁰f₀`.
     pub fn notation(self, frame: usize) -> String {
-        let sup = super::equation::latex_to_unicode(&format!("^{{{frame}}}"));
-        let sub = super::equation::latex_to_unicode(&format!("_{{{frame}}}"));
-        format!("{sup}{}{sub}", self.symbol())
+        let frame = frame.to_string();
+        format!("{}{}{}", crate::scripts::raised(&frame), self.symbol(), crate::scripts::lowered(&frame))
     }
 }
 
@@ -209,7 +208,7 @@ impl<T> Step<T> {
     /// The quantity as on the board: `²ω̇₂`, `⁰f₀`, and `τ₁` (τ has no frame, only its joint).
     pub fn notation(&self) -> String {
         match self.quantity {
-            Quantity::Tau => format!("τ{}", super::equation::latex_to_unicode(&format!("_{{{}}}", self.link))),
+            Quantity::Tau => format!("τ{}", crate::scripts::lowered(&self.link.to_string())),
             q => q.notation(self.frame),
         }
     }

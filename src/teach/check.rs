@@ -91,7 +91,7 @@ impl Target {
     /// As on the board: `τ₁`, `²ω̇₂`, `⁰f₀`.
     pub fn notation(self) -> String {
         match self {
-            Target::Tau(i) => crate::dynamics::latex_to_unicode(&format!(r"\tau_{{{i}}}")),
+            Target::Tau(i) => format!("τ{}", crate::scripts::lowered(&i.to_string())),
             Target::Quantity(q, frame) => q.notation(frame),
         }
     }
@@ -599,8 +599,8 @@ impl<'m> Checker<'m> {
             && v.len() == 3
         {
             let v = nalgebra::Vector3::new(v[0].clone(), v[1].clone(), v[2].clone());
-            let sup = |k: usize| crate::dynamics::latex_to_unicode(&format!("^{{{k}}}"));
-            let sub = |k: usize| crate::dynamics::latex_to_unicode(&format!("_{{{k}}}"));
+            let sup = |k: usize| crate::scripts::raised(&k.to_string());
+            let sub = |k: usize| crate::scripts::lowered(&k.to_string());
             // ^{f-1}R_f v (written in {f−1}) and ^{f+1}R_f v = (^fR_{f+1})ᵀ v (written in {f+1}).
             let mut neighbours = Vec::new();
             if frame >= 1

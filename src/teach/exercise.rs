@@ -6,24 +6,16 @@ use crate::dynamics::{Convention, JointKind, Value, trace};
 use crate::robot::RobotModel;
 use std::fmt::Write;
 
-/// Round numbers for exercises.
-trait Tenths {
-    /// ±k/10 for k in lo..=hi.
-    fn signed_tenths(&mut self, lo: u64, hi: u64) -> String;
-    /// k/10 for k in lo..=hi.
-    fn tenths(&mut self, lo: u64, hi: u64) -> String;
+/// k/10 for k in lo..=hi: a round number for an exercise.
+fn tenths(dice: &mut Dice, lo: u64, hi: u64) -> String {
+    let k = lo + dice.next_u64() % (hi - lo + 1);
+    format!("{}.{}", k / 10, k % 10)
 }
 
-impl Tenths for Dice {
-    fn signed_tenths(&mut self, lo: u64, hi: u64) -> String {
-        let sign = if self.next_u64().is_multiple_of(2) { "" } else { "-" };
-        format!("{sign}{}", self.tenths(lo, hi))
-    }
-
-    fn tenths(&mut self, lo: u64, hi: u64) -> String {
-        let k = lo + self.next_u64() % (hi - lo + 1);
-        format!("{}.{}", k / 10, k % 10)
-    }
+/// ±k/10 for k in lo..=hi.
+fn signed_tenths(dice: &mut Dice, lo: u64, hi: u64) -> String {
+    let sign = if dice.next_u64().is_multiple_of(2) { "" } else { "-" };
+    format!("{sign}{}", tenths(dice, lo, hi))
 }
 
 const ANGLES: [&str; 3] = ["0", "\"pi/2\"", "\"-pi/2\""];
@@ -45,8 +37,8 @@ pub fn generate(seed: u64, joints: &[JointKind], convention: Convention) -> Stri
     let (mut q, mut qd, mut qdd) = (Vec::new(), Vec::new(), Vec::new());
     for (k, joint) in joints.iter().enumerate() {
         let i = k + 1;
-        let length = dice.tenths(3, 10);
-        let mass = dice.tenths(5, 40);
+        let length = tenths(&mut dice, 3, 10);
+        let mass = tenths(&mut dice, 5, 40);
         let _ = writeln!(out, "l{i} = {length}\nm{i} = {mass}");
         let alpha = *dice.pick(&ANGLES);
         let _ = writeln!(links, "\n[[links]]\njoint   = \"{joint}\"");
@@ -58,7 +50,7 @@ pub fn generate(seed: u64, joints: &[JointKind], convention: Convention) -> Stri
             JointKind::Prismatic => {
                 let _ =
                     writeln!(links, "theta   = {}\nd       = 0\na       = 0\nalpha   = {alpha}", dice.pick(&ANGLES));
-                q.push(dice.tenths(2, 8));
+                q.push(tenths(&mut dice, 2, 8));
             }
         }
         // A slender link: mass at mid-length of its segment, inertia of a rod about its centre.
@@ -81,8 +73,8 @@ pub fn generate(seed: u64, joints: &[JointKind], convention: Convention) -> Stri
                 let _ = writeln!(links, "qlim    = [0.1, 1.0]");
             }
         }
-        qd.push(dice.signed_tenths(1, 9));
-        qdd.push(dice.signed_tenths(1, 9));
+        qd.push(signed_tenths(&mut dice, 1, 9));
+        qdd.push(signed_tenths(&mut dice, 1, 9));
     }
     let _ = writeln!(
         out,

@@ -151,12 +151,12 @@ pub fn cell<T: Show + nalgebra::Scalar>(v: &Value<T>, n: &Notation, width: usize
 
 /// `⁰`, `¹²`: a number as a superscript.
 pub fn sup(n: usize) -> String {
-    crate::dynamics::latex_to_unicode(&format!("^{{{n}}}"))
+    crate::scripts::raised(&n.to_string())
 }
 
 /// `₀`, `₁₂`: a number as a subscript.
 pub fn sub(n: usize) -> String {
-    crate::dynamics::latex_to_unicode(&format!("_{{{n}}}"))
+    crate::scripts::lowered(&n.to_string())
 }
 
 #[cfg(test)]

@@ -3,7 +3,7 @@
 //! formula, its value for the formula with the values put in.
 
 use super::tree::{Operand, Point, Rate, Tree};
-use crate::dynamics::{Quantity, latex_to_unicode};
+use crate::dynamics::Quantity;
 
 /// How a tree is spelt: LaTeX or Unicode, and what stands between two factors that sit side
 /// by side (`\,` or a space in a formula, `·` between values). A factor in brackets follows
@@ -127,8 +127,7 @@ fn point(p: Point) -> String {
 
 /// An operand's name in Unicode: `²v̇c₂`, `¹R₂`, `θ̇₂`, `ᶜ²I₂`, `fₜᵢₚ`.
 pub fn unicode_name(op: &Operand) -> String {
-    let sup = |s: &str| latex_to_unicode(&format!("^{{{s}}}"));
-    let sub = |s: &str| latex_to_unicode(&format!("_{{{s}}}"));
+    let (sup, sub) = (crate::scripts::raised, crate::scripts::lowered);
     let framed = |a: usize, symbol: &str, b: &str| format!("{}{symbol}{}", sup(&a.to_string()), sub(b));
     match *op {
         Operand::Vector { quantity, frame } => {
