@@ -200,6 +200,24 @@ fn comments_expressions_products_of_inertia_and_a_prismatic_first_joint() {
 }
 
 #[test]
+fn a_huge_line_or_key_is_quoted_around_the_error_not_whole() {
+    let header = "name = \"x\"\nconvention = \"standard\"\n[[links]]\njoint = \"revolute\"\ntheta = 0\nd = 0\na = 1\nalpha = 0\nmass = 1\n";
+    let long_state = format!("{header}[state]\nq = [{}true]\n", "0, ".repeat(100_000));
+    let long_key = format!("{header}{} = 1\n", "b".repeat(500_000));
+    for (source, column, under) in [(long_state, 300_006, 't'), (long_key, 1, 'b')] {
+        let error = load("long", "long.toml", &source).expect_err("broken");
+        let shown = error.to_string();
+        assert!(shown.len() < 1_000, "{} bytes of error", shown.len());
+        let place = error.place.as_ref().expect("a place");
+        assert_eq!(place.column, column, "{shown}");
+        // The caret stands under the character the column names, in the quoted window.
+        let lines: Vec<&str> = shown.lines().collect();
+        let caret = lines[3].chars().count() - 1;
+        assert_eq!(lines[2].chars().nth(caret), Some(under), "{shown}");
+    }
+}
+
+#[test]
 fn a_broken_triangle_inequality_loads_with_a_warning_that_names_the_link() {
     let model = valid("triangle_warning.toml");
     assert_eq!(model.dof(), 1);

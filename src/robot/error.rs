@@ -29,13 +29,27 @@ impl Place {
         Place { file: file.to_string(), line: before.matches('\n').count() + 1, column, text }
     }
 
-    /// The blanks that put a caret under the column: tabs where the line has tabs, so that
-    /// the caret lines up however the terminal expands them.
-    fn caret_indent(&self) -> String {
-        let mut chars = self.text.chars();
-        (1..self.column).map(|_| if chars.next() == Some('\t') { '\t' } else { ' ' }).collect()
+    /// The line as quoted under a message, and the caret line below it. A line longer than
+    /// [`QUOTED`] characters is quoted as `…` + the characters around the column + `…`.
+    fn quoted(&self) -> (String, String) {
+        let n = self.text.chars().count();
+        let (text, column) = if n <= QUOTED {
+            (self.text.clone(), self.column)
+        } else {
+            let start = self.column.saturating_sub(QUOTED / 2 + 1).min(n - QUOTED);
+            let body: String = self.text.chars().skip(start).take(QUOTED).collect();
+            let (lead, tail) = (if start > 0 { "…" } else { "" }, if start + QUOTED < n { "…" } else { "" });
+            (format!("{lead}{body}{tail}"), self.column - start + usize::from(start > 0))
+        };
+        // Tabs where the line has tabs, so that the caret lines up however they expand.
+        let mut chars = text.chars();
+        let indent: String = (1..column).map(|_| if chars.next() == Some('\t') { '\t' } else { ' ' }).collect();
+        (text, format!("{indent}^"))
     }
 }
+
+/// At most this many characters of a line are quoted under an error.
+pub const QUOTED: usize = 100;
 
 /// A robot file that cannot be used, and why, in both languages (`[pt, en]`, from
 /// [`crate::i18n::FileMsg`]): `Display` is the English of the command line, [`RobotError::text`] the
@@ -83,15 +97,11 @@ impl RobotError {
         let mut out = match &self.place {
             Some(p) => {
                 let gutter = " ".repeat(p.line.to_string().len());
+                let (text, caret) = p.quoted();
+                let message = pick(&self.message);
                 format!(
-                    "{}:{}:{}: {key}{}\n{gutter} |\n{} | {}\n{gutter} | {}^",
-                    p.file,
-                    p.line,
-                    p.column,
-                    pick(&self.message),
-                    p.line,
-                    p.text,
-                    p.caret_indent()
+                    "{}:{}:{}: {key}{message}\n{gutter} |\n{} | {text}\n{gutter} | {caret}",
+                    p.file, p.line, p.column, p.line
                 )
             }
             None => format!("{key}{}", pick(&self.message)),

@@ -3,6 +3,7 @@
 //! key, with a hint of what would be right.
 
 use super::error::{Place, RobotError, joined};
+use super::key_path::{key_path_at, shortened};
 use super::model::{LinkModel, Parameter, RobotModel, StateModel, TipModel};
 use super::raw::{self, RawLink, RawRobot, RawValue, SpannedValue, Vector};
 use crate::dynamics::{Convention, JointKind};
@@ -40,13 +41,13 @@ fn shape_error(file: &str, source: &str, e: &toml::de::Error) -> RobotError {
     };
     let message = e.message().trim();
     if let Some(unknown) = quoted_after(message, "unknown field ") {
-        unknown_key(place, &key, unknown)
+        unknown_key(place, &key, &shortened(unknown))
     } else if let Some(field) = quoted_after(message, "missing field ") {
         missing_key(place, &key, field)
     } else if let Some((found, expected)) =
         message.strip_prefix("invalid type: ").and_then(|m| m.split_once(", expected "))
     {
-        wrong_type(place, &key, found, expected)
+        wrong_type(place, &key, &shortened(found), expected)
     } else {
         RobotError::new(place, key, &FileMsg::NotARobot { serde: message })
     }
@@ -159,82 +160,6 @@ fn after_misplaced(key: &str, hint: [String; 2]) -> [String; 2] {
 fn field_help(field: &str) -> [String; 2] {
     let help = FileMsg::FieldHelp { field }.both();
     if help[1].is_empty() { FileMsg::SeeSpec.both() } else { help }
-}
-
-/// The key path of the entry at byte `offset`: `links[2].mass`, `links[1].inertia.xx`, `state.q`.
-fn key_path_at(source: &str, offset: usize) -> String {
-    let offset = source.floor_char_boundary(offset.min(source.len()));
-    let line_start = source[..offset].rfind('\n').map_or(0, |k| k + 1);
-    let line_end = source[offset..].find('\n').map_or(source.len(), |k| offset + k);
-    let mut path = vec![table_at(&source[..line_end])];
-    path.extend(keys_on_line(&source[line_start..line_end], offset - line_start));
-    path.retain(|k| !k.is_empty());
-    path.join(".")
-}
-
-/// The table that the last line of `text` belongs to: the last `[name]` or `[[name]]`
-/// header, `[[links]]` tables numbered from 1 (`links[2]`).
-fn table_at(text: &str) -> String {
-    let (mut table, mut links) = (String::new(), 0);
-    for line in text.lines().map(str::trim_start) {
-        if let Some(rest) = line.strip_prefix("[[") {
-            let name = rest.split(']').next().unwrap_or("").trim();
-            links += usize::from(name == "links");
-            table = if name == "links" { format!("links[{links}]") } else { name.to_string() };
-        } else if let Some(rest) = line.strip_prefix('[') {
-            let name = rest.split(']').next().unwrap_or("").trim();
-            table = match name.strip_prefix("links.") {
-                Some(sub) if links > 0 => format!("links[{links}].{sub}"),
-                _ => name.to_string(),
-            };
-        }
-    }
-    table
-}
-
-/// The keys that lead to byte `at` of a `key = value` line, through inline tables: at
-/// `true` in `inertia = { xx = true }`, `inertia` and `xx`; at a key, the keys up to it.
-fn keys_on_line(line: &str, at: usize) -> Vec<String> {
-    // One level per open `{`: the key last assigned in it, and how many `[` are open in it.
-    let mut levels: Vec<(Option<String>, usize)> = vec![(None, 0)];
-    let (mut start, mut quote, mut escaped) = (0, None, false);
-    for (k, c) in line.char_indices().take_while(|&(k, _)| k < at) {
-        if let Some(q) = quote {
-            quote = if c == q && !escaped { None } else { quote };
-            escaped = q == '"' && c == '\\' && !escaped;
-            continue;
-        }
-        let Some(level) = levels.last_mut() else { break };
-        match c {
-            '"' | '\'' => quote = Some(c),
-            '#' => break,
-            '=' => level.0 = Some(unquote(&line[start..k])),
-            '[' => level.1 += 1,
-            ']' => level.1 = level.1.saturating_sub(1),
-            ',' if level.1 == 0 => (level.0, start) = (None, k + 1),
-            '{' => {
-                levels.push((None, 0));
-                start = k + 1;
-            }
-            '}' if levels.len() > 1 => {
-                levels.pop();
-            }
-            _ => {}
-        }
-    }
-    let mut keys: Vec<String> = levels.iter().filter_map(|(key, _)| key.clone()).collect();
-    // Not inside a value: `at` is on a key itself (an unknown key).
-    if levels.last().is_some_and(|(key, _)| key.is_none())
-        && let Some((key, _)) = line[at..].split_once('=')
-    {
-        keys.push(unquote(key));
-    }
-    keys
-}
-
-/// A TOML key as written (`mass`, `"mass"`) → the key.
-fn unquote(key: &str) -> String {
-    key.trim().trim_matches(['"', '\'']).to_string()
 }
 
 struct Loader<'a> {

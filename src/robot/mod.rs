@@ -2,6 +2,7 @@
 
 mod bundled;
 mod error;
+mod key_path;
 mod load;
 mod model;
 mod raw;
