@@ -16,7 +16,7 @@
 //! screens in both languages and fail on English words left on a Portuguese screen
 //! (`tests/tui_present.rs`, `screens`): add a screen there when you add one.
 
-use crate::dynamics::{Convention, Craig, JointKind, Phase};
+use crate::dynamics::{Convention, JointKind, Law, Phase};
 use std::fmt;
 
 /// The language of the interface.
@@ -91,7 +91,7 @@ pub enum Msg<'a> {
     Phase(Phase),
     Convention(Convention),
     /// The name of one of Craig's steps (a modified-DH robot's equation label).
-    Craig(Craig),
+    Craig(Law),
     /// `standard DH`, `DH padrão`.
     Dh(Convention),
     Joint(JointKind),
@@ -874,24 +874,24 @@ impl Msg<'_> {
     }
 }
 
-/// Craig's steps (§6.5): outward and inward iterations.
-fn craig(c: Craig) -> [String; 2] {
-    let (pt, en) = match c {
-        Craig::OmegaRevolute => ("ω para fora (rotacional)", "outward ω (revolute)"),
-        Craig::OmegaPrismatic => ("ω para fora (prismática)", "outward ω (prismatic)"),
-        Craig::OmegaDotRevolute => ("ω̇ para fora (rotacional)", "outward ω̇ (revolute)"),
-        Craig::OmegaDotPrismatic => ("ω̇ para fora (prismática)", "outward ω̇ (prismatic)"),
-        Craig::VDotRevolute => ("v̇ para fora (rotacional)", "outward v̇ (revolute)"),
-        Craig::VDotPrismatic => ("v̇ para fora (prismática)", "outward v̇ (prismatic)"),
-        Craig::VcDot => ("v̇c para fora", "outward v̇c"),
-        Craig::Force => ("F = m v̇c para fora", "outward F = m v̇c"),
-        Craig::Moment => ("N para fora (Euler)", "outward N (Euler)"),
-        Craig::ForceBalance => ("f para dentro", "inward f"),
-        Craig::MomentBalance => ("n para dentro", "inward n"),
-        Craig::TauRevolute => ("τ = nᵀẐ", "τ = nᵀẐ"),
-        Craig::TauPrismatic => ("τ = fᵀẐ", "τ = fᵀẐ"),
+/// Craig's steps (§6.5), in Portuguese beside his own (English) names.
+fn craig(law: Law) -> [String; 2] {
+    let pt = match law {
+        Law::OmegaRevolute => "ω para fora (rotacional)",
+        Law::OmegaPrismatic => "ω para fora (prismática)",
+        Law::OmegaDotRevolute => "ω̇ para fora (rotacional)",
+        Law::OmegaDotPrismatic => "ω̇ para fora (prismática)",
+        Law::VDotRevolute => "v̇ para fora (rotacional)",
+        Law::VDotPrismatic => "v̇ para fora (prismática)",
+        Law::VcDot => "v̇c para fora",
+        Law::Force => "F = m v̇c para fora",
+        Law::Moment => "N para fora (Euler)",
+        Law::ForceBalance => "f para dentro",
+        Law::MomentBalance => "n para dentro",
+        Law::TauRevolute => "τ = nᵀẐ",
+        Law::TauPrismatic => "τ = fᵀẐ",
     };
-    [pt.to_string(), en.to_string()]
+    [pt.to_string(), law.craig_name().to_string()]
 }
 
 fn help_text(key: HelpKey) -> [String; 2] {

@@ -84,7 +84,7 @@ fn next_walks_the_steps_in_the_order_of_the_notes() {
     act(&mut a, &times(Action::Next, 9));
     let s = a.step().expect("step 10");
     assert_eq!((a.cursor(), s.phase, s.link, s.quantity), (9, Phase::Forward, 2, Quantity::Omega));
-    assert_eq!(s.equation, Equation::Notes(nelab::dynamics::Notes::OmegaRevolute));
+    assert_eq!(s.equation, Equation::Notes(nelab::dynamics::Law::OmegaRevolute));
     act(&mut a, &[Action::Previous]);
     assert_eq!(a.step().map(|s| (s.link, s.quantity)), Some((1, Quantity::VcDot)));
 }
@@ -111,7 +111,7 @@ fn end_is_the_last_torque_and_stepping_stops_there() {
     let s = a.step().expect("a last step");
     assert_eq!(
         (s.phase, s.link, s.quantity, s.equation),
-        (Phase::Backward, 1, Quantity::Tau, Equation::Notes(nelab::dynamics::Notes::TauRevolute))
+        (Phase::Backward, 1, Quantity::Tau, Equation::Notes(nelab::dynamics::Law::TauRevolute))
     );
     let last = a.cursor();
     act(&mut a, &[Action::Next, Action::NextLink]);

@@ -7,9 +7,9 @@ pub enum Equation {
     /// The initialization of §4.4: ω_0, ω̇_0, v̇_0 (with gravity) and the tip load.
     Init(Init),
     /// One of the numbered equations of the notes (11–23, standard DH).
-    Notes(Notes),
+    Notes(Law),
     /// A step of Craig's iterative Newton–Euler algorithm (modified DH).
-    Craig(Craig),
+    Craig(Law),
 }
 
 /// The initial values.
@@ -27,9 +27,10 @@ pub enum Init {
     TipMoment,
 }
 
-/// The numbered equations of the notes (§4.4, standard DH), by what they compute.
+/// What a step of the recursion computes, in either form: the notes number these laws
+/// (§4.4, eqs 11–23, standard DH), Craig names them (§6.5, modified DH).
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
-pub enum Notes {
+pub enum Law {
     /// (11) ω, revolute joint.
     OmegaRevolute,
     /// (12) ω̇, revolute joint.
@@ -58,56 +59,44 @@ pub enum Notes {
     TauPrismatic,
 }
 
-impl Notes {
+impl Law {
     /// The equation's number in the notes: 11–23.
     pub fn number(self) -> u8 {
         match self {
-            Notes::OmegaRevolute => 11,
-            Notes::OmegaDotRevolute => 12,
-            Notes::VDotRevolute => 13,
-            Notes::OmegaPrismatic => 14,
-            Notes::OmegaDotPrismatic => 15,
-            Notes::VDotPrismatic => 16,
-            Notes::VcDot => 17,
-            Notes::Force => 18,
-            Notes::Moment => 19,
-            Notes::ForceBalance => 20,
-            Notes::MomentBalance => 21,
-            Notes::TauRevolute => 22,
-            Notes::TauPrismatic => 23,
+            Law::OmegaRevolute => 11,
+            Law::OmegaDotRevolute => 12,
+            Law::VDotRevolute => 13,
+            Law::OmegaPrismatic => 14,
+            Law::OmegaDotPrismatic => 15,
+            Law::VDotPrismatic => 16,
+            Law::VcDot => 17,
+            Law::Force => 18,
+            Law::Moment => 19,
+            Law::ForceBalance => 20,
+            Law::MomentBalance => 21,
+            Law::TauRevolute => 22,
+            Law::TauPrismatic => 23,
         }
     }
-}
 
-/// Craig's steps, named as in his summary of the algorithm (§6.5).
-#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
-pub enum Craig {
-    /// Outward ω, revolute joint.
-    OmegaRevolute,
-    /// Outward ω, prismatic joint.
-    OmegaPrismatic,
-    /// Outward ω̇, revolute joint.
-    OmegaDotRevolute,
-    /// Outward ω̇, prismatic joint.
-    OmegaDotPrismatic,
-    /// Outward v̇, revolute joint.
-    VDotRevolute,
-    /// Outward v̇, prismatic joint.
-    VDotPrismatic,
-    /// Outward v̇c, the acceleration of the centre of mass.
-    VcDot,
-    /// Outward F = m v̇c.
-    Force,
-    /// Outward N = ᶜI ω̇ + ω × ᶜI ω (Euler).
-    Moment,
-    /// Inward f: the force balance of link i.
-    ForceBalance,
-    /// Inward n: the moment balance of link i.
-    MomentBalance,
-    /// τ = nᵀẐ, revolute joint.
-    TauRevolute,
-    /// τ = fᵀẐ, prismatic joint.
-    TauPrismatic,
+    /// The step's name in Craig's summary (`outward ω̇ (revolute)`).
+    pub fn craig_name(self) -> &'static str {
+        match self {
+            Law::OmegaRevolute => "outward ω (revolute)",
+            Law::OmegaPrismatic => "outward ω (prismatic)",
+            Law::OmegaDotRevolute => "outward ω̇ (revolute)",
+            Law::OmegaDotPrismatic => "outward ω̇ (prismatic)",
+            Law::VDotRevolute => "outward v̇ (revolute)",
+            Law::VDotPrismatic => "outward v̇ (prismatic)",
+            Law::VcDot => "outward v̇c",
+            Law::Force => "outward F = m v̇c",
+            Law::Moment => "outward N (Euler)",
+            Law::ForceBalance => "inward f",
+            Law::MomentBalance => "inward n",
+            Law::TauRevolute => "τ = nᵀẐ",
+            Law::TauPrismatic => "τ = fᵀẐ",
+        }
+    }
 }
 
 impl Equation {
@@ -116,28 +105,15 @@ impl Equation {
         match self {
             Equation::Init(_) => "§4.4".into(),
             Equation::Notes(e) => format!("({})", e.number()),
-            Equation::Craig(c) => format!("Craig: {}", c.name()),
+            Equation::Craig(c) => format!("Craig: {}", c.craig_name()),
         }
     }
-}
 
-impl Craig {
-    /// The step's name in Craig's summary (`outward ω̇ (revolute)`).
-    pub fn name(self) -> &'static str {
+    /// The law the step applies (none for the initial values).
+    pub fn law(self) -> Option<Law> {
         match self {
-            Craig::OmegaRevolute => "outward ω (revolute)",
-            Craig::OmegaPrismatic => "outward ω (prismatic)",
-            Craig::OmegaDotRevolute => "outward ω̇ (revolute)",
-            Craig::OmegaDotPrismatic => "outward ω̇ (prismatic)",
-            Craig::VDotRevolute => "outward v̇ (revolute)",
-            Craig::VDotPrismatic => "outward v̇ (prismatic)",
-            Craig::VcDot => "outward v̇c",
-            Craig::Force => "outward F = m v̇c",
-            Craig::Moment => "outward N (Euler)",
-            Craig::ForceBalance => "inward f",
-            Craig::MomentBalance => "inward n",
-            Craig::TauRevolute => "τ = nᵀẐ",
-            Craig::TauPrismatic => "τ = fᵀẐ",
+            Equation::Init(_) => None,
+            Equation::Notes(law) | Equation::Craig(law) => Some(law),
         }
     }
 }
@@ -148,9 +124,9 @@ mod tests {
 
     #[test]
     fn labels_cite_the_notes_and_craig() {
-        assert_eq!(Equation::Notes(Notes::OmegaRevolute).label(), "(11)");
-        assert_eq!(Equation::Notes(Notes::TauPrismatic).label(), "(23)");
+        assert_eq!(Equation::Notes(Law::OmegaRevolute).label(), "(11)");
+        assert_eq!(Equation::Notes(Law::TauPrismatic).label(), "(23)");
         assert_eq!(Equation::Init(Init::VDot).label(), "§4.4");
-        assert_eq!(Equation::Craig(Craig::OmegaDotRevolute).label(), "Craig: outward ω̇ (revolute)");
+        assert_eq!(Equation::Craig(Law::OmegaDotRevolute).label(), "Craig: outward ω̇ (revolute)");
     }
 }

@@ -14,7 +14,7 @@ mod trace;
 mod trajectory;
 
 pub use dh::{LinkFrame, link_transform};
-pub use equation::{Craig, Equation, Init, Notes};
+pub use equation::{Equation, Init, Law};
 pub use mistake::Mistake;
 pub use model::{Convention, JointKind, JointState, Link, Robot, Tip};
 pub use newton_euler::{Workspace, inverse_dynamics, inverse_dynamics_with, tau, tau_with, trace, trace_with};

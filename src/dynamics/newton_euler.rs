@@ -5,7 +5,7 @@
 //! ω_0 = ω̇_0 = 0 and v̇_0 = −g, and both take the tip load from [`Tip`](super::Tip).
 
 use super::dh::LinkFrame;
-use super::equation::{Craig, Init, Notes};
+use super::equation::{Init, Law};
 use super::mistake::Mistake;
 use super::{
     Convention, Equation, JointKind, JointState, Phase, Quantity, Recorder, Robot, Scalar, Step, Trace, Value,
@@ -276,8 +276,8 @@ fn standard_dh<T: Scalar, R: Recorder<T>, const M: u8>(
             slips.base_axis = frame.to_child(&slips.base_axis);
         }
         let (eq_w, eq_wd, eq_v) = match link.joint() {
-            JointKind::Revolute => (Notes::OmegaRevolute, Notes::OmegaDotRevolute, Notes::VDotRevolute),
-            JointKind::Prismatic => (Notes::OmegaPrismatic, Notes::OmegaDotPrismatic, Notes::VDotPrismatic),
+            JointKind::Revolute => (Law::OmegaRevolute, Law::OmegaDotRevolute, Law::VDotRevolute),
+            JointKind::Prismatic => (Law::OmegaPrismatic, Law::OmegaDotPrismatic, Law::VDotPrismatic),
         };
         rec.record(vector(Forward, i, Quantity::Omega, i, Equation::Notes(eq_w), &omega_i));
         rec.record(vector(Forward, i, Quantity::OmegaDot, i, Equation::Notes(eq_wd), &omega_dot_i));
@@ -303,7 +303,7 @@ fn standard_dh<T: Scalar, R: Recorder<T>, const M: u8>(
         } else {
             &v_dot_i + link.com_acceleration(&omega_i, &omega_dot_i)
         };
-        rec.record(vector(Forward, i, Quantity::VcDot, i, Equation::Notes(Notes::VcDot), &v_c_dot));
+        rec.record(vector(Forward, i, Quantity::VcDot, i, Equation::Notes(Law::VcDot), &v_c_dot));
         let slot = &mut ws.links[k];
         slot.frame = frame;
         slot.position = p;
@@ -326,8 +326,8 @@ fn standard_dh<T: Scalar, R: Recorder<T>, const M: u8>(
         } else {
             link.inertia_times(&kin.omega_dot) + kin.omega.cross(&link.inertia_times(&kin.omega))
         };
-        rec.record(vector(Backward, i, Quantity::F, i, Equation::Notes(Notes::Force), &force));
-        rec.record(vector(Backward, i, Quantity::N, i, Equation::Notes(Notes::Moment), &moment_i));
+        rec.record(vector(Backward, i, Quantity::F, i, Equation::Notes(Law::Force), &force));
+        rec.record(vector(Backward, i, Quantity::N, i, Equation::Notes(Law::Moment), &moment_i));
         // ^iR_{i-1} ^{i-1}f_{i-1} = ^iF_i + ^if_i by (20); ^iP_{i-1} = −position.
         let f_prev_in_i = force + &f;
         // (^iP_ci − ^iP_{i-1}) × f' − ^iP_ci × ^if_i, with ^iP_{i-1} = −position.
@@ -340,11 +340,11 @@ fn standard_dh<T: Scalar, R: Recorder<T>, const M: u8>(
         let n_prev_in_i = moment_i + &moment + levers;
         f = kin.frame.to_parent(&f_prev_in_i);
         moment = kin.frame.to_parent(&n_prev_in_i);
-        rec.record(vector(Backward, i, Quantity::f, k, Equation::Notes(Notes::ForceBalance), &f));
-        rec.record(vector(Backward, i, Quantity::n, k, Equation::Notes(Notes::MomentBalance), &moment));
+        rec.record(vector(Backward, i, Quantity::f, k, Equation::Notes(Law::ForceBalance), &f));
+        rec.record(vector(Backward, i, Quantity::n, k, Equation::Notes(Law::MomentBalance), &moment));
         let (tau, eq) = match link.joint() {
-            JointKind::Revolute => (moment[2].clone(), Notes::TauRevolute),
-            JointKind::Prismatic => (f[2].clone(), Notes::TauPrismatic),
+            JointKind::Revolute => (moment[2].clone(), Law::TauRevolute),
+            JointKind::Prismatic => (f[2].clone(), Law::TauPrismatic),
         };
         rec.record(torque(i, k, Equation::Notes(eq), &tau));
         ws.tau[k] = tau;
@@ -379,18 +379,16 @@ fn modified_dh<T: Scalar, R: Recorder<T>, const M: u8>(
                 // θ̇ᵢ ⁰Ẑ₀ written in {i} in place of θ̇ᵢ ⁱẐᵢ.
                 let rate = &slips.base_axis * s.qd[k].clone();
                 let wd = frame.to_child(&omega_dot) + carried.cross(&rate) + &slips.base_axis * s.qdd[k].clone();
-                (carried + rate, wd, [Craig::OmegaRevolute, Craig::OmegaDotRevolute, Craig::VDotRevolute])
+                (carried + rate, wd, [Law::OmegaRevolute, Law::OmegaDotRevolute, Law::VDotRevolute])
             }
             (JointKind::Revolute, _) => {
                 let (rate, acceleration) = (&s.qd[k], &s.qdd[k]);
                 let wd = plus_z(&(frame.to_child(&omega_dot) + cross_z(&carried, rate)), acceleration);
-                (plus_z(&carried, rate), wd, [Craig::OmegaRevolute, Craig::OmegaDotRevolute, Craig::VDotRevolute])
+                (plus_z(&carried, rate), wd, [Law::OmegaRevolute, Law::OmegaDotRevolute, Law::VDotRevolute])
             }
-            (JointKind::Prismatic, _) => (
-                carried,
-                frame.to_child(&omega_dot),
-                [Craig::OmegaPrismatic, Craig::OmegaDotPrismatic, Craig::VDotPrismatic],
-            ),
+            (JointKind::Prismatic, _) => {
+                (carried, frame.to_child(&omega_dot), [Law::OmegaPrismatic, Law::OmegaDotPrismatic, Law::VDotPrismatic])
+            }
         };
         rec.record(vector(Forward, i, Quantity::Omega, i, Equation::Craig(eqs[0]), &omega_i));
         rec.record(vector(Forward, i, Quantity::OmegaDot, i, Equation::Craig(eqs[1]), &omega_dot_i));
@@ -417,7 +415,7 @@ fn modified_dh<T: Scalar, R: Recorder<T>, const M: u8>(
         } else {
             link.com_acceleration(&omega_i, &omega_dot_i) + &v_dot_i
         };
-        rec.record(vector(Forward, i, Quantity::VcDot, i, Equation::Craig(Craig::VcDot), &v_c_dot));
+        rec.record(vector(Forward, i, Quantity::VcDot, i, Equation::Craig(Law::VcDot), &v_c_dot));
         let force = &v_c_dot * link.mass().clone();
         let moment = if Mistake::OmegaZeroInEuler.is(M) {
             let omega_0 = to_base(&ws.links[..k], &frame, &omega_i);
@@ -428,8 +426,8 @@ fn modified_dh<T: Scalar, R: Recorder<T>, const M: u8>(
         } else {
             link.inertia_times(&omega_dot_i) + omega_i.cross(&link.inertia_times(&omega_i))
         };
-        rec.record(vector(Forward, i, Quantity::F, i, Equation::Craig(Craig::Force), &force));
-        rec.record(vector(Forward, i, Quantity::N, i, Equation::Craig(Craig::Moment), &moment));
+        rec.record(vector(Forward, i, Quantity::F, i, Equation::Craig(Law::Force), &force));
+        rec.record(vector(Forward, i, Quantity::N, i, Equation::Craig(Law::Moment), &moment));
         let slot = &mut ws.links[k];
         slot.frame = frame;
         slot.position = p;
@@ -455,11 +453,11 @@ fn modified_dh<T: Scalar, R: Recorder<T>, const M: u8>(
             link.com_cross(&kin.force)
         };
         moment = &kin.moment + n_next + com_lever + next_position.cross(&f_next);
-        rec.record(vector(Backward, i, Quantity::f, i, Equation::Craig(Craig::ForceBalance), &f));
-        rec.record(vector(Backward, i, Quantity::n, i, Equation::Craig(Craig::MomentBalance), &moment));
+        rec.record(vector(Backward, i, Quantity::f, i, Equation::Craig(Law::ForceBalance), &f));
+        rec.record(vector(Backward, i, Quantity::n, i, Equation::Craig(Law::MomentBalance), &moment));
         let (tau, eq) = match link.joint() {
-            JointKind::Revolute => (moment[2].clone(), Craig::TauRevolute),
-            JointKind::Prismatic => (f[2].clone(), Craig::TauPrismatic),
+            JointKind::Revolute => (moment[2].clone(), Law::TauRevolute),
+            JointKind::Prismatic => (f[2].clone(), Law::TauPrismatic),
         };
         rec.record(torque(i, i, Equation::Craig(eq), &tau));
         ws.tau[k] = tau;

@@ -130,3 +130,40 @@ pub fn display_width(s: &str) -> usize {
 pub fn pad(s: &str, width: usize) -> String {
     format!("{s}{}", " ".repeat(width.saturating_sub(display_width(s)).max(1)))
 }
+
+/// `text` cut to at most `width` display columns, ending in `…` when it was cut.
+pub fn truncate(text: &str, width: usize) -> String {
+    if display_width(text) <= width {
+        return text.to_string();
+    }
+    let room = width.saturating_sub(1);
+    let mut out = String::new();
+    let mut used = 0;
+    for c in text.chars() {
+        let w = display_width(c.encode_utf8(&mut [0; 4]));
+        if used + w > room {
+            break;
+        }
+        out.push(c);
+        used += w;
+    }
+    let kept = out.trim_end().len();
+    out.truncate(kept);
+    if width > 0 {
+        out.push('…');
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::truncate;
+
+    #[test]
+    fn truncation_keeps_accents_and_ends_in_an_ellipsis() {
+        assert_eq!(truncate("[0, 0, θ̇₁ + θ̇₂]", 40), "[0, 0, θ̇₁ + θ̇₂]");
+        assert_eq!(truncate("[0, 0, θ̇₁ + θ̇₂]", 9), "[0, 0, θ̇…");
+        assert_eq!(truncate("[0, 0, θ̇₁ + θ̇₂]", 8), "[0, 0,…");
+        assert_eq!(truncate("abc", 0), "");
+    }
+}

@@ -49,7 +49,7 @@ impl Place {
 }
 
 /// At most this many characters of a line are quoted under an error.
-pub const QUOTED: usize = 100;
+const QUOTED: usize = 100;
 
 /// A robot file that cannot be used, and why, in both languages (`[pt, en]`, from
 /// [`crate::i18n::FileMsg`]): `Display` is the English of the command line, [`RobotError::text`] the

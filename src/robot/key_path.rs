@@ -7,14 +7,15 @@ use toml_parser::decoder::Encoding;
 use toml_parser::parser::{EventReceiver, RecursionGuard, parse_document};
 use toml_parser::{ErrorSink, Raw, Source, Span};
 
+use crate::report::truncate;
 use std::collections::HashMap;
 
 /// Inline tables and arrays nested deeper than this are skipped whole, as toml itself does.
 const MAX_DEPTH: u32 = 80;
 /// A key path longer than this many keys is shown as its first and last three.
 const PATH_KEYS: usize = 8;
-/// A key longer than this many characters is shown cut.
-pub(super) const KEY_CHARS: usize = 40;
+/// A key wider than this many columns is shown as its first 40 and `…`.
+const KEY_WIDTH: usize = 41;
 
 /// The key path of the entry at byte `offset` of `source`: the table header above it (the
 /// tables of `[[links]]` numbered from 1, `links[2]`), then the keys that lead to the byte
@@ -36,8 +37,9 @@ struct Walk<'s> {
     table: Vec<String>,
     /// How many `[[name]]` tables each top-level name has had so far.
     arrays: HashMap<String, usize>,
-    /// One level for the table, and one per inline table open at the byte.
-    levels: Vec<Level>,
+    /// The key being written in the table, and in each inline table open at the byte.
+    top: Level,
+    inline: Vec<Level>,
 }
 
 /// The key being written in a table, whether its `=` came, and how many arrays are open since.
@@ -50,7 +52,15 @@ struct Level {
 
 impl<'s> Walk<'s> {
     fn new(source: &'s str, offset: usize) -> Self {
-        Walk { source, offset, header: None, table: Vec::new(), arrays: HashMap::new(), levels: vec![Level::default()] }
+        Walk {
+            source,
+            offset,
+            header: None,
+            table: Vec::new(),
+            arrays: HashMap::new(),
+            top: Level::default(),
+            inline: Vec::new(),
+        }
     }
 
     /// Events after the byte say nothing of it, except the rest of a header it is in.
@@ -58,12 +68,9 @@ impl<'s> Walk<'s> {
         span.start() <= self.offset || self.header.is_some()
     }
 
+    /// The innermost table open at the byte.
     fn level(&mut self) -> &mut Level {
-        if self.levels.is_empty() {
-            self.levels.push(Level::default());
-        }
-        let last = self.levels.len() - 1;
-        &mut self.levels[last]
+        self.inline.last_mut().unwrap_or(&mut self.top)
     }
 
     /// A header is over: its entries belong to the table it names.
@@ -75,7 +82,7 @@ impl<'s> Walk<'s> {
             *self.arrays.entry(name.clone()).or_default() += 1;
         }
         self.table = self.shown(&keys);
-        self.levels = vec![Level::default()];
+        (self.top, self.inline) = (Level::default(), Vec::new());
     }
 
     /// `links.inertia` → `links[2].inertia`: a header below an array table names its last
@@ -90,11 +97,10 @@ impl<'s> Walk<'s> {
         shown
     }
 
-    /// The path as a message shows it: a key of more than [`KEY_CHARS`] characters cut with
-    /// `…`, and a path of more than [`PATH_KEYS`] keys as its first and last three.
+    /// The path as a message shows it: each key [`shortened`], and a path of more than [`PATH_KEYS`] keys as its first and last three.
     fn path(mut self) -> String {
         self.close_header();
-        let keys = self.levels.iter().flat_map(|level| level.key.iter());
+        let keys = std::iter::once(&self.top).chain(&self.inline).flat_map(|level| level.key.iter());
         let mut parts: Vec<String> = self.table.iter().chain(keys).map(|key| shortened(key)).collect();
         if parts.len() > PATH_KEYS {
             parts.splice(3..parts.len() - 3, ["…".to_string()]);
@@ -122,13 +128,13 @@ impl EventReceiver for Walk<'_> {
     }
     fn inline_table_open(&mut self, span: Span, _error: &mut dyn ErrorSink) -> bool {
         if self.heeds(span) {
-            self.levels.push(Level::default());
+            self.inline.push(Level::default());
         }
         true
     }
     fn inline_table_close(&mut self, span: Span, _error: &mut dyn ErrorSink) {
-        if self.heeds(span) && self.levels.len() > 1 {
-            self.levels.pop();
+        if self.heeds(span) {
+            self.inline.pop();
         }
     }
     fn array_open(&mut self, span: Span, _error: &mut dyn ErrorSink) -> bool {
@@ -175,18 +181,15 @@ impl EventReceiver for Walk<'_> {
         }
         // A header ends with its line, closed or not.
         self.close_header();
-        if self.levels.len() == 1 && self.level().arrays == 0 {
-            *self.level() = Level::default();
+        if self.inline.is_empty() && self.top.arrays == 0 {
+            self.top = Level::default();
         }
     }
 }
 
-/// `key`, or its first [`KEY_CHARS`] characters and `…`.
+/// `key` as a message shows it: cut with `…` when wider than [`KEY_WIDTH`].
 pub(super) fn shortened(key: &str) -> String {
-    match key.char_indices().nth(KEY_CHARS) {
-        Some((cut, _)) => format!("{}…", &key[..cut]),
-        None => key.to_string(),
-    }
+    truncate(key, KEY_WIDTH)
 }
 
 /// A key as TOML reads it: `mass`, `"mass"` and `'mass'` are `mass`. Text that is no key

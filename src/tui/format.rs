@@ -8,7 +8,7 @@
 
 use crate::derive::textbook;
 use crate::dynamics::{JointKind, Value};
-use crate::report::display_width;
+use crate::report::truncate;
 use crate::symbolic::Expr;
 use nalgebra::Vector3;
 use std::collections::HashMap;
@@ -72,30 +72,6 @@ impl Show for Expr {
     fn show(&self, notation: &Notation) -> String {
         notation.text(self)
     }
-}
-
-/// `text` cut to at most `width` display columns, ending in `…` when it was cut.
-pub fn truncate(text: &str, width: usize) -> String {
-    if display_width(text) <= width {
-        return text.to_string();
-    }
-    let room = width.saturating_sub(1);
-    let mut out = String::new();
-    let mut used = 0;
-    for c in text.chars() {
-        let w = display_width(c.encode_utf8(&mut [0; 4]));
-        if used + w > room {
-            break;
-        }
-        out.push(c);
-        used += w;
-    }
-    let kept = out.trim_end().len();
-    out.truncate(kept);
-    if width > 0 {
-        out.push('…');
-    }
-    out
 }
 
 /// Below this magnitude a number is round-off (cos(π/2) = 6e-17) and shows as `0`.
@@ -196,13 +172,5 @@ mod tests {
         assert_eq!(sum.factor(&n), "(θ̇₁ + d\u{307}₂)");
         assert_eq!(Expr::qd(1).factor(&n), "θ̇₁");
         assert_eq!((-Expr::qd(1)).factor(&n), "(−θ̇₁)");
-    }
-
-    #[test]
-    fn truncation_keeps_accents_and_ends_in_an_ellipsis() {
-        assert_eq!(truncate("[0, 0, θ̇₁ + θ̇₂]", 40), "[0, 0, θ̇₁ + θ̇₂]");
-        assert_eq!(truncate("[0, 0, θ̇₁ + θ̇₂]", 9), "[0, 0, θ̇…");
-        assert_eq!(truncate("[0, 0, θ̇₁ + θ̇₂]", 8), "[0, 0,…");
-        assert_eq!(truncate("abc", 0), "");
     }
 }

@@ -1,7 +1,7 @@
 //! Each equation of the notes and of Craig's form as a small tree: sums, products
 //! (juxtaposition), cross products, transposes and brackets over typed operands.
 
-use crate::dynamics::{Craig, Equation, Init, Notes, Quantity};
+use crate::dynamics::{Equation, Init, Law, Quantity};
 
 /// A point whose position a formula uses.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
@@ -206,7 +206,7 @@ pub fn formula(equation: Equation, link: usize, frame: usize) -> Formula {
 }
 
 /// The notes' eqs 11–23 for iteration i (standard DH).
-fn standard_dh(eq: Notes, i: usize) -> (Tree, Tree) {
+fn standard_dh(eq: Law, i: usize) -> (Tree, Tree) {
     use Quantity::{F, N, Omega, OmegaDot, VDot, VcDot, f, n};
     let prev = i.saturating_sub(1);
     let down = || r(i, prev);
@@ -218,10 +218,10 @@ fn standard_dh(eq: Notes, i: usize) -> (Tree, Tree) {
         vec![prod([down(), v(VDot, prev)]), a, b]
     };
     match eq {
-        Notes::OmegaRevolute => {
+        Law::OmegaRevolute => {
             (v(Omega, i), prod([down(), paren(sum([v(Omega, prev), prod([rate(Rate::Velocity, i, false), z(prev)])]))]))
         }
-        Notes::OmegaDotRevolute => (
+        Law::OmegaDotRevolute => (
             v(OmegaDot, i),
             prod([
                 down(),
@@ -232,10 +232,10 @@ fn standard_dh(eq: Notes, i: usize) -> (Tree, Tree) {
                 ])),
             ]),
         ),
-        Notes::VDotRevolute => (v(VDot, i), sum(v13())),
-        Notes::OmegaPrismatic => (v(Omega, i), prod([down(), v(Omega, prev)])),
-        Notes::OmegaDotPrismatic => (v(OmegaDot, i), prod([down(), v(OmegaDot, prev)])),
-        Notes::VDotPrismatic => {
+        Law::VDotRevolute => (v(VDot, i), sum(v13())),
+        Law::OmegaPrismatic => (v(Omega, i), prod([down(), v(Omega, prev)])),
+        Law::OmegaDotPrismatic => (v(OmegaDot, i), prod([down(), v(OmegaDot, prev)])),
+        Law::VDotPrismatic => {
             let mut terms = v13();
             terms.push(cross(
                 prod([Tree::Number(2), w.clone()]),
@@ -244,14 +244,14 @@ fn standard_dh(eq: Notes, i: usize) -> (Tree, Tree) {
             terms.push(prod([down(), rate(Rate::Acceleration, i, true), z(prev)]));
             (v(VDot, i), sum(terms))
         }
-        Notes::VcDot => {
+        Law::VcDot => {
             let [a, b] = rotating(&w, &wd, &com());
             (v(VcDot, i), sum([v(VDot, i), a, b]))
         }
-        Notes::Force => (v(F, i), prod([leaf(Operand::Mass(i)), v(VcDot, i)])),
-        Notes::Moment => euler(i),
-        Notes::ForceBalance => (v(f, prev), prod([r(prev, i), paren(sum([v(F, i), v(f, i)]))])),
-        Notes::MomentBalance => {
+        Law::Force => (v(F, i), prod([leaf(Operand::Mass(i)), v(VcDot, i)])),
+        Law::Moment => euler(i),
+        Law::ForceBalance => (v(f, prev), prod([r(prev, i), paren(sum([v(F, i), v(f, i)]))])),
+        Law::MomentBalance => {
             let levers = Tree::Sum(vec![(false, com()), (true, p(i, Point::Origin(prev)))]);
             let inner = Tree::Sum(vec![
                 (false, v(N, i)),
@@ -261,8 +261,8 @@ fn standard_dh(eq: Notes, i: usize) -> (Tree, Tree) {
             ]);
             (v(n, prev), prod([r(prev, i), Tree::Bracket(Box::new(inner))]))
         }
-        Notes::TauRevolute => torque(i, n, prev),
-        Notes::TauPrismatic => torque(i, f, prev),
+        Law::TauRevolute => torque(i, n, prev),
+        Law::TauPrismatic => torque(i, f, prev),
     }
 }
 
@@ -279,7 +279,7 @@ fn torque(i: usize, q: Quantity, a: usize) -> (Tree, Tree) {
 }
 
 /// Craig's iterative algorithm (§6.5, modified DH) for iteration i.
-fn modified_dh(eq: Craig, i: usize) -> (Tree, Tree) {
+fn modified_dh(eq: Law, i: usize) -> (Tree, Tree) {
     use Quantity::{F, N, Omega, OmegaDot, VDot, VcDot, f, n};
     let prev = i.saturating_sub(1);
     let down = || r(i, prev);
@@ -291,11 +291,11 @@ fn modified_dh(eq: Craig, i: usize) -> (Tree, Tree) {
         prod([down(), paren(sum([a, b, v(VDot, prev)]))])
     };
     match eq {
-        Craig::OmegaRevolute => {
+        Law::OmegaRevolute => {
             (v(Omega, i), sum([prod([down(), v(Omega, prev)]), prod([rate(Rate::Velocity, i, false), z(i)])]))
         }
-        Craig::OmegaPrismatic => (v(Omega, i), prod([down(), v(Omega, prev)])),
-        Craig::OmegaDotRevolute => (
+        Law::OmegaPrismatic => (v(Omega, i), prod([down(), v(Omega, prev)])),
+        Law::OmegaDotRevolute => (
             v(OmegaDot, i),
             sum([
                 prod([down(), v(OmegaDot, prev)]),
@@ -303,9 +303,9 @@ fn modified_dh(eq: Craig, i: usize) -> (Tree, Tree) {
                 prod([rate(Rate::Acceleration, i, false), z(i)]),
             ]),
         ),
-        Craig::OmegaDotPrismatic => (v(OmegaDot, i), prod([down(), v(OmegaDot, prev)])),
-        Craig::VDotRevolute => (v(VDot, i), outward_v()),
-        Craig::VDotPrismatic => (
+        Law::OmegaDotPrismatic => (v(OmegaDot, i), prod([down(), v(OmegaDot, prev)])),
+        Law::VDotRevolute => (v(VDot, i), outward_v()),
+        Law::VDotPrismatic => (
             v(VDot, i),
             sum([
                 outward_v(),
@@ -313,14 +313,14 @@ fn modified_dh(eq: Craig, i: usize) -> (Tree, Tree) {
                 prod([rate(Rate::Acceleration, i, true), z(i)]),
             ]),
         ),
-        Craig::VcDot => {
+        Law::VcDot => {
             let [a, b] = rotating(&w, &wd, &com());
             (v(VcDot, i), sum([a, b, v(VDot, i)]))
         }
-        Craig::Force => (v(F, i), prod([leaf(Operand::Mass(i)), v(VcDot, i)])),
-        Craig::Moment => euler(i),
-        Craig::ForceBalance => (v(f, i), sum([prod([up(), v(f, i + 1)]), v(F, i)])),
-        Craig::MomentBalance => (
+        Law::Force => (v(F, i), prod([leaf(Operand::Mass(i)), v(VcDot, i)])),
+        Law::Moment => euler(i),
+        Law::ForceBalance => (v(f, i), sum([prod([up(), v(f, i + 1)]), v(F, i)])),
+        Law::MomentBalance => (
             v(n, i),
             sum([
                 v(N, i),
@@ -329,7 +329,7 @@ fn modified_dh(eq: Craig, i: usize) -> (Tree, Tree) {
                 cross(p(i, Point::Origin(i + 1)), prod([up(), v(f, i + 1)])),
             ]),
         ),
-        Craig::TauRevolute => torque(i, n, i),
-        Craig::TauPrismatic => torque(i, f, i),
+        Law::TauRevolute => torque(i, n, i),
+        Law::TauPrismatic => torque(i, f, i),
     }
 }

@@ -9,7 +9,7 @@ use super::super::app::{App, Mode};
 use super::super::format::{self, Notation, Show};
 use super::block;
 use super::worked::{NamedOperand, Shown, Worksheet};
-use crate::dynamics::{Convention, Craig, Equation, Notes, Phase, Quantity, Step};
+use crate::dynamics::{Convention, Equation, Law, Phase, Quantity, Step};
 use crate::i18n::{Lang, LoadKind, Msg};
 use crate::report::display_width;
 use ratatui::Frame;
@@ -70,10 +70,8 @@ pub fn describe<T>(step: &Step<T>, convention: Convention, lang: Lang) -> String
         (_, Quantity::N) => Msg::EulerMoment { i, k },
         (_, Quantity::f) => at_joint(LoadKind::Force),
         (_, Quantity::n) => at_joint(LoadKind::Moment),
-        (_, Quantity::Tau) => match step.equation {
-            Equation::Notes(Notes::TauPrismatic) | Equation::Craig(Craig::TauPrismatic) => Msg::TauForce { i },
-            _ => Msg::TauTorque { i },
-        },
+        (_, Quantity::Tau) if step.equation.law() == Some(Law::TauPrismatic) => Msg::TauForce { i },
+        (_, Quantity::Tau) => Msg::TauTorque { i },
     };
     msg.text(lang)
 }
