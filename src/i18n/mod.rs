@@ -19,6 +19,36 @@
 use crate::dynamics::{Convention, JointKind, Law, Phase};
 use std::fmt;
 
+mod en;
+mod pt;
+
+/// A message written by the Portuguese catalogue (`src/i18n/pt/`, one file per area).
+pub trait Pt {
+    /// The message in Portuguese (pt-BR), in the notes' terms.
+    fn pt(&self) -> String;
+}
+
+/// A message written by the English catalogue (`src/i18n/en/`, one file per area).
+pub trait En {
+    /// The message in English.
+    fn en(&self) -> String;
+}
+
+/// A message: data (an enum of an area, its fields what the text puts in) that every
+/// catalogue writes in its language. Code shows `message.text(lang)` and never branches on
+/// the language; a message missing from a catalogue does not compile.
+pub trait Message: Pt + En {
+    /// The message in `lang`.
+    fn text(&self, lang: Lang) -> String {
+        match lang {
+            Lang::Pt => self.pt(),
+            Lang::En => self.en(),
+        }
+    }
+}
+
+impl<T: Pt + En + ?Sized> Message for T {}
+
 /// The language of the interface.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum Lang {
