@@ -39,7 +39,7 @@ pub struct BatchOptions {
     pub input: Option<Format>,
     /// The output's format; `None` writes the input's.
     pub output: Option<Format>,
-    /// Threads: 0 for every core, 1 for none but the caller's.
+    /// Threads: 0 for every core, 1 for none but the caller's; at most [`max_jobs`].
     pub jobs: usize,
 }
 
@@ -223,6 +223,27 @@ struct Outcome<'a> {
     tau: &'a [f64],
     parts: Option<Parts>,
     trace: Option<Trace<f64>>,
+}
+
+/// The error of a row whose τ (or a part of it) overflowed: finite input, no finite answer.
+fn not_finite(o: &Outcome, line: usize) -> Option<RowError> {
+    use crate::i18n::Message;
+    use crate::i18n::limits::{LimitsMsg, lang};
+    let finite = |k: usize| {
+        o.tau[k].is_finite()
+            && o.parts.as_ref().is_none_or(|p| p.m_qdd[k].is_finite() && p.v[k].is_finite() && p.g[k].is_finite())
+    };
+    let joint = (0..o.tau.len()).find(|&k| !finite(k))? + 1;
+    let lang = lang();
+    Some(
+        RowError::new(line, 1, LimitsMsg::TauNotFinite { joint }.text(lang))
+            .hint(LimitsMsg::TauNotFiniteHint.text(lang)),
+    )
+}
+
+/// The most threads a batch runs: four per core (more only cost their start and their stacks).
+pub fn max_jobs() -> usize {
+    std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get) * 4
 }
 
 /// x as the shortest decimal that reads back as the same double (`1e-7`, `0.5`), as
@@ -500,6 +521,10 @@ impl Work<'_> {
                 Ok(Line::Blank) => {}
                 Ok(Line::Row(t)) => {
                     let outcome = engine.compute(&state, &mut ws);
+                    if let Some(e) = not_finite(&outcome, piece.lines) {
+                        piece.error = Some(e);
+                        break;
+                    }
                     match self.format {
                         Format::Csv => engine.write_csv(t, &outcome, &mut piece.out),
                         Format::JsonLines => engine.write_json(t, &outcome, &mut piece.out),
@@ -598,7 +623,8 @@ pub fn batch(
     if format == Format::Csv {
         writeln!(output, "{}", header(n, options.columns, time))?;
     }
-    let pool = match (options.jobs > 1).then(|| rayon::ThreadPoolBuilder::new().num_threads(options.jobs).build()) {
+    let jobs = options.jobs.min(max_jobs());
+    let pool = match (jobs > 1).then(|| rayon::ThreadPoolBuilder::new().num_threads(jobs).build()) {
         Some(Ok(p)) => Some(p),
         Some(Err(e)) => return Err(BatchError::Io(io::Error::other(e))),
         None => None,
@@ -609,7 +635,7 @@ pub fn batch(
         columns: options.columns,
         n,
     };
-    let work = Work { engine, reader, format, pool, jobs: options.jobs };
+    let work = Work { engine, reader, format, pool, jobs };
     let work = &work;
     let (block_sender, block_receiver) = mpsc::sync_channel::<Result<Vec<u8>, Stop>>(1);
     let (done_sender, done_receiver) = mpsc::sync_channel::<Result<Vec<Piece>, Stop>>(1);

@@ -57,7 +57,7 @@ pub struct BatchArgs {
     /// Also every trace quantity of every link (the fields of `trace --format json`; CSV `w2_x`, …).
     #[arg(long)]
     pub all: bool,
-    /// Threads (default: every core; 1 for a single one).
+    /// Threads (default: every core; 1 for a single one; at most 4 per core).
     #[arg(long, default_value_t = 0)]
     pub jobs: usize,
     #[expect(missing_docs, reason = "clap reads doc comments as help text: a flattened group has none of its own")]
@@ -99,6 +99,16 @@ pub(crate) fn row_error(file: Option<&str>, e: &crate::batch::rows::RowError) ->
 }
 
 pub(crate) fn run(args: &BatchArgs, out: &mut dyn Write) -> Result<(), Failure> {
+    let max = crate::batch::max_jobs();
+    if args.jobs > max {
+        use crate::i18n::Message;
+        use crate::i18n::limits::{LimitWhat, LimitsMsg, lang};
+        let lang = lang();
+        let what = LimitWhat::Threads;
+        return Err(CliError::new(LimitsMsg::TooMany { flag: "--jobs", given: args.jobs, max, what }.text(lang))
+            .hint(LimitsMsg::TooManyHint { flag: "--jobs", max }.text(lang))
+            .into());
+    }
     let bench = args.arm.state_args().workbench(resolve(&args.robot)?)?;
     let input = open_input(args.file.as_deref())?;
     let columns = match (args.split, args.all) {

@@ -10,7 +10,7 @@ use crate::dynamics::{JointKind, Step, Value, trace};
 use crate::report::display::{self, Row, TERMINAL_COLUMNS, latex_width};
 use crate::report::latex::{escape, tag};
 use crate::report::latex::{named_latex, put_in};
-use crate::robot::{RobotModel, resolve};
+use crate::robot::{Floats, RobotModel, resolve_with};
 use crate::symbolic::{Expr, Form, Language, Numbers, budget};
 use crate::workbench::apply_overrides;
 use std::cell::Cell;
@@ -84,6 +84,11 @@ pub struct DeriveArgs {
     /// Override a parameter: NAME=VALUE (repeatable).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
+    /// Keep every number of the robot file as written: without it, a float that is the
+    /// nearest double to kπ/m or to a short decimal (1.5707963267948966, 0.43180000000000002)
+    /// is read as that exact value (π/2, 0.4318), with a notice.
+    #[arg(long)]
+    pub literal: bool,
 }
 
 /// How closed forms are laid out for one output: the textbook form, with its numbers
@@ -321,7 +326,9 @@ fn latex_notation(step: &Step<Expr>) -> String {
 }
 
 pub(crate) fn run(args: &DeriveArgs, out: &mut dyn Write) -> Result<(), Failure> {
-    let mut model = resolve(&args.robot)?;
+    let floats = if args.literal { Floats::Literal } else { Floats::Exact };
+    let mut model = resolve_with(&args.robot, floats)?;
+    super::notice_readings(&model);
     apply_overrides(&mut model, &args.set)?;
     for (flag, set) in [("--christoffel", args.christoffel), ("--coriolis", args.coriolis)] {
         if set && args.form != DeriveForm::Mvg {
@@ -505,7 +512,7 @@ fn unicode(
         let _ = writeln!(out, "\noperations: {total} in textbook form ({expanded} expanded)");
     }
     // The heading last: it says whether the numbers above were rounded.
-    heading(model, args, layout) + "\n\n" + &out
+    crate::report::terminal_safe(&heading(model, args, layout)) + "\n\n" + &out
 }
 
 /// `name = value` in at most [`TERMINAL_COLUMNS`] columns, broken between terms; a vector
@@ -610,7 +617,7 @@ fn latex(
         let _ = writeln!(body, "\\[ {check} \\]");
     }
     // The heading after the body is laid out: it says whether the numbers were rounded.
-    crate::report::latex::document(&escape(&heading(model, args, layout)), &body)
+    crate::report::latex::document(&crate::report::latex_text(&heading(model, args, layout)), &body)
 }
 
 fn json(model: &RobotModel, args: &DeriveArgs, tau: &[Expr], items: &[Item], layout: &Layout) -> String {

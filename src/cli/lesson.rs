@@ -34,7 +34,13 @@ pub(crate) fn run(id: Option<&str>, lang: Option<&str>, out: &mut dyn Write) -> 
     let (columns, rows) = ratatui::crossterm::terminal::size().unwrap_or((80, 24));
     let colour = std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty());
     let shown = render(&text, usize::from(columns).min(100), colour);
-    if shown.lines().count() < usize::from(rows) || !page(&shown) {
+    if shown.lines().count() < usize::from(rows) {
+        return Ok(out.write_all(shown.as_bytes())?);
+    }
+    if let Err(pager) = page(&shown) {
+        use crate::i18n::Message;
+        let notice = crate::i18n::limits::LimitsMsg::PagerFailed { pager: &crate::report::terminal_safe(&pager) };
+        let _ = writeln!(std::io::stderr(), "{}", notice.text(lang));
         out.write_all(shown.as_bytes())?;
     }
     Ok(())
@@ -66,16 +72,20 @@ fn markdown(lesson: &Lesson, lang: Lang) -> String {
     text
 }
 
-/// Shows `text` through `$PAGER` (default `less -R`, run by `sh -c` as git does); false when
-/// no pager could be started, so the caller prints it instead.
-fn page(text: &str) -> bool {
+/// Shows `text` through `$PAGER` (default `less -R`, run by `sh -c` as git does); the pager's
+/// command when it could not be started, or it failed or was killed (`false`, not found, a
+/// signal), so the caller prints the text instead: a pager that failed showed nothing.
+fn page(text: &str) -> Result<(), String> {
     let pager = std::env::var("PAGER").ok().filter(|p| !p.trim().is_empty()).unwrap_or_else(|| "less -R".into());
     let Ok(mut child) = Command::new("sh").args(["-c", &pager]).stdin(Stdio::piped()).spawn() else {
-        return false;
+        return Err(pager);
     };
     if let Some(mut stdin) = child.stdin.take() {
         // A pager that quits early closes its input: that is not an error.
         let _ = stdin.write_all(text.as_bytes());
     }
-    child.wait().is_ok()
+    match child.wait() {
+        Ok(status) if status.success() => Ok(()),
+        _ => Err(pager),
+    }
 }

@@ -227,12 +227,41 @@ pub fn run(command: &Command, out: &mut dyn std::io::Write) -> Result<Status, Cl
     }
 }
 
-/// Runs a command's symbolic work within [`Limits::COMMAND`] (about 2 s and 500 MB); when the
-/// budget runs out, the error says what was too large (`what`) and what to do instead (`hint`).
+/// Runs a command's symbolic work within [`Limits::COMMAND`] (20 million units of work, the
+/// same on any machine); when they run out, the error says what was too large (`what`) and
+/// what to do instead (`hint`). The clock guard, far above, says the machine was too slow.
 pub(crate) fn bounded<T>(what: &str, hint: &str, f: impl FnOnce() -> Result<T, Failure>) -> Result<T, Failure> {
+    use crate::i18n::Message;
+    use crate::i18n::limits::{LimitsMsg, lang};
+    let lang = lang();
     budget::within(Limits::COMMAND, f).unwrap_or_else(|stop| {
-        Err(CliError::new(format!("{what} is too large to work out symbolically: {stop}")).hint(hint).into())
+        let error = match stop {
+            budget::Stop::Work(units) => CliError::new(LimitsMsg::TooLarge { what, units }.text(lang)).hint(hint),
+            budget::Stop::Time(guard) => {
+                CliError::new(LimitsMsg::TooSlow { what, seconds: guard.as_secs_f64() }.text(lang))
+                    .hint(LimitsMsg::TooSlowHint.text(lang))
+            }
+        };
+        Err(error.into())
     })
+}
+
+/// Says on stderr which floats of the robot file were read as the exact values they mean
+/// (`notice: links[1].alpha = 1.5707963267948966 read as π/2`) and how to keep them as written.
+pub(crate) fn notice_readings(model: &crate::robot::RobotModel) {
+    use crate::i18n::Message;
+    use crate::i18n::limits::{LimitsMsg, lang};
+    if model.readings.is_empty() {
+        return;
+    }
+    let lang = lang();
+    let mut text = String::new();
+    for r in &model.readings {
+        let notice = LimitsMsg::ReadAs { key: &r.key, written: &r.written, exact: &r.exact };
+        text += &format!("{}\n", notice.text(lang));
+    }
+    text += &format!("  {}\n", LimitsMsg::KeepLiteral.text(lang));
+    let _ = std::io::Write::write_all(&mut std::io::stderr(), crate::report::terminal_safe(&text).as_bytes());
 }
 
 /// Either bad input or a broken output stream.

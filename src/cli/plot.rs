@@ -2,12 +2,15 @@
 //! the M q̈ / V / G parts, for a handout.
 
 use super::batch::ArmArgs;
-use super::trajectory::MoveArgs;
+use super::trajectory::{MAX_PLOT_STEPS, MoveArgs};
 use super::{CliError, Failure};
 use crate::batch::profile;
+use crate::i18n::Message;
+use crate::i18n::limits::{LimitWhat, LimitsMsg, lang};
 use crate::plot::draw;
+use crate::report::terminal_safe;
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 #[expect(missing_docs, reason = "clap reads doc comments as help text: this one's help is its fields'")]
 #[derive(clap::Args, Debug, Clone, PartialEq)]
@@ -15,7 +18,7 @@ pub struct PlotArgs {
     #[expect(missing_docs, reason = "clap reads doc comments as help text: a flattened group has none of its own")]
     #[command(flatten)]
     pub motion: MoveArgs,
-    /// The figure: a .svg or .png file.
+    /// The figure: a .svg or .png file (a regular file, new or existing; never a FIFO or a device).
     #[arg(short, long, value_name = "FILE")]
     pub output: PathBuf,
     #[expect(missing_docs, reason = "clap reads doc comments as help text: a flattened group has none of its own")]
@@ -24,13 +27,29 @@ pub struct PlotArgs {
 }
 
 pub(crate) fn run(args: &PlotArgs, out: &mut dyn Write) -> Result<(), Failure> {
-    let (model, path) = args.motion.path(&args.arm.set)?;
+    let (model, path) = args.motion.path(&args.arm.set, MAX_PLOT_STEPS, LimitWhat::FigureSamples)?;
+    regular_output(&args.output)?;
     let bench = args.arm.state_args().workbench(model)?;
     let samples = profile(bench.robot(), &path, args.motion.steps);
     let title = format!("{}: τ(t) = M q̈ + V + G along a quintic move of {} s", bench.model().name, path.duration());
     draw(&samples, &bench.robot().joint_kinds(), &title, &args.output).map_err(|e| {
         CliError::new(format!("cannot draw {}: {}", args.output.display(), e.0)).hint("give -o tau.svg or -o tau.png")
     })?;
-    writeln!(out, "wrote {} ({} samples, {} joints)", args.output.display(), samples.len(), bench.robot().dof())?;
+    let written = terminal_safe(&args.output.display().to_string());
+    writeln!(out, "wrote {written} ({} samples, {} joints)", samples.len(), bench.robot().dof())?;
     Ok(())
+}
+
+/// `-o` names a regular file or nothing yet: a FIFO would block the writer forever, a device
+/// or a folder is no figure.
+fn regular_output(path: &Path) -> Result<(), CliError> {
+    match std::fs::metadata(path) {
+        Ok(meta) if !meta.is_file() => {
+            let lang = lang();
+            let shown = terminal_safe(&path.display().to_string());
+            Err(CliError::new(LimitsMsg::NotRegularOutput { path: &shown }.text(lang))
+                .hint(LimitsMsg::NotRegularOutputHint.text(lang)))
+        }
+        _ => Ok(()),
+    }
 }

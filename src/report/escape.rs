@@ -1,7 +1,8 @@
 //! Text from a reader's files and answers, made safe for where it is shown: a terminal
 //! (control characters — escape sequences that clear the screen or set the window title, a
 //! carriage return that overwrites a line, bidirectional overrides — are written as `\u{1b}`)
-//! and HTML in Markdown (`<`, `>`, `&`, quotes as entities).
+//! and HTML in Markdown (`<`, `>`, `&`, quotes as entities); Markdown text whose links,
+//! emphasis and code marks stay text ([`markdown_text`]); LaTeX text ([`latex_text`]).
 
 /// Whether `c` changes what a terminal shows instead of being shown.
 fn is_hidden(c: char) -> bool {
@@ -18,21 +19,54 @@ pub fn terminal_safe(text: &str) -> String {
     text.chars().map(|c| if is_hidden(c) { format!("\\u{{{:x}}}", u32::from(c)) } else { c.to_string() }).collect()
 }
 
+/// HTML's entity for `c`, if it has to be written as one.
+fn entity(c: char) -> Option<&'static str> {
+    match c {
+        '<' => Some("&lt;"),
+        '>' => Some("&gt;"),
+        '&' => Some("&amp;"),
+        '"' => Some("&quot;"),
+        '\'' => Some("&#39;"),
+        _ => None,
+    }
+}
+
 /// `text` for Markdown that a browser renders: HTML's special characters as entities, and
 /// control characters as in [`terminal_safe`].
 pub fn html_safe(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for c in terminal_safe(text).chars() {
-        match c {
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '&' => out.push_str("&amp;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            c => out.push(c),
+        match entity(c) {
+            Some(e) => out.push_str(e),
+            None => out.push(c),
         }
     }
     out
+}
+
+/// `text` as Markdown text inside a line: as [`html_safe`], and every mark that starts a
+/// construct there (`[` of a link, `*` `_` `~` of emphasis, `` ` `` of code, `|` of a table
+/// cell, `#`, `\\`) escaped by a backslash, so a name is shown as written and never becomes
+/// a link (`[x](javascript:…)`), emphasis, code or a cell.
+pub fn markdown_text(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in terminal_safe(text).chars() {
+        match entity(c) {
+            Some(e) => out.push_str(e),
+            None if "\\`*_[]#|~".contains(c) => {
+                out.push('\\');
+                out.push(c);
+            }
+            None => out.push(c),
+        }
+    }
+    out
+}
+
+/// `text` as LaTeX text: control characters shown as in [`terminal_safe`] (`\u{1b}`, its
+/// backslash and braces then escaped), LaTeX's special characters escaped.
+pub fn latex_text(text: &str) -> String {
+    crate::report::latex::escape(&terminal_safe(text))
 }
 
 /// Writes `error: …` to stderr, control characters shown rather than obeyed. A stderr that
@@ -51,6 +85,16 @@ mod tests {
         assert_eq!(terminal_safe("arm\u{1b}[2J\u{1b}]0;owned\u{7}"), "arm\\u{1b}[2J\\u{1b}]0;owned\\u{7}");
         assert_eq!(terminal_safe("a\rb\u{202e}c"), "a\\u{d}b\\u{202e}c");
         assert_eq!(terminal_safe("two\nlines\tand θ̇₁"), "two\nlines\tand θ̇₁");
+    }
+
+    #[test]
+    fn markdown_links_and_latex_commands_stay_text() {
+        assert_eq!(markdown_text("[x](javascript:alert(1))"), "\\[x\\](javascript:alert(1))");
+        assert_eq!(markdown_text("*a* <b> `c` 'd'"), "\\*a\\* &lt;b&gt; \\`c\\` &#39;d&#39;");
+        assert_eq!(
+            latex_text("arm\u{1b}]0;x\u{7} 50% $\\"),
+            "arm\\textbackslash{}u\\{1b\\}]0;x\\textbackslash{}u\\{7\\} 50\\% \\$\\textbackslash{}"
+        );
     }
 
     #[test]

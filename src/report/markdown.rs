@@ -4,8 +4,8 @@
 
 use super::latex::{Named, put_in};
 use super::{
-    Run, compact, compact_list, convention_words, html_safe, state_units, tau_with_units, unit, vector_values,
-    with_units,
+    Run, compact, compact_list, convention_words, html_safe, markdown_text, state_units, tau_with_units, unit,
+    vector_values, with_units,
 };
 use crate::dynamics::Phase;
 use crate::worked::{Spelling, latex_name, print};
@@ -33,10 +33,10 @@ fn inline(value: &Named) -> String {
 pub fn markdown(run: &Run) -> String {
     let Run { model, robot, state, trace } = run;
     let mut out = String::new();
-    let _ = writeln!(out, "# Newton–Euler: {} — {}\n", html_safe(&model.id), html_safe(&model.name));
+    let _ = writeln!(out, "# Newton–Euler: {} — {}\n", markdown_text(&model.id), markdown_text(&model.name));
     let _ = writeln!(out, "- convention: {}", convention_words(robot.convention));
     if !model.source.is_empty() {
-        let _ = writeln!(out, "- source: {}", html_safe(&model.source));
+        let _ = writeln!(out, "- source: {}", markdown_text(&model.source));
     }
     let parameters: Vec<String> =
         model.parameters.iter().map(|p| format!("{} = {}", html_safe(&p.name), p.value)).collect();

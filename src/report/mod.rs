@@ -8,7 +8,7 @@ pub mod latex;
 mod markdown;
 mod table;
 
-pub use escape::{html_safe, print_error, terminal_safe};
+pub use escape::{html_safe, latex_text, markdown_text, print_error, terminal_safe};
 pub use json::{json, positive_zeros};
 pub use latex::latex;
 pub use markdown::markdown;

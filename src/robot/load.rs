@@ -4,24 +4,75 @@
 
 use super::error::{Place, RobotError, joined};
 use super::key_path::{key_path_at, shortened};
-use super::model::{LinkModel, Parameter, RobotModel, StateModel, TipModel};
+use super::model::{Floats, LinkModel, Parameter, Reading, RobotModel, StateModel, TipModel};
 use super::raw::{self, RawLink, RawRobot, RawValue, SpannedValue, Vector};
 use crate::dynamics::{Convention, JointKind};
 use crate::i18n::FileMsg;
 use crate::suggest;
 use crate::symbolic::{Expr, ParseContext, ParseError, Rational, Symbol, parse};
+use std::cell::RefCell;
 
 /// Loads a robot from the text of a TOML file; `file` names it in messages, `id` in lists.
 ///
 /// # Errors
 /// The first problem found, with its place.
 pub fn load(id: &str, file: &str, source: &str) -> Result<RobotModel, RobotError> {
+    load_with(id, file, source, Floats::Exact)
+}
+
+/// [`load`], with the file's floats read as `floats` says.
+///
+/// # Errors
+/// The first problem found, with its place.
+pub fn load_with(id: &str, file: &str, source: &str, floats: Floats) -> Result<RobotModel, RobotError> {
     // Syntax first, so that a broken line is reported as such and not as a missing key.
     toml::from_str::<toml::Table>(source).map_err(|e| syntax_error(file, source, &e))?;
     let raw: RawRobot = toml::from_str(source).map_err(|e| shape_error(file, source, &e))?;
-    let mut loader = Loader { file, source, parameters: Vec::new() };
+    let mut loader = Loader { file, source, parameters: Vec::new(), floats, readings: RefCell::default() };
     loader.parameters = loader.parameters(&raw)?;
-    loader.model(id, raw)
+    let mut model = loader.model(id, raw)?;
+    model.readings = loader.readings.into_inner();
+    Ok(model)
+}
+
+/// The exact value that float `x` means ([`Floats::Exact`]) and how it is shown, if it is
+/// not the decimal `literal` already: kπ/m first, then the shortest decimal that reads back
+/// as `x`, then a decimal of at most 10 significant digits within two units of `x`'s last place.
+fn meant(x: f64, literal: &Rational) -> Option<(Expr, String)> {
+    if x == 0.0 || !x.is_finite() {
+        return None;
+    }
+    let ulp = f64::from_bits(x.abs().to_bits() + 1) - x.abs();
+    let near = |y: f64| (x - y).abs() <= 2.0 * ulp;
+    for m in 1..=12_i64 {
+        let k = (x * m as f64 / std::f64::consts::PI).round();
+        // In lowest terms only (2π/4 is found as π/2), and within four turns.
+        if k != 0.0 && k.abs() <= 4.0 * m as f64 && near(k * std::f64::consts::PI / m as f64) {
+            let k = k as i64;
+            if gcd(k.unsigned_abs(), m.unsigned_abs()) == 1 {
+                let sign = if k < 0 { "−" } else { "" };
+                let top = if k.abs() == 1 { "π".to_string() } else { format!("{}π", k.abs()) };
+                let shown = if m == 1 { format!("{sign}{top}") } else { format!("{sign}{top}/{m}") };
+                return Some((Expr::ratio(k, m) * Expr::pi(), shown));
+            }
+        }
+    }
+    // The shortest decimal that reads back as x, when it is short; else a short one near it.
+    let shortest = format!("{x:e}");
+    let digits = shortest.split('e').next().unwrap_or_default().bytes().filter(u8::is_ascii_digit).count();
+    let (text, y) = if digits <= 10 {
+        (shortest, x)
+    } else {
+        let text = format!("{x:.9e}");
+        let y: f64 = text.parse().ok()?;
+        (text, y)
+    };
+    let exact = Rational::from_decimal(&text).filter(|r| near(y) && r != literal)?;
+    Some((Expr::num(exact), format!("{y}")))
+}
+
+fn gcd(a: u64, b: u64) -> u64 {
+    if b == 0 { a } else { gcd(b, a % b) }
 }
 
 /// A file that is not TOML: where the parser stopped, and how TOML is written.
@@ -167,6 +218,10 @@ struct Loader<'a> {
     source: &'a str,
     /// The file's `[parameters]`, once read: every other value may use them.
     parameters: Vec<Parameter>,
+    /// How floats are read.
+    floats: Floats,
+    /// The floats read as exact values so far.
+    readings: RefCell<Vec<Reading>>,
 }
 
 impl Loader<'_> {
@@ -229,6 +284,7 @@ impl Loader<'_> {
             links,
             state,
             tip,
+            readings: Vec::new(),
         };
         model
             .check_physics()
@@ -433,9 +489,17 @@ impl Loader<'_> {
             // Every finite float is an exact rational: the decimal as written.
             RawValue::Number(x) => {
                 let written = self.source.get(v.span()).unwrap_or_default();
-                Rational::from_float_text(*x, written)
-                    .map(Expr::num)
-                    .ok_or_else(|| self.error(at, key, &FileMsg::Infinite { written }).hint(&FileMsg::WriteFinite))?
+                let literal = Rational::from_float_text(*x, written)
+                    .ok_or_else(|| self.error(at, key, &FileMsg::Infinite { written }).hint(&FileMsg::WriteFinite))?;
+                match meant(*x, &literal).filter(|_| self.floats == Floats::Exact) {
+                    Some((exact, shown)) => {
+                        let reading =
+                            Reading { key: key.to_string(), written: written.trim().to_string(), exact: shown };
+                        self.readings.borrow_mut().push(reading);
+                        exact
+                    }
+                    None => Expr::num(literal),
+                }
             }
             RawValue::Text(text) => parse(text, ctx).map_err(|e| self.parse_error(v, text, key, ctx, &e))?,
         };

@@ -10,8 +10,8 @@ mod read;
 
 pub use bundled::{BUNDLED, DEFAULT};
 pub use error::{Place, RobotError, Warning};
-pub use load::load;
-pub use model::{LinkModel, Parameter, RobotModel, StateModel, TipModel, UnknownParameter};
+pub use load::{load, load_with};
+pub use model::{Floats, LinkModel, Parameter, Reading, RobotModel, StateModel, TipModel, UnknownParameter};
 pub use read::{MAX_FILE_BYTES, read_text};
 
 use crate::i18n::FileMsg;
@@ -23,11 +23,19 @@ use std::path::Path;
 /// # Errors
 /// An unknown id (with the near one), an unreadable file, or the file's first problem.
 pub fn resolve(name: &str) -> Result<RobotModel, RobotError> {
+    resolve_with(name, Floats::Exact)
+}
+
+/// [`resolve`], with a file's floats read as `floats` says (bundled robots write theirs exactly).
+///
+/// # Errors
+/// As [`resolve`].
+pub fn resolve_with(name: &str, floats: Floats) -> Result<RobotModel, RobotError> {
     let path = Path::new(name);
     if !BUNDLED.iter().any(|(id, _)| *id == name) && (path.extension().is_some_and(|e| e == "toml") || path.exists()) {
         let text = read_text(path).map_err(|e| e.hint(&FileMsg::GiveRobot))?;
         let id = path.file_stem().map_or_else(|| name.to_string(), |s| s.to_string_lossy().into_owned());
-        return load(&id, name, &text);
+        return load_with(&id, name, &text, floats);
     }
     bundled(name)
 }

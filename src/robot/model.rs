@@ -92,6 +92,32 @@ pub struct RobotModel {
     pub state: Option<StateModel>,
     /// The tip load (zero if the file gives none).
     pub tip: TipModel,
+    /// The file's floats read as the exact values they mean, in the file's order (empty for a
+    /// file read with [`Floats::Literal`]), for a notice.
+    pub readings: Vec<Reading>,
+}
+
+/// How a robot file's floats are read.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Floats {
+    /// A float that is, within two units in its last place, kπ/m (m ≤ 12, |k/m| ≤ 4) or a
+    /// decimal of at most 10 significant digits is that exact value (`1.5707963267948966` is
+    /// π/2, `0.43180000000000002` is 0.4318); any other is the decimal as written.
+    #[default]
+    Exact,
+    /// Every float is the decimal as written.
+    Literal,
+}
+
+/// A float of the file read as the exact value it means.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Reading {
+    /// Its key (`links[1].alpha`).
+    pub key: String,
+    /// The number as written.
+    pub written: String,
+    /// The value it was read as (`π/2`, `0.4318`).
+    pub exact: String,
 }
 
 impl RobotModel {

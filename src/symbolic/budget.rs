@@ -1,8 +1,13 @@
 //! One work budget for the algebra, as egg bounds its runs: the costly steps (a product of
 //! two terms, a term merged into a sum, a node laid out for printing, a fold or factoring
-//! step) each draw one unit where the work happens. When a run's units or time run out the
-//! algebra stops — every further operation returns `Undefined` at once — and the run says
-//! why ([`Stop`]), which becomes the user's message.
+//! step) each draw units where the work happens. When a run's units run out the algebra
+//! stops — every further operation returns `Undefined` at once — and the run says why
+//! ([`Stop`]), which becomes the user's message.
+//!
+//! The verdict is the units alone, so the same input gives the same answer on any machine
+//! under any load (SPEC §2). A wall-clock guard stays as a last resort, set far above what
+//! the units can cost even on a slow, busy machine; when it fires, the stop says the machine
+//! was too slow ([`Stop::Time`]), never that the input was too large.
 //!
 //! Without an enclosing [`within`], work is unbounded (library callers decide). Runs nest: an
 //! inner run gets the smaller of its own limits and what the outer one has left, and what it
@@ -14,18 +19,19 @@ use std::time::{Duration, Instant};
 /// How much one run may spend.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Limits {
-    /// Units of work (about 50 ns and at most a few hundred bytes each).
+    /// Units of work (about 50 ns and at most a few hundred bytes each): the verdict.
     pub work: u64,
-    /// Wall-clock time.
+    /// The wall-clock guard: a last resort, far above what `work` takes, for a machine too
+    /// slow to finish at all.
     pub time: Duration,
 }
 
 impl Limits {
-    /// What one command may spend on algebra: 20 million steps (well under 500 MB) or
-    /// 1.5 s, so that with what follows a stop (freeing, the message) it ends within 2 s.
-    pub const COMMAND: Limits = Limits { work: 20_000_000, time: Duration::from_millis(1500) };
+    /// What one command may spend on algebra: 20 million steps (about 1 s idle and well
+    /// under 500 MB); the guard, 60 s, is some fifty times what they take on an idle machine.
+    pub const COMMAND: Limits = Limits { work: 20_000_000, time: Duration::from_secs(60) };
     /// What reading one expression may spend (parsing expands products and angle sums).
-    pub const PARSE: Limits = Limits { work: 1_000_000, time: Duration::from_millis(500) };
+    pub const PARSE: Limits = Limits { work: 1_000_000, time: Duration::from_secs(30) };
 }
 
 /// Why a run stopped.
@@ -34,8 +40,8 @@ pub enum Stop {
     #[error("the algebra needed more than {0} steps")]
     /// The work limit (units of algebra) was reached.
     Work(u64),
-    #[error("the algebra took longer than {:.1} s", .0.as_secs_f64())]
-    /// The time limit was reached.
+    #[error("the machine was too slow: the algebra ran for more than {:.0} s", .0.as_secs_f64())]
+    /// The wall-clock guard fired: the machine was too slow (not the input too large).
     Time(Duration),
 }
 

@@ -250,8 +250,11 @@ fn error(input: &str, at: usize, message: impl Into<String>, hint: Option<String
     ParseError { input: input.to_string(), at, message: message.into(), hint }
 }
 
-/// The algebra's budget ran out at `at`.
+/// The algebra's budget ran out at `at` (or its clock guard fired: the machine was too slow).
 fn too_large(input: &str, at: usize, stop: budget::Stop) -> ParseError {
+    if let budget::Stop::Time(_) = stop {
+        return error(input, at, format!("this could not be expanded: {stop}"), Some("run it again".into()));
+    }
     let message = format!("this is too large to expand ({stop})");
     let hint = Some("every product, power and sine of a sum is expanded: use fewer terms or a lower power".into());
     error(input, at, message, hint)

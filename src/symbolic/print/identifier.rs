@@ -1,7 +1,8 @@
 //! Names and comments in generated code: what a robot file says (its file name, its
 //! parameters' names) never reaches the code unchecked. An identifier keeps ASCII letters,
-//! digits and `_` (anything else becomes `_`), never starts with a digit, is no keyword or
-//! name the generated code uses, and differs from every other one; a comment never ends its
+//! digits and `_` (anything else becomes `_`), never starts with a digit, is no keyword, no
+//! name of the language's prelude (`None`, `NULL`, `len`) or name the generated code uses, and
+//! differs from every other one; a comment never ends its
 //! line or its block early.
 
 /// The language of generated code.
@@ -79,6 +80,183 @@ const C: &[&str] = &[
     "_Thread_local",
 ];
 
+/// Rust's prelude and primitive types: `None`, `Some`, `Ok`, `Err` are patterns, so `let None
+/// = …` does not compile, and the others would shadow what a reader expects.
+const RUST_PRELUDE: &[&str] = &[
+    "None",
+    "Some",
+    "Ok",
+    "Err",
+    "Option",
+    "Result",
+    "Vec",
+    "String",
+    "Box",
+    "Copy",
+    "Clone",
+    "Send",
+    "Sync",
+    "Sized",
+    "Unpin",
+    "Drop",
+    "Fn",
+    "FnMut",
+    "FnOnce",
+    "Default",
+    "Eq",
+    "PartialEq",
+    "Ord",
+    "PartialOrd",
+    "Iterator",
+    "IntoIterator",
+    "DoubleEndedIterator",
+    "ExactSizeIterator",
+    "Extend",
+    "FromIterator",
+    "ToString",
+    "ToOwned",
+    "From",
+    "Into",
+    "TryFrom",
+    "TryInto",
+    "AsRef",
+    "AsMut",
+    "drop",
+    "core",
+    "alloc",
+    "bool",
+    "char",
+    "str",
+    "i8",
+    "i16",
+    "i32",
+    "i64",
+    "i128",
+    "isize",
+    "u8",
+    "u16",
+    "u32",
+    "u64",
+    "u128",
+    "usize",
+    "f32",
+];
+
+/// What `math.h` (and what it includes) defines as macros or functions: a variable of that
+/// name is a syntax error (`NAN`, `M_E`, `NULL`) or hides a function.
+const C_PRELUDE: &[&str] = &[
+    "NULL",
+    "EOF",
+    "errno",
+    "HUGE_VAL",
+    "HUGE_VALF",
+    "HUGE_VALL",
+    "FP_NAN",
+    "FP_INFINITE",
+    "FP_ZERO",
+    "FP_SUBNORMAL",
+    "FP_NORMAL",
+    "FP_ILOGB0",
+    "FP_ILOGBNAN",
+    "MATH_ERRNO",
+    "MATH_ERREXCEPT",
+    "math_errhandling",
+    "M_E",
+    "M_LOG2E",
+    "M_LOG10E",
+    "M_LN2",
+    "M_LN10",
+    "M_PI_2",
+    "M_PI_4",
+    "M_1_PI",
+    "M_2_PI",
+    "M_2_SQRTPI",
+    "M_SQRT2",
+    "M_SQRT1_2",
+    "fpclassify",
+    "isfinite",
+    "isinf",
+    "isnan",
+    "isnormal",
+    "signbit",
+    "isgreater",
+    "isgreaterequal",
+    "isless",
+    "islessequal",
+    "islessgreater",
+    "isunordered",
+    "acos",
+    "asin",
+    "atan",
+    "atan2",
+    "cosh",
+    "sinh",
+    "tanh",
+    "exp",
+    "log",
+    "log10",
+    "log2",
+    "fabs",
+    "floor",
+    "ceil",
+    "fmod",
+    "hypot",
+    "cbrt",
+    "round",
+    "trunc",
+    "j0",
+    "j1",
+    "jn",
+    "y0",
+    "y1",
+    "yn",
+    "erf",
+    "erfc",
+    "gamma",
+    "lgamma",
+    "tgamma",
+    "remainder",
+    "scalbn",
+    "ldexp",
+    "frexp",
+    "modf",
+    "fmin",
+    "fmax",
+    "fma",
+    "nan",
+];
+
+/// Python's builtins that a reader would not expect shadowed.
+const PYTHON_PRELUDE: &[&str] = &[
+    "abs",
+    "all",
+    "any",
+    "bool",
+    "complex",
+    "dict",
+    "divmod",
+    "float",
+    "int",
+    "len",
+    "list",
+    "max",
+    "min",
+    "pow",
+    "print",
+    "range",
+    "round",
+    "set",
+    "str",
+    "sum",
+    "tuple",
+    "object",
+    "Ellipsis",
+    "NotImplemented",
+    "__name__",
+    "__file__",
+    "__builtins__",
+];
+
 const PYTHON: &[&str] = &[
     "False", "None", "True", "and", "as", "assert", "async", "await", "break", "class", "continue", "def", "del",
     "elif", "else", "except", "finally", "for", "from", "global", "if", "import", "in", "is", "lambda", "nonlocal",
@@ -86,15 +264,15 @@ const PYTHON: &[&str] = &[
 ];
 
 fn reserved(name: &str, language: Language) -> bool {
-    let keywords = match language {
-        Language::Rust => RUST,
-        Language::C => C,
-        Language::Python => PYTHON,
+    let (keywords, prelude) = match language {
+        Language::Rust => (RUST, RUST_PRELUDE),
+        Language::C => (C, C_PRELUDE),
+        Language::Python => (PYTHON, PYTHON_PRELUDE),
     };
     // Temporaries are x0, x1, … and Craig's s1, c12.
     let temporary =
         name.len() > 1 && name.starts_with(['x', 's', 'c']) && name[1..].bytes().all(|b| b.is_ascii_digit());
-    GENERATED.contains(&name) || keywords.contains(&name) || temporary
+    GENERATED.contains(&name) || keywords.contains(&name) || prelude.contains(&name) || temporary
 }
 
 /// `raw` as an identifier of `language` (see the module docs): `2link_tau` → `robot_2link_tau`,
@@ -157,6 +335,11 @@ mod tests {
         assert_eq!(identifier("θ1", Language::C), "robot__1");
         assert_eq!(identifier("__x", Language::C), "robot___x");
         assert_eq!(identifier("_", Language::Rust), "robot__");
+        assert_eq!(rust("None"), "None_");
+        assert_eq!(rust("Err"), "Err_");
+        assert_eq!(identifier("NULL", Language::C), "NULL_");
+        assert_eq!(identifier("M_E", Language::C), "M_E_");
+        assert_eq!(identifier("len", Language::Python), "len_");
         let p = parameter_identifiers(&["m-1".into(), "m_1".into(), "math".into()], Language::Python);
         assert_eq!(p, ["m_1", "m_1_", "math_"]);
     }
