@@ -290,6 +290,28 @@ fn trajectory_is_at_rest_at_both_ends_and_reaches_the_goal() {
     }
 }
 
+#[test]
+fn trajectories_end_exactly_at_t_and_the_target() {
+    // T = 123.456 ended at 123.45599999999999, q(T) some ulps off the target, q̈(T) ≈ 5e-19.
+    let rows = stdout(&nelab(
+        &["trajectory", "planar2r", "--from", "0.1,-2.9", "--to", "1.3,0.7", "--time", "123.456", "--steps", "1001"],
+        "",
+    ));
+    let last = numbers(rows.lines().last().expect("rows"));
+    assert_eq!(last, vec![123.456, 1.3, 0.7, 0.0, 0.0, 0.0, 0.0]);
+    // Any ends, any T: q(T) = q₁, q̇(T) = q̈(T) = 0 exactly, and t = T at the last sample.
+    let mut rng = common::Rng::new(27);
+    for _ in 0..2000 {
+        let (from, to) = (vec![rng.uniform(-9.0, 9.0)], vec![rng.uniform(-9.0, 9.0)]);
+        let big_t = rng.uniform(1e-3, 1e3);
+        let path = Quintic::new(from, to.clone(), big_t).expect("a move");
+        let steps = 2 + rng.index(5000);
+        let (t, end) = path.samples(steps).last().expect("samples");
+        assert_eq!(t, big_t, "{steps} steps");
+        assert_eq!((end.q, end.qd, end.qdd), (to, vec![0.0], vec![0.0]));
+    }
+}
+
 /// Rows of planar2r as `t,q1,q2,qd1,qd2,qdd1,qdd2` values, varied and reproducible.
 fn planar_values(rows: usize) -> Vec<[f64; 7]> {
     (0..rows)

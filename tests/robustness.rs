@@ -11,9 +11,10 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-/// Wall-clock bound for one run: the algebra's budget is 1.5 s; the rest is slack for a
-/// loaded machine (the budget, not this bound, is what keeps a run short).
-const BOUND: Duration = Duration::from_secs(10);
+/// Wall-clock bound for one run, against a hang only: the algebra's budget is counted in
+/// units (20 million, 1–2 s idle, several seconds on a busy machine) and its clock guard is
+/// 60 s; the budget, not this bound, is what keeps a run short.
+const BOUND: Duration = Duration::from_secs(90);
 
 fn nelab(args: &[&str]) -> Output {
     let start = Instant::now();
@@ -127,8 +128,9 @@ fn derive_on_many_links_finishes_or_says_why() {
     // Code for machines does not expand anything: any number of links.
     let out = nelab(&["derive", &twelve, "--format", "c"]);
     assert!(out.status.success() && text(&out.stdout).contains("out[11] = "), "{}", text(&out.stderr));
-    let out = nelab(&["derive", &seven, "--format", "json"]);
-    assert!(matches!(out.status.code(), Some(0 | 2)), "{}", text(&out.stderr));
+    // Seven links need more than the 20 million units: on any machine, under any load.
+    let err = fails(&["derive", &seven, "--format", "json"]);
+    assert!(err.contains("more than 20000000 steps"), "{err}");
 }
 
 #[test]
@@ -238,15 +240,16 @@ fn unwritable_output_is_an_exit_status_not_a_panic() {
 /// A robot file whose stem and parameter names are hostile to every target language.
 fn hostile_robot(dir: &Path, stem: &str) -> PathBuf {
     let file = dir.join(format!("{stem}.toml"));
-    let parameters = ["q", "def", "math", "fn", "int", "x0", "s1"];
+    // R12 (issue 27): Rust's prelude (`let None = …` is a pattern), C's and Python's.
+    let parameters = ["q", "def", "math", "fn", "int", "x0", "s1", "None", "Some", "Ok", "Err", "NULL", "M_E", "len"];
     let mut text = String::from(
         "name = \"hostile\"\nconvention = \"standard\"\ngravity = [0, \"-g\", 0]\n[parameters]\ng = 9.81\n",
     );
     for (k, p) in parameters.iter().enumerate() {
-        text.push_str(&format!("{p} = 0.{}\n", k + 1));
+        text.push_str(&format!("{p} = 0.{}\n", k + 11));
     }
     text.push_str("[[links]]\njoint = \"revolute\"\ntheta = 0\nd = 0\na = \"q + x0\"\nalpha = 0\nmass = \"def + s1\"\ncom = [\"math\", 0, 0]\ninertia = { xx = 0, yy = 0, zz = \"fn\" }\n");
-    text.push_str("[[links]]\njoint = \"revolute\"\ntheta = 0\nd = 0\na = \"int\"\nalpha = 0\nmass = 1\ncom = [0.5, 0, 0]\ninertia = { xx = 0, yy = 0, zz = 0.1 }\n");
+    text.push_str("[[links]]\njoint = \"revolute\"\ntheta = 0\nd = 0\na = \"int\"\nalpha = 0\nmass = \"1 + None + Some + Ok + Err + NULL + M_E + len\"\ncom = [0.5, 0, 0]\ninertia = { xx = 0, yy = 0, zz = 0.1 }\n");
     fs::write(&file, text).expect("write");
     file
 }
@@ -306,4 +309,336 @@ fn names_from_files_are_shown_not_obeyed() {
     assert!(markdown.contains("&lt;script&gt;") && !markdown.contains("<script>"), "{markdown}");
     let err = fails(&["check", "planar2r", "--tau", "1", "q1 \u{1b}[2J"]);
     assert!(!err.contains('\u{1b}') && err.contains("\\u{1b}"), "{err:?}");
+}
+
+// Issue 27: the same answer on any machine, and nothing unbounded.
+
+/// `nelab args` beside `2 × cores` spinning threads of this process, with no wall-clock bound:
+/// the answer must not depend on how fast the machine is.
+fn nelab_loaded(args: &[&str]) -> Output {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let busy = std::thread::available_parallelism().map_or(2, std::num::NonZeroUsize::get) * 2;
+    let stop = AtomicBool::new(false);
+    std::thread::scope(|scope| {
+        for _ in 0..busy {
+            scope.spawn(|| {
+                let mut x = 1u64;
+                while !stop.load(Ordering::Relaxed) {
+                    x = std::hint::black_box(x.wrapping_mul(6364136223846793005).wrapping_add(1));
+                }
+            });
+        }
+        let out = Command::new(env!("CARGO_BIN_EXE_nelab")).args(args).output().expect("the binary runs");
+        stop.store(true, Ordering::Relaxed);
+        out
+    })
+}
+
+#[test]
+fn work_limits_give_the_idle_answer_on_a_loaded_machine() {
+    let dir = scratch("loaded");
+    let path = |n: usize| {
+        let file = dir.join(format!("arm{n}.toml"));
+        fs::write(&file, arm(n)).expect("write");
+        file.to_str().expect("utf-8 path").to_string()
+    };
+    let (six, seven) = (path(6), path(7));
+    // Six links take about 6 million of the 20 million units (about 1 s idle, several seconds
+    // beside busy threads); seven links need more than 20 million, two thirds of a check of
+    // puma560's τ₁ (6.7 million) is spent deciding that `q1` is not it.
+    for (args, status) in [
+        (vec!["derive", six.as_str()], 0),
+        (vec!["derive", seven.as_str(), "--format", "json"], 2),
+        (vec!["check", "puma560", "--tau", "1", "q1", "--format", "json"], 1),
+    ] {
+        let idle = Command::new(env!("CARGO_BIN_EXE_nelab")).args(&args).output().expect("runs");
+        let loaded = nelab_loaded(&args);
+        let what = args.join(" ");
+        assert_eq!(idle.status.code(), Some(status), "{what} idle: {}", text(&idle.stderr));
+        assert_eq!(loaded.status.code(), Some(status), "{what} loaded: {}", text(&loaded.stderr));
+        assert_eq!(text(&loaded.stdout), text(&idle.stdout), "{what}: another answer under load");
+        assert_eq!(text(&loaded.stderr), text(&idle.stderr), "{what}: another message under load");
+        if status == 2 {
+            let err = text(&loaded.stderr);
+            assert!(err.contains("too large") && err.contains("20000000 steps"), "{err}");
+        }
+    }
+}
+
+#[test]
+fn the_units_a_derive_spends_are_the_same_in_every_run() {
+    use nelab::symbolic::budget::{Limits, spent, within};
+    // Each run in a fresh thread: a fresh table of expressions, as a new process has.
+    let run = |args: &'static [&'static str]| {
+        std::thread::spawn(move || {
+            let cli = <nelab::cli::Cli as clap::Parser>::parse_from(args);
+            let before = spent();
+            let all = Limits { work: u64::MAX / 4, time: Duration::from_secs(3600) };
+            let mut out = Vec::new();
+            let ok = within(all, || nelab::cli::run(cli.command.as_ref().expect("a command"), &mut out).is_ok());
+            (spent() - before, ok, out)
+        })
+        .join()
+        .expect("the run ends")
+    };
+    // The biggest bundled derive: its units, far under the limit of 20 million.
+    let args: &[&str] = &["nelab", "derive", "puma560", "--form", "mvg"];
+    let (first, second) = (run(args), run(args));
+    assert_eq!(first.1, Ok(true));
+    assert_eq!(first.0, second.0, "the same derive spent other units");
+    assert_eq!(first.2, second.2);
+    assert!(first.0 > 100_000 && first.0 < 2_000_000, "puma560 --form mvg spent {} units", first.0);
+}
+
+/// `x` written with 17 significant digits, as CAD exports and `repr` of NumPy's values write it.
+fn seventeen(x: f64) -> String {
+    if x == 0.0 {
+        return "0.0".into();
+    }
+    let decimals = usize::try_from(16 - x.abs().log10().floor() as i64).unwrap_or(0);
+    format!("{x:.decimals$}")
+}
+
+/// A random arm of 1–3 links whose every number is written with 17 digits: α, θ multiples of
+/// π/2, lengths and masses short decimals, centres of mass thirds of them (no short decimal).
+fn seventeen_digit_arm(rng: &mut common::Rng, k: usize) -> String {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let convention = ["standard", "modified"][k % 2];
+    let mut file =
+        format!("name = \"arm {k}\"\nconvention = \"{convention}\"\ngravity = [0, 0, {}]\n", seventeen(-9.81));
+    let short = |rng: &mut common::Rng| (1 + rng.index(999)) as f64 / 1000.0;
+    for _ in 0..=rng.index(3) {
+        let prismatic = rng.coin();
+        let alpha = [0.0, FRAC_PI_2, -FRAC_PI_2, PI][rng.index(4)];
+        let theta = [0.0, FRAC_PI_2, -FRAC_PI_2][rng.index(3)];
+        let (a, d, mass) = (short(rng), if rng.coin() { short(rng) } else { 0.0 }, 5.0 * short(rng));
+        let com: Vec<String> = (0..3).map(|_| seventeen(short(rng) / 3.0)).collect();
+        let inertia: Vec<String> = (0..3).map(|_| seventeen(short(rng) / 10.0)).collect();
+        file.push_str(&format!(
+            "[[links]]\njoint = \"{}\"\ntheta = {}\nd = {}\na = {}\nalpha = {}\nmass = {}\ncom = [{}]\ninertia = {{ xx = {}, yy = {}, zz = {} }}\n",
+            if prismatic { "prismatic" } else { "revolute" },
+            seventeen(theta),
+            seventeen(d),
+            seventeen(a),
+            seventeen(alpha),
+            seventeen(mass),
+            com.join(", "),
+            inertia[0],
+            inertia[1],
+            inertia[2],
+        ));
+    }
+    file
+}
+
+#[test]
+fn every_small_arm_with_seventeen_digit_data_derives_within_the_limit() {
+    let dir = scratch("seventeen");
+    let mut rng = common::Rng::new(27);
+    let mut kinds = std::collections::BTreeSet::new();
+    for k in 0..50 {
+        let source = seventeen_digit_arm(&mut rng, k);
+        kinds
+            .extend(source.lines().filter(|l| l.starts_with("joint") || l.starts_with("convention")).map(String::from));
+        let file = dir.join(format!("arm{k}.toml"));
+        fs::write(&file, &source).expect("write");
+        let out = nelab(&["derive", file.to_str().expect("path")]);
+        assert_eq!(out.status.code(), Some(0), "{source}\n{}", text(&out.stderr));
+        assert!(text(&out.stdout).contains("τ₁ = "), "{}", text(&out.stdout));
+        // α and θ multiples of π/2 read as π/2: the notice names each.
+        assert!(!source.contains("1.5707963267948966") || text(&out.stderr).contains("π/2"), "{source}");
+    }
+    assert_eq!(kinds.len(), 4, "both conventions and both joint types: {kinds:?}");
+}
+
+#[test]
+fn floats_that_mean_exact_values_are_read_as_them_with_a_notice() {
+    let dir = scratch("exact");
+    let write = |folder: &str, alpha: &str, a: &str| {
+        fs::create_dir_all(dir.join(folder)).expect("a folder");
+        let file = dir.join(folder).join("arm.toml");
+        let source =
+            arm(2).replace("alpha = \"pi/2\"", &format!("alpha = {alpha}")).replace("a = 0.3", &format!("a = {a}"));
+        fs::write(&file, source).expect("write");
+        file.to_str().expect("path").to_string()
+    };
+    let doubles = write("doubles", "1.5707963267948966", "0.29999999999999999");
+    let exact = write("exact", "\"pi/2\"", "0.3");
+    let derive = |file: &str, extra: &[&str], lang: &str| {
+        let out = Command::new(env!("CARGO_BIN_EXE_nelab"))
+            .args(["derive", file])
+            .args(extra)
+            .env("LC_ALL", lang)
+            .output()
+            .expect("runs");
+        assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+        (text(&out.stdout), text(&out.stderr))
+    };
+    let (read, notice) = derive(&doubles, &[], "C");
+    let (written, quiet) = derive(&exact, &[], "C");
+    assert_eq!(read, written, "π/2 and 0.3 written as doubles give another closed form");
+    assert!(quiet.is_empty(), "{quiet}");
+    assert!(notice.contains("notice: links[1].alpha = 1.5707963267948966 read as π/2"), "{notice}");
+    assert!(
+        notice.contains("links[1].a = 0.29999999999999999 read as 0.3") && notice.contains("--literal"),
+        "{notice}"
+    );
+    let (_, aviso) = derive(&doubles, &[], "pt_BR.UTF-8");
+    assert!(aviso.contains("aviso: links[1].alpha = 1.5707963267948966 lido como π/2"), "{aviso}");
+    // --literal keeps the numbers as written: cos α is then not 0, and the form is another.
+    let (literal, silent) = derive(&doubles, &["--literal"], "C");
+    assert!(silent.is_empty(), "{silent}");
+    assert_ne!(literal, written);
+}
+
+#[test]
+fn plot_and_trajectory_steps_are_bounded_and_say_so() {
+    let dir = scratch("steps");
+    let svg = dir.join("tau.svg");
+    let svg = svg.to_str().expect("path");
+    let plot =
+        |steps: &'static str| vec!["plot", "planar2r", "--from", "0,0", "--to", "1,1", "--steps", steps, "-o", svg];
+    // R1 (capacity overflow, exit 101), R2 (SIGABRT asking for 104 GB), R3 (a million samples).
+    for steps in ["18446744073709551615", "1000000000", "3000000", "10001"] {
+        let err = fails(&plot(steps));
+        assert!(err.contains("more than the 10000 samples") && err.contains("--steps 10000 or fewer"), "{err}");
+    }
+    assert!(!Path::new(svg).exists(), "a refused figure was written");
+    let out = nelab(&plot("10000"));
+    assert!(out.status.success() && text(&out.stdout).contains("(10000 samples, 2 joints)"), "{}", text(&out.stderr));
+    // R7: days of output.
+    let err = fails(&["trajectory", "planar2r", "--from", "0,0", "--to", "1,1", "--steps", "1000000000000"]);
+    assert!(err.contains("more than the 1000000 rows"), "{err}");
+    // The bounds are in --help.
+    for command in ["plot", "trajectory"] {
+        let help = text(&nelab(&[command, "--help"]).stdout);
+        assert!(help.contains("1000000") && help.contains("10000"), "{command} --help: {help}");
+    }
+    let help = text(&nelab(&["batch", "--help"]).stdout);
+    assert!(help.contains("at most 4 per core"), "{help}");
+}
+
+#[test]
+fn moves_and_rows_whose_numbers_overflow_are_refused() {
+    // R5: q₁ − q₀ beyond a double, or T so short that q̈ is.
+    for args in [
+        vec!["trajectory", "planar2r", "--from", "-1e308,0", "--to", "1e308,1"],
+        vec!["trajectory", "planar2r", "--from", "0,0", "--to", "1,1", "--time", "1e-300"],
+    ] {
+        let err = fails(&args);
+        assert!(err.contains("too large for a double") && err.contains("hint:"), "{err}");
+    }
+    // A move that stays finite is nelab's own output, and batch reads it back.
+    let rows = nelab(&["trajectory", "planar2r", "--from", "-1e150,0", "--to", "1e150,1", "--time", "1e-3"]);
+    assert!(rows.status.success(), "{}", text(&rows.stderr));
+    assert!(!text(&rows.stdout).contains("NaN") && !text(&rows.stdout).contains("inf"));
+    // R6: finite rows whose τ overflows are an error at their line, not NaN with exit 0.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_nelab"))
+        .args(["batch", "planar2r", "--format", "json"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("runs");
+    let input = "t,q1,q2,qd1,qd2,qdd1,qdd2\n0,0,0,1,1,0,0\n0.1,0,0,1e200,1e200,0,0\n";
+    std::io::Write::write_all(&mut child.stdin.take().expect("stdin"), input.as_bytes()).expect("write");
+    let out = child.wait_with_output().expect("ends");
+    let err = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("<stdin>:3:1: τ1 is not a finite number"), "{err}");
+    assert!(!text(&out.stdout).contains("null"), "{}", text(&out.stdout));
+}
+
+#[test]
+fn batch_threads_are_bounded() {
+    // R4: ten thousand threads for one row took more than 20 s.
+    let dir = scratch("jobs");
+    let rows = dir.join("rows.csv");
+    fs::write(&rows, "t,q1,q2,qd1,qd2,qdd1,qdd2\n0,0.5,0.1,0,0,0,0\n").expect("write");
+    let rows = rows.to_str().expect("path");
+    let err = fails(&["batch", "planar2r", rows, "--jobs", "10000"]);
+    let cores = std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get);
+    assert!(err.contains(&format!("give --jobs {} or fewer", 4 * cores)), "{err}");
+    let out = nelab(&["batch", "planar2r", rows, "--jobs", &(4 * cores).to_string()]);
+    assert!(out.status.success() && text(&out.stdout).starts_with("t,tau1,tau2\n0.0,"), "{}", text(&out.stderr));
+}
+
+#[test]
+fn a_figure_is_written_only_to_a_regular_file() {
+    // R8: a FIFO blocked the writer forever.
+    if !common::tool("mkfifo") {
+        return;
+    }
+    let dir = scratch("fifo-out");
+    let fifo = dir.join("tau.svg");
+    assert!(Command::new("mkfifo").arg(&fifo).status().expect("mkfifo").success());
+    for output in [fifo.to_str().expect("path"), "/dev/null", dir.to_str().expect("path")] {
+        let err = fails(&["plot", "planar2r", "--from", "0,0", "--to", "1,1", "-o", output]);
+        assert!(err.contains("is not a regular file"), "{err}");
+    }
+}
+
+#[test]
+fn names_from_files_are_escaped_in_every_format() {
+    let dir = scratch("file-names");
+    // R11: ESC and BEL in the file's name; R19: a Markdown link in the robot's name.
+    let file = dir.join("arm\u{1b}]0;owned\u{7}.toml");
+    let link = "[click](javascript:alert(1)) *x* `y`";
+    fs::write(&file, arm(1).replace("name = \"arm\"", &format!("name = \"{link}\""))).expect("write");
+    let path = file.to_str().expect("path");
+    let svg = dir.join("tau\u{1b}[2J.svg");
+    let svg = svg.to_str().expect("path");
+    for args in [
+        vec!["derive", path],
+        vec!["derive", path, "--format", "latex"],
+        vec!["trace", path, "--format", "latex"],
+        vec!["trace", path, "--format", "markdown"],
+        vec!["trace", path],
+        vec!["plot", path, "--from", "0", "--to", "1", "-o", svg],
+    ] {
+        let out = nelab(&args);
+        assert!(out.status.success(), "{}: {}", args.join(" "), text(&out.stderr));
+        let shown = text(&out.stdout);
+        assert!(!shown.contains('\u{1b}') && !shown.contains('\u{7}'), "{}: {shown:?}", args.join(" "));
+        assert!(shown.contains("u{1b}") || shown.contains(r"u\{1b\}"), "{}: {shown}", args.join(" "));
+    }
+    let markdown = text(&nelab(&["trace", path, "--format", "markdown"]).stdout);
+    assert!(markdown.contains(r"\[click\](javascript:alert(1)) \*x\* \`y\`"), "{markdown}");
+    let latex = text(&nelab(&["trace", path, "--format", "latex"]).stdout);
+    assert!(latex.contains(r"arm\textbackslash{}u\{1b\}]0;owned\textbackslash{}u\{7\}"), "{latex}");
+}
+
+#[test]
+fn a_failing_pager_falls_back_to_printing() {
+    // R10: a pager that is not found, fails or is killed showed nothing, and exit 0.
+    if !common::tool("tmux") {
+        return;
+    }
+    let last = "forward";
+    for (k, pager) in ["nelab-no-such-pager", "false", "kill -9 $$"].iter().enumerate() {
+        let session = format!("nelab-pager-{}-{k}", std::process::id());
+        let script = format!(
+            "PAGER='{pager}' LC_ALL=C {} lesson {last}; echo \"exit=$?\"; sleep 30",
+            env!("CARGO_BIN_EXE_nelab")
+        );
+        let started = Command::new("tmux")
+            .args(["new-session", "-d", "-s", &session, "-x", "80", "-y", "24", &script])
+            .status()
+            .expect("tmux");
+        assert!(started.success());
+        let mut screen = String::new();
+        for _ in 0..100 {
+            std::thread::sleep(Duration::from_millis(100));
+            let out =
+                Command::new("tmux").args(["capture-pane", "-p", "-S", "-", "-t", &session]).output().expect("tmux");
+            screen = text(&out.stdout);
+            if screen.contains("exit=") {
+                break;
+            }
+        }
+        let _ = Command::new("tmux").args(["kill-session", "-t", &session]).status();
+        assert!(screen.contains("exit=0"), "{pager}: {screen}");
+        assert!(screen.contains(&format!("the pager `{pager}` failed")), "{pager}: {screen}");
+        assert!(screen.contains("Forward iterations"), "{pager}: the lesson is not shown:\n{screen}");
+    }
 }
