@@ -642,3 +642,92 @@ fn a_failing_pager_falls_back_to_printing() {
         assert!(screen.contains("Forward iterations"), "{pager}: the lesson is not shown:\n{screen}");
     }
 }
+
+/// Runs `nelab args` with `stdin`: exit 0, or 2 with `error:`; never a panic, a signal or a
+/// control character of the input echoed.
+fn survives(args: &[&str], stdin: &[u8]) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_nelab"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("runs");
+    let mut input = child.stdin.take().expect("stdin");
+    let stdin = stdin.to_vec();
+    let writer = std::thread::spawn(move || std::io::Write::write_all(&mut input, &stdin));
+    let out = child.wait_with_output().expect("ends");
+    let _ = writer.join();
+    let (what, err) = (args.join(" "), text(&out.stderr));
+    assert!(matches!(out.status.code(), Some(0 | 2)), "{what}: {:?}\n{err}", out.status);
+    assert!(!err.contains("panicked") && !err.contains('\u{1b}'), "{what}: {err}");
+    assert!(out.status.success() || err.starts_with("error:"), "{what}: {err}");
+    out
+}
+
+#[test]
+fn hostile_flags_and_rows_for_plot_trajectory_batch_and_lesson() {
+    let dir = scratch("hostile-new");
+    let svg = dir.join("tau.svg");
+    let svg = svg.to_str().expect("path");
+    let deep = "(".repeat(100_000);
+    let long = "x".repeat(100_000);
+    let mut flags: Vec<Vec<String>> = Vec::new();
+    for steps in ["", "-1", "0", "1", "1e3", "NaN", "99999999999999999999999", " 5", "10001"] {
+        for command in ["plot", "trajectory"] {
+            flags.push(
+                [command, "planar2r", "--from", "0,0", "--to", "1,1", "--steps", steps, "-o", svg]
+                    .iter()
+                    .take(if command == "plot" { 10 } else { 8 })
+                    .map(|s| s.to_string())
+                    .collect(),
+            );
+        }
+    }
+    for value in ["nan", "inf", "-1", "0", "1e-320", "1e308", "sqrt(-1)", "tan(pi/2)", &deep, "\u{1b}[2J", &long] {
+        for flag in ["--time", "--from", "--to"] {
+            let mut args = vec!["trajectory", "planar2r", "--from", "0,0", "--to", "1,1"];
+            match flag {
+                "--time" => args.extend(["--time", value]),
+                "--from" => args[3] = value,
+                _ => args[5] = value,
+            }
+            flags.push(args.iter().map(|s| s.to_string()).collect());
+        }
+    }
+    for output in ["tau.txt", "/nonexistent/folder/tau.svg", "", "-"] {
+        flags.push(
+            ["plot", "planar2r", "--from", "0,0", "--to", "1,1", "-o", output].iter().map(|s| s.to_string()).collect(),
+        );
+    }
+    for jobs in ["-1", "18446744073709551615", "0", "1"] {
+        flags.push(["batch", "planar2r", "-", "--jobs", jobs].iter().map(|s| s.to_string()).collect());
+    }
+    for id in ["../../etc/passwd", "\u{1b}[2J", &long, ""] {
+        flags.push(["lesson", id].iter().map(|s| s.to_string()).collect());
+    }
+    let row = b"t,q1,q2,qd1,qd2,qdd1,qdd2\n0,0.5,0.1,0,0,0,0\n";
+    for args in &flags {
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        survives(&args, row);
+    }
+    // Rows: bytes of every kind, deep JSON, a huge header, numbers past a double.
+    let mut rng = common::Rng::new(27);
+    let noise: Vec<u8> = (0..100_000).map(|_| (rng.next_u64() % 256) as u8).collect();
+    let wide = format!("t,{}\n", vec!["q1"; 100_000].join(","));
+    for input in [
+        noise.clone(),
+        [b"t,q1,q2,qd1,qd2,qdd1,qdd2\n".as_slice(), &noise].concat(),
+        format!("{{\"q\": {}0{}}}\n", "[".repeat(100_000), "]".repeat(100_000)).into_bytes(),
+        wide.into_bytes(),
+        b"t,q1,q2,qd1,qd2,qdd1,qdd2\n0,1e309,0,0,0,0,0\n".to_vec(),
+        b"t,q1,q2,qd1,qd2,qdd1,qdd2\n0,1e300,1e300,1e300,1e300,1e300,1e300\n".to_vec(),
+        b"{\"q\": [1e300, 1], \"qd\": [1e300, 1e300], \"qdd\": [0, 0]}\n".to_vec(),
+    ] {
+        for format in ["csv", "json"] {
+            let out = survives(&["batch", "planar2r", "--format", format], &input);
+            let shown = text(&out.stdout);
+            assert!(!shown.contains("NaN") && !shown.contains("null") && !shown.contains("inf"), "{shown}");
+        }
+    }
+}
