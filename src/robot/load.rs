@@ -548,3 +548,33 @@ impl Loader<'_> {
 fn is_identifier(s: &str) -> bool {
     s.chars().next().is_some_and(char::is_alphabetic) && s.chars().all(|c| c.is_alphanumeric() || c == '_')
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+
+    fn shown(x: f64, written: &str) -> Option<String> {
+        let literal = Rational::from_float_text(x, written).expect("finite");
+        meant(x, &literal).map(|(_, shown)| shown)
+    }
+
+    #[test]
+    fn doubles_of_simple_multiples_of_pi_and_of_short_decimals_are_read_exactly() {
+        assert_eq!(shown(FRAC_PI_2, "1.5707963267948966").as_deref(), Some("π/2"));
+        assert_eq!(shown(-FRAC_PI_4, "-0.78539816339744828").as_deref(), Some("−π/4"));
+        assert_eq!(shown(PI, "3.1415926535897931").as_deref(), Some("π"));
+        // NumPy's 2*pi/3, and 7π/6 one ulp off the nearest double (a computed value).
+        assert_eq!(shown(2.0 * PI / 3.0, "2.0943951023931953").as_deref(), Some("2π/3"));
+        let off = f64::from_bits((7.0 * PI / 6.0).to_bits() + 1);
+        assert_eq!(shown(off, &format!("{off}")).as_deref(), Some("7π/6"));
+        // The nearest double to 0.4318, written with 17 digits; 0.1 + 0.2, one ulp above 0.3.
+        assert_eq!(shown(0.4318, "0.43180000000000002").as_deref(), Some("0.4318"));
+        assert_eq!(shown(0.1 + 0.2, "0.30000000000000004").as_deref(), Some("0.3"));
+        // Already exact as written, or no short value near: kept.
+        assert_eq!(shown(0.4318, "0.4318"), None);
+        assert_eq!(shown(0.309_296_183_947_373_26, "0.30929618394737326"), None);
+        assert_eq!(shown(1.5708, "1.5708"), None);
+        assert_eq!(shown(0.0, "0.0"), None);
+    }
+}

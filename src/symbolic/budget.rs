@@ -178,5 +178,8 @@ mod tests {
             }
         });
         assert_eq!(result, Err(Stop::Time(Duration::from_millis(20))));
+        // The guard blames the machine, never the input.
+        let said = Stop::Time(Limits::COMMAND.time).to_string();
+        assert!(said.contains("machine was too slow") && !said.contains("large"), "{said}");
     }
 }
