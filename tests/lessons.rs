@@ -5,20 +5,29 @@
 //!
 //! Sections: a lesson's `section` is a section of the notes ("1", "1.1", "2", "3", "4", "4.1",
 //! "4.1.1" … "4.1.4", "4.2", "4.2.1", "4.2.2", "4.3", "4.4", "4.4.1", "4.4.2") or, for a lesson
-//! that runs across the notes, one of the tags "dh" (standard vs modified Denavit–Hartenberg),
-//! "errata" (the notes' slips) and "worked" (a robot worked end to end). See [`SECTIONS`].
+//! that follows none, what it is: "example" (a robot worked end to end), "appendix" (DH
+//! conventions, gravity, errata, Craig ch. 6) or "exercise". See [`NOTES_SECTIONS`] and `lesson::KINDS`; `nelab lesson`
+//! writes § only before a section of the notes.
 
 use nelab::dynamics::{JointState, Phase, Quantity, Trace, trace};
 use nelab::robot::{RobotModel, resolve};
 use nelab::symbolic::{ParseContext, parse};
 use nelab::teach::check::{check, target};
-use nelab::teach::lesson::{Lesson, LessonStep, lessons};
+use nelab::teach::lesson::{KINDS, Lesson, LessonStep, lessons};
 use std::collections::{BTreeMap, BTreeSet};
+use std::process::Command;
 
-/// The allowed values of `section`: the notes' sections, then the cross-cutting tags.
-const SECTIONS: &[&str] = &[
+/// `nelab ARGS…`'s standard output; the command must succeed.
+fn nelab(args: &[&str]) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_nelab")).args(args).env("NO_COLOR", "1").output().expect("runs");
+    assert!(out.status.success(), "nelab {}: {}", args.join(" "), String::from_utf8_lossy(&out.stderr));
+    String::from_utf8(out.stdout).expect("UTF-8")
+}
+
+/// The notes' sections, as their headings number them (the notes' own table of contents).
+const NOTES_SECTIONS: &[&str] = &[
     "1", "1.1", "2", "3", "4", "4.1", "4.1.1", "4.1.2", "4.1.3", "4.1.4", "4.2", "4.2.1", "4.2.2", "4.3", "4.4",
-    "4.4.1", "4.4.2", "dh", "errata", "worked",
+    "4.4.1", "4.4.2",
 ];
 
 /// The topics the course must cover, each by the id of the lesson that does.
@@ -164,11 +173,13 @@ fn every_lesson_exists_in_both_languages_with_the_same_structure() {
 fn sections_and_equations_are_the_notes() {
     for lesson in all() {
         let place = &lesson.file;
+        let kinds: Vec<&str> = KINDS.iter().map(|(word, _)| *word).collect();
         assert!(
-            SECTIONS.contains(&lesson.section.as_str()),
-            "{place}: section `{}` is not a section of the notes nor a tag; allowed: {}",
+            NOTES_SECTIONS.contains(&lesson.section.as_str()) || kinds.contains(&lesson.section.as_str()),
+            "{place}: section `{}` is neither a section of the notes ({}) nor one of {}",
             lesson.section,
-            SECTIONS.join(", ")
+            NOTES_SECTIONS.join(", "),
+            kinds.join(", ")
         );
         assert!(!lesson.equations.is_empty(), "{place}: name the notes' equations the lesson explains");
         for &e in &lesson.equations {
@@ -360,4 +371,90 @@ fn the_build_checks_steps_against_the_names_the_types_read() {
     let quantities: Vec<String> = Quantity::ALL.iter().map(|q| q.name().to_string()).collect();
     assert_eq!(list("PHASES"), phases);
     assert_eq!(list("QUANTITIES"), quantities);
+}
+
+/// `nelab lesson` lists every lesson with § only before a section of the notes; the others
+/// are labelled by what they are, in words of the reader's language.
+#[test]
+fn the_lesson_list_has_no_pseudo_section_label() {
+    let words = [("pt", ["exemplo", "apêndice", "exercício"]), ("en", ["example", "appendix", "exercise"])];
+    for (lang, kinds) in words {
+        let list = nelab(&["lesson", "--lang", lang]);
+        let lessons: Vec<Lesson> = all().into_iter().filter(|l| l.lang == lang).collect();
+        for lesson in &lessons {
+            let line = list
+                .lines()
+                .find(|l| l.split_whitespace().next() == Some(lesson.id.as_str()))
+                .unwrap_or_else(|| panic!("{lang}: `{}` is not listed:\n{list}", lesson.id));
+            let label = line.split_whitespace().nth(1).unwrap_or("");
+            match label.strip_prefix('§') {
+                Some(section) => {
+                    assert!(NOTES_SECTIONS.contains(&section), "{lang}: `{label}` is no section of the notes: {line}")
+                }
+                None => assert!(
+                    kinds.contains(&label),
+                    "{lang}: `{label}` is neither § of the notes nor one of {kinds:?}: {line}"
+                ),
+            }
+        }
+        for (word, lesson) in
+            [(kinds[0], "planar2r"), (kinds[1], "errata"), (kinds[2], "verify"), (kinds[1], "gravity")]
+        {
+            let line = list.lines().find(|l| l.split_whitespace().next() == Some(lesson)).expect("listed");
+            assert!(line.contains(word), "{lang}: `{lesson}` is labelled {word}: {line}");
+        }
+        let heading = nelab(&["lesson", "stanford", "--lang", lang]);
+        assert!(
+            !heading.lines().next().unwrap_or("").contains('§'),
+            "{lang}: an example's heading has no §: {heading}"
+        );
+    }
+}
+
+/// Each line of a lesson's printed step list names the robot that step runs on (the lesson's
+/// or the step's own), and its phase in the reader's language.
+#[test]
+fn each_printed_step_names_its_robot() {
+    let phases = [
+        (
+            "pt",
+            [
+                (Phase::Init, "inicialização"),
+                (Phase::Forward, "iteração direta"),
+                (Phase::Backward, "iteração reversa"),
+            ],
+        ),
+        ("en", [(Phase::Init, "initialization"), (Phase::Forward, "forward"), (Phase::Backward, "backward")]),
+    ];
+    for (lang, words) in phases {
+        for lesson in all().into_iter().filter(|l| l.lang == lang) {
+            let text = nelab(&["lesson", &lesson.id, "--lang", lang]);
+            for (k, step) in lesson.steps.iter().enumerate() {
+                let prefix = format!("{}. [", k + 1);
+                let line = text
+                    .lines()
+                    .find(|l| l.starts_with(&prefix))
+                    .unwrap_or_else(|| panic!("{}: no printed step {}", lesson.file, k + 1));
+                let robot = step.robot.as_deref().unwrap_or(&lesson.robot);
+                let bracket = line.split(']').next().unwrap_or("");
+                assert!(
+                    bracket.ends_with(&format!(" {robot}")),
+                    "{}: printed step {} runs on {robot}: {line}",
+                    lesson.file,
+                    k + 1
+                );
+                let word = words.iter().find(|(p, _)| *p == step.phase).map(|(_, w)| *w).unwrap_or("");
+                assert!(bracket.contains(word), "{}: step {} says {word}: {line}", lesson.file, k + 1);
+                assert!(
+                    bracket.contains(&format!("i = {}", step.link)),
+                    "{}: step {} link: {line}",
+                    lesson.file,
+                    k + 1
+                );
+            }
+        }
+    }
+    let forward = nelab(&["lesson", "forward", "--lang", "pt"]);
+    assert!(forward.contains("robô stanford]") && forward.contains("robô planar2r]"), "{forward}");
+    assert!(!forward.contains("[forward"), "the pt lesson's step list is in Portuguese: {forward}");
 }

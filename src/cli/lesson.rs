@@ -2,7 +2,8 @@
 
 use super::terminal_markdown::render;
 use super::{CliError, Failure};
-use crate::i18n::{Lang, Msg};
+use crate::i18n::lessons::LessonMsg;
+use crate::i18n::{Lang, Message, Msg};
 use crate::teach::lesson::{Lesson, lessons_in};
 use std::io::{IsTerminal, Write};
 use std::process::{Command, Stdio};
@@ -13,7 +14,7 @@ pub(crate) fn run(id: Option<&str>, lang: Option<&str>, out: &mut dyn Write) -> 
     let Some(id) = id else {
         writeln!(out, "{}", Msg::LessonsList { lang }.text(lang))?;
         for l in &all {
-            writeln!(out, "  {:<22} §{:<7} {}", l.id, l.section, l.title)?;
+            writeln!(out, "  {:<22} {:<10} {}", l.id, l.label().text(lang), l.title)?;
         }
         return Ok(());
     };
@@ -44,21 +45,23 @@ pub(crate) fn run(id: Option<&str>, lang: Option<&str>, out: &mut dyn Write) -> 
 fn markdown(lesson: &Lesson, lang: Lang) -> String {
     let mut text = String::new();
     if !lesson.body.trim_start().starts_with("# ") {
-        text += &format!("# {} (§{})\n\n", lesson.title, lesson.section);
+        text += &format!("# {} ({})\n\n", lesson.title, lesson.label().text(lang));
     }
     text += lesson.body.trim_end();
     text.push('\n');
     if !lesson.steps.is_empty() {
-        text += &format!("\n## {}\n\n", Msg::StepsInStepper { robot: &lesson.robot }.text(lang));
+        text += &format!("\n## {}\n\n", LessonMsg::StepsHeading.text(lang));
         for (k, s) in lesson.steps.iter().enumerate() {
-            text += &format!("{}. [{} i = {}, {}] {}\n", k + 1, s.phase.name(), s.link, s.quantity.name(), s.text);
+            let (phase, link, quantity, robot) = (s.phase, s.link, s.quantity, lesson.robot_of(s));
+            text +=
+                &format!("{}. [{}] {}\n", k + 1, LessonMsg::Step { phase, link, quantity, robot }.text(lang), s.text);
         }
     }
     if !lesson.exercises.is_empty() {
-        text += &format!("\n## {}\n\n", Msg::Exercises.text(lang));
+        text += &format!("\n## {}\n\n", LessonMsg::Exercises.text(lang));
         for e in &lesson.exercises {
             let robot = e.robot.as_deref().unwrap_or(&lesson.robot);
-            let check = Msg::Check.text(lang);
+            let check = LessonMsg::Check.text(lang);
             text +=
                 &format!("- ({}) {}\n  {check}: `nelab check {robot} --quantity {} '…'`\n", e.id, e.prompt, e.quantity);
         }

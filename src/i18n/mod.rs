@@ -20,6 +20,7 @@ use crate::dynamics::{Convention, JointKind, Law, Phase};
 use std::fmt;
 
 mod en;
+pub mod lessons;
 mod pt;
 
 /// A message written by the Portuguese catalogue (`src/i18n/pt/`, one file per area).

@@ -6,7 +6,8 @@
 //! id = "forward"                 # the same in every language
 //! lang = "pt"                    # "pt" (the notes' language) or "en"
 //! title = "Iterações diretas"
-//! section = "4.1"                # the section of the notes it follows
+//! section = "4.1"                # the section of the notes it follows, or what the lesson is
+//!                                # when it follows none: "example", "appendix" or "exercise"
 //! equations = [11, 12, 13]       # the notes' equations it explains
 //! robot = "planar2r"             # the arm its steps and exercises use by default
 //! order = 5                      # its place in the course
@@ -28,6 +29,7 @@
 //! ```
 
 use crate::dynamics::{Phase, Quantity};
+use crate::i18n::lessons::{LessonKind, LessonMsg};
 use serde::Deserialize;
 
 /// A lesson's front matter and text.
@@ -40,7 +42,8 @@ pub struct Lesson {
     pub lang: String,
     /// The title.
     pub title: String,
-    /// The section of the notes it follows (`4.1`).
+    /// The section of the notes it follows (`4.1`), or `example`, `appendix`, `exercise` for a
+    /// lesson that follows none (see [`Lesson::label`]).
     pub section: String,
     #[serde(default)]
     /// The notes' equations it explains.
@@ -61,6 +64,26 @@ pub struct Lesson {
     /// Where it came from, for messages.
     #[serde(skip)]
     pub file: String,
+}
+
+/// The words a lesson's `section` may be instead of a section of the notes.
+pub const KINDS: [(&str, LessonKind); 3] =
+    [("example", LessonKind::Example), ("appendix", LessonKind::Appendix), ("exercise", LessonKind::Exercise)];
+
+impl Lesson {
+    /// Its label in the course: `§4.1` for a section of the notes, else the word for what it is
+    /// (exemplo, apêndice, exercício); show it with `.text(lang)`.
+    pub fn label(&self) -> LessonMsg<'_> {
+        match KINDS.iter().find(|(word, _)| *word == self.section) {
+            Some(&(_, kind)) => LessonMsg::Label { section: None, kind },
+            None => LessonMsg::Label { section: Some(&self.section), kind: LessonKind::Appendix },
+        }
+    }
+
+    /// The robot `step` runs on: its own, else the lesson's.
+    pub fn robot_of<'a>(&'a self, step: &'a LessonStep) -> &'a str {
+        step.robot.as_deref().unwrap_or(&self.robot)
+    }
 }
 
 /// A step of the stepper that the lesson shows, with what to say about it.
