@@ -43,6 +43,8 @@ const REQUIRED: &[(&str, &str)] = &[
     ("errata", "the notes' slips"),
     ("planar2r", "a planar 2R worked end to end (Craig Example 6.6)"),
     ("stanford", "the Stanford arm with its prismatic joint 3"),
+    ("inertia", "the inertia tensor: parallel axes, principal axes, ᶜI in another frame (Craig §6.3)"),
+    ("structure", "τ = M q̈ + V + G: M symmetric positive definite, Ṁ − 2C skew, the bridge to Lagrange"),
 ];
 
 /// Lessons that must have more than one exercise (at least this many).
@@ -275,6 +277,27 @@ fn the_required_topics_are_covered() {
             "{}: an exercise on the force of the prismatic joint, eq (23)",
             lesson.file
         );
+    }
+    let order = |id: &str| by_id(id).first().map_or(0, |l| l.order);
+    for example in ["planar2r", "stanford"] {
+        assert!(order("dh") < order(example), "the DH lesson comes before the worked example `{example}`");
+    }
+    for id in ["equations", "linear-acceleration"] {
+        // Their exercises carry g: gravity as ⁰v̇₀ = −g is said before they are asked.
+        for lesson in by_id(id) {
+            let exercises_use_g = lesson.exercises.iter().any(|e| e.answer.contains('g'));
+            assert!(exercises_use_g, "{}: the exercises use gravity", lesson.file);
+            assert!(lesson.body.contains("⁰v̇₀ = −g") && lesson.body.contains("--gravity 0,0,0"), "{}: explain gravity before the exercises use it", lesson.file);
+        }
+    }
+    for id in ["inertia", "structure"] {
+        for lesson in by_id(id) {
+            let heading = if lesson.lang == "pt" { "## Perguntas conceituais" } else { "## Conceptual questions" };
+            assert!(lesson.body.contains(heading), "{}: conceptual questions, not only numeric ones", lesson.file);
+        }
+    }
+    for lesson in by_id("structure") {
+        assert!(lesson.body.contains("--method lagrange") && lesson.body.contains("Ṁ − 2C"), "{}: the Lagrange bridge and Ṁ − 2C", lesson.file);
     }
     for lesson in by_id("gravity") {
         assert!(
