@@ -287,7 +287,11 @@ fn the_required_topics_are_covered() {
         for lesson in by_id(id) {
             let exercises_use_g = lesson.exercises.iter().any(|e| e.answer.contains('g'));
             assert!(exercises_use_g, "{}: the exercises use gravity", lesson.file);
-            assert!(lesson.body.contains("⁰v̇₀ = −g") && lesson.body.contains("--gravity 0,0,0"), "{}: explain gravity before the exercises use it", lesson.file);
+            assert!(
+                lesson.body.contains("⁰v̇₀ = −g") && lesson.body.contains("--gravity 0,0,0"),
+                "{}: explain gravity before the exercises use it",
+                lesson.file
+            );
         }
     }
     for id in ["inertia", "structure"] {
@@ -297,7 +301,11 @@ fn the_required_topics_are_covered() {
         }
     }
     for lesson in by_id("structure") {
-        assert!(lesson.body.contains("--method lagrange") && lesson.body.contains("Ṁ − 2C"), "{}: the Lagrange bridge and Ṁ − 2C", lesson.file);
+        assert!(
+            lesson.body.contains("--method lagrange") && lesson.body.contains("Ṁ − 2C"),
+            "{}: the Lagrange bridge and Ṁ − 2C",
+            lesson.file
+        );
     }
     for lesson in by_id("gravity") {
         assert!(
