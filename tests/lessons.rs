@@ -420,7 +420,7 @@ fn the_lesson_list_has_no_pseudo_section_label() {
             let label = line.split_whitespace().nth(1).unwrap_or("");
             match label.strip_prefix('§') {
                 Some(section) => {
-                    assert!(NOTES_SECTIONS.contains(&section), "{lang}: `{label}` is no section of the notes: {line}")
+                    assert!(NOTES_SECTIONS.contains(&section), "{lang}: `{label}` is no section of the notes: {line}");
                 }
                 None => assert!(
                     kinds.contains(&label),
@@ -474,7 +474,7 @@ fn each_printed_step_names_its_robot() {
                     lesson.file,
                     k + 1
                 );
-                let word = words.iter().find(|(p, _)| *p == step.phase).map(|(_, w)| *w).unwrap_or("");
+                let word = words.iter().find(|(p, _)| *p == step.phase).map_or("", |(_, w)| *w);
                 assert!(bracket.contains(word), "{}: step {} says {word}: {line}", lesson.file, k + 1);
                 assert!(
                     bracket.contains(&format!("i = {}", step.link)),
