@@ -21,6 +21,7 @@ use std::fmt;
 
 mod en;
 pub mod limits;
+pub mod lessons;
 mod pt;
 
 /// A message written by the Portuguese catalogue (`src/i18n/pt/`, one file per area).
