@@ -8,7 +8,7 @@ mod common;
 
 use common::Rng;
 use nelab::robot::resolve;
-use nelab::symbolic::budget::{Limits, within};
+use nelab::symbolic::budget::{Limits, Stop, within};
 use nelab::teach::check::{Target, check};
 use std::time::{Duration, Instant};
 
@@ -81,8 +81,13 @@ fn two_thousand_random_answers_each_end_within_the_budget() {
                         let answer = expression(&mut rng, depth, n);
                         let target = Target::Tau(1 + rng.index(n));
                         let start = Instant::now();
-                        // As `nelab check` runs it: the verdict, an input error, or the budget's stop.
-                        let _ = within(Limits::COMMAND, || check(&model, target, &answer));
+                        // As `nelab check` runs it: the verdict, an input error, or the budget's stop
+                        // — by its units, never by the clock guard (which would mean work uncharged).
+                        let result = within(Limits::COMMAND, || check(&model, target, &answer));
+                        assert!(
+                            !matches!(result, Err(Stop::Time(_))),
+                            "{id} {target:?} {answer}: the clock stopped it"
+                        );
                         let took = start.elapsed();
                         if took > slowest.0 {
                             slowest = (took, format!("{id} {target:?} {answer}"));
@@ -94,8 +99,7 @@ fn two_thousand_random_answers_each_end_within_the_budget() {
             .collect();
         workers.into_iter().map(|w| w.join().expect("no answer panics")).max().expect("two workers")
     });
+    // The budget stops the algebra after 20 million units (1–2 s idle); what that takes in
+    // seconds depends on the machine and its load, so it is shown, not asserted.
     eprintln!("slowest: {:?} for {}", slowest.0, slowest.1);
-    // The budget stops the algebra after 1.5 s; the rest of a check (freeing, the report) is
-    // small. A loaded machine gets some slack.
-    assert!(slowest.0 < Duration::from_secs(4), "{:?}: {}", slowest.0, slowest.1);
 }

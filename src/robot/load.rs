@@ -42,8 +42,9 @@ fn meant(x: f64, literal: &Rational) -> Option<(Expr, String)> {
     if x == 0.0 || !x.is_finite() {
         return None;
     }
-    let ulp = f64::from_bits(x.abs().to_bits() + 1) - x.abs();
-    let near = |y: f64| (x - y).abs() <= 2.0 * ulp;
+    // The unit in the last place below |x| (finite even at f64::MAX).
+    let ulp = x.abs() - f64::from_bits(x.abs().to_bits() - 1);
+    let near = |y: f64| y.is_finite() && (x - y).abs() <= 2.0 * ulp;
     for m in 1..=12_i64 {
         let k = (x * m as f64 / std::f64::consts::PI).round();
         // In lowest terms only (2π/4 is found as π/2), and within four turns.
@@ -576,5 +577,7 @@ mod tests {
         assert_eq!(shown(0.309_296_183_947_373_26, "0.30929618394737326"), None);
         assert_eq!(shown(1.5708, "1.5708"), None);
         assert_eq!(shown(0.0, "0.0"), None);
+        assert_eq!(shown(f64::MAX, "1.7976931348623157e308"), None);
+        assert_eq!(shown(5e-324, "5e-324"), None);
     }
 }
