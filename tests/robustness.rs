@@ -679,7 +679,7 @@ fn hostile_flags_and_rows_for_plot_trajectory_batch_and_lesson() {
                 [command, "planar2r", "--from", "0,0", "--to", "1,1", "--steps", steps, "-o", svg]
                     .iter()
                     .take(if command == "plot" { 10 } else { 8 })
-                    .map(|s| s.to_string())
+                    .map(ToString::to_string)
                     .collect(),
             );
         }
@@ -692,19 +692,22 @@ fn hostile_flags_and_rows_for_plot_trajectory_batch_and_lesson() {
                 "--from" => args[3] = value,
                 _ => args[5] = value,
             }
-            flags.push(args.iter().map(|s| s.to_string()).collect());
+            flags.push(args.iter().map(ToString::to_string).collect());
         }
     }
     for output in ["tau.txt", "/nonexistent/folder/tau.svg", "", "-"] {
         flags.push(
-            ["plot", "planar2r", "--from", "0,0", "--to", "1,1", "-o", output].iter().map(|s| s.to_string()).collect(),
+            ["plot", "planar2r", "--from", "0,0", "--to", "1,1", "-o", output]
+                .iter()
+                .map(ToString::to_string)
+                .collect(),
         );
     }
     for jobs in ["-1", "18446744073709551615", "0", "1"] {
-        flags.push(["batch", "planar2r", "-", "--jobs", jobs].iter().map(|s| s.to_string()).collect());
+        flags.push(["batch", "planar2r", "-", "--jobs", jobs].iter().map(ToString::to_string).collect());
     }
     for id in ["../../etc/passwd", "\u{1b}[2J", &long, ""] {
-        flags.push(["lesson", id].iter().map(|s| s.to_string()).collect());
+        flags.push(["lesson", id].iter().map(ToString::to_string).collect());
     }
     let row = b"t,q1,q2,qd1,qd2,qdd1,qdd2\n0,0.5,0.1,0,0,0,0\n";
     for args in &flags {

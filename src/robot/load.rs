@@ -575,7 +575,7 @@ mod tests {
         // Already exact as written, or no short value near: kept.
         assert_eq!(shown(0.4318, "0.4318"), None);
         assert_eq!(shown(0.309_296_183_947_373_26, "0.30929618394737326"), None);
-        assert_eq!(shown(1.5708, "1.5708"), None);
+        assert_eq!(shown(1.571, "1.571"), None);
         assert_eq!(shown(0.0, "0.0"), None);
         assert_eq!(shown(f64::MAX, "1.7976931348623157e308"), None);
         assert_eq!(shown(5e-324, "5e-324"), None);
