@@ -214,7 +214,7 @@ fn every_exercise_answer_is_graded_correct() {
                 outcome.equal(),
                 "{place}: the checker rejects the answer `{}`:\n{}",
                 exercise.answer,
-                outcome.text()
+                outcome.text(nelab::i18n::Lang::En)
             );
         }
     }

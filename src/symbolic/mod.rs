@@ -24,7 +24,7 @@ pub use calculus::Env;
 pub use expr::{EvalError, Expr, Func, Node, Symbol};
 pub use factor::{FactorOrder, factor, term_form, whole_content};
 pub use fold::fold_angles;
-pub use parse::{MAX_EXPONENT, ParseContext, ParseError, parse, parse_list};
+pub use parse::{MAX_EXPONENT, ParseContext, ParseError, parse, parse_list, run_together};
 pub use poly::{Term, terms};
 pub use print::{Form, Language, Numbers, comment, form, identifier, parameter_identifiers};
 pub use rational::{MAX_DECIMAL_DIGITS, Rational};

@@ -185,6 +185,41 @@ fn space_separated(chars: &[char]) -> Option<usize> {
     None
 }
 
+/// The component of a list that most looks like two run together by a forgotten comma
+/// (`g c1 0` in `[g s1, g c1 0]`): operands side by side with a space between, a number after
+/// a space first. `None` when no component has operands side by side.
+pub fn run_together(input: &str) -> Option<String> {
+    let plain = to_plain(input).text;
+    let chars: Vec<char> = plain.chars().collect();
+    let first = chars.iter().position(|c| !c.is_whitespace())?;
+    let last = chars.iter().rposition(|c| !c.is_whitespace())?;
+    let (start, end) = vector_brackets(&chars, first, last).map_or((first, last + 1), |(open, close)| (open + 1, close));
+    let mut pieces = Vec::new();
+    let (mut depth, mut from) = (0i32, start);
+    for (k, c) in chars.iter().enumerate().take(end.min(chars.len())).skip(start) {
+        match c {
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth -= 1,
+            ',' if depth == 0 => {
+                pieces.push(&chars[from..k]);
+                from = k + 1;
+            }
+            _ => {}
+        }
+    }
+    pieces.push(&chars[from..end.min(chars.len())]);
+    pieces
+        .into_iter()
+        .filter_map(|piece| {
+            let at = space_separated(piece)?;
+            let number_after = piece[at..].iter().any(char::is_ascii_digit)
+                && piece.windows(2).any(|w| w[0] == ' ' && w[1].is_ascii_digit());
+            Some((number_after, piece.iter().filter(|c| **c == ' ').count(), piece))
+        })
+        .max_by_key(|(number, spaces, _)| (*number, *spaces))
+        .map(|(_, _, piece)| piece.iter().collect::<String>().trim().to_string())
+}
+
 fn parse_list_plain(input: &str, ctx: &ParseContext) -> Result<Vec<Expr>, ParseError> {
     let chars: Vec<char> = input.chars().collect();
     let first = chars.iter().position(|c| !c.is_whitespace()).unwrap_or(0);
@@ -307,7 +342,7 @@ fn lex(input: &str) -> Result<Vec<Token>, ParseError> {
         } else if c == '*' && chars.get(k + 1) == Some(&'*') {
             tokens.push(Token { tok: Tok::Op('^'), at: start });
             k += 2;
-        } else if "+-*/^()".contains(c) {
+        } else if "+-*/^()'√".contains(c) {
             tokens.push(Token { tok: Tok::Op(c), at: start });
             k += 1;
         } else if c == '−' {
@@ -501,12 +536,20 @@ impl Parser<'_> {
                 self.expect_close(token.at)?;
                 Ok(inner)
             }
+            Tok::Op('√') => {
+                self.enter()?;
+                let at = self.peek().at;
+                let operand = self.atom()?;
+                self.depth -= 1;
+                self.defined(operand.sqrt(), at, Undefined::Root)
+            }
             Tok::Name(name) => {
                 if let Some(func) = function(&name) {
                     return self.call(&name, func, token.at);
                 }
                 let value =
                     resolve(&name, self.ctx).map_err(|(message, hint)| error(self.input, token.at, message, hint))?;
+                let value = self.primes(value, &name, token.at)?;
                 self.defined(value, token.at, Undefined::Overflow)
             }
             Tok::End => {
@@ -518,6 +561,22 @@ impl Parser<'_> {
                 Err(self.error_here(&format!("expected a value, found `{c}`"), None))
             }
         }
+    }
+
+    /// `q1'` = q̇₁, `q1''` = q̈₁: each prime after a joint variable one time derivative.
+    fn primes(&mut self, mut value: Expr, name: &str, at: usize) -> Result<Expr, ParseError> {
+        while self.peek().tok == Tok::Op('\'') {
+            let prime = self.advance().at;
+            value = match value.node() {
+                super::Node::Sym(Symbol::Q(i)) => Expr::sym(Symbol::Qd(*i)),
+                super::Node::Sym(Symbol::Qd(i)) => Expr::sym(Symbol::Qdd(*i)),
+                _ => {
+                    let hint = Some(format!("a prime is a time derivative of a joint variable: q1' = qd1, q1'' = qdd1 (`{name}` is none, or is differentiated too often)"));
+                    return Err(error(self.input, prime.max(at), "a prime follows a joint variable or its rate only", hint));
+                }
+            };
+        }
+        Ok(value)
     }
 
     fn call(&mut self, name: &str, func: fn(&Expr) -> Expr, at: usize) -> Result<Expr, ParseError> {

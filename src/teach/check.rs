@@ -15,10 +15,12 @@ use crate::derive::{factor_order, textbook};
 use crate::dynamics::{
     JointKind, JointState, Mistake, Phase, Quantity, StepId, Trace, Value, tau_with, trace, trace_with,
 };
+use crate::i18n::check::{CheckMsg, How, Part};
+use crate::i18n::{Lang, Message};
 use crate::robot::RobotModel;
 use crate::symbolic::{
-    Env, Expr, ParseContext, ParseError, Rational, Symbol, Term, Zero, fold_angles, parse, parse_list, term_form,
-    terms, zero_test,
+    Env, Expr, ParseContext, ParseError, Rational, Symbol, Term, Zero, budget, fold_angles, parse, parse_list,
+    run_together, term_form, terms, zero_test,
 };
 use serde::Serialize;
 use std::fmt::Write;
@@ -43,10 +45,9 @@ fn plain_digits(name: &str) -> String {
 }
 
 /// A name `check` does not read as τᵢ or a quantity in a frame.
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub enum TargetError {
     /// A quantity without its number (`tau`, `omega`).
-    #[error("`{name}` needs a link number, e.g. `{stem}1`")]
     NoLinkNumber {
         /// The name as given.
         name: String,
@@ -54,11 +55,37 @@ pub enum TargetError {
         stem: String,
     },
     /// A name that is no quantity of the recursion.
-    #[error(
-        "unknown quantity `{0}`: use tau1, w1 (ω), wd1 (ω̇), vd1 (v̇), vcd1 (v̇c), F1, N1, f0, n0 — the number is the frame, as in ^1ω_1 and ^0f_0"
-    )]
     UnknownQuantity(String),
 }
+
+impl TargetError {
+    fn message(&self) -> CheckMsg<'_> {
+        match self {
+            TargetError::NoLinkNumber { name, stem } => CheckMsg::NoLinkNumber { name, stem },
+            TargetError::UnknownQuantity(name) => CheckMsg::UnknownQuantity { name },
+        }
+    }
+}
+
+impl crate::i18n::Pt for TargetError {
+    fn pt(&self) -> String {
+        crate::i18n::Pt::pt(&self.message())
+    }
+}
+
+impl crate::i18n::En for TargetError {
+    fn en(&self) -> String {
+        crate::i18n::En::en(&self.message())
+    }
+}
+
+impl std::fmt::Display for TargetError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&crate::i18n::En::en(self))
+    }
+}
+
+impl std::error::Error for TargetError {}
 
 /// Reads `tau1`, `w2`, `wd2`, `vd1`, `vcd1`, `F2`, `N2`, `f1`, `n0`, and the spellings users
 /// try: `tau_2`, `τ2`, `τ₂`, `omega2`, `omega_dot2`, `v_dot1`, `v_c_dot1`.
@@ -106,12 +133,19 @@ pub enum CheckError {
     Usage(String),
 }
 
+impl CheckError {
+    /// The error in `lang` (a syntax error with its caret).
+    pub fn text(&self, lang: Lang) -> String {
+        match self {
+            CheckError::Syntax(e) => CheckMsg::YourAnswer { error: &e.to_string() }.text(lang),
+            CheckError::Usage(m) => m.clone(),
+        }
+    }
+}
+
 impl std::fmt::Display for CheckError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            CheckError::Syntax(e) => write!(f, "your answer: {e}"),
-            CheckError::Usage(m) => write!(f, "{m}"),
-        }
+        f.write_str(&self.text(Lang::En))
     }
 }
 
@@ -122,6 +156,8 @@ pub struct CheckOptions {
     pub numeric: bool,
     /// Relations `name = expression` substituted into both sides first (`lc2 = l2/2`).
     pub assume: Vec<(String, Expr)>,
+    /// The language of the verdicts' errors and reports.
+    pub lang: Lang,
 }
 
 /// An `--assume` relation that does not read: which, and why.
@@ -138,26 +174,23 @@ pub struct NoSuchTarget(pub String);
 ///
 /// # Errors
 /// A relation without `=`, an unknown name, or a syntax error in its expression.
-pub fn read_assumptions(model: &RobotModel, text: &str) -> Result<Vec<(String, Expr)>, AssumptionError> {
+pub fn read_assumptions(model: &RobotModel, text: &str, lang: Lang) -> Result<Vec<(String, Expr)>, AssumptionError> {
     let context = context(model);
+    let say = |m: CheckMsg<'_>| AssumptionError(m.text(lang));
     text.split([',', ';'])
         .filter(|r| !r.trim().is_empty())
         .map(|relation| {
             let (name, value) = relation
                 .split_once('=')
-                .ok_or_else(|| AssumptionError(format!("--assume `{relation}`: expected NAME=EXPR, e.g. lc2=l2/2")))?;
+                .ok_or_else(|| say(CheckMsg::AssumeForm { relation }))?;
             let name = name.trim();
             if model.parameter(name).is_none() {
                 let names: Vec<&str> = model.parameters.iter().map(|p| p.name.as_str()).collect();
-                return Err(AssumptionError(format!(
-                    "--assume `{name}`: not a parameter of `{}` ({})",
-                    model.id,
-                    names.join(", ")
-                )));
+                return Err(say(CheckMsg::AssumeUnknown { name, robot: &model.id, names: &names.join(", ") }));
             }
-            let e = parse(value, &context).map_err(|e| AssumptionError(format!("--assume {name}: {e}")))?;
+            let e = parse(value, &context).map_err(|e| say(CheckMsg::AssumeSyntax { name, error: &e.to_string() }))?;
             if e.contains(&Symbol::param(name)) {
-                return Err(AssumptionError(format!("--assume {name}: the relation uses {name} itself")));
+                return Err(say(CheckMsg::AssumeSelf { name }));
             }
             Ok((name.to_string(), e))
         })
@@ -227,8 +260,9 @@ pub struct TermDifference {
     pub yours: Option<String>,
     /// The right term (absent when extra; hidden with `--hide-answer`).
     pub right: Option<String>,
-    /// Its joint rates (`θ̇₁ θ̇₂`), what a hidden answer still tells.
-    pub rates: String,
+    /// Its joint rates (`θ̇₁ θ̇₂`), what a hidden answer still tells; `None`: no joint rate
+    /// (a gravity or constant term).
+    pub rates: Option<String>,
 }
 
 /// One component (or the scalar) that differs.
@@ -243,7 +277,7 @@ pub struct Component {
     /// More terms than listed.
     pub more: usize,
     /// For a torque: which of M q̈, V, G the difference lies in.
-    pub parts: Vec<&'static str>,
+    pub parts: Vec<Part>,
 }
 
 /// The slip that explains a wrong answer.
@@ -251,8 +285,47 @@ pub struct Component {
 pub struct Misconception {
     /// `base-axis`, …, or `frame` for the right quantity in a neighbouring frame.
     pub id: String,
-    /// The slip, in words.
+    /// The slip, in words (English in JSON, in every language).
     pub message: String,
+    /// The quantity and the slip, for the text in the reader's language.
+    #[serde(skip)]
+    pub slip: (String, Slip),
+}
+
+/// What a misconception is: the right value in a neighbouring frame, or a mistaken recursion.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Slip {
+    /// The right quantity of frame {frame} written in {other}.
+    Frame {
+        /// The frame it was written in.
+        other: usize,
+        /// The frame it belongs in.
+        frame: usize,
+    },
+    /// A classic slip of the recursion.
+    Mistake(Mistake),
+}
+
+impl Misconception {
+    /// The misconception `slip` of the quantity `name` (`²ω₂`).
+    pub fn new(name: &str, slip: Slip) -> Self {
+        let id = match slip {
+            Slip::Frame { .. } => "frame".to_string(),
+            Slip::Mistake(m) => m.id().to_string(),
+        };
+        let mut m = Misconception { id, message: String::new(), slip: (name.to_string(), slip) };
+        m.message = m.text(Lang::En);
+        m
+    }
+
+    /// "this is ²ω₂ written in {1}: …", "this is τ₂ with …" in `lang`.
+    pub fn text(&self, lang: Lang) -> String {
+        let name = self.slip.0.as_str();
+        match self.slip.1 {
+            Slip::Frame { other, frame } => CheckMsg::Frame { name, other, frame }.text(lang),
+            Slip::Mistake(mistake) => CheckMsg::Slip { name, mistake }.text(lang),
+        }
+    }
 }
 
 /// The checker's verdict as data; [`Verdict::text`] and JSON render it.
@@ -290,117 +363,77 @@ impl Verdict {
         self.verdict == Kind::Equal
     }
 
-    /// The report for people, rendered from the verdict alone.
-    pub fn text(&self) -> String {
+    /// The report for people in `lang`, rendered from the verdict alone.
+    pub fn text(&self, lang: Lang) -> String {
         let mut out = String::new();
-        let name = &self.target;
-        let how = |basis| match basis {
-            Basis::Exact => "exactly",
-            Basis::RandomStates => "numerically",
-            Basis::RobotValues => "at this robot's parameter values",
+        let mut line = |indent: &str, m: CheckMsg<'_>| {
+            let _ = writeln!(out, "{indent}{}", m.text(lang));
         };
+        let name = self.target.as_str();
+        let how = match self.basis {
+            Basis::Exact => How::Exactly,
+            Basis::RandomStates => How::Numerically,
+            Basis::RobotValues => How::AtRobotValues,
+        };
+        let (agreeing, states) = (self.agreeing, self.states);
         match self.verdict {
-            Kind::Equal if self.states == 0 => {
-                let _ = writeln!(out, "equal: your {name} is the derived one (exactly)");
-            }
-            Kind::Equal => {
-                let _ = writeln!(
-                    out,
-                    "equal: your {name} is the derived one ({}; confirmed at {} of {} random states)",
-                    how(self.basis),
-                    self.agreeing,
-                    self.states
-                );
-            }
-            Kind::Undecided if self.states == 0 => {
-                let _ = writeln!(
-                    out,
-                    "undecided: could not decide exactly whether your {name} is the derived one, and neither side could be evaluated at any random state"
-                );
-            }
-            Kind::Undecided => {
-                let _ = writeln!(
-                    out,
-                    "undecided: could not decide exactly whether your {name} is the derived one; they are equal at all {} random states tried",
-                    self.states
-                );
-            }
+            Kind::Equal if states == 0 => line("", CheckMsg::EqualExactly { name }),
+            Kind::Equal => line("", CheckMsg::Equal { name, how, agreeing, states }),
+            Kind::Undecided if states == 0 => line("", CheckMsg::UndecidedNoState { name }),
+            Kind::Undecided => line("", CheckMsg::Undecided { name, states }),
             Kind::Different if !self.only_for_values_of.is_empty() => {
-                let _ = writeln!(
-                    out,
-                    "different as formulas: your {name} equals the derived one for this robot's numbers ({}), not for other values of them",
-                    self.only_for_values_of.join(", ")
-                );
-                let _ = writeln!(
-                    out,
-                    "  a number stands where the derived form has a parameter (or a relation between parameters is assumed); write the parameter, pass --assume NAME=EXPR, or --numeric to compare numbers"
-                );
+                line("", CheckMsg::DifferentForValues { name, values: &self.only_for_values_of.join(", ") });
+                line("  ", CheckMsg::DifferentForValuesHint);
             }
             Kind::Different if self.only_beyond_double_precision => {
-                let _ = writeln!(
-                    out,
-                    "different beyond double precision: your {name} and the derived one have the same value to 14 significant digits at all {} states tried, yet differ exactly",
-                    self.states
-                );
-                let _ = writeln!(
-                    out,
-                    "  a number in your answer differs from the robot's in its last digits: copy the robot file's numbers digit for digit, or pass --numeric to compare values"
-                );
+                line("", CheckMsg::BeyondDouble { name, states });
+                line("  ", CheckMsg::BeyondDoubleHint);
             }
-            Kind::Different => {
-                let _ = writeln!(out, "different: your {name} is not the derived one");
-            }
+            Kind::Different => line("", CheckMsg::Different { name }),
         }
         if let Some(m) = &self.misconception {
-            let _ = writeln!(out, "  {}", m.message);
+            let _ = writeln!(out, "  {}", m.text(lang));
         }
         if let Some(w) = &self.witness {
-            let _ = writeln!(
-                out,
-                "  at q = {}, q̇ = {}, q̈ = {}, with {}:",
-                fmt(&w.q),
-                fmt(&w.qd),
-                fmt(&w.qdd),
-                if w.parameters.is_empty() {
-                    "no parameters".to_string()
-                } else {
-                    w.parameters
-                        .iter()
-                        .map(|(p, v)| format!("{p} = {}", crate::report::compact(*v)))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                }
-            );
+            let parameters: Vec<String> =
+                w.parameters.iter().map(|(p, v)| format!("{p} = {}", crate::report::compact(*v))).collect();
+            let at = CheckMsg::At { q: &fmt(&w.q), qd: &fmt(&w.qd), qdd: &fmt(&w.qdd), parameters: &parameters.join(", ") };
+            let _ = writeln!(out, "  {}", at.text(lang));
             let (r, y) = distinct_texts(w.right.as_deref(), &w.yours);
             if let Some(r) = r {
-                let _ = writeln!(out, "    right: {r}");
+                let _ = writeln!(out, "    {}", CheckMsg::Right { value: &r }.text(lang));
             }
-            let _ = writeln!(out, "    yours: {y}");
+            let _ = writeln!(out, "    {}", CheckMsg::Yours { value: &y }.text(lang));
         }
         for c in &self.components {
             let which = match c.axis {
-                Some(a) => format!("{name}, component {a}"),
-                None => name.clone(),
+                Some(axis) => CheckMsg::ComponentOf { name, axis }.text(lang),
+                None => name.to_string(),
             };
-            if let Some(d) = &c.difference {
-                let _ = writeln!(out, "  right − yours = {d}");
+            let which = which.as_str();
+            let mut say = |m: CheckMsg<'_>| {
+                let _ = writeln!(out, "  {}", m.text(lang));
+            };
+            if let Some(difference) = &c.difference {
+                say(CheckMsg::RightMinusYours { difference });
             }
             for t in &c.terms {
-                let line = match (t.is, &t.yours, &t.right) {
-                    (TermIs::Missing, _, Some(r)) => format!("your {which} is missing {r}"),
-                    (TermIs::Missing, _, None) => format!("your {which} is missing a term in {}", t.rates),
-                    (TermIs::Extra, Some(y), _) => format!("your {which} has an extra {y}"),
-                    (TermIs::Wrong, Some(y), Some(r)) => format!("your {which} has {y} where {r} is right"),
-                    (_, Some(y), None) => format!("your {which} has {y}, which is not right"),
-                    (_, None, _) => format!("your {which} has a wrong term in {}", t.rates),
-                };
-                let _ = writeln!(out, "  {line}");
+                let rates = t.rates.as_deref().map_or_else(|| CheckMsg::NoRate.text(lang), str::to_string);
+                let rates = rates.as_str();
+                say(match (t.is, &t.yours, &t.right) {
+                    (TermIs::Missing, _, Some(term)) => CheckMsg::Missing { which, term },
+                    (TermIs::Missing, _, None) => CheckMsg::MissingIn { which, rates },
+                    (TermIs::Extra, Some(term), _) => CheckMsg::Extra { which, term },
+                    (TermIs::Wrong, Some(yours), Some(right)) => CheckMsg::WrongTerm { which, yours, right },
+                    (_, Some(yours), None) => CheckMsg::NotRight { which, yours },
+                    (_, None, _) => CheckMsg::WrongIn { which, rates },
+                });
             }
             if c.more > 0 {
-                let _ = writeln!(out, "  … and {} more {}", c.more, crate::words::noun(c.more, "term", "terms"));
+                say(CheckMsg::More { count: c.more });
             }
             if !c.parts.is_empty() {
-                let _ = writeln!(out, "  the mistake is in {}", c.parts.join(" and "));
+                say(CheckMsg::MistakeIn { parts: &c.parts });
             }
         }
         out
@@ -436,14 +469,19 @@ pub fn context(model: &RobotModel) -> ParseContext {
 ///
 /// # Errors
 /// A target this robot does not have, with the ones it has.
-pub fn reference(model: &RobotModel, symbolic: &Trace<Expr>, target: Target) -> Result<Vec<Expr>, NoSuchTarget> {
+pub fn reference(
+    model: &RobotModel,
+    symbolic: &Trace<Expr>,
+    target: Target,
+    lang: Lang,
+) -> Result<Vec<Expr>, NoSuchTarget> {
     let n = model.dof();
     match target {
         Target::Tau(i) => symbolic
             .tau
             .get(i.wrapping_sub(1))
             .map(|t| vec![t.clone()])
-            .ok_or_else(|| NoSuchTarget(format!("`{}` has {n} joints: τ1 … τ{n}", model.id))),
+            .ok_or_else(|| NoSuchTarget(CheckMsg::NoTau { robot: &model.id, n }.text(lang))),
         Target::Quantity(q, frame) => {
             let step = symbolic.position_in_frame(q, frame).map(|k| &symbolic.steps[k]);
             match step.map(|s| &s.value) {
@@ -452,12 +490,11 @@ pub fn reference(model: &RobotModel, symbolic: &Trace<Expr>, target: Target) -> 
                 None => {
                     let frames: Vec<String> =
                         symbolic.steps.iter().filter(|s| s.quantity == q).map(|s| q.notation(s.frame)).collect();
-                    Err(NoSuchTarget(format!(
-                        "`{}` has {n} links, and its trace has no {}; it has {}",
-                        model.id,
-                        q.notation(frame),
-                        frames.join(", ")
-                    )))
+                    let target = q.notation(frame);
+                    Err(NoSuchTarget(
+                        CheckMsg::NoSuchQuantity { robot: &model.id, n, target: &target, has: &frames.join(", ") }
+                            .text(lang),
+                    ))
                 }
             }
         }
@@ -539,35 +576,30 @@ impl<'m> Checker<'m> {
     /// As [`check`].
     pub fn check(&mut self, target: Target, answer: &str, hide_answer: bool) -> Result<Verdict, CheckError> {
         let model = self.model;
-        let right = reference(model, &self.right, target).map_err(|e| CheckError::Usage(e.0))?;
+        let lang = self.options.lang;
+        let usage = |m: CheckMsg<'_>| CheckError::Usage(m.text(lang));
+        let name = target.notation();
+        let right = reference(model, &self.right, target, lang).map_err(|e| CheckError::Usage(e.0))?;
         let yours = parse_list(answer, &context(model)).map_err(CheckError::Syntax)?;
         if yours.len() != right.len() {
-            let shape = |n: usize| match n {
-                1 => "one value".to_string(),
-                3 => "a vector of 3 components [x, y, z]".to_string(),
-                n => format!("a list of {}", crate::words::count(n, "value", "values")),
-            };
-            return Err(CheckError::Usage(format!(
-                "{} is {}, but the answer is {}",
-                target.notation(),
-                shape(right.len()),
-                shape(yours.len())
-            )));
+            let mut message = CheckMsg::Shape { target: &name, right: right.len(), yours: yours.len() }.text(lang);
+            if yours.len() < right.len()
+                && let Some(piece) = run_together(answer)
+            {
+                let _ = write!(message, "\n  {}", CheckMsg::RunTogether { piece: &piece }.text(lang));
+            }
+            return Err(CheckError::Usage(message));
         }
         let right: Vec<Expr> = right.iter().map(|e| self.assumed(e)).collect();
         let yours: Vec<Expr> = yours.iter().map(|e| self.assumed(e)).collect();
         if right.iter().any(Expr::is_undefined) {
-            return Err(CheckError::Usage(format!(
-                "the derived {} of `{}` is undefined (a division by zero or the root of a negative number in its values); compare numbers with `nelab trace`",
-                target.notation(),
-                model.id
-            )));
+            return Err(usage(CheckMsg::DerivedUndefined { target: &name, robot: &model.id }));
         }
         if yours.iter().any(Expr::is_undefined) {
-            return Err(CheckError::Usage(format!(
-                "your {} is undefined (a division by zero, or a number too large to work out)",
-                target.notation()
-            )));
+            return Err(usage(CheckMsg::YoursUndefined { target: &name }));
+        }
+        if undefined_at_robot_values(model, &right, &yours) {
+            return Err(usage(CheckMsg::YoursUndefinedAtValues { target: &name }));
         }
         let joints = model.joint_kinds();
         let mut verdict = decide(model, &right, &yours, self.options.numeric);
@@ -595,12 +627,10 @@ impl<'m> Checker<'m> {
         let name = target.notation();
         if let Target::Quantity(q, frame) = target
             && q != Quantity::Tau
-            && let Ok(v) = reference(model, &self.right, target)
+            && let Ok(v) = reference(model, &self.right, target, Lang::En)
             && v.len() == 3
         {
             let v = nalgebra::Vector3::new(v[0].clone(), v[1].clone(), v[2].clone());
-            let sup = |k: usize| crate::scripts::raised(&k.to_string());
-            let sub = |k: usize| crate::scripts::lowered(&k.to_string());
             // ^{f-1}R_f v (written in {f−1}) and ^{f+1}R_f v = (^fR_{f+1})ᵀ v (written in {f+1}).
             let mut neighbours = Vec::new();
             if frame >= 1
@@ -614,14 +644,7 @@ impl<'m> Checker<'m> {
             for (other, w) in neighbours {
                 let w: Vec<Expr> = w.iter().map(|e| self.assumed(e)).collect();
                 if same(&w, yours) {
-                    return Some(Misconception {
-                        id: "frame".into(),
-                        message: format!(
-                            "this is {name} written in {{{other}}}: multiply by {}R{} to write it in {{{frame}}}",
-                            sup(frame),
-                            sub(other)
-                        ),
-                    });
+                    return Some(Misconception::new(&name, Slip::Frame { other, frame }));
                 }
             }
         }
@@ -631,13 +654,27 @@ impl<'m> Checker<'m> {
         };
         let assume = &self.options.assume;
         let found = mistaken.iter().find_map(|(m, t)| {
-            let v: Vec<Expr> = reference(model, t, target).ok()?;
+            let v: Vec<Expr> = reference(model, t, target, Lang::En).ok()?;
             let v: Vec<Expr> = v.iter().map(|e| assumed_with(assume, e)).collect();
             same(&v, yours).then_some(*m)
         })?;
-        let see = found.erratum().map_or_else(String::new, |k| format!(" — see erratum {k} (`nelab lesson errata`)"));
-        Some(Misconception { id: found.id().into(), message: format!("this is {name} with {}{see}", found.describe()) })
+        Some(Misconception::new(&name, Slip::Mistake(found)))
     }
+}
+
+/// Whether `yours` has no value at the robot's parameter values at any sample state where
+/// `right` has one (√ of a negative parameter, `sqrt(-sqrt(m1))`): bad input, not undecided.
+fn undefined_at_robot_values(model: &RobotModel, right: &[Expr], yours: &[Expr]) -> bool {
+    let defined = |v: &[Expr], env: &Env| v.iter().all(|e| e.eval_in(env).is_ok_and(f64::is_finite));
+    let mut right_defined = false;
+    for state in sample_states(model, STATES) {
+        let env = model.env(&state);
+        if defined(yours, &env) {
+            return false;
+        }
+        right_defined |= defined(right, &env);
+    }
+    right_defined
 }
 
 /// `e` with the relations `name = expression` put in.
@@ -884,11 +921,8 @@ fn term_differences(
             .filter(|(b, _)| matches!(b.node(), crate::symbolic::Node::Sym(Symbol::Qd(_) | Symbol::Qdd(_))))
             .cloned()
             .collect();
-        if factors.is_empty() {
-            "no joint rate (a gravity or constant term)".to_string()
-        } else {
-            term_form(&Term { coefficient: Rational::ONE, factors }, &factor_order).unicode(joints)
-        }
+        (!factors.is_empty())
+            .then(|| term_form(&Term { coefficient: Rational::ONE, factors }, &factor_order).unicode(joints))
     };
     let all = folded(difference);
     let list = all
@@ -915,19 +949,19 @@ fn term_differences(
 }
 
 /// Which of M q̈, V, G a torque difference lies in.
-fn part_of(d: &Expr, n: usize) -> Vec<&'static str> {
+fn part_of(d: &Expr, n: usize) -> Vec<Part> {
     let at_rest = d.substitute(&|s| matches!(s, Symbol::Qd(_) | Symbol::Qdd(_)).then(Expr::zero));
     let inertial = (1..=n).fold(Expr::zero(), |acc, j| acc + d.diff(&Symbol::Qdd(j)) * Expr::qdd(j));
     let velocity = d.clone() - inertial.clone() - at_rest.clone();
     let mut parts = Vec::new();
     if zero_test(&inertial) != Zero::Yes {
-        parts.push("M(q) q̈ (the inertia terms)");
+        parts.push(Part::Inertia);
     }
     if zero_test(&velocity) != Zero::Yes {
-        parts.push("V(q, q̇) (the Coriolis and centrifugal terms)");
+        parts.push(Part::Velocity);
     }
     if zero_test(&at_rest) != Zero::Yes {
-        parts.push("G(q) (the gravity terms)");
+        parts.push(Part::Gravity);
     }
     parts
 }
@@ -999,9 +1033,18 @@ pub struct SheetEntry {
     #[serde(skip_serializing_if = "Option::is_none")]
     /// Why it could not be graded.
     pub error: Option<String>,
-    /// For the first wrong step: what it should be (absent with `--hide-answer`) and its formula.
+    /// For a wrong step: its formula in the notes (what it should be is the verdict's `right`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub formula: Option<String>,
+    /// The first wrong step in recursion order: the root cause of the later wrong ones.
+    pub root: bool,
+}
+
+impl SheetEntry {
+    /// Wrong: graded and different.
+    fn wrong(&self) -> bool {
+        self.verdict.as_ref().is_some_and(|v| v.verdict == Kind::Different)
+    }
 }
 
 /// A graded sheet: every entry, in the order the recursion computes them.
@@ -1021,9 +1064,14 @@ impl Graded {
         self.entries.iter().all(|e| e.verdict.as_ref().is_some_and(Verdict::equal))
     }
 
-    /// Some entry could not be graded (unknown key, syntax error).
+    /// Some entry could not be graded (unknown key, syntax error, too large).
     pub fn has_errors(&self) -> bool {
         self.entries.iter().any(|e| e.error.is_some())
+    }
+
+    /// How many entries were graded.
+    pub fn graded(&self) -> usize {
+        self.entries.iter().filter(|e| e.verdict.is_some()).count()
     }
 
     /// Some entry is undecided and none is wrong.
@@ -1032,11 +1080,12 @@ impl Graded {
             && self.entries.iter().any(|e| e.verdict.as_ref().is_some_and(|v| v.verdict == Kind::Undecided))
     }
 
-    /// The report for people: a mark per entry, then the first wrong step in detail.
-    pub fn text(&self) -> String {
+    /// The report for people in `lang`: a mark per entry, then every wrong step explained in
+    /// recursion order, the first named as the root (`first_only`: that one alone).
+    pub fn text(&self, lang: Lang, first_only: bool) -> String {
         let mut report = String::new();
+        let label = |e: &SheetEntry| e.equation.as_deref().map_or_else(String::new, |l| format!("{l} "));
         for e in &self.entries {
-            let label = e.equation.as_deref().map_or_else(String::new, |l| format!("{l} "));
             match (&e.verdict, &e.error) {
                 (Some(v), _) => {
                     let mark = match v.verdict {
@@ -1044,96 +1093,100 @@ impl Graded {
                         Kind::Different => "✗",
                         Kind::Undecided => "?",
                     };
-                    let _ = writeln!(report, "{mark} {label}{}", v.target);
+                    let _ = writeln!(report, "{mark} {}{}", label(e), v.target);
                 }
-                (None, Some(err)) => {
-                    let _ = writeln!(report, "! answers.{}: {err}", e.key);
+                (None, Some(error)) => {
+                    let _ = writeln!(report, "! {}", CheckMsg::EntryError { key: &e.key, error }.text(lang));
                 }
                 (None, None) => {}
             }
         }
-        let graded = self.entries.iter().filter(|e| e.verdict.is_some()).count();
-        match self.entries.iter().find(|e| Some(&e.key) == self.first_wrong.as_ref()) {
-            None if self.all_right() => {
-                let _ = writeln!(report, "all {graded} answers are right");
+        let graded = self.graded();
+        let wrong: Vec<&SheetEntry> = self.entries.iter().filter(|e| e.wrong()).collect();
+        if wrong.is_empty() {
+            let m = if self.all_right() { CheckMsg::AllRight { graded } } else { CheckMsg::NoneWrong { graded } };
+            let _ = writeln!(report, "{}", m.text(lang));
+        }
+        let shown = if first_only { 1 } else { wrong.len() };
+        for e in wrong.iter().take(shown) {
+            let Some(v) = &e.verdict else { continue };
+            let step = format!("{}{}", label(e), v.target);
+            let _ = writeln!(report, "\n{}", CheckMsg::WrongStep { step: &step, root: e.root }.text(lang));
+            if let Some(formula) = &e.formula {
+                let _ = writeln!(report, "  {}", CheckMsg::ComesFrom { formula }.text(lang));
             }
-            None => {
-                let _ = writeln!(report, "no wrong answer among the {graded} graded");
+            if let Some(right) = &v.right {
+                let _ = writeln!(report, "  {}", CheckMsg::ShouldBe { target: &v.target, right }.text(lang));
             }
-            Some(e) => {
-                let v = e.verdict.as_ref().expect("the first wrong entry has a verdict");
-                let _ = writeln!(
-                    report,
-                    "\nfirst wrong step: {}{}",
-                    e.equation.as_deref().map_or_else(String::new, |l| format!("{l} ")),
-                    v.target
-                );
-                if let Some(f) = &e.formula {
-                    let _ = writeln!(report, "  it comes from {f}");
-                }
-                if let Some(r) = &v.right {
-                    let _ = writeln!(report, "  it should be {} = {r}", v.target);
-                }
-                report.push_str(&v.text().lines().skip(1).map(|l| format!("{l}\n")).collect::<String>());
-            }
+            report.extend(v.text(lang).lines().skip(1).map(|l| format!("{l}\n")));
+        }
+        if wrong.len() > shown {
+            let _ = writeln!(report, "\n{}", CheckMsg::MoreWrong { count: wrong.len() - shown }.text(lang));
         }
         report
     }
 }
 
-/// Checks every answer of a sheet in the order the recursion computes them; an unknown key or
-/// a syntax error is reported for its entry and the others are still graded.
-pub fn grade_sheet(model: &RobotModel, sheet: &Sheet, options: &CheckOptions, hide_answer: bool) -> Graded {
-    let mut checker = Checker::new(model, options);
+/// Checks every answer of a sheet in the order the recursion computes them, each within its
+/// own work budget ([`budget::Limits::COMMAND`]): an unknown key, a syntax error or an answer
+/// too large to compare is reported for its entry and the others are still graded.
+///
+/// # Errors
+/// The budget's [`budget::Stop`] when the robot's own recursion is too large to derive.
+pub fn grade_sheet(
+    model: &RobotModel,
+    sheet: &Sheet,
+    options: &CheckOptions,
+    hide_answer: bool,
+) -> Result<Graded, budget::Stop> {
+    let lang = options.lang;
+    let mut checker = budget::within(budget::Limits::COMMAND, || Checker::new(model, options))?;
     let position = |symbolic: &Trace<Expr>, t: Target| match t {
         Target::Tau(i) => symbolic.position(StepId { phase: Phase::Backward, link: i, quantity: Quantity::Tau }),
         Target::Quantity(q, frame) => symbolic.position_in_frame(q, frame),
     };
     let mut graded: Vec<(usize, SheetEntry)> = Vec::new();
     for (key, answer) in &sheet.answers {
-        let located = target(key).map_err(|e| e.to_string()).and_then(|t| match position(&checker.right, t) {
+        let mut entry =
+            SheetEntry { key: key.clone(), equation: None, verdict: None, error: None, formula: None, root: false };
+        let located = target(key).map_err(|e| e.text(lang)).and_then(|t| match position(&checker.right, t) {
             Some(at) => Ok((t, at)),
-            None => Err(reference(model, &checker.right, t).err().map(|e| e.0).unwrap_or_default()),
+            None => Err(reference(model, &checker.right, t, lang).err().map(|e| e.0).unwrap_or_default()),
         });
-        let entry = match located {
-            Err(error) => (
-                usize::MAX,
-                SheetEntry { key: key.clone(), equation: None, verdict: None, error: Some(error), formula: None },
-            ),
+        let at = match located {
+            Err(error) => {
+                entry.error = Some(error);
+                usize::MAX
+            }
             Ok((t, at)) => {
                 let step = &checker.right.steps[at];
-                let (equation, formula) = (step.equation.label(), crate::worked::formula_of(step).unicode());
-                match checker.check(t, answer, hide_answer) {
-                    Ok(v) => (
-                        at,
-                        SheetEntry {
-                            key: key.clone(),
-                            equation: Some(equation),
-                            verdict: Some(v),
-                            error: None,
-                            formula: Some(formula),
-                        },
-                    ),
-                    Err(e) => (
-                        at,
-                        SheetEntry {
-                            key: key.clone(),
-                            equation: Some(equation),
-                            verdict: None,
-                            error: Some(e.to_string()),
-                            formula: None,
-                        },
-                    ),
+                entry.equation = Some(step.equation.label());
+                let formula = crate::worked::formula_of(step).unicode();
+                match budget::within(budget::Limits::COMMAND, || checker.check(t, answer, hide_answer)) {
+                    Ok(Ok(v)) => {
+                        if v.verdict == Kind::Different {
+                            entry.formula = Some(formula);
+                        }
+                        entry.verdict = Some(v);
+                    }
+                    Ok(Err(e)) => entry.error = Some(e.text(lang)),
+                    Err(stop) => {
+                        // The mistaken runs may have been cut short by the stop: run them afresh.
+                        (checker.mistaken, checker.mistaken_tau) = (None, None);
+                        entry.error = Some(CheckMsg::EntryTooLarge { stop: &stop.to_string() }.text(lang));
+                    }
                 }
+                at
             }
         };
-        graded.push(entry);
+        graded.push((at, entry));
     }
     graded.sort_by_key(|e| e.0);
-    let entries: Vec<SheetEntry> = graded.into_iter().map(|(_, e)| e).collect();
-    let first_wrong = entries
-        .iter()
-        .find(|e| e.verdict.as_ref().is_some_and(|v| v.verdict == Kind::Different))
-        .map(|e| e.key.clone());
-    Graded { robot: model.id.clone(), entries, first_wrong }
+    let mut entries: Vec<SheetEntry> = graded.into_iter().map(|(_, e)| e).collect();
+    let root = entries.iter_mut().find(|e| e.wrong());
+    let first_wrong = root.map(|e| {
+        e.root = true;
+        e.key.clone()
+    });
+    Ok(Graded { robot: model.id.clone(), entries, first_wrong })
 }
