@@ -1,11 +1,13 @@
 % A student's own Newton-Euler recursion for the PUMA 560 (standard DH, the notes' eqs 11-23),
-% dumping what it computes in the format `nelab verify` reads (Octave or MATLAB):
+% dumping what it computes in the format `nelab verify` reads. It runs unchanged in MATLAB and in
+% Octave (fprintf, % comments, no +=, != or endfunction):
 %
-%   octave --no-gui --eval student_newton_euler > mine.csv
+%   octave --traditional --no-gui --eval student_newton_euler > mine.csv
 %   nelab verify puma560 mine.csv
 %
 % One CSV row per state: q1..q6, qd1..qd6, qdd1..qdd6, then w, wd, vd, vcd, F, N, f, n of every
-% link (columns like w2_x: link 2's omega, x component, in frame {2}) and tau1..tau6, printed
+% link, named as in the notes (w2_x: ^2w_2's x; f0_x: ^0f_0's x, link 1's force at joint 1), and
+% tau1..tau6, printed
 % with 17 significant digits (nelab compares to 1e-6 relative). The same recursion as
 % student_newton_euler.py, line for line.
 
@@ -20,7 +22,10 @@ function student_newton_euler()
              0.0003 0.0004 0.0003; 0.00015 0.00015 0.00004]';
   g = [0; 0; -9.81];
   n = 6;
-  keys = {'w', 'wd', 'vd', 'vcd', 'F', 'N', 'f', 'n'};
+  % Columns named as in the notes, by frame: w2 = ^2w_2; link i's force at joint i is
+  % ^{i-1}f_{i-1}, so link 1's f and n are f0_x..., n0_x...
+  keys = {'w', 'wd', 'vd', 'vcd', 'F', 'N'};
+  loads = {'f', 'n'};
   header = {};
   for s = {'q', 'qd', 'qdd'}
     for i = 1:n, header{end+1} = sprintf('%s%d', s{1}, i); end
@@ -30,8 +35,13 @@ function student_newton_euler()
       for c = 'xyz', header{end+1} = sprintf('%s%d_%s', keys{k}, i, c); end
     end
   end
+  for i = 1:n
+    for k = 1:numel(loads)
+      for c = 'xyz', header{end+1} = sprintf('%s%d_%s', loads{k}, i - 1, c); end
+    end
+  end
   for i = 1:n, header{end+1} = sprintf('tau%d', i); end
-  printf('%s\n', strjoin(header, ','));
+  fprintf('%s\n', strjoin(header, ','));
   states = {zeros(1,6), zeros(1,6), zeros(1,6);
             [pi/6 pi/4 -pi/3 pi/5 pi/4 pi/7], [0.3 -0.4 0.5 0.8 -0.6 1.0], [0.2 0.3 -0.2 0.5 0.4 -0.7];
             [0.1 -0.7 0.9 0.4 -1.1 0.6], [1.2 -0.8 0.5 1.5 -1.3 0.7], [0.4 1.1 -0.9 0.6 0.8 -1.4]};
@@ -42,8 +52,11 @@ function student_newton_euler()
     for i = 1:n
       for k = 1:numel(keys), row = [row, out.(keys{k})(:, i)']; end
     end
+    for i = 1:n
+      for k = 1:numel(loads), row = [row, out.(loads{k})(:, i)']; end
+    end
     row = [row, tau];
-    printf('%s\n', strjoin(arrayfun(@(x) sprintf('%.17g', x), row, 'UniformOutput', false), ','));
+    fprintf('%s\n', strjoin(arrayfun(@(x) sprintf('%.17g', x), row, 'UniformOutput', false), ','));
   end
 end
 

@@ -6,7 +6,8 @@ dumping what it computes in the format `nelab verify` reads:
     nelab verify puma560 mine.csv
 
 One CSV row per state: q1..q6, qd1..qd6, qdd1..qdd6, then w, wd, vd, vcd, F, N, f, n of every
-link (columns like w2_x: link 2's omega, x component, in frame {2}) and tau1..tau6. Print every
+link, named as in the notes (w2_x: ^2w_2's x; f0_x: ^0f_0's x, link 1's force at joint 1), and
+tau1..tau6. Print every
 number with repr() (17 significant digits): nelab compares to 1e-6 relative.
 Plain Python, no numpy. Change a line of `recursion` and see which quantity nelab flags.
 """
@@ -79,15 +80,17 @@ def recursion(q, qd, qdd):
         n_prev_in_i = add(add(add(big_n, nn), cross(lever, f_prev_in_i)), scale(-1.0, cross(pc, f)))
         f, nn = times(r, f_prev_in_i), times(r, n_prev_in_i)                           # (20), (21)
         tau[i] = nn[2]                                                                  # (22)
-        out.update({("F", i + 1): big_f, ("N", i + 1): big_n, ("f", i + 1): f, ("n", i + 1): nn})
+        out.update({("F", i + 1): big_f, ("N", i + 1): big_n, ("f", i): f, ("n", i): nn})  # ^{i-1}f_{i-1}
     return out, tau
 
 
 def main():
     n = len(LINKS)
-    keys = ["w", "wd", "vd", "vcd", "F", "N", "f", "n"]
+    # Named as in the notes, by frame: w2 = ^2w_2, and link i's force at joint i is ^{i-1}f_{i-1}.
+    fields = [(k, i) for i in range(1, n + 1) for k in ("w", "wd", "vd", "vcd", "F", "N")]
+    fields += [(k, i) for i in range(n) for k in ("f", "n")]
     header = [f"{s}{i}" for s in ("q", "qd", "qdd") for i in range(1, n + 1)]
-    header += [f"{k}{i}_{c}" for i in range(1, n + 1) for k in keys for c in "xyz"]
+    header += [f"{k}{i}_{c}" for k, i in fields for c in "xyz"]
     header += [f"tau{i}" for i in range(1, n + 1)]
     print(",".join(header))
     states = [
@@ -98,7 +101,7 @@ def main():
     for q, qd, qdd in states:
         out, tau = recursion(q, qd, qdd)
         row = list(q) + list(qd) + list(qdd)
-        row += [x for i in range(1, n + 1) for k in keys for x in out[(k, i)]]
+        row += [x for key in fields for x in out[key]]
         row += tau
         print(",".join(repr(float(x)) for x in row))
 

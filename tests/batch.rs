@@ -207,7 +207,8 @@ fn all_gives_the_fields_of_trace_json() {
     assert_eq!(header.len(), 2 + 2 * (9 + 3 + 8 * 3));
     assert_eq!(column("w2_z"), trace["links"][1]["w"][2].as_f64().unwrap());
     assert_eq!(column("R1_12"), trace["links"][0]["R"][0][1].as_f64().unwrap());
-    assert_eq!(column("n1_z"), trace["links"][0]["n"][2].as_f64().unwrap());
+    // In the notes' names: link 1's n at joint 1 is ⁰n₀ (standard DH).
+    assert_eq!(column("n0_z"), trace["links"][0]["n"][2].as_f64().unwrap());
     assert_eq!(column("vcd2_x"), trace["links"][1]["vcd"][0].as_f64().unwrap());
 }
 

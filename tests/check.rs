@@ -232,3 +232,140 @@ fn worked_solutions_show_each_step_with_its_values_put_in() {
     let latex = text(&nelab(&["derive", "planar2r", "--form", "trace", "--format", "latex"])).0;
     assert!(latex.contains(r"\left[0, 0, \dot{\theta}_{1}\right]"), "the substitution of ¹ω₁ into eq. (11) for link 2");
 }
+
+fn sheet_path(name: &str, body: &str) -> String {
+    scratch(name, body).to_str().expect("utf-8 path").to_string()
+}
+
+fn nelab_in(lang: &str, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_nelab"))
+        .args(args)
+        .env("LC_ALL", lang)
+        .env_remove("LC_MESSAGES")
+        .env_remove("LANG")
+        .output()
+        .expect("the binary runs")
+}
+
+/// ²ω₂ wrong (θ̇₂ forgotten) and τ₁ wrong (0): both explained in recursion order, ²ω₂ the root.
+const TWO_WRONG: &str = "robot = \"planar2r\"\n[answers]\ntau1 = \"0\"\nw1 = \"[0, 0, qd1]\"\nw2 = \"[0, 0, qd1]\"\n";
+
+#[test]
+fn a_sheet_explains_every_wrong_entry_and_names_the_root() {
+    let path = sheet_path("two_wrong.toml", TWO_WRONG);
+    let o = nelab(&["check", "-", "--answers", &path]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(1), "{out}{err}");
+    let root = out.find("first wrong step: (11) ²ω₂ (the root").unwrap_or_else(|| panic!("no root in\n{out}"));
+    let later = out.find("wrong step: (22) τ₁").unwrap_or_else(|| panic!("τ₁ not explained in\n{out}"));
+    assert!(root < later, "recursion order: ²ω₂ before τ₁\n{out}");
+    // Each explained: the right value of ²ω₂ (θ̇₁ + θ̇₂ about z) and the missing terms of τ₁.
+    assert!(out.contains("it should be ²ω₂ = [0, 0, θ̇₁ + θ̇₂]"), "{out}");
+    assert!(out.contains("your ²ω₂, component z is missing θ̇₂"), "{out}");
+    assert!(out.contains("your τ₁ is missing"), "{out}");
+    let o = nelab(&["check", "-", "--answers", &path, "--first"]);
+    let (first, _) = text(&o);
+    assert!(first.contains("first wrong step: (11) ²ω₂") && !first.contains("wrong step: (22) τ₁"), "{first}");
+    assert!(first.contains("1 more wrong"), "{first}");
+    let o = nelab(&["check", "-", "--answers", &path, "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    let entries = v["entries"].as_array().expect("entries");
+    let roots: Vec<&str> = entries.iter().filter(|e| e["root"] == true).filter_map(|e| e["key"].as_str()).collect();
+    assert_eq!(roots, ["w2"]);
+    let wrong = entries.iter().filter(|e| e["verdict"]["verdict"] == "different").count();
+    assert_eq!(wrong, 2, "{v}");
+}
+
+#[test]
+fn a_wrong_entry_beside_an_unreadable_one_exits_1_and_nothing_graded_exits_2() {
+    let path =
+        sheet_path("wrong_and_bad.toml", "robot = \"planar2r\"\n[answers]\nw1 = \"[0, 0, 2 qd1]\"\nw2 = \"[0, 0,\"\n");
+    let o = nelab(&["check", "-", "--answers", &path]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(1), "{out}{err}");
+    assert!(out.contains("✗ (11) ¹ω₁") && out.contains("! answers.w2"), "{out}");
+    let path = sheet_path("only_bad.toml", "robot = \"planar2r\"\n[answers]\nw2 = \"[0, 0,\"\nzz9 = \"1\"\n");
+    let o = nelab(&["check", "-", "--answers", &path]);
+    let (_, err) = text(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.starts_with("error: no entry of the sheet could be graded"), "{err}");
+}
+
+#[test]
+fn one_entry_too_large_to_compare_is_marked_and_the_others_are_graded() {
+    let nested = (0..20).fold("q1".to_string(), |e, _| format!("tan({e})"));
+    let body =
+        format!("robot = \"planar2r\"\n[answers]\nw1 = \"[0, 0, qd1]\"\nw2 = \"[0, 0, {nested}]\"\ntau1 = \"0\"\n");
+    let path = sheet_path("too_large.toml", &body);
+    let o = nelab(&["check", "-", "--answers", &path]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(1), "{out}{err}");
+    assert!(out.contains("✓ (11) ¹ω₁") && out.contains("✗ (22) τ₁"), "{out}");
+    assert!(out.contains("! answers.w2: "), "the large entry is named:\n{out}");
+}
+
+#[test]
+fn a_sheet_robot_is_a_bundled_id_or_a_file_beside_the_sheet() {
+    let beside = sheet_path(
+        "arm.toml",
+        &nelab::robot::BUNDLED.iter().find(|(id, _)| *id == "planar2r").expect("planar2r").1.to_string(),
+    );
+    let dir = std::path::Path::new(&beside).parent().expect("folder").to_path_buf();
+    std::fs::create_dir_all(dir.join("sub")).expect("sub folder");
+    std::fs::write(dir.join("sub").join("arm.toml"), "not a robot").expect("write");
+    let outside = dir.parent().expect("parent").join("outside-arm.toml");
+    for robot in
+        [outside.display().to_string(), "../outside-arm.toml".into(), "sub/arm.toml".into(), "./arm.toml".into()]
+    {
+        let path = sheet_path("far.toml", &format!("robot = {robot:?}\n[answers]\nw1 = \"[0, 0, qd1]\"\n"));
+        let o = nelab(&["check", "-", "--answers", &path]);
+        let (out, err) = text(&o);
+        assert_eq!(o.status.code(), Some(2), "{robot}: {out}{err}");
+        assert!(err.contains("neither a bundled robot nor a .toml file beside the sheet"), "{robot}: {err}");
+        assert!(
+            !err.contains("not a robot") && !err.contains("No such file"),
+            "{robot}: nothing about the file leaks: {err}"
+        );
+    }
+    let path = sheet_path("near.toml", "robot = \"arm.toml\"\n[answers]\nw1 = \"[0, 0, qd1]\"\n");
+    let o = nelab(&["check", "-", "--answers", &path]);
+    assert_eq!(o.status.code(), Some(0), "{:?}", text(&o));
+}
+
+#[test]
+fn undefined_through_a_parameter_is_bad_input_like_sqrt_of_minus_one() {
+    for answer in ["[0, sqrt(-sqrt(m1)), 0]", "[0, sqrt(-1), 0]"] {
+        let o = nelab(&["check", "stanford-rrp", "--quantity", "wd1", answer]);
+        let (out, err) = text(&o);
+        assert_eq!(o.status.code(), Some(2), "{answer}: {out}{err}");
+        assert!(err.starts_with("error:") && err.contains("undefined"), "{answer}: {err}");
+    }
+}
+
+#[test]
+fn a_forgotten_comma_is_pointed_out() {
+    let o = nelab(&["check", "planar2r", "--quantity", "vd1", "[g s1, g c1 0]"]);
+    let (_, err) = text(&o);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(err.contains("`g c1 0` was read as one product: a comma missing?"), "{err}");
+}
+
+#[test]
+fn portuguese_reports_of_check_have_no_english_word() {
+    let path = sheet_path("pt.toml", TWO_WRONG);
+    let wrong = CRAIG_TAU1.replace(" - 2 m2 l1 l2 s2 qd1 qd2", "");
+    for args in [
+        vec!["check", "planar2r", "--tau", "1", CRAIG_TAU1],
+        vec!["check", "planar2r", "--tau", "1", &wrong],
+        vec!["check", "planar2r", "--tau", "1", "--hide-answer", &wrong],
+        vec!["check", "planar2r", "--quantity", "w2", "[0, 0, qd1]"],
+        vec!["check", "-", "--answers", &path],
+    ] {
+        let o = nelab_in("pt_BR.UTF-8", &args);
+        let (out, err) = text(&o);
+        assert!(matches!(o.status.code(), Some(0 | 1)), "{args:?}: {out}{err}");
+        let english = common::foreign(&format!("{out}{err}"), nelab::i18n::Lang::Pt);
+        assert!(english.is_empty(), "{args:?}: English words {english:?} in\n{out}{err}");
+        assert!(out.contains("o seu") || out.contains("igual"), "{args:?}: {out}");
+    }
+}

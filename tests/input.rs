@@ -144,3 +144,26 @@ fn a_caret_never_points_past_the_input() {
         let _ = err.to_string();
     }
 }
+
+#[test]
+fn the_root_sign_and_primes_read_as_spec_4_says() {
+    let m = model("planar2r");
+    let ctx = context(&m);
+    let read = |text: &str| parse(text, &ctx).unwrap_or_else(|e| panic!("`{text}`: {e}"));
+    assert_eq!(read("(√2)^2 - 2"), Expr::zero());
+    assert_eq!(read("√3 √3"), read("3"));
+    assert_eq!(read("√(l1) √(l1)"), read("l1"));
+    assert_eq!(read("√l1 √l1"), read("l1"));
+    assert_eq!(read("q1'"), read("qd1"));
+    assert_eq!(read("q1''"), read("qdd1"));
+    assert_eq!(read("θ₁'' + θ2'"), read("qdd1 + qd2"));
+    assert_eq!(read("qd2'"), read("qdd2"));
+    assert_eq!(parse("2'", &ctx).map_err(|e| e.at), Err(1), "a prime after a number is pointed at");
+    for bad in ["l1'", "q1'''"] {
+        let e = parse(bad, &ctx).expect_err(bad);
+        assert!(e.message.contains("prime"), "`{bad}`: {e}");
+    }
+    // nelab's own Unicode output parses back, roots included.
+    let root = read("sqrt(l1) + sqrt(2) qd1");
+    round_trips(&root, &textbook(&root).unicode(&m.joint_kinds()), &ctx, "√");
+}

@@ -88,13 +88,14 @@ fn a_thousand_rewritings_and_mutations_get_the_right_verdict() {
         let mut targets: Vec<Target> = (1..=n).map(Target::Tau).collect();
         for name in [format!("w{n}"), format!("vd{n}"), format!("F{n}"), "n0".to_string(), "n1".to_string()] {
             let t = target(&name).expect("a quantity name");
-            if nelab::teach::check::reference(&m, &right, t).is_ok() {
+            if nelab::teach::check::reference(&m, &right, t, nelab::i18n::Lang::En).is_ok() {
                 targets.push(t);
             }
         }
         for _ in 0..180 {
             let t = targets[rng.index(targets.len())];
-            let values = nelab::teach::check::reference(&m, &right, t).expect("the target exists");
+            let values =
+                nelab::teach::check::reference(&m, &right, t, nelab::i18n::Lang::En).expect("the target exists");
             let k = rng.index(values.len());
             let equal = rng.coin();
             let mut components: Vec<String> = values.iter().map(|e| textbook(e).plain()).collect();
@@ -128,14 +129,17 @@ fn a_thousand_rewritings_and_mutations_get_the_right_verdict() {
                     "{id} {}: `{answer}` judged {:?}\n{}",
                     t.notation(),
                     verdict.verdict,
-                    verdict.text()
+                    verdict.text(nelab::i18n::Lang::En)
                 ));
             }
             if let Some(w) = &verdict.witness
                 && verdict.verdict == Kind::Different
                 && w.right.as_deref() == Some(w.yours.as_slice())
             {
-                wrong.push(format!("{id}: a witness with equal values under “different”\n{}", verdict.text()));
+                wrong.push(format!(
+                    "{id}: a witness with equal values under “different”\n{}",
+                    verdict.text(nelab::i18n::Lang::En)
+                ));
             }
         }
     }

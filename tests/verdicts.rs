@@ -154,7 +154,8 @@ wd2 = "[0, 0, qdd1 + qdd2]"
     );
     let path = sheet.to_str().expect("utf-8 path");
     let (code, out, err) = run(&["check", "-", "--answers", path]);
-    assert_eq!(code, Some(2), "{out}{err}");
+    // Wrong entries exit 1 even beside entries that could not be graded (SPEC §2).
+    assert_eq!(code, Some(1), "{out}{err}");
     for line in
         ["✓ (11) ¹ω₁", "✓ (12) ²ω̇₂", "✗ (22) τ₂", "! answers.x7: unknown quantity", "! answers.w_2: your answer"]
     {

@@ -181,15 +181,6 @@ pub fn link_field(trace: &Trace<f64>, link: usize, key: &str) -> Option<Vec<f64>
     }
 }
 
-/// The CSV column of component `k` of a link field: `w2_x`, `R1_23`, `tau3`.
-pub fn csv_column(key: &str, link: usize, k: usize) -> String {
-    match key {
-        "R" => format!("R{link}_{}{}", k / 3 + 1, k % 3 + 1),
-        "tau" => format!("tau{link}"),
-        _ => format!("{key}{link}_{}", ["x", "y", "z"][k]),
-    }
-}
-
 /// How many numbers a link field holds: `R` 9, `tau` 1, the vectors 3.
 pub fn components(key: &str) -> usize {
     match key {
@@ -199,8 +190,8 @@ pub fn components(key: &str) -> usize {
     }
 }
 
-/// The CSV header of the output.
-pub fn header(n: usize, columns: Columns, time: bool) -> String {
+/// The CSV header of the output; `--all`'s columns in the notes' names (`spelling::column`).
+pub fn header(n: usize, columns: Columns, time: bool, convention: crate::dynamics::Convention) -> String {
     let mut names: Vec<String> = time.then(|| "t".to_string()).into_iter().collect();
     let joints = |prefix: &'static str| (1..=n).map(move |i| format!("{prefix}{i}"));
     names.extend(joints("tau"));
@@ -210,7 +201,8 @@ pub fn header(n: usize, columns: Columns, time: bool) -> String {
         Columns::All => {
             for i in 1..=n {
                 for key in LINK_FIELDS {
-                    names.extend((0..components(key)).map(|k| csv_column(key, i, k)));
+                    names
+                        .extend((0..components(key)).map(|k| crate::dynamics::spelling::column(key, i, k, convention)));
                 }
             }
         }
@@ -596,7 +588,7 @@ pub fn batch(
     block.drain(..data);
     let format = options.output.unwrap_or(format);
     if format == Format::Csv {
-        writeln!(output, "{}", header(n, options.columns, time))?;
+        writeln!(output, "{}", header(n, options.columns, time, robot.convention))?;
     }
     let pool = match (options.jobs > 1).then(|| rayon::ThreadPoolBuilder::new().num_threads(options.jobs).build()) {
         Some(Ok(p)) => Some(p),

@@ -181,7 +181,9 @@ pub(crate) fn run(args: &CheckArgs, out: &mut dyn Write) -> Result<Status, Failu
 /// entry could be graded, else 3 when one is undecided, 0 when all are right.
 fn sheet_status(graded: &crate::teach::check::Graded, lang: Lang) -> Result<Status, Failure> {
     if graded.graded() == 0 && graded.has_errors() {
-        return Err(CliError::new(CheckMsg::NothingGraded.text(lang)).hint(CheckMsg::NothingGradedHint.text(lang)).into());
+        return Err(CliError::new(CheckMsg::NothingGraded.text(lang))
+            .hint(CheckMsg::NothingGradedHint.text(lang))
+            .into());
     }
     Ok(if graded.first_wrong.is_some() || graded.has_errors() {
         Status::Different

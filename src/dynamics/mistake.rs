@@ -31,11 +31,13 @@ pub enum Mistake {
     ComFrame = 8,
     /// The inertia about the joint axis's origin (parallel axes) in place of ᶜⁱIᵢ about the centre of mass.
     InertiaAboutJoint = 9,
+    /// (12) without its last term ⁱ⁻¹ωᵢ₋₁ × θ̇ᵢ ⁱ⁻¹Ẑᵢ₋₁ (Craig's ⁱ⁺¹Rᵢ ⁱωᵢ × θ̇ᵢ₊₁ ⁱ⁺¹Ẑᵢ₊₁ likewise).
+    NoOmegaCrossAxis = 10,
 }
 
 impl Mistake {
     /// Every mistake, the right recursion excluded.
-    pub const ALL: [Mistake; 9] = [
+    pub const ALL: [Mistake; 10] = [
         Mistake::BaseAxis,
         Mistake::MixedFrames,
         Mistake::OmegaZeroInEuler,
@@ -45,6 +47,7 @@ impl Mistake {
         Mistake::NoGravity,
         Mistake::ComFrame,
         Mistake::InertiaAboutJoint,
+        Mistake::NoOmegaCrossAxis,
     ];
 
     /// A short stable name (`base-axis`), for JSON and command lines.
@@ -60,28 +63,7 @@ impl Mistake {
             Mistake::NoGravity => "no-gravity",
             Mistake::ComFrame => "com-frame",
             Mistake::InertiaAboutJoint => "inertia-about-joint",
-        }
-    }
-
-    /// What the mistaken recursion does, completing "… with …" (English).
-    pub fn describe(self) -> &'static str {
-        match self {
-            Mistake::None => "the right recursion",
-            Mistake::BaseAxis => "every joint turning about the base axis ⁰Ẑ₀ instead of ⁱ⁻¹Ẑᵢ₋₁",
-            Mistake::MixedFrames => {
-                "the lever arm ⁱRᵢ₋₁ ⁱ⁻¹Pᵢ (in {i}) crossed with ⁱ⁻¹ω̇ᵢ, ⁱ⁻¹ωᵢ (in {i−1}), as in the line before (13)"
-            }
-            Mistake::OmegaZeroInEuler => "⁰ωᵢ instead of ⁱωᵢ in Euler's equation (19)",
-            Mistake::TipSign => {
-                "the tip load with the wrong sign (the force on the gripper instead of the force it exerts)"
-            }
-            Mistake::NoPrismaticCoriolis => "the Coriolis term 2 ω × ḋ Ẑ of a prismatic joint left out of v̇",
-            Mistake::GravitySign => "gravity with the wrong sign (v̇₀ = +g instead of −g)",
-            Mistake::NoGravity => "gravity forgotten (v̇₀ = 0 instead of −g)",
-            Mistake::ComFrame => {
-                "the centre of mass measured from the other end of the link (from the joint instead of the origin of {i})"
-            }
-            Mistake::InertiaAboutJoint => "the inertia about the joint instead of about the centre of mass",
+            Mistake::NoOmegaCrossAxis => "no-omega-cross-axis",
         }
     }
 

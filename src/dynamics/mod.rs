@@ -10,6 +10,7 @@ mod mistake;
 mod model;
 mod newton_euler;
 mod scalar;
+pub mod spelling;
 mod trace;
 mod trajectory;
 

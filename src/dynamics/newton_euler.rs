@@ -96,6 +96,7 @@ pub fn inverse_dynamics_with<'w, T: Scalar, R: Recorder<T>>(
         Mistake::NoGravity => run::<T, R, { Mistake::NoGravity as u8 }>(robot, state, ws, rec),
         Mistake::ComFrame => run::<T, R, { Mistake::ComFrame as u8 }>(robot, state, ws, rec),
         Mistake::InertiaAboutJoint => run::<T, R, { Mistake::InertiaAboutJoint as u8 }>(robot, state, ws, rec),
+        Mistake::NoOmegaCrossAxis => run::<T, R, { Mistake::NoOmegaCrossAxis as u8 }>(robot, state, ws, rec),
     }
 }
 
@@ -265,10 +266,8 @@ fn standard_dh<T: Scalar, R: Recorder<T>, const M: u8>(
             (JointKind::Revolute, _) => {
                 // θ̇ᵢ ⁱ⁻¹Ẑᵢ₋₁ and θ̈ᵢ ⁱ⁻¹Ẑᵢ₋₁ only touch z; ω × θ̇ Ẑ has no z.
                 let (rate, acceleration) = (&s.qd[k], &s.qdd[k]);
-                (
-                    frame.to_child(&plus_z(&omega, rate)),
-                    frame.to_child(&(plus_z(&omega_dot, acceleration) + cross_z(&omega, rate))),
-                )
+                let spin = if Mistake::NoOmegaCrossAxis.is(M) { z_times(&T::zero()) } else { cross_z(&omega, rate) };
+                (frame.to_child(&plus_z(&omega, rate)), frame.to_child(&(plus_z(&omega_dot, acceleration) + spin)))
             }
             (JointKind::Prismatic, _) => (frame.to_child(&omega), frame.to_child(&omega_dot)),
         };
@@ -383,7 +382,8 @@ fn modified_dh<T: Scalar, R: Recorder<T>, const M: u8>(
             }
             (JointKind::Revolute, _) => {
                 let (rate, acceleration) = (&s.qd[k], &s.qdd[k]);
-                let wd = plus_z(&(frame.to_child(&omega_dot) + cross_z(&carried, rate)), acceleration);
+                let spin = if Mistake::NoOmegaCrossAxis.is(M) { z_times(&T::zero()) } else { cross_z(&carried, rate) };
+                let wd = plus_z(&(frame.to_child(&omega_dot) + spin), acceleration);
                 (plus_z(&carried, rate), wd, [Law::OmegaRevolute, Law::OmegaDotRevolute, Law::VDotRevolute])
             }
             (JointKind::Prismatic, _) => {

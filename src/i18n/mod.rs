@@ -22,6 +22,7 @@ use std::fmt;
 pub mod check;
 mod en;
 mod pt;
+pub mod verify;
 
 /// A message written by the Portuguese catalogue (`src/i18n/pt/`, one file per area).
 pub trait Pt {

@@ -193,7 +193,8 @@ pub fn run_together(input: &str) -> Option<String> {
     let chars: Vec<char> = plain.chars().collect();
     let first = chars.iter().position(|c| !c.is_whitespace())?;
     let last = chars.iter().rposition(|c| !c.is_whitespace())?;
-    let (start, end) = vector_brackets(&chars, first, last).map_or((first, last + 1), |(open, close)| (open + 1, close));
+    let (start, end) =
+        vector_brackets(&chars, first, last).map_or((first, last + 1), |(open, close)| (open + 1, close));
     let mut pieces = Vec::new();
     let (mut depth, mut from) = (0i32, start);
     for (k, c) in chars.iter().enumerate().take(end.min(chars.len())).skip(start) {
@@ -429,7 +430,7 @@ impl Parser<'_> {
     }
 
     fn starts_atom(&self) -> bool {
-        matches!(self.peek().tok, Tok::Num(_) | Tok::Name(_) | Tok::Op('('))
+        matches!(self.peek().tok, Tok::Num(_) | Tok::Name(_) | Tok::Op('(' | '√'))
     }
 
     fn product(&mut self) -> Result<Expr, ParseError> {
@@ -571,8 +572,15 @@ impl Parser<'_> {
                 super::Node::Sym(Symbol::Q(i)) => Expr::sym(Symbol::Qd(*i)),
                 super::Node::Sym(Symbol::Qd(i)) => Expr::sym(Symbol::Qdd(*i)),
                 _ => {
-                    let hint = Some(format!("a prime is a time derivative of a joint variable: q1' = qd1, q1'' = qdd1 (`{name}` is none, or is differentiated too often)"));
-                    return Err(error(self.input, prime.max(at), "a prime follows a joint variable or its rate only", hint));
+                    let hint = Some(format!(
+                        "a prime is a time derivative of a joint variable: q1' = qd1, q1'' = qdd1 (`{name}` is none, or is differentiated too often)"
+                    ));
+                    return Err(error(
+                        self.input,
+                        prime.max(at),
+                        "a prime follows a joint variable or its rate only",
+                        hint,
+                    ));
                 }
             };
         }

@@ -99,18 +99,13 @@ pub fn target(name: &str) -> Result<Target, TargetError> {
     let stem = stem.trim_end_matches(['_', ' ']);
     let index: usize =
         digits.parse().map_err(|_| TargetError::NoLinkNumber { name: name.clone(), stem: stem.to_string() })?;
-    let quantity = match stem {
-        "tau" | "τ" | "t" => return Ok(Target::Tau(index)),
-        "w" | "omega" | "ω" => Quantity::Omega,
-        "wd" | "omega_dot" | "omegadot" | "wdot" | "ω̇" => Quantity::OmegaDot,
-        "vd" | "v_dot" | "vdot" | "v̇" => Quantity::VDot,
-        "vcd" | "v_c_dot" | "vc_dot" | "vcdot" | "v̇c" => Quantity::VcDot,
-        "F" => Quantity::F,
-        "N" => Quantity::N,
-        "f" => Quantity::f,
-        "n" => Quantity::n,
-        _ => return Err(TargetError::UnknownQuantity(name.clone())),
-    };
+    // One table of spellings, shared with `verify` and `batch`.
+    let unknown = || TargetError::UnknownQuantity(name.clone());
+    let key = crate::dynamics::spelling::key_of_stem(stem).ok_or_else(unknown)?;
+    if key == "tau" {
+        return Ok(Target::Tau(index));
+    }
+    let quantity = Quantity::ALL.into_iter().find(|q| q.json_key() == key).ok_or_else(unknown)?;
     Ok(Target::Quantity(quantity, index))
 }
 
@@ -180,9 +175,7 @@ pub fn read_assumptions(model: &RobotModel, text: &str, lang: Lang) -> Result<Ve
     text.split([',', ';'])
         .filter(|r| !r.trim().is_empty())
         .map(|relation| {
-            let (name, value) = relation
-                .split_once('=')
-                .ok_or_else(|| say(CheckMsg::AssumeForm { relation }))?;
+            let (name, value) = relation.split_once('=').ok_or_else(|| say(CheckMsg::AssumeForm { relation }))?;
             let name = name.trim();
             if model.parameter(name).is_none() {
                 let names: Vec<&str> = model.parameters.iter().map(|p| p.name.as_str()).collect();
@@ -397,7 +390,8 @@ impl Verdict {
         if let Some(w) = &self.witness {
             let parameters: Vec<String> =
                 w.parameters.iter().map(|(p, v)| format!("{p} = {}", crate::report::compact(*v))).collect();
-            let at = CheckMsg::At { q: &fmt(&w.q), qd: &fmt(&w.qd), qdd: &fmt(&w.qdd), parameters: &parameters.join(", ") };
+            let at =
+                CheckMsg::At { q: &fmt(&w.q), qd: &fmt(&w.qd), qdd: &fmt(&w.qdd), parameters: &parameters.join(", ") };
             let _ = writeln!(out, "  {}", at.text(lang));
             let (r, y) = distinct_texts(w.right.as_deref(), &w.yours);
             if let Some(r) = r {

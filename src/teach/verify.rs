@@ -2,15 +2,18 @@
 //! states against the recursion's, in the order of the recursion, with the misconception
 //! (a [`Mistake`] of the one recursion) that explains the first difference.
 //!
-//! A field is one quantity of one link, named as in `trace --format json` (`w`, `wd`, `vd`,
-//! `vcd`, `F`, `N`, `f`, `n`, `tau`, and `R`, `p` for ^{i-1}T_i) or as a CSV column
-//! (`w2_x`, `R1_23`, `tau3`). A field differs when one of its given components is off by more
+//! A field is one quantity of one link, keyed as in `trace --format json` (`w`, `wd`, `vd`,
+//! `vcd`, `F`, `N`, `f`, `n`, `tau`, and `R`, `p` for ^{i-1}T_i); a CSV column names it as the
+//! notes do ([`spelling`]: `w2_x` = ²ω₂ x, `f0_x` = ⁰f₀ x of link 1 in standard DH, `tau_3`). A field differs when one of its given components is off by more
 //! than `tol · max(‖expected‖∞, 10⁻³ K)`, K = max(1, the largest ‖·‖∞ of that quantity over
 //! the links in that state): relative to its own size, with a small floor for what should be zero.
 
-use crate::batch::rows::{CsvLayout, InputRow, RowError, fields, number, without_place};
-use crate::batch::{LINK_FIELDS, components, csv_column, link_field};
-use crate::dynamics::{JointState, Mistake, Phase, Robot, Trace, trace, trace_with};
+use crate::batch::rows::{RowError, state_columns, without_place};
+use crate::batch::{LINK_FIELDS, components, link_field};
+use crate::dynamics::spelling::{self, ColumnError};
+use crate::dynamics::{Convention, JointState, Mistake, Phase, Robot, Trace, trace, trace_with};
+use crate::i18n::verify::VerifyMsg;
+use crate::i18n::{Lang, Message};
 use serde_json::Value as Json;
 
 /// One quantity of one link: its `trace --format json` key and the link i.
@@ -23,9 +26,9 @@ pub struct DumpField {
 }
 
 impl DumpField {
-    /// `w2`, `tau1`, `R3`.
-    pub fn name(&self) -> String {
-        format!("{}{}", self.key, self.link)
+    /// The notes' name (`w2`, `f1` for link 2's ¹f₁ in standard DH, `tau1`, `R3`).
+    pub fn name(&self, convention: Convention) -> String {
+        spelling::name(self.key, self.link, convention)
     }
 }
 
@@ -55,6 +58,9 @@ pub struct Difference {
     pub given: Vec<Option<f64>>,
     /// The mistaken recursions whose every given value up to this one matches the answer.
     pub mistakes: Vec<Mistake>,
+    /// The frame {k} in which the right value reads as the one given (a vector written in the
+    /// neighbouring frame), if it does.
+    pub written_in: Option<usize>,
 }
 
 /// The verdict on one state.
@@ -158,6 +164,7 @@ fn verify_one(robot: &Robot<f64>, answer: &Answer, tol: f64) -> DumpVerdict {
             })
         };
         let mistakes = Mistake::ALL.into_iter().filter(explains).collect();
+        let written_in = neighbour_frame(robot, &right, field, &given_values, kind_scale(&right, field.key, n), tol);
         let difference = Difference {
             field: field.clone(),
             equation: equation.clone(),
@@ -165,10 +172,31 @@ fn verify_one(robot: &Robot<f64>, answer: &Answer, tol: f64) -> DumpVerdict {
             expected,
             given: given_values,
             mistakes,
+            written_in,
         };
         return DumpVerdict { line: answer.line, state: answer.state.clone(), compared, difference: Some(difference) };
     }
     DumpVerdict { line: answer.line, state: answer.state.clone(), compared, difference: None }
+}
+
+/// The neighbouring frame {k} (k = frame ± 1) in which the right vector `field` reads as
+/// `given`: ^{k}R_{frame} v, from the trace's link transforms.
+fn neighbour_frame(
+    robot: &Robot<f64>,
+    right: &Trace<f64>,
+    field: &DumpField,
+    given: &[Option<f64>],
+    scale: f64,
+    tol: f64,
+) -> Option<usize> {
+    if matches!(field.key, "R" | "p" | "tau") {
+        return None;
+    }
+    let v = nalgebra::Vector3::from_iterator(values(right, field));
+    let frame = spelling::frame_of(field.key, field.link, robot.convention);
+    let below = frame.checked_sub(1).and_then(|k| right.geometry.get(k)).map(|(r, _)| (frame - 1, r * v));
+    let above = right.geometry.get(frame).map(|(r, _)| (frame + 1, r.transpose() * v));
+    [below, above].into_iter().flatten().find(|(_, w)| agrees(w.as_slice(), given, scale, tol)).map(|(k, _)| k)
 }
 
 /// The answers in `text`: CSV with a header (q1…, qd1…, qdd1…, then any of `tau1`, `w2_x`, …),
@@ -178,91 +206,164 @@ fn verify_one(robot: &Robot<f64>, answer: &Answer, tol: f64) -> DumpVerdict {
 /// # Errors
 /// A malformed line (line and column), an unknown column or key, a state of the wrong size,
 /// a value that is not a finite number, or no quantity to compare.
-pub fn read_answers(text: &str, n: usize) -> Result<Vec<Answer>, RowError> {
+pub fn read_answers(text: &str, n: usize, convention: Convention, lang: Lang) -> Result<Vec<Answer>, RowError> {
     let start = text.find(|c: char| !c.is_whitespace());
     let answers = match start.map(|k| &text[k..=k]) {
-        None => return Err(RowError::new(1, 1, "the file is empty: there is nothing to verify")),
+        None => return Err(RowError::new(1, 1, VerifyMsg::Empty.text(lang))),
         Some("{" | "[") => read_json(text, n)?,
-        Some(_) => read_csv(text, n)?,
+        Some(_) => read_csv(text, n, convention, lang)?,
     };
     if let Some(a) = answers.iter().find(|a| a.given.is_empty()) {
-        return Err(RowError::new(a.line, 1, "this state gives no quantity to compare (q, q̇, q̈ only)"));
+        return Err(RowError::new(a.line, 1, VerifyMsg::NothingToCompare.text(lang)));
     }
     Ok(answers)
 }
 
-/// A CSV column that is not part of the state: `tau3`, `w2_x`, `R1_23`.
-fn quantity_column(name: &str, n: usize) -> Option<(DumpField, usize)> {
-    for i in 1..=n {
-        for key in LINK_FIELDS.into_iter().chain(["tau"]) {
-            if let Some(k) = (0..components(key)).find(|&k| csv_column(key, i, k) == name) {
-                return Some((DumpField { key, link: i }, k));
-            }
-        }
-    }
-    None
+/// How a header separates its columns: the first of `,` `;` tab it holds, else spaces.
+#[derive(Clone, Copy)]
+enum Separator {
+    Char(char),
+    Spaces,
 }
 
-fn read_csv(text: &str, n: usize) -> Result<Vec<Answer>, RowError> {
-    let mut lines = text.lines().enumerate().map(|(k, l)| (k + 1, l)).filter(|(_, l)| !l.trim().is_empty());
-    let Some((header_line, header)) = lines.next() else { return Ok(Vec::new()) };
-    let state_names = crate::batch::rows::state_columns(n);
-    // The state columns, and per other column the field and component it fills.
-    let mut state_header = Vec::new();
-    let mut columns: Vec<Option<(DumpField, usize)>> = Vec::new();
-    for (column, name) in fields(header) {
-        let name = name.trim();
-        if name == "t" || state_names.iter().any(|s| s == name) {
-            state_header.push(name.to_string());
-            columns.push(None);
-        } else if let Some(slot) = quantity_column(name, n) {
-            if columns.iter().flatten().any(|c| *c == slot) {
-                return Err(RowError::new(header_line, column, format!("column `{name}` appears twice")));
+impl Separator {
+    fn of(header: &str) -> Separator {
+        [',', ';', '\t'].into_iter().find(|c| header.contains(*c)).map_or(Separator::Spaces, Separator::Char)
+    }
+
+    /// The fields of `line`, each trimmed, with the column (from 1) it starts at.
+    fn split(self, line: &str) -> Vec<(usize, &str)> {
+        let mut fields = Vec::new();
+        let mut start = None;
+        let mut column = 0;
+        for (byte, c) in line.char_indices().chain([(line.len(), '\n')]) {
+            column += 1;
+            let ends = match self {
+                Separator::Char(s) => c == s || c == '\n',
+                Separator::Spaces => c.is_whitespace(),
+            };
+            if ends {
+                let (at, from) = start.take().unwrap_or((column, byte));
+                if matches!(self, Separator::Char(_)) || from < byte {
+                    let field = &line[from..byte];
+                    let lead = field.chars().take_while(|c| c.is_whitespace()).count();
+                    fields.push((at + lead, field.trim()));
+                }
+            } else if start.is_none() {
+                start = Some((column, byte));
             }
-            columns.push(Some(slot));
-        } else {
-            return Err(RowError::new(header_line, column, format!("unknown column `{name}`")).hint(format!(
-                "columns are the state ({}) and quantities such as tau1, w2_x, wd1_z, vcd2_y, F1_x, n1_z, R1_23, p2_x",
-                state_names.join(",")
-            )));
+        }
+        fields
+    }
+}
+
+/// What a CSV column fills: the state (q, q̇ or q̈ of joint j), the time, or a quantity.
+#[derive(Clone, Copy, PartialEq)]
+enum Slot {
+    Time,
+    State(usize, usize),
+    Field(spelling::ColumnOf),
+}
+
+fn slot(
+    name: &str,
+    n: usize,
+    convention: Convention,
+    lang: Lang,
+    line: usize,
+    column: usize,
+) -> Result<Slot, RowError> {
+    if name == "t" {
+        return Ok(Slot::Time);
+    }
+    if let Some(k) = state_columns(n).iter().position(|s| s == name) {
+        return Ok(Slot::State(k / n, k % n));
+    }
+    let name = crate::report::terminal_safe(name);
+    spelling::read_column(&name, n, convention).map(Slot::Field).map_err(|e| match e {
+        ColumnError::LinkIndexed { instead } => {
+            RowError::new(line, column, VerifyMsg::LinkIndexed { name: &name, instead: &instead }.text(lang))
+                .hint(VerifyMsg::LinkIndexedHint.text(lang))
+        }
+        ColumnError::Unknown => RowError::new(line, column, VerifyMsg::UnknownColumn { name: &name }.text(lang))
+            .hint(VerifyMsg::UnknownColumnHint { state: &state_columns(n).join(",") }.text(lang)),
+    })
+}
+
+/// Lines that are neither blank nor comments (`#`, `%`: Octave's and MATLAB's).
+fn data_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
+    text.lines().enumerate().map(|(k, l)| (k + 1, l)).filter(|(_, l)| {
+        let l = l.trim_start();
+        !(l.is_empty() || l.starts_with('#') || l.starts_with('%'))
+    })
+}
+
+fn read_csv(text: &str, n: usize, convention: Convention, lang: Lang) -> Result<Vec<Answer>, RowError> {
+    let mut lines = data_lines(text);
+    let Some((header_line, header)) = lines.next() else { return Ok(Vec::new()) };
+    let separator = Separator::of(header);
+    let mut slots: Vec<Slot> = Vec::new();
+    let mut names: Vec<&str> = Vec::new();
+    for (column, name) in separator.split(header) {
+        let s = slot(name, n, convention, lang, header_line, column)?;
+        if slots.contains(&s) {
+            let name = crate::report::terminal_safe(name);
+            return Err(RowError::new(header_line, column, VerifyMsg::Twice { name: &name }.text(lang)));
+        }
+        slots.push(s);
+        names.push(name);
+    }
+    for (k, name) in state_columns(n).iter().enumerate() {
+        if !slots.contains(&Slot::State(k / n, k % n)) {
+            let e = RowError::new(header_line, 1, VerifyMsg::MissingState { name }.text(lang));
+            return Err(e.hint(VerifyMsg::UnknownColumnHint { state: &state_columns(n).join(",") }.text(lang)));
         }
     }
-    let layout = CsvLayout::new(&state_header.join(","), header_line, n)?;
     let mut answers = Vec::new();
     for (line, text) in lines {
-        let all: Vec<(usize, &str)> = fields(text).collect();
-        if all.len() != columns.len() {
-            let column = all.get(columns.len()).map_or(text.chars().count() + 1, |f| f.0);
-            return Err(RowError::new(
-                line,
-                column,
-                format!("{} fields, but the header names {}", all.len(), columns.len()),
-            ));
+        let all = separator.split(text);
+        if all.len() != slots.len() {
+            let column = all.get(slots.len()).map_or(text.chars().count() + 1, |f| f.0);
+            let message = VerifyMsg::FieldCount { fields: all.len(), header: slots.len() }.text(lang);
+            return Err(RowError::new(line, column, message).hint(VerifyMsg::Separators.text(lang)));
         }
-        let state_text: Vec<&str> = all.iter().zip(&columns).filter(|(_, c)| c.is_none()).map(|(f, _)| f.1).collect();
-        let InputRow { state, .. } = layout.row(&state_text.join(","), line).map_err(|mut e| {
-            // Point at the field in the whole line rather than in the state's columns.
-            let index = fields(&state_text.join(",")).position(|(c, _)| c == e.column).unwrap_or(0);
-            let state_columns: Vec<usize> =
-                all.iter().zip(&columns).filter(|(_, c)| c.is_none()).map(|(f, _)| f.0).collect();
-            e.column = state_columns.get(index).copied().unwrap_or(e.column);
-            e
-        })?;
+        let mut state = JointState::zeros(n);
         let mut given: Vec<(DumpField, Vec<Option<f64>>)> = Vec::new();
-        for ((column, value), slot) in all.iter().zip(&columns) {
-            let Some((field, k)) = slot else { continue };
-            let x = number(value, line, *column, &csv_column(field.key, field.link, *k))?;
-            if let Some((_, v)) = given.iter_mut().find(|(f, _)| f == field) {
-                v[*k] = Some(x);
-            } else {
-                let mut v = vec![None; components(field.key)];
-                v[*k] = Some(x);
-                given.push((field.clone(), v));
+        for (((column, value), slot), name) in all.iter().zip(&slots).zip(&names) {
+            let x = number(value, line, *column, name, lang)?;
+            match *slot {
+                Slot::Time => {}
+                Slot::State(0, j) => state.q[j] = x,
+                Slot::State(1, j) => state.qd[j] = x,
+                Slot::State(_, j) => state.qdd[j] = x,
+                Slot::Field(c) => {
+                    let field = DumpField { key: c.key, link: c.link };
+                    if let Some((_, v)) = given.iter_mut().find(|(f, _)| *f == field) {
+                        v[c.k] = Some(x);
+                    } else {
+                        let mut v = vec![None; components(field.key)];
+                        v[c.k] = Some(x);
+                        given.push((field, v));
+                    }
+                }
             }
         }
         answers.push(Answer { line, state, given });
     }
     Ok(answers)
+}
+
+/// A field as a finite number.
+fn number(text: &str, line: usize, column: usize, name: &str, lang: Lang) -> Result<f64, RowError> {
+    match text.parse::<f64>() {
+        Ok(x) if x.is_finite() => Ok(x),
+        _ => {
+            let text = crate::report::terminal_safe(text);
+            let name = crate::report::terminal_safe(name);
+            Err(RowError::new(line, column, VerifyMsg::NotANumber { name: &name, text: &text }.text(lang))
+                .hint(VerifyMsg::NotANumberHint.text(lang)))
+        }
+    }
 }
 
 fn read_json(text: &str, n: usize) -> Result<Vec<Answer>, RowError> {
@@ -338,7 +439,7 @@ fn json_answer(d: &Json, line: usize, n: usize) -> Result<Answer, RowError> {
                 ));
             };
             let field = DumpField { key: field, link: i };
-            let values = json_numbers(value, components(field.key), &field.name(), line)?;
+            let values = json_numbers(value, components(field.key), &format!("links[i = {i}].{key}"), line)?;
             match given.iter().find(|(f, _)| *f == field) {
                 Some((_, earlier)) if *earlier != values => {
                     return Err(RowError::new(line, 1, format!("`tau[{i}]` and `links[i = {i}].tau` differ")));

@@ -19,7 +19,9 @@ fn mistake(m: Mistake) -> &'static str {
             "the lever arm ⁱRᵢ₋₁ ⁱ⁻¹Pᵢ (in {i}) crossed with ⁱ⁻¹ω̇ᵢ, ⁱ⁻¹ωᵢ (in {i−1}), as in the line before (13)"
         }
         Mistake::OmegaZeroInEuler => "⁰ωᵢ instead of ⁱωᵢ in Euler's equation (19)",
-        Mistake::TipSign => "the tip load with the wrong sign (the force on the gripper instead of the force it exerts)",
+        Mistake::TipSign => {
+            "the tip load with the wrong sign (the force on the gripper instead of the force it exerts)"
+        }
         Mistake::NoPrismaticCoriolis => "the Coriolis term 2 ω × ḋ Ẑ of a prismatic joint left out of v̇",
         Mistake::GravitySign => "gravity with the wrong sign (v̇₀ = +g instead of −g)",
         Mistake::NoGravity => "gravity forgotten (v̇₀ = 0 instead of −g)",
@@ -27,6 +29,7 @@ fn mistake(m: Mistake) -> &'static str {
             "the centre of mass measured from the other end of the link (from the joint instead of the origin of {i})"
         }
         Mistake::InertiaAboutJoint => "the inertia about the joint instead of about the centre of mass",
+        Mistake::NoOmegaCrossAxis => "equation (12) without its term ⁱ⁻¹ωᵢ₋₁ × θ̇ᵢ ⁱ⁻¹Ẑᵢ₋₁",
     }
 }
 
@@ -162,7 +165,7 @@ impl crate::i18n::En for CheckMsg<'_> {
             CheckMsg::ComesFrom { formula } => format!("it comes from {formula}"),
             CheckMsg::ShouldBe { target, right } => format!("it should be {target} = {right}"),
             CheckMsg::MoreWrong { count } => {
-                format!("{} more wrong (without --first, each is explained)", crate::words::count(*count, "entry", "entries"))
+                format!("{count} more wrong {}", crate::words::noun(*count, "entry", "entries")) + " (without --first, each is explained)"
             }
             CheckMsg::NothingGraded => "no entry of the sheet could be graded (marked ! above)".into(),
             CheckMsg::NothingGradedHint => "fix those entries: the keys are w1, wd1, vd1, vcd1, F1, N1, f0, n0, tau1, …".into(),

@@ -2,3 +2,4 @@
 //! exhaustive `match` over that area's messages.
 
 mod check;
+mod verify;

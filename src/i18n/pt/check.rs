@@ -19,7 +19,9 @@ fn mistake(m: Mistake) -> &'static str {
             "o braço de alavanca ⁱRᵢ₋₁ ⁱ⁻¹Pᵢ (em {i}) multiplicado vetorialmente por ⁱ⁻¹ω̇ᵢ, ⁱ⁻¹ωᵢ (em {i−1}), como na linha antes de (13)"
         }
         Mistake::OmegaZeroInEuler => "⁰ωᵢ em vez de ⁱωᵢ na equação de Euler (19)",
-        Mistake::TipSign => "a carga na garra com o sinal trocado (a força sobre a garra em vez da força que ela exerce)",
+        Mistake::TipSign => {
+            "a carga na garra com o sinal trocado (a força sobre a garra em vez da força que ela exerce)"
+        }
         Mistake::NoPrismaticCoriolis => "o termo de Coriolis 2 ω × ḋ Ẑ da junta prismática omitido em v̇",
         Mistake::GravitySign => "a gravidade com o sinal trocado (v̇₀ = +g em vez de −g)",
         Mistake::NoGravity => "a gravidade esquecida (v̇₀ = 0 em vez de −g)",
@@ -27,6 +29,7 @@ fn mistake(m: Mistake) -> &'static str {
             "o centro de massa medido a partir da outra ponta do elo (da junta em vez da origem de {i})"
         }
         Mistake::InertiaAboutJoint => "a inércia em relação à junta em vez de em relação ao centro de massa",
+        Mistake::NoOmegaCrossAxis => "a equação (12) sem o termo ⁱ⁻¹ωᵢ₋₁ × θ̇ᵢ ⁱ⁻¹Ẑᵢ₋₁",
     }
 }
 
