@@ -306,10 +306,8 @@ fn one_entry_too_large_to_compare_is_marked_and_the_others_are_graded() {
 
 #[test]
 fn a_sheet_robot_is_a_bundled_id_or_a_file_beside_the_sheet() {
-    let beside = sheet_path(
-        "arm.toml",
-        &nelab::robot::BUNDLED.iter().find(|(id, _)| *id == "planar2r").expect("planar2r").1.to_string(),
-    );
+    let beside =
+        sheet_path("arm.toml", nelab::robot::BUNDLED.iter().find(|(id, _)| *id == "planar2r").expect("planar2r").1);
     let dir = std::path::Path::new(&beside).parent().expect("folder").to_path_buf();
     std::fs::create_dir_all(dir.join("sub")).expect("sub folder");
     std::fs::write(dir.join("sub").join("arm.toml"), "not a robot").expect("write");

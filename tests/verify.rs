@@ -293,8 +293,8 @@ fn puma_forward_row(s: &JointState<f64>, with_cross: bool) -> String {
     let (mut w, mut wd) = (Vector3::zeros(), Vector3::zeros());
     let mut values: Vec<f64> = s.q.iter().chain(&s.qd).chain(&s.qdd).copied().collect();
     let mut ws = Vec::new();
-    for i in 0..6 {
-        let (ct, st, ca, sa) = (s.q[i].cos(), s.q[i].sin(), alpha[i].cos(), alpha[i].sin());
+    for (i, alpha_i) in alpha.iter().enumerate() {
+        let (ct, st, ca, sa) = (s.q[i].cos(), s.q[i].sin(), alpha_i.cos(), alpha_i.sin());
         let r = Matrix3::new(ct, -st * ca, st * sa, st, ct * ca, -ct * sa, 0.0, sa, ca);
         let rate = z * s.qd[i];
         let spin = if with_cross { w.cross(&rate) } else { Vector3::zeros() };

@@ -19,10 +19,10 @@ use serde_json::Value as Json;
 /// One quantity of one link: its `trace --format json` key and the link i.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct DumpField {
+    /// The link i (first: comparisons mostly differ here, before the key's text).
+    pub link: usize,
     /// The `trace --format json` key: `w`, `wd`, `vd`, `tau`, …
     pub key: &'static str,
-    /// The link i.
-    pub link: usize,
 }
 
 impl DumpField {
@@ -141,25 +141,38 @@ fn kind_scale(trace: &Trace<f64>, key: &str, n: usize) -> f64 {
 /// assert_eq!(difference.mistakes, vec![Mistake::GravitySign]);
 /// ```
 pub fn verify(robot: &Robot<f64>, answers: &[Answer], tol: f64) -> Vec<DumpVerdict> {
-    answers.iter().map(|answer| verify_one(robot, answer, tol)).collect()
+    // The order of the steps is the same at every state: worked out once.
+    let Some(first) = answers.first() else { return Vec::new() };
+    let order = recursion_order(&trace(robot, &first.state));
+    answers.iter().map(|answer| verify_one(robot, answer, &order, tol)).collect()
 }
 
-fn verify_one(robot: &Robot<f64>, answer: &Answer, tol: f64) -> DumpVerdict {
+fn verify_one(robot: &Robot<f64>, answer: &Answer, order: &[(DumpField, String, String)], tol: f64) -> DumpVerdict {
     let n = robot.dof();
     let right = trace(robot, &answer.state);
     let given = |field: &DumpField| answer.given.iter().find(|(f, _)| f == field).map(|(_, v)| v);
     let mut compared = 0;
-    let asked: Vec<_> = recursion_order(&right).into_iter().filter(|(f, ..)| given(f).is_some()).collect();
+    let asked: Vec<_> = order.iter().filter(|(f, ..)| given(f).is_some()).collect();
+    // K of each kind, once per state.
+    let mut scales: Vec<(&str, f64)> = Vec::new();
     for (k, (field, equation, notation)) in asked.iter().enumerate() {
         let given_values = given(field).cloned().unwrap_or_default();
         let expected = values(&right, field);
         compared += 1;
-        if agrees(&expected, &given_values, kind_scale(&right, field.key, n), tol) {
+        let scale = match scales.iter().find(|(key, _)| *key == field.key) {
+            Some((_, scale)) => *scale,
+            None => {
+                let scale = kind_scale(&right, field.key, n);
+                scales.push((field.key, scale));
+                scale
+            }
+        };
+        if agrees(&expected, &given_values, scale, tol) {
             continue;
         }
         let explains = |mistake: &Mistake| {
             let wrong = trace_with(robot, &answer.state, *mistake);
-            asked[..=k].iter().all(|(f, ..)| {
+            asked[..=k].iter().all(|&(f, ..)| {
                 agrees(&values(&wrong, f), given(f).map_or(&[][..], |v| v), kind_scale(&wrong, f.key, n), tol)
             })
         };
@@ -319,6 +332,22 @@ fn read_csv(text: &str, n: usize, convention: Convention, lang: Lang) -> Result<
             return Err(e.hint(VerifyMsg::UnknownColumnHint { state: &state_columns(n).join(",") }.text(lang)));
         }
     }
+    // The fields of every row, in the header's order, and where each column goes in them.
+    let mut template: Vec<(DumpField, Vec<Option<f64>>)> = Vec::new();
+    let mut places: Vec<Option<(usize, usize)>> = Vec::new();
+    for slot in &slots {
+        places.push(match *slot {
+            Slot::Field(c) => {
+                let field = DumpField { key: c.key, link: c.link };
+                let at = template.iter().position(|(f, _)| *f == field).unwrap_or_else(|| {
+                    template.push((field, vec![None; components(c.key)]));
+                    template.len() - 1
+                });
+                Some((at, c.k))
+            }
+            _ => None,
+        });
+    }
     let mut answers = Vec::new();
     for (line, text) in lines {
         let all = separator.split(text);
@@ -328,24 +357,15 @@ fn read_csv(text: &str, n: usize, convention: Convention, lang: Lang) -> Result<
             return Err(RowError::new(line, column, message).hint(VerifyMsg::Separators.text(lang)));
         }
         let mut state = JointState::zeros(n);
-        let mut given: Vec<(DumpField, Vec<Option<f64>>)> = Vec::new();
-        for (((column, value), slot), name) in all.iter().zip(&slots).zip(&names) {
+        let mut given = template.clone();
+        for ((((column, value), slot), name), place) in all.iter().zip(&slots).zip(&names).zip(&places) {
             let x = number(value, line, *column, name, lang)?;
-            match *slot {
-                Slot::Time => {}
-                Slot::State(0, j) => state.q[j] = x,
-                Slot::State(1, j) => state.qd[j] = x,
-                Slot::State(_, j) => state.qdd[j] = x,
-                Slot::Field(c) => {
-                    let field = DumpField { key: c.key, link: c.link };
-                    if let Some((_, v)) = given.iter_mut().find(|(f, _)| *f == field) {
-                        v[c.k] = Some(x);
-                    } else {
-                        let mut v = vec![None; components(field.key)];
-                        v[c.k] = Some(x);
-                        given.push((field, v));
-                    }
-                }
+            match (*slot, place) {
+                (_, Some((at, k))) => given[*at].1[*k] = Some(x),
+                (Slot::State(0, j), _) => state.q[j] = x,
+                (Slot::State(1, j), _) => state.qd[j] = x,
+                (Slot::State(_, j), _) => state.qdd[j] = x,
+                _ => {}
             }
         }
         answers.push(Answer { line, state, given });
