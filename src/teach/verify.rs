@@ -159,13 +159,12 @@ fn verify_one(robot: &Robot<f64>, answer: &Answer, order: &[(DumpField, String, 
         let given_values = given(field).cloned().unwrap_or_default();
         let expected = values(&right, field);
         compared += 1;
-        let scale = match scales.iter().find(|(key, _)| *key == field.key) {
-            Some((_, scale)) => *scale,
-            None => {
-                let scale = kind_scale(&right, field.key, n);
-                scales.push((field.key, scale));
-                scale
-            }
+        let scale = if let Some((_, scale)) = scales.iter().find(|(key, _)| *key == field.key) {
+            *scale
+        } else {
+            let scale = kind_scale(&right, field.key, n);
+            scales.push((field.key, scale));
+            scale
         };
         if agrees(&expected, &given_values, scale, tol) {
             continue;
