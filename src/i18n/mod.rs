@@ -19,10 +19,12 @@
 use crate::dynamics::{Convention, JointKind, Law, Phase};
 use std::fmt;
 
+pub mod check;
 mod en;
 pub mod limits;
 pub mod lessons;
 mod pt;
+pub mod verify;
 
 /// A message written by the Portuguese catalogue (`src/i18n/pt/`, one file per area).
 pub trait Pt {

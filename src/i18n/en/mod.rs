@@ -3,3 +3,5 @@
 
 mod limits;
 mod lessons;
+mod check;
+mod verify;
