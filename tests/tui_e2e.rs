@@ -53,6 +53,12 @@ impl Tmux {
         self.run(&["send-keys", "-t", "e2e", "Enter"]);
     }
 
+    /// A tmux format of the pane: `#{cursor_flag}` (1: the cursor shows), `#{alternate_on}`,
+    /// `#{mouse_any_flag}` (1: the application asked for mouse reports).
+    fn pane(&self, format: &str) -> String {
+        String::from_utf8_lossy(&self.run(&["display-message", "-p", "-t", "e2e", format]).stdout).trim().to_string()
+    }
+
     fn screen(&self) -> String {
         String::from_utf8_lossy(&self.run(&["capture-pane", "-p", "-t", "e2e"]).stdout).into_owned()
     }
@@ -245,6 +251,7 @@ fn assert_given_back(tmux: &Tmux, status: &str) {
     );
     let screen = tmux.wait("stty", |s| s.contains("mode-2:"));
     assert!(screen.contains("mode-2: echo icanon"), "raw mode is left on:\n{screen}");
+    assert_eq!(tmux.pane("#{cursor_flag} #{mouse_any_flag}"), "1 0", "the cursor shows, mouse reports are off");
 }
 
 #[test]
@@ -270,4 +277,45 @@ fn a_panic_in_the_stepper_restores_the_terminal() {
     );
     tmux.line(&line);
     assert_given_back(&tmux, "101");
+}
+
+/// A stopped stepper (Ctrl-Z, or SIGTSTP from outside) leaves a usable shell: the prompt and
+/// the job's line readable on the normal screen, cooked mode with echo, the cursor shown,
+/// mouse reports off. After `fg` the stepper's screen is back whole and it takes keys again.
+fn assert_stops_and_comes_back(tmux: &Tmux, stop: impl Fn()) {
+    tmux.wait("the shell prompt", |s| s.contains("e2e$"));
+    tmux.line(env!("CARGO_BIN_EXE_nelab"));
+    tmux.wait("the first step", |s| s.contains("Step 1/23"));
+    stop();
+    let screen = tmux.wait("the job to stop", |s| s.contains("Stopped"));
+    assert!(!screen.contains("Quantities"), "the alternate screen is left:\n{screen}");
+    assert_eq!(tmux.pane("#{alternate_on} #{cursor_flag} #{mouse_any_flag}"), "0 1 0", "{screen}");
+    tmux.line("echo mode-$((1+1)): $(stty -a | tr ' ' '\\n' | grep -x -e icanon -e -icanon -e echo -e -echo | sort | tr '\\n' ' ')");
+    let screen = tmux.wait("stty", |s| s.contains("mode-2:"));
+    assert!(screen.contains("mode-2: echo icanon"), "raw mode is left on while stopped:\n{screen}");
+    tmux.line("fg");
+    let screen = tmux.wait("the stepper's screen again", |s| s.contains("Step 1/23") && s.contains("Quantities"));
+    assert!(!screen.contains("mode-2"), "the screen is drawn whole after fg:\n{screen}");
+    assert_eq!(tmux.pane("#{alternate_on} #{mouse_any_flag}"), "1 1");
+    tmux.keys(&["Right"]);
+    tmux.wait("a step after fg", |s| s.contains("Step 2/23"));
+    tmux.keys(&["q"]);
+    tmux.wait("the shell after q", |s| !s.contains("Quantities") && s.contains("e2e$"));
+    assert_eq!(tmux.pane("#{cursor_flag} #{mouse_any_flag}"), "1 0");
+}
+
+#[test]
+fn ctrl_z_gives_the_shell_a_usable_terminal_and_fg_redraws_the_stepper() {
+    let Some(tmux) = Tmux::start("ctrl-z") else { return };
+    assert_stops_and_comes_back(&tmux, || tmux.keys(&["C-z"]));
+}
+
+#[test]
+fn sigtstp_from_outside_gives_the_terminal_back_and_fg_redraws_the_stepper() {
+    let Some(tmux) = Tmux::start("tstp") else { return };
+    assert_stops_and_comes_back(&tmux, || {
+        let pid = stepper_pid(&tmux);
+        let stopped = Command::new("kill").args(["-TSTP", &pid]).status().expect("kill runs");
+        assert!(stopped.success());
+    });
 }

@@ -282,6 +282,8 @@ pub enum Action {
     PlotCursor(i32),
     /// Shows the plot of another joint.
     PlotJoint(i32),
+    /// Ctrl-Z: the stepper stops as a shell job (the event loop gives the terminal back).
+    Suspend,
     /// Leaves the stepper.
     Quit,
 }
@@ -1265,6 +1267,7 @@ pub fn update(app: &mut App, action: Action) {
         | Action::Backspace
         | Action::ClearInput
         | Action::Slide { .. }
+        | Action::Suspend
         | Action::Resize => {}
     }
 }

@@ -26,6 +26,9 @@ pub fn key_action(app: &App, key: &KeyEvent) -> Option<Action> {
     if ctrl && matches!(key.code, KeyCode::Char('c' | 'C')) {
         return Some(Action::Quit);
     }
+    if ctrl && matches!(key.code, KeyCode::Char('z' | 'Z')) {
+        return Some(Action::Suspend);
+    }
     match &app.overlay {
         Overlay::Help => return help_key(key),
         Overlay::Picker { .. } => return picker_key(key),

@@ -124,31 +124,70 @@ fn run_app(app: &mut App) -> io::Result<()> {
     result
 }
 
-/// Draw, wait for an event (while auto-play runs, at most until its next tick), update.
+/// While waiting for a key, how often the loop looks whether it was stopped and continued.
+const RESUME_CHECK: Duration = Duration::from_millis(200);
+
+/// At most this many events already waiting are applied before the next frame (a paste
+/// arrives as one key event per character: one frame for all of them, not one each).
+const EVENTS_PER_FRAME: usize = 4096;
+
+/// Draw, wait for an event (while auto-play runs, at most until its next tick), update every
+/// event already waiting, draw again. After a stop (Ctrl-Z) and `fg` the screen is drawn whole.
 fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut App) -> io::Result<()> {
     let test_panic = std::env::var_os(terminal::TEST_PANIC).is_some_and(|v| v == "1");
     let mut next_tick = Instant::now();
     while app.running {
+        if terminal::take_resumed() {
+            terminal.clear()?;
+        }
         terminal.draw(|frame| render(app, frame))?;
         assert!(!test_panic, "{} is set: the stepper panics after its first frame", terminal::TEST_PANIC);
+        let interval = Duration::from_secs_f64(app.play_seconds);
         if app.playing {
-            let interval = Duration::from_secs_f64(app.play_seconds);
             // Never further than one interval ahead (it may have shortened), never behind.
             let now = Instant::now();
             next_tick = next_tick.clamp(now, now + interval);
-            if !event::poll(next_tick.saturating_duration_since(Instant::now()))? {
+        } else {
+            next_tick = Instant::now() + interval;
+        }
+        let Some(event) = wait(app.playing.then_some(next_tick))? else {
+            if app.playing && Instant::now() >= next_tick {
                 next_tick += interval;
                 update(app, Action::Tick);
-                continue;
             }
-        } else {
-            next_tick = Instant::now() + Duration::from_secs_f64(app.play_seconds);
-        }
-        let event = event::read()?;
+            continue;
+        };
         let size = terminal.size()?;
-        if let Some(action) = keys::action(app, &event, Rect::new(0, 0, size.width, size.height)) {
-            update(app, action);
+        let area = Rect::new(0, 0, size.width, size.height);
+        handle(app, &event, area);
+        for _ in 1..EVENTS_PER_FRAME {
+            if !app.running || !event::poll(Duration::ZERO)? {
+                break;
+            }
+            handle(app, &event::read()?, area);
         }
     }
     Ok(())
+}
+
+/// The next event, or `None` at `deadline` or when the stepper was continued after a stop.
+fn wait(deadline: Option<Instant>) -> io::Result<Option<event::Event>> {
+    loop {
+        let left = deadline.map_or(RESUME_CHECK, |d| d.saturating_duration_since(Instant::now()).min(RESUME_CHECK));
+        if event::poll(left)? {
+            return event::read().map(Some);
+        }
+        if terminal::resumed() || deadline.is_some_and(|d| Instant::now() >= d) {
+            return Ok(None);
+        }
+    }
+}
+
+/// One event applied: Ctrl-Z stops the stepper, anything else goes through [`update`].
+fn handle(app: &mut App, event: &event::Event, area: Rect) {
+    match keys::action(app, event, area) {
+        Some(Action::Suspend) => terminal::suspend(),
+        Some(action) => update(app, action),
+        None => {}
+    }
 }
