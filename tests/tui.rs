@@ -696,7 +696,7 @@ fn a_lesson_takes_the_stepper_to_its_steps() {
     let mut a = a.with_lessons(vec![lesson()]);
     act(&mut a, &[Action::Lessons]);
     assert_eq!(a.overlay(), &Overlay::Lessons { selected: 0 });
-    assert!(screen(&a, 100, 30).contains("forward §4.1 Forward iterations (planar2r · 3 steps)"));
+    assert!(screen(&a, 100, 30).contains("forward §4.1 Forward iterations (planar2r → planar3r · 3 steps)"));
     act(&mut a, &[Action::Confirm]);
     assert_eq!(a.overlay(), &Overlay::None);
     assert_eq!(a.lesson(), Some(OpenLesson { index: 0, step: 0, scroll: 0 }));
@@ -957,4 +957,26 @@ fn a_long_step_keeps_its_equation_and_result_in_sight_and_never_breaks_a_vector(
         }
         snapshot(&format!("long_step_stanford_{width}x{height}"), &a, width, height);
     }
+}
+
+/// A paste of 40 000 characters into a field is cut at the field's bound, says so, and costs
+/// one reading of the number when it is applied, not one per key.
+#[test]
+fn a_huge_paste_is_cut_at_the_field_bound_and_read_once() {
+    use nelab::tui::app::{MAX_INPUT, Overlay};
+    let mut app = app("planar2r");
+    update(&mut app, Action::Edit);
+    for c in std::iter::repeat_n("1+", 20_000).flat_map(str::chars) {
+        update(&mut app, Action::Input(c));
+    }
+    let Overlay::Editor(editor) = app.overlay() else { panic!("the editor is open") };
+    assert_eq!(editor.input.chars().count(), MAX_INPUT);
+    assert_eq!(editor.parses, 0, "typing reads nothing");
+    let full = editor.error.clone().expect("the bound is said on screen");
+    assert!(full.contains(&MAX_INPUT.to_string()), "{full}");
+    let screen = screen(&app, 100, 30);
+    assert!(screen.contains(&MAX_INPUT.to_string()), "the bound shows:\n{screen}");
+    update(&mut app, Action::Confirm);
+    let Overlay::Editor(editor) = app.overlay() else { panic!("the editor stays open") };
+    assert_eq!(editor.parses, 1, "Enter reads the input once");
 }

@@ -341,9 +341,13 @@ fn sliders_move_q_within_qlim_and_the_trace_follows() {
     let start = a.state().q[2];
     act(&mut a, &[Action::Slide { direction: 1, fine: false }]);
     let step = (hi - lo) / SLIDER_STEPS;
-    assert!((a.state().q[2] - (start + step).min(hi)).abs() < 1e-12, "one step of the range");
+    // The arm gets the value the slider shows (four significant digits), so `x` writes it short.
+    let shown = |q: f64| format::number(q).parse::<f64>() == Ok(q);
+    assert!((a.state().q[2] - (start + step).min(hi)).abs() < 1e-4, "one step of the range");
+    assert!(shown(a.state().q[2]), "the value is the one shown: {}", a.state().q[2]);
     act(&mut a, &[Action::Slide { direction: -1, fine: true }]);
-    assert!((a.state().q[2] - (start + step).min(hi) + step / 10.0).abs() < 1e-12, "Shift: a tenth");
+    assert!((a.state().q[2] - (start + step).min(hi) + step / 10.0).abs() < 2e-4, "Shift: a tenth");
+    assert!(shown(a.state().q[2]), "the value is the one shown: {}", a.state().q[2]);
     for _ in 0..100 {
         act(&mut a, &[Action::Slide { direction: 1, fine: false }]);
     }
@@ -360,9 +364,10 @@ fn sliders_move_q_within_qlim_and_the_trace_follows() {
     act(&mut a, &[Action::Down, Action::Down, Action::Down, Action::Down, Action::Slide { direction: 1, fine: false }]);
     assert_eq!(a.overlay(), &Overlay::Pose { selected: 6 });
     assert_eq!(a.fields()[6], Field::Qd(0));
-    assert!((a.state().qd[0] - (before + 2.0 * std::f64::consts::PI / SLIDER_STEPS)).abs() < 1e-12);
+    let qd = a.state().qd[0];
+    assert!((qd - (before + 2.0 * std::f64::consts::PI / SLIDER_STEPS)).abs() < 1e-4);
     act(&mut a, &[Action::Down, Action::Slide { direction: -1, fine: false }]);
-    assert!((a.state().qd[0] - (before + 2.0 * std::f64::consts::PI / SLIDER_STEPS)).abs() < 1e-12, "untouched");
+    assert_eq!(a.state().qd[0], qd, "untouched");
     assert_eq!(a.trace().tau, fast_tau(&a));
     let text = screen(&a, 100, 30);
     assert!(
@@ -649,4 +654,42 @@ fn a_robot_file_that_does_not_load_is_explained_in_the_chosen_language() {
         }
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The command `x` shows, read off a 100-column screen (its lines joined where they end in
+/// ` \`): q as the robot file writes it and q₆ as typed (`pi/7`, 0.4488 rad), never cut, and
+/// running it gives the screen's τ.
+#[test]
+fn the_x_line_wraps_keeps_pi_over_7_and_runs_the_screens_trace() {
+    let mut a = app("puma560", Lang::En);
+    act(&mut a, &[Action::Edit]);
+    act(&mut a, &vec![Action::Down; 5]);
+    act(&mut a, &"pi/7".chars().map(Action::Input).collect::<Vec<_>>());
+    act(&mut a, &[Action::Confirm, Action::Close, Action::PrintCommand]);
+    assert!((a.state().q[5] - std::f64::consts::PI / 7.0).abs() < 1e-15);
+    let shown = screen(&a, 100, 30);
+    let start = shown.find("nelab trace").expect("the command is on screen");
+    let mut command = String::new();
+    for line in shown[start..].lines() {
+        let line = line.trim();
+        assert!(line.chars().count() < 100, "a line of the command is cut: {line}");
+        match line.strip_suffix(" \\") {
+            Some(more) => command.push_str(more),
+            None => {
+                command.push_str(line);
+                break;
+            }
+        }
+        command.push(' ');
+    }
+    assert!(shown.lines().filter(|l| l.trim_end().ends_with(" \\")).count() >= 1, "it wraps:\n{shown}");
+    assert!(
+        command.contains("--q pi/6,pi/4,-pi/3,pi/5,pi/4,pi/7 --qd 0.3,"),
+        "q as the file and the editor wrote it: {command}"
+    );
+    assert_eq!(command, *a.commands().last().expect("kept for stdout"), "the screen shows all of it");
+    let tau = trace_tau(&command);
+    let expected = nelab::dynamics::tau(a.robot(), a.state());
+    assert_eq!(tau, a.trace().tau, "{command}");
+    assert_eq!(tau, expected, "the recursion's fast path agrees");
 }

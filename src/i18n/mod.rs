@@ -21,6 +21,7 @@ use std::fmt;
 
 mod en;
 mod pt;
+pub mod tui;
 
 /// A message written by the Portuguese catalogue (`src/i18n/pt/`, one file per area).
 pub trait Pt {

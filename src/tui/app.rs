@@ -8,7 +8,9 @@
 
 use crate::dynamics::kinematics::Pose;
 use crate::dynamics::{Convention, JointKind, JointState, Phase, Robot, Step, StepId, Trace, Value, trace};
-use crate::i18n::{Lang, Msg};
+use crate::i18n::tui::TuiMsg;
+use crate::i18n::{Lang, Message, Msg};
+use crate::report::display::top_level_commas;
 use crate::robot::{BUNDLED, DEFAULT, RobotError, RobotModel, bundled, resolve};
 use crate::symbolic::Expr;
 use crate::teach::lesson::{Lesson, LessonStep, lessons_in};
@@ -18,7 +20,7 @@ use nalgebra::Vector3;
 use super::camera::{Preset, View};
 use super::format::{self, Notation};
 use super::lesson;
-use super::render::plot::{self, PlotView};
+use super::plot::{self, PlotView};
 use super::theme::{Theme, ThemeName};
 
 /// Symbolic mode is for arms of up to this many links (beyond, the closed forms fill pages).
@@ -139,15 +141,21 @@ pub enum Field {
     Goal(usize),
 }
 
+/// The most characters a field of the editor holds: a number or a short expression fits many
+/// times over; a paste beyond it is cut there, and the editor says so.
+pub const MAX_INPUT: usize = 200;
+
 /// The editor of q, q̇, q̈ and the parameters: the selected field and what is typed there.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Editor {
     /// The selected field: an index into [`App::fields`].
     pub selected: usize,
-    /// What is typed in it, not yet applied.
+    /// What is typed in it, not yet applied: at most [`MAX_INPUT`] characters.
     pub input: String,
     /// Why the last input was refused (shown in place, under the field).
     pub error: Option<String>,
+    /// How many times an input was read as a number (once per Enter or move, never per key).
+    pub parses: usize,
 }
 
 /// What covers part of the screen and takes the keys.
@@ -350,6 +358,9 @@ pub struct App {
     pub(super) file_parameters: Vec<(String, f64)>,
     /// The commands `x` printed, written to stdout when the stepper ends.
     pub(super) commands: Vec<String>,
+    /// q, q̇, q̈ of each joint as a person wrote them (robot file, `--q …`, editor, lesson):
+    /// `x` writes a value so while its text still reads as it (see [`App::command`]).
+    pub(super) written: Written,
     /// The plot view (`t`), when open.
     pub(super) plot: Option<PlotView>,
     /// The plot's goal pose q*, once set in the editor.
@@ -415,6 +426,15 @@ impl App {
         let entries: Vec<Entry> = sources.iter().map(|source| Entry::load(source, Lang::default())).collect();
         let file = entries[current].model.clone()?;
         let file_parameters = file.parameters.iter().map(|p| (p.name.clone(), p.value)).collect();
+        let mut written = Written::of(&file);
+        if !inputs.deg {
+            for (k, text) in [&inputs.q, &inputs.qd, &inputs.qdd].into_iter().enumerate() {
+                if let Some(text) = text {
+                    written.0[k] =
+                        top_level_commas(text).0.into_iter().map(|(_, t)| Some(t.trim().to_string())).collect();
+                }
+            }
+        }
         let bench = Workbench::new(file, inputs)?;
         let lang = Lang::detect(None);
         let (lessons, lessons_error) = match lessons_in(lang.code()) {
@@ -452,6 +472,7 @@ impl App {
             revealed: false,
             file_parameters,
             commands: Vec::new(),
+            written,
             plot: None,
             goal: None,
         })
@@ -738,6 +759,7 @@ impl App {
 
     /// Puts `model` (the robot of `entry`) on the screen in `state` (else its default state).
     fn install(&mut self, entry: usize, model: RobotModel, state: Option<JointState<f64>>) {
+        self.written = Written::of(&model);
         let state = state.unwrap_or_else(|| model.default_state());
         self.file_parameters = model.parameters.iter().map(|p| (p.name.clone(), p.value)).collect();
         self.bench = Workbench::at(model, state);
@@ -843,7 +865,10 @@ impl App {
         let moved = (v + f64::from(direction) * step).clamp(lo.min(v), hi.max(v));
         // A value outside the range (typed in the editor) moves back towards it, never further out.
         let moved = if (lo..=hi).contains(&v) { moved.clamp(lo, hi) } else { moved };
-        self.set_joint_value(field, moved);
+        // The value the slider shows is the value the arm gets (so `x` writes those digits).
+        let shown = format::number(moved).parse().unwrap_or(moved);
+        let shown = if (lo.min(v)..=hi.max(v)).contains(&shown) { shown } else { moved };
+        self.set_joint_value(field, shown);
     }
 
     /// The joints whose q lies outside their `qlim`: (field name, value, range) as shown.
@@ -873,20 +898,46 @@ impl App {
         out
     }
 
-    /// The `nelab trace …` command that reproduces the robot, state and parameters on screen
-    /// (values in radians and SI units, each exactly: Rust prints the shortest text that reads back).
+    /// The `nelab trace …` command that reproduces the robot, state and parameters on screen.
+    /// A joint value is written as a person wrote it (`pi/6`) while that text still reads as
+    /// exactly the value; else as the screen shows it when those digits read back exactly; else
+    /// with the shortest digits that do (Rust's `f64` display), so the command always runs the
+    /// same trace as the screen.
     pub fn command(&self) -> String {
-        let list = |v: &[f64]| v.iter().map(f64::to_string).collect::<Vec<_>>().join(",");
+        let state = self.state();
+        let list = |which: usize, v: &[f64]| {
+            let texts = &self.written.0[which];
+            let word = v
+                .iter()
+                .enumerate()
+                .map(|(k, &x)| {
+                    let digits = exact_number(x);
+                    match texts.get(k).and_then(Option::as_deref) {
+                        // `3/10` from a file reads better as `0.3`; `pi/6` and `1/3` as they are.
+                        Some(t)
+                            if !self.degrees
+                                && (t.contains(char::is_alphabetic) || digits.len() > t.len())
+                                && number(t, self.model()).is_ok_and(|y| y == x) =>
+                        {
+                            t.to_string()
+                        }
+                        _ => digits,
+                    }
+                })
+                .collect::<Vec<_>>()
+                .join(",");
+            shell_word(&word)
+        };
         let mut cmd = format!(
             "nelab trace {} --q {} --qd {} --qdd {}",
             shell_word(self.source()),
-            list(&self.state().q),
-            list(&self.state().qd),
-            list(&self.state().qdd)
+            list(0, &state.q),
+            list(1, &state.qd),
+            list(2, &state.qdd)
         );
         for p in &self.model().parameters {
             if self.file_parameters.iter().find(|(n, _)| *n == p.name).is_none_or(|(_, v)| *v != p.value) {
-                cmd.push_str(&format!(" --set {}={}", shell_word(&p.name), p.value));
+                cmd.push_str(&format!(" --set {}={}", shell_word(&p.name), exact_number(p.value)));
             }
         }
         let Loads { gravity, tip_force, tip_moment } = self.bench.loads();
@@ -896,7 +947,8 @@ impl App {
             [("--gravity", gravity), ("--tip-force", value(tip_force)), ("--tip-moment", value(tip_moment))]
         {
             if let Some(v) = v {
-                cmd.push_str(&format!(" {flag} {}", list(v.as_slice())));
+                let v: Vec<String> = v.iter().map(|&x| exact_number(x)).collect();
+                cmd.push_str(&format!(" {flag} {}", shell_word(&v.join(","))));
             }
         }
         cmd
@@ -958,7 +1010,9 @@ impl App {
             let loaded = listed.unwrap_or_else(|| bundled(robot));
             Some(loaded.map_err(|e| self.text(&Msg::RobotFailed { robot, why: &e.text(self.lang) }))?)
         };
-        let state = lesson::state(step, model.as_ref().unwrap_or(self.model()), self.lang)?;
+        let on = model.as_ref().unwrap_or(self.model());
+        let mut written = Written::of(on);
+        let state = lesson::state(step, on, self.lang, &mut written)?;
         let mode = self.mode;
         if let Some(model) = model {
             let entry = self.entry_of(robot);
@@ -975,6 +1029,7 @@ impl App {
             self.text(&Msg::NoSuchStep { robot: &self.model().id, phase, i: link, quantity: quantity.name() })
         })?;
         self.go(at);
+        self.written = written;
         Ok(())
     }
 
@@ -987,8 +1042,17 @@ impl App {
         }
         let fields = self.fields();
         let Some(&field) = fields.get(editor.selected) else { return Ok(()) };
+        if let Some(e) = self.editor_mut() {
+            e.parses += 1;
+        }
         let value = evaluate(&text, self.model(), self.lang)?;
         let name = self.field_name(field);
+        match field {
+            Field::Q(k) => self.written.set(0, k, &text),
+            Field::Qd(k) => self.written.set(1, k, &text),
+            Field::Qdd(k) => self.written.set(2, k, &text),
+            Field::Parameter(_) | Field::Goal(_) => {}
+        }
         let radians = |k: usize, v: f64| match self.model().links.get(k).map(|l| l.joint) {
             Some(JointKind::Revolute) if self.degrees => v.to_radians(),
             _ => v,
@@ -1080,6 +1144,35 @@ pub(super) fn evaluate(text: &str, model: &RobotModel, lang: Lang) -> Result<f64
             Msg::NotFinite { text: &text, value: &value.to_string() }.text(lang)
         }
     })
+}
+
+/// q, q̇, q̈ of each joint as written (`written.0[0][k]`: qₖ₊₁'s text), `None` where a
+/// value was never typed.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Written(pub [Vec<Option<String>>; 3]);
+
+impl Written {
+    /// The robot file's `[state]` as plain expressions (`pi/6`), else nothing written.
+    fn of(model: &RobotModel) -> Written {
+        let texts = |v: &[Expr]| v.iter().map(|e| Some(crate::symbolic::form(e).plain())).collect();
+        model.state.as_ref().map_or_else(Written::default, |s| Written([texts(&s.q), texts(&s.qd), texts(&s.qdd)]))
+    }
+
+    /// Joint `k`'s value of q (`which` 0), q̇ (1) or q̈ (2) was written `text`.
+    pub(super) fn set(&mut self, which: usize, k: usize, text: &str) {
+        let Some(values) = self.0.get_mut(which) else { return };
+        if values.len() <= k {
+            values.resize(k + 1, None);
+        }
+        values[k] = Some(text.to_string());
+    }
+}
+
+/// `x` as the screen shows it ([`format::number`]) when that reads back as exactly `x`, else
+/// the shortest decimal that does.
+fn exact_number(x: f64) -> String {
+    let shown = format::number(x);
+    if shown.parse::<f64>().is_ok_and(|y| y == x) { shown } else { x.to_string() }
 }
 
 /// Why the stepper does not start: the robot does not load, or a typed value is refused.
@@ -1370,9 +1463,15 @@ fn update_lessons(app: &mut App, action: &Action) {
 fn update_editor(app: &mut App, action: &Action) {
     match *action {
         Action::Input(c) => {
+            let full = TuiMsg::FieldFull { max: MAX_INPUT }.text(app.lang);
             if let Some(e) = app.editor_mut() {
-                e.input.push(c);
-                e.error = None;
+                // Counting the characters is linear, but the field is short: every key is O(MAX_INPUT).
+                if e.input.chars().count() < MAX_INPUT {
+                    e.input.push(c);
+                    e.error = None;
+                } else {
+                    e.error = Some(full);
+                }
             }
         }
         Action::Backspace => {

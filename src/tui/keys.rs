@@ -43,7 +43,7 @@ pub fn key_action(app: &App, key: &KeyEvent) -> Option<Action> {
         return Some(a);
     }
     if app.plot.is_some()
-        && let Some(a) = super::render::plot::key_action(key.code)
+        && let Some(a) = super::plot::key_action(key.code)
     {
         return Some(a);
     }
@@ -61,6 +61,8 @@ pub fn key_action(app: &App, key: &KeyEvent) -> Option<Action> {
         KeyCode::End => Action::Last,
         KeyCode::Down | KeyCode::Char('j') => Action::Scroll(Scroll::Step, 1),
         KeyCode::Up | KeyCode::Char('k') => Action::Scroll(Scroll::Step, -1),
+        KeyCode::Char('>') => Action::Scroll(Scroll::Table, 1),
+        KeyCode::Char('<') => Action::Scroll(Scroll::Table, -1),
         KeyCode::Char('?') => Action::Help,
         KeyCode::Char('r') => Action::Picker,
         KeyCode::Char('e') => Action::Edit,

@@ -2,7 +2,7 @@
 //! names and the joint state it asks for (read like the editor reads a field: a number or an
 //! expression over `pi` and the parameters).
 
-use super::app::evaluate;
+use super::app::{Written, evaluate};
 use crate::dynamics::{JointState, StepId};
 use crate::i18n::{Lang, Msg};
 use crate::robot::RobotModel;
@@ -14,15 +14,22 @@ pub fn target(step: &LessonStep) -> StepId {
 }
 
 /// The joint state a lesson step asks for on `model`: its q, q̇, q̈ where given, the robot's
-/// default state (its `[state]`, else rest) where not.
+/// default state (its `[state]`, else rest) where not. The values' texts go in `written`.
 ///
 /// # Errors
 /// A list of the wrong length or a value that does not read, naming which.
-pub(super) fn state(step: &LessonStep, model: &RobotModel, lang: Lang) -> Result<JointState<f64>, String> {
+pub(super) fn state(
+    step: &LessonStep,
+    model: &RobotModel,
+    lang: Lang,
+    written: &mut Written,
+) -> Result<JointState<f64>, String> {
     let mut state = model.default_state();
     let n = model.dof();
-    for (name, given, into) in
+    for (which, (name, given, into)) in
         [("q", &step.q, &mut state.q), ("qd", &step.qd, &mut state.qd), ("qdd", &step.qdd, &mut state.qdd)]
+            .into_iter()
+            .enumerate()
     {
         let Some(values) = given else { continue };
         if values.len() != n {
@@ -37,6 +44,7 @@ pub(super) fn state(step: &LessonStep, model: &RobotModel, lang: Lang) -> Result
                 }
             };
             into[k] = evaluate(&text, model, lang).map_err(|e| format!("{name}[{}]: {e}", k + 1))?;
+            written.set(which, k, &text);
         }
     }
     Ok(state)

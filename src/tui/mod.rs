@@ -24,6 +24,7 @@ pub mod camera;
 pub mod format;
 pub mod keys;
 pub mod lesson;
+pub mod plot;
 pub mod render;
 pub mod terminal;
 pub mod theme;

@@ -16,7 +16,7 @@ pub enum ThemeName {
     Dark,
     /// Dark text on a light background (a projector in a lit room).
     Light,
-    /// Black and white, bold.
+    /// Saturated colours (cyan, yellow, magenta, green) on black, bold: for a washed-out projector.
     HighContrast,
 }
 

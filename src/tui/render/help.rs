@@ -4,7 +4,8 @@
 use super::super::app::{App, Editor};
 use super::super::format;
 use super::overlay_block;
-use crate::i18n::{HelpKey, Msg};
+use crate::i18n::tui::TuiMsg;
+use crate::i18n::{HelpKey, Message, Msg};
 use crate::report::pad;
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -84,10 +85,33 @@ pub(super) fn render_picker(app: &App, selected: usize, error: Option<&str>, fra
     frame.render_widget(Paragraph::new(lines).block(block).scroll((top, 0)), box_area);
 }
 
+/// A lesson's section as the list shows it: `§4.4` for a section of the notes, else its words.
+fn section_label(section: &str) -> String {
+    if section.starts_with(|c: char| c.is_ascii_digit()) { format!("§{section}") } else { section.to_string() }
+}
+
+/// Every robot a lesson runs on, in the order its steps take them: `planar2r → stanford`.
+fn lesson_robots(lesson: &crate::teach::lesson::Lesson) -> String {
+    let mut robots: Vec<&str> = vec![lesson.robot.as_str()];
+    for step in &lesson.steps {
+        let r = step.robot.as_deref().unwrap_or(&lesson.robot);
+        if !robots.contains(&r) {
+            robots.push(r);
+        }
+    }
+    robots.join(" → ")
+}
+
 pub(super) fn render_lessons(app: &App, selected: usize, frame: &mut Frame, area: Rect) {
     let theme = app.colors();
     let id_width = app.lessons.iter().map(|l| l.id.len()).max().unwrap_or(4).clamp(4, 24);
-    let section_width = app.lessons.iter().map(|l| l.section.len() + 1).max().unwrap_or(2).clamp(2, 10);
+    let section_width = app
+        .lessons
+        .iter()
+        .map(|l| crate::report::display_width(&section_label(&l.section)))
+        .max()
+        .unwrap_or(2)
+        .clamp(2, 16);
     let open = app.lesson.map(|l| l.index);
     let lines: Vec<Line> = app
         .lessons
@@ -95,16 +119,12 @@ pub(super) fn render_lessons(app: &App, selected: usize, frame: &mut Frame, area
         .enumerate()
         .map(|(k, l)| {
             let mark = if Some(k) == open { "●" } else { " " };
-            let steps = match l.steps.len() {
-                0 => String::new(),
-                n => app.text(&Msg::Steps { n }),
-            };
+            let robots = TuiMsg::LessonRobots { robots: &lesson_robots(l), steps: l.steps.len() }.text(app.lang());
             let text = format!(
-                "{mark} {}{}{} ({}{steps})",
+                "{mark} {}{}{} ({robots})",
                 pad(&l.id, id_width + 1),
-                pad(&format!("§{}", l.section), section_width + 1),
+                pad(&section_label(&l.section), section_width + 1),
                 l.title,
-                l.robot
             );
             if k == selected { Line::styled(text, theme.highlight()) } else { Line::from(text) }
         })
@@ -116,6 +136,24 @@ pub(super) fn render_lessons(app: &App, selected: usize, frame: &mut Frame, area
     let block = overlay_block(&theme, app.text(&Msg::LessonsTitle));
     frame.render_widget(Clear, box_area);
     frame.render_widget(Paragraph::new(lines).block(block).scroll((top, 0)), box_area);
+}
+
+/// The end of `text` that fits in `room` columns, led by `…` when the start is cut (the
+/// place being typed at stays in sight).
+fn tail(text: &str, room: usize) -> String {
+    if crate::report::display_width(text) <= room {
+        return text.to_string();
+    }
+    let mut used = 1;
+    let mut start = text.len();
+    for (at, c) in text.char_indices().rev() {
+        used += crate::report::display_width(c.encode_utf8(&mut [0; 4]));
+        if used > room {
+            break;
+        }
+        start = at;
+    }
+    format!("…{}", &text[start..])
 }
 
 pub(super) fn render_editor(app: &App, editor: &Editor, frame: &mut Frame, area: Rect) {
@@ -133,7 +171,10 @@ pub(super) fn render_editor(app: &App, editor: &Editor, frame: &mut Frame, area:
             lines.push(Line::from(vec![
                 Span::styled(format!("▸ {}", pad(name, width + 1)), theme.accent()),
                 Span::raw(format!("{} ", pad(&value, 9))),
-                Span::styled(format!("← {}▏", editor.input), theme.highlight()),
+                Span::styled(
+                    format!("← {}▏", tail(&editor.input, text_width.saturating_sub(width + 16))),
+                    theme.highlight(),
+                ),
             ]));
             if let Some(why) = &editor.error {
                 let red = theme.fg(theme.error);

@@ -22,7 +22,7 @@
 mod arm;
 mod help;
 mod lesson;
-pub mod plot;
+mod plot;
 mod pose;
 mod status;
 mod step;

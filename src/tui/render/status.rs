@@ -133,12 +133,37 @@ fn limit_lines(app: &App) -> Vec<String> {
         .collect()
 }
 
-/// The notice, wrapped to at most [`NOTICE_LINES`] lines.
+/// The notice, wrapped to at most [`NOTICE_LINES`] lines; the command `x` printed is never
+/// cut, but broken between its flags, each line but the last ending in ` \` so that the lines
+/// copied together run as one command.
 fn notice_lines(app: &App, width: u16) -> Vec<String> {
     let Some(n) = &app.notice else { return Vec::new() };
-    let mut lines: Vec<String> =
-        n.lines().flat_map(|l| wrap(l, usize::from(width).saturating_sub(1), 2)).map(|l| format!(" {l}")).collect();
+    let width = usize::from(width).saturating_sub(1);
+    if let Some(command) = app.commands.last().filter(|c| n.ends_with(c.as_str())) {
+        return command_lines(&n[..n.len() - command.len()], command, width);
+    }
+    let mut lines: Vec<String> = n.lines().flat_map(|l| wrap(l, width, 2)).map(|l| format!(" {l}")).collect();
     lines.truncate(NOTICE_LINES);
+    lines
+}
+
+/// `lead` and `command` in lines of at most `width` columns, broken only before a flag (` --`),
+/// continued with ` \`; a flag too wide for a line has one of its own (the terminal clips it).
+fn command_lines(lead: &str, command: &str, width: usize) -> Vec<String> {
+    let mut parts = command.split(" --");
+    let mut line = format!(" {lead}{}", parts.next().unwrap_or_default());
+    let mut lines = Vec::new();
+    for part in parts {
+        let part = format!("--{part}");
+        if display_width(&line) + 1 + display_width(&part) + 2 > width {
+            lines.push(format!("{line} \\"));
+            line = format!("   {part}");
+        } else {
+            line.push(' ');
+            line.push_str(&part);
+        }
+    }
+    lines.push(line);
     lines
 }
 

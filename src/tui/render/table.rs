@@ -12,7 +12,8 @@ use super::super::format::{self, Notation, Show};
 use super::super::theme::Theme;
 use super::block;
 use crate::dynamics::{Quantity, Step, Trace};
-use crate::i18n::Msg;
+use crate::i18n::tui::TuiMsg;
+use crate::i18n::{Message, Msg};
 use crate::report::{display_width, pad};
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -89,7 +90,7 @@ pub(super) fn render_table(app: &App, frame: &mut Frame, area: Rect) {
         _ => table_lines(app.trace(), &Notation::default(), usize::MAX, &view),
     };
     let title = match shown {
-        Some((a, b, last)) => app.text(&Msg::QuantitiesScrolled { a, b, last }),
+        Some((a, b, last)) => TuiMsg::QuantitiesScrolled { a, b, last }.text(app.lang()),
         None => app.text(&Msg::Quantities),
     };
     frame.render_widget(Paragraph::new(lines).block(block(&theme, title, false)), area);
