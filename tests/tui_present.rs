@@ -673,13 +673,11 @@ fn the_x_line_wraps_keeps_pi_over_7_and_runs_the_screens_trace() {
     for line in shown[start..].lines() {
         let line = line.trim();
         assert!(line.chars().count() < 100, "a line of the command is cut: {line}");
-        match line.strip_suffix(" \\") {
-            Some(more) => command.push_str(more),
-            None => {
-                command.push_str(line);
-                break;
-            }
-        }
+        let Some(more) = line.strip_suffix(" \\") else {
+            command.push_str(line);
+            break;
+        };
+        command.push_str(more);
         command.push(' ');
     }
     assert!(shown.lines().filter(|l| l.trim_end().ends_with(" \\")).count() >= 1, "it wraps:\n{shown}");

@@ -9,6 +9,8 @@ pub enum TuiMsg<'a> {
     FieldFull { max: usize },
     /// The table's title when not every frame fits: the frames shown, the keys that scroll it.
     QuantitiesScrolled { a: usize, b: usize, last: usize },
+    /// The help's line for the keys that scroll the table sideways (`<` `>`).
+    HelpTableScroll,
     /// A lesson's robots in the lesson list: `planar2r → stanford`.
     LessonRobots { robots: &'a str, steps: usize },
 }
