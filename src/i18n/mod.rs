@@ -25,6 +25,7 @@ pub mod limits;
 pub mod lessons;
 mod pt;
 pub mod verify;
+pub mod tui;
 
 /// A message written by the Portuguese catalogue (`src/i18n/pt/`, one file per area).
 pub trait Pt {

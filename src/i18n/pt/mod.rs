@@ -5,3 +5,4 @@ mod limits;
 mod lessons;
 mod check;
 mod verify;
+mod tui;
