@@ -12,9 +12,7 @@ impl crate::i18n::En for LessonMsg<'_> {
                 LessonKind::Appendix => "appendix".into(),
                 LessonKind::Exercise => "exercise".into(),
             },
-            LessonMsg::StepsHeading => {
-                "Steps in the stepper (key L in the stepper; each step names the robot it runs on)".into()
-            }
+            LessonMsg::StepsHeading => "Steps in the stepper (key L; each names its robot)".into(),
             LessonMsg::Step { phase, link, quantity, robot } => {
                 let phase = match phase {
                     Phase::Init => "initialization",

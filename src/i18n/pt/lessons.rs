@@ -12,7 +12,7 @@ impl crate::i18n::Pt for LessonMsg<'_> {
                 LessonKind::Appendix => "apêndice".into(),
                 LessonKind::Exercise => "exercício".into(),
             },
-            LessonMsg::StepsHeading => "Passos no stepper (tecla L no stepper; cada passo diz em que robô roda)".into(),
+            LessonMsg::StepsHeading => "Passos no stepper (tecla L; cada um diz o seu robô)".into(),
             LessonMsg::Step { phase, link, quantity, robot } => {
                 let phase = match phase {
                     Phase::Init => "inicialização",
