@@ -86,13 +86,13 @@ impl RobotError {
     }
 
     /// The message alone, in `lang`.
-    pub fn message(&self, lang: Lang) -> &str {
+    pub fn message(&self, lang: Lang) -> String {
         lang.pick(&self.message)
     }
 
     /// `robots/x.toml:12:5: links[2].mass: message`, the line with a caret, then the hint, in `lang`.
     pub fn text(&self, lang: Lang) -> String {
-        let pick = |pair: &[String; 2]| lang.pick(pair).to_string();
+        let pick = |pair: &[String; 2]| lang.pick(pair);
         let key = if self.key.is_empty() { String::new() } else { format!("{}: ", self.key) };
         let mut out = match &self.place {
             Some(p) => {

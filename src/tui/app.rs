@@ -1011,7 +1011,7 @@ impl App {
                 model.check_physics().map_err(|(link, why)| {
                     let mass = model.numeric().links.get(link - 1).map_or(0.0, |l| *l.mass());
                     if mass.is_finite() && mass >= 0.0 {
-                        self.text(&Msg::BadInertia { link, why: self.lang.pick(&why) })
+                        self.text(&Msg::BadInertia { link, why: &self.lang.pick(&why) })
                     } else {
                         self.text(&Msg::NegativeMass { link, mass: &format::number(mass) })
                     }
@@ -1068,7 +1068,7 @@ impl App {
 pub(super) fn evaluate(text: &str, model: &RobotModel, lang: Lang) -> Result<f64, String> {
     number(text, model).map_err(|e| match (e, lang) {
         // The parser speaks English: in Portuguese, where it stops, with the caret under it.
-        (NumberError::Syntax(e), Lang::Pt) => {
+        (NumberError::Syntax(e), Lang::Pt | Lang::Xx) => {
             let caret = " ".repeat(e.at);
             format!("{}\n  {}\n  {caret}^", Msg::SyntaxAt { at: e.at + 1 }.text(lang), e.input)
         }

@@ -35,7 +35,7 @@ pub(super) fn render_help(app: &App, frame: &mut Frame, area: Rect) {
     for h in HelpKey::ALL {
         let (k, what) = (h.keys(app.lang), app.text(&Msg::HelpKey(h)));
         for (j, chunk) in super::step::wrap(&what, room, 0).into_iter().enumerate() {
-            let lead = if j == 0 { format!(" {}", pad(k, KEY_COLUMN - 1)) } else { " ".repeat(KEY_COLUMN) };
+            let lead = if j == 0 { format!(" {}", pad(&k, KEY_COLUMN - 1)) } else { " ".repeat(KEY_COLUMN) };
             lines.push(Line::from(vec![Span::styled(lead, key), Span::raw(chunk)]));
         }
     }
