@@ -3,6 +3,7 @@
 
 use crate::batch::Sample;
 use crate::dynamics::JointKind;
+use crate::i18n::{Lang, ReportMsg};
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -31,11 +32,29 @@ pub fn axis_label(kind: JointKind, joint: usize) -> String {
 
 /// Why a figure was not drawn.
 #[derive(Debug)]
-pub struct PlotError(pub String);
+pub enum PlotError {
+    /// No samples, or no joints.
+    NoSamples,
+    /// A file name that ends in neither `.svg` nor `.png`.
+    Format(String),
+    /// The drawing backend failed (the system's words, from writing the file).
+    Backend(String),
+}
+
+impl PlotError {
+    /// What went wrong, in `lang`.
+    pub fn text(&self, lang: Lang) -> String {
+        match self {
+            PlotError::NoSamples => ReportMsg::NothingToDraw.text(lang),
+            PlotError::Format(file) => ReportMsg::FigureFormat { file }.text(lang),
+            PlotError::Backend(why) => why.clone(),
+        }
+    }
+}
 
 impl<E: std::error::Error + Send + Sync> From<DrawingAreaErrorKind<E>> for PlotError {
     fn from(e: DrawingAreaErrorKind<E>) -> Self {
-        PlotError(e.to_string())
+        PlotError::Backend(e.to_string())
     }
 }
 
@@ -55,7 +74,7 @@ impl<E: std::error::Error + Send + Sync> From<DrawingAreaErrorKind<E>> for PlotE
 /// ```
 pub fn draw(samples: &[Sample], kinds: &[JointKind], title: &str, path: &Path) -> Result<(), PlotError> {
     if samples.is_empty() || kinds.is_empty() {
-        return Err(PlotError("nothing to draw: no samples".into()));
+        return Err(PlotError::NoSamples);
     }
     // Registering twice is harmless; it only fails for a font that does not parse.
     let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
@@ -66,7 +85,7 @@ pub fn draw(samples: &[Sample], kinds: &[JointKind], title: &str, path: &Path) -
         Some("svg") => figure(&SVGBackend::new(path, size).into_drawing_area(), samples, kinds, title, false),
         // The bitmap's glyphs do not stack combining marks: q̈ is spelt qdd there.
         Some("png") => figure(&BitMapBackend::new(path, size).into_drawing_area(), samples, kinds, title, true),
-        _ => Err(PlotError(format!("{}: the figure is written as .svg or .png", path.display()))),
+        _ => Err(PlotError::Format(path.display().to_string())),
     }
 }
 

@@ -196,7 +196,7 @@ fn comments_expressions_products_of_inertia_and_a_prismatic_first_joint() {
     assert_eq!(model.links[0].qlim, Some((0.0, 1.5)), "a range over a parameter");
     let state = model.default_state();
     assert!(close(state.q[1], std::f64::consts::FRAC_PI_3));
-    assert!(model.warnings().iter().all(|w| !w.message.contains("triangle")), "{:?}", model.warnings());
+    assert!(model.warnings().iter().all(|w| !w.message[1].contains("triangle")), "{:?}", model.warnings());
 }
 
 #[test]

@@ -18,7 +18,7 @@ fn stanford_trace_snapshot_and_its_numbers() {
     let state = model.default_state();
     let result = trace(&robot, &state);
     let run = Run { model: &model, robot: &robot, state: &state, trace: &result };
-    snapshot("trace_stanford", &table(&run));
+    snapshot("trace_stanford", &table(&run, nelab::i18n::Lang::En));
 
     // ^iω_i = ^0R_iᵀ J_ω q̇ (Jacobian from forward kinematics).
     let poses = frames(&robot, &state.q);

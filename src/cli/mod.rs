@@ -14,6 +14,7 @@ pub mod terminal_markdown;
 mod trace;
 mod trajectory;
 mod verify;
+mod words;
 
 pub use batch::{ArmArgs, BatchArgs};
 pub use check::CheckArgs;
@@ -23,7 +24,9 @@ pub use plot::PlotArgs;
 pub use state::StateArgs;
 pub use trajectory::{MoveArgs, RowFormat, TrajectoryArgs};
 pub use verify::VerifyArgs;
+pub use words::{command, error as parse_error, ids as catalogue_ids, lang_flag};
 
+use crate::i18n::{CliMsg, Lang};
 use crate::symbolic::budget::{self, Limits};
 use clap::{Parser, Subcommand};
 use std::fmt;
@@ -39,8 +42,8 @@ pub struct Cli {
     /// first; all of them join its robot picker (`r`).
     #[arg(value_name = "ROBOT")]
     pub robots: Vec<String>,
-    /// The stepper's language, every word and the lessons (default: LC_ALL, LC_MESSAGES, LANG, else en).
-    #[arg(long, value_parser = ["pt", "en"])]
+    /// The language of everything a person reads, pt or en (default: LC_ALL, LC_MESSAGES, LANG, else en).
+    #[arg(long, global = true, value_name = "LANG", value_parser = lang_values())]
     pub lang: Option<String>,
     /// The stepper's colours, for a projector (`c` cycles them; NO_COLOR is honoured).
     #[arg(long, value_enum, default_value_t = crate::tui::ThemeName::Dark)]
@@ -85,9 +88,6 @@ pub enum Command {
     Lesson {
         /// The lesson's id (see `nelab lesson`).
         id: Option<String>,
-        /// Language: pt or en (default: LC_ALL, LC_MESSAGES, LANG, else en).
-        #[arg(long, value_parser = ["pt", "en"])]
-        lang: Option<String>,
     },
     /// A new arm and state with its answer key, for homework that cannot be copied.
     Exercise(ExerciseArgs),
@@ -116,6 +116,12 @@ pub enum Command {
     },
 }
 
+/// `--lang`'s values: `pt`, `en`, and the tests' pseudo-locale `xx`, hidden.
+fn lang_values() -> clap::builder::PossibleValuesParser {
+    use clap::builder::PossibleValue;
+    crate::i18n::Lang::CODES.map(|code| PossibleValue::new(code).hide(code == "xx")).into()
+}
+
 /// `nelab WORD …` where WORD is no bundled robot and no file but is close to a subcommand's
 /// name (`nelab trcae planar2r`): the error that asks "did you mean `nelab trace`?".
 #[must_use]
@@ -129,9 +135,10 @@ pub fn mistyped_subcommand(word: &str) -> Option<CliError> {
     let command = Cli::command();
     let names: Vec<&str> = command.get_subcommands().map(clap::Command::get_name).collect();
     let near = crate::suggest::nearest(word, names.iter().copied())?;
+    let lang = Lang::detect(None);
     Some(
-        CliError::new(format!("no subcommand, bundled robot or file `{word}`"))
-            .hint(format!("did you mean `nelab {near}`? (commands: {}; robots: `nelab robots`)", names.join(", "))),
+        CliError::new(CliMsg::NoCommand { word }.text(lang))
+            .hint(CliMsg::MistypedCommand { near, names: &names.join(", ") }.text(lang)),
     )
 }
 
@@ -185,7 +192,7 @@ impl fmt::Display for CliError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}", self.message)?;
         if let Some(h) = &self.hint {
-            write!(f, "\n  hint: {h}")?;
+            write!(f, "\n  {}: {h}", CliMsg::Hint.text(Lang::detect(None)))?;
         }
         Ok(())
     }
@@ -193,7 +200,7 @@ impl fmt::Display for CliError {
 
 impl From<crate::robot::RobotError> for CliError {
     fn from(e: crate::robot::RobotError) -> Self {
-        CliError::new(e.to_string())
+        CliError::new(e.text(Lang::detect(None)))
     }
 }
 
@@ -209,7 +216,7 @@ pub fn run(command: &Command, out: &mut dyn std::io::Write) -> Result<Status, Cl
         Command::Trace { robot, state, format } => done(trace::run(robot, state, *format, out)),
         Command::Derive(args) => done(derive::run(args, out)),
         Command::Check(args) => check::run(args, out),
-        Command::Lesson { id, lang } => done(lesson::run(id.as_deref(), lang.as_deref(), out)),
+        Command::Lesson { id } => done(lesson::run(id.as_deref(), None, out)),
         Command::Exercise(args) => done(exercise::run(args, out)),
         Command::Trajectory(args) => done(trajectory::run(args, out)),
         Command::Batch(args) => done(batch::run(args, out)),
@@ -222,7 +229,7 @@ pub fn run(command: &Command, out: &mut dyn std::io::Write) -> Result<Status, Cl
         Ok(status) => Ok(status),
         // A reader that stops early (`nelab trace puma560 | head`) is not an error.
         Err(Failure::Io(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(Status::Done),
-        Err(Failure::Io(e)) => Err(CliError::new(format!("cannot write the output: {e}"))),
+        Err(Failure::Io(e)) => Err(CliError::new(CliMsg::CannotWrite { why: &e.to_string() }.text(Lang::detect(None)))),
         Err(Failure::Input(e)) => Err(e),
     }
 }
@@ -231,7 +238,8 @@ pub fn run(command: &Command, out: &mut dyn std::io::Write) -> Result<Status, Cl
 /// budget runs out, the error says what was too large (`what`) and what to do instead (`hint`).
 pub(crate) fn bounded<T>(what: &str, hint: &str, f: impl FnOnce() -> Result<T, Failure>) -> Result<T, Failure> {
     budget::within(Limits::COMMAND, f).unwrap_or_else(|stop| {
-        Err(CliError::new(format!("{what} is too large to work out symbolically: {stop}")).hint(hint).into())
+        let stop = stop.to_string();
+        Err(CliError::new(CliMsg::TooLarge { what, stop: &stop }.text(Lang::detect(None))).hint(hint).into())
     })
 }
 

@@ -5,6 +5,7 @@ use super::batch::ArmArgs;
 use super::trajectory::MoveArgs;
 use super::{CliError, Failure};
 use crate::batch::profile;
+use crate::i18n::{Lang, ReportMsg};
 use crate::plot::draw;
 use std::io::Write;
 use std::path::PathBuf;
@@ -27,10 +28,15 @@ pub(crate) fn run(args: &PlotArgs, out: &mut dyn Write) -> Result<(), Failure> {
     let (model, path) = args.motion.path(&args.arm.set)?;
     let bench = args.arm.state_args().workbench(model)?;
     let samples = profile(bench.robot(), &path, args.motion.steps);
-    let title = format!("{}: τ(t) = M q̈ + V + G along a quintic move of {} s", bench.model().name, path.duration());
+    let lang = Lang::detect(None);
+    let (robot, seconds) = (bench.model().name.text(lang), path.duration().to_string());
+    let title = ReportMsg::PlotTitle { robot: &robot, seconds: &seconds }.text(lang);
+    let file = args.output.display().to_string();
     draw(&samples, &bench.robot().joint_kinds(), &title, &args.output).map_err(|e| {
-        CliError::new(format!("cannot draw {}: {}", args.output.display(), e.0)).hint("give -o tau.svg or -o tau.png")
+        let why = e.text(lang);
+        CliError::new(ReportMsg::CannotDraw { file: &file, why: &why }.text(lang)).hint(ReportMsg::DrawHint.text(lang))
     })?;
-    writeln!(out, "wrote {} ({} samples, {} joints)", args.output.display(), samples.len(), bench.robot().dof())?;
+    let wrote = ReportMsg::Wrote { file: &file, samples: samples.len(), joints: bench.robot().dof() };
+    writeln!(out, "{}", wrote.text(lang))?;
     Ok(())
 }

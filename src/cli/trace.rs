@@ -12,11 +12,11 @@ pub(crate) fn run(name: &str, args: &StateArgs, format: TraceFormat, out: &mut d
     for (k, q, (lo, hi)) in bench.model().outside_limits(&bench.state().q) {
         let [value, lo, hi] = [q, lo, hi].map(|x| x.to_string());
         let msg = crate::i18n::Msg::JointOutside { joint: k + 1, value: &value, lo: &lo, hi: &hi };
-        eprintln!("warning: {}", msg.text(lang));
+        eprintln!("{}: {}", crate::i18n::CliMsg::Warning.text(lang), msg.text(lang));
     }
     let run = Run { model: bench.model(), robot: bench.robot(), state: bench.state(), trace: bench.trace() };
     let text = match format {
-        TraceFormat::Table => table(&run),
+        TraceFormat::Table => table(&run, lang),
         TraceFormat::Json => json(&run) + "\n",
         TraceFormat::Markdown => markdown(&run),
         TraceFormat::Latex => latex(&run),

@@ -166,6 +166,20 @@ pub enum FileMsg<'a> {
     ChangeThere {
         values: &'a str,
     },
+    // ---- warnings -------------------------------------------------------------------------
+    Triangle {
+        moments: [f64; 3],
+    },
+    FarCentre {
+        distance: f64,
+        apart: f64,
+        reach: f64,
+    },
+    NoGravity,
+    OnLink {
+        link: usize,
+        message: &'a str,
+    },
 }
 
 impl FileMsg<'_> {

@@ -24,13 +24,19 @@
 use std::fmt;
 use std::sync::OnceLock;
 
+pub mod cli;
 mod en;
 pub mod file;
 mod pt;
+pub mod report;
 pub mod stepper;
+pub mod texts;
 
+pub use cli::CliMsg;
 pub use file::FileMsg;
+pub use report::ReportMsg;
 pub use stepper::{HelpKey, LoadKind, Msg};
+pub use texts::Texts;
 
 /// A message written by the Portuguese catalogue (`src/i18n/pt/`, one file per area).
 pub trait Pt {

@@ -290,5 +290,5 @@ pub fn latex(run: &Run) -> String {
         trace.tau.iter().zip(tau_units(robot)).map(|(x, u)| format!(r"{}\,{}", compact(*x), u.latex)).collect();
     let _ = writeln!(out, r"\subsection*{{Result}}");
     let _ = writeln!(out, r"{{\raggedright $\tau = ({})$\par}}", tau.join(r",\allowbreak "));
-    document(&format!("Newton--Euler: {} --- {}", escape(&model.id), escape(&model.name)), &out)
+    document(&format!("Newton--Euler: {} --- {}", escape(&model.id), escape(&model.name.to_string())), &out)
 }

@@ -33,7 +33,7 @@ fn inline(value: &Named) -> String {
 pub fn markdown(run: &Run) -> String {
     let Run { model, robot, state, trace } = run;
     let mut out = String::new();
-    let _ = writeln!(out, "# Newton–Euler: {} — {}\n", html_safe(&model.id), html_safe(&model.name));
+    let _ = writeln!(out, "# Newton–Euler: {} — {}\n", html_safe(&model.id), html_safe(&model.name.to_string()));
     let _ = writeln!(out, "- convention: {}", convention_words(robot.convention));
     if !model.source.is_empty() {
         let _ = writeln!(out, "- source: {}", html_safe(&model.source));

@@ -1,10 +1,8 @@
 //! `trace --format table`: the board, one line per step, within 100 columns.
 
-use super::{
-    Run, compact, convention_words, fixed, fixed_list, pad, state_units, tau_with_units, unit, vector_values,
-    with_units,
-};
-use crate::dynamics::{Equation, Phase, Quantity};
+use super::{Run, compact, fixed, fixed_list, pad, state_units, tau_with_units, unit, vector_values, with_units};
+use crate::dynamics::{Equation, Quantity};
+use crate::i18n::{Lang, ReportMsg};
 use std::fmt::Write;
 
 /// The short citation for the table's narrow column: `(11)`, `§4.4`, `Craig ω̇`.
@@ -15,35 +13,42 @@ fn short_label(equation: Equation, quantity: Quantity) -> String {
     }
 }
 
-/// The whole trace as a table.
-pub fn table(run: &Run) -> String {
+/// `text` right-aligned in `width` columns.
+fn pad_left(text: &str, width: usize) -> String {
+    format!("{}{text}", " ".repeat(width.saturating_sub(super::display_width(text))))
+}
+
+/// The whole trace as a table, its words in `lang`.
+pub fn table(run: &Run, lang: Lang) -> String {
     let Run { model, robot, state, trace } = run;
     let mut out = String::new();
-    let _ = writeln!(out, "{} — {}", super::terminal_safe(&model.id), super::terminal_safe(&model.name));
-    let _ = writeln!(out, "{} joints {}, {}", robot.dof(), robot.joints(), convention_words(robot.convention));
+    let _ = writeln!(out, "{} — {}", super::terminal_safe(&model.id), super::terminal_safe(&model.name.text(lang)));
+    let joints = ReportMsg::Joints { n: robot.dof(), kinds: &robot.joints(), convention: robot.convention };
+    let _ = writeln!(out, "{}", joints.text(lang));
     let _ = writeln!(out, "q   = {}", with_units(&state.q, state_units(robot, 0), compact));
     let _ = writeln!(out, "q̇   = {}", with_units(&state.qd, state_units(robot, 1), compact));
     let _ = writeln!(out, "q̈   = {}", with_units(&state.qdd, state_units(robot, 2), compact));
     let _ = writeln!(out, "g   = {} m/s²   (v̇₀ = −g)", fixed_list(robot.gravity.as_slice()));
     let _ = writeln!(out);
+    // The step column fits its heading (at least 4 columns).
+    let step_word = ReportMsg::Step.text(lang);
+    let step_width = super::display_width(&step_word).max(4);
     let _ = writeln!(
         out,
-        "{:>4}  {}{}{}{:>14}{:>14}{:>14}  unit",
-        "step",
-        pad("eq.", 10),
-        pad("quantity", 10),
-        pad("frame", 7),
+        "{}  {}{}{}{:>14}{:>14}{:>14}  {}",
+        pad_left(&step_word, step_width),
+        pad(&ReportMsg::Equation.text(lang), 10),
+        pad(&ReportMsg::Quantity.text(lang), 10),
+        pad(&ReportMsg::Frame.text(lang), 7),
         "x",
         "y",
-        "z"
+        "z",
+        ReportMsg::Unit.text(lang)
     );
     let _ = writeln!(out, "{}", "─".repeat(81));
     let mut heading = String::new();
     for (k, step) in trace.steps.iter().enumerate() {
-        let this = match step.phase {
-            Phase::Init => "initialization".to_string(),
-            phase => format!("{} iteration, i = {}", phase, step.link),
-        };
+        let this = ReportMsg::Iteration { phase: step.phase, link: step.link }.text(lang);
         if this != heading {
             let _ = writeln!(out, "{this}");
             heading = this;
@@ -57,8 +62,8 @@ pub fn table(run: &Run) -> String {
         let unit = unit(robot, step).unicode;
         let _ = writeln!(
             out,
-            "{:>4}  {}{}{}{values}  {unit}",
-            k + 1,
+            "{}  {}{}{}{values}  {unit}",
+            pad_left(&(k + 1).to_string(), step_width),
             pad(&label, 10),
             pad(&step.notation(), 10),
             pad(&frame, 7)

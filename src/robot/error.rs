@@ -107,7 +107,7 @@ impl RobotError {
             None => format!("{key}{}", pick(&self.message)),
         };
         if let Some(hint) = &self.hint {
-            let word = if lang == Lang::Pt { "dica" } else { "hint" };
+            let word = crate::i18n::CliMsg::Hint.text(lang);
             out.push_str(&format!("\n  {word}: {}", pick(hint)));
         }
         out
@@ -130,15 +130,23 @@ pub fn joined(a: &[String; 2], sep: &str, b: &[String; 2]) -> [String; 2] {
 pub struct Warning {
     /// The link it is about (1-based), if any.
     pub link: Option<usize>,
-    /// What looks wrong, and why it may still be meant.
-    pub message: String,
+    /// What looks wrong, and why it may still be meant, `[pt, en]` (from [`crate::i18n::FileMsg`]).
+    pub message: [String; 2],
+}
+
+impl Warning {
+    /// `link 2: message`, in `lang`.
+    pub fn text(&self, lang: Lang) -> String {
+        let message = lang.pick(&self.message);
+        match self.link {
+            Some(link) => crate::i18n::FileMsg::OnLink { link, message: &message }.text(lang),
+            None => message,
+        }
+    }
 }
 
 impl fmt::Display for Warning {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.link {
-            Some(i) => write!(f, "link {i}: {}", self.message),
-            None => write!(f, "{}", self.message),
-        }
+        f.write_str(&self.text(Lang::En))
     }
 }

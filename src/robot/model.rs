@@ -23,8 +23,8 @@ pub struct Parameter {
 #[derive(Clone, Debug, PartialEq)]
 /// One link of a robot file, its constants kept as expressions over the parameters.
 pub struct LinkModel {
-    /// The link's name, if the file gives one.
-    pub name: Option<String>,
+    /// The link's name in each language, if the file gives one.
+    pub name: Option<crate::i18n::Texts>,
     /// Revolute or prismatic.
     pub joint: JointKind,
     /// θ's constant part.
@@ -74,10 +74,10 @@ pub struct RobotModel {
     pub id: String,
     /// Where it came from, for messages.
     pub file: String,
-    /// The robot's name, as its file gives it.
-    pub name: String,
-    /// One line about the arm.
-    pub summary: String,
+    /// The robot's name in each language, as its file gives it.
+    pub name: crate::i18n::Texts,
+    /// One line about the arm, in each language.
+    pub summary: crate::i18n::Texts,
     /// Where its data come from (a textbook, a datasheet).
     pub source: String,
     /// Standard or modified DH.
@@ -161,7 +161,7 @@ impl RobotModel {
         let cut = |v: &[Expr]| v[..k].to_vec();
         RobotModel {
             id: format!("{}[1..{k}]", self.id),
-            name: format!("{} (links 1–{k})", self.name),
+            name: self.name.first_links(k),
             links: self.links[..k].to_vec(),
             state: self.state.as_ref().map(|s| StateModel { q: cut(&s.q), qd: cut(&s.qd), qdd: cut(&s.qdd) }),
             tip: TipModel { force: zero(), moment: zero(), position: zero() },
@@ -269,10 +269,7 @@ impl RobotModel {
             if moments[2] > (moments[0] + moments[1]) * (1.0 + 1e-9) + 1e-15 {
                 warnings.push(Warning {
                     link: Some(k + 1),
-                    message: format!(
-                        "principal moments {:.4}, {:.4}, {:.4} break the triangle inequality ({:.4} > {:.4} + {:.4}): no rigid body has them",
-                        moments[0], moments[1], moments[2], moments[2], moments[0], moments[1]
-                    ),
+                    message: FileMsg::Triangle { moments: [moments[0], moments[1], moments[2]] }.both(),
                 });
             }
             let segment = &segments[k];
@@ -281,18 +278,12 @@ impl RobotModel {
             if distance > allowed {
                 warnings.push(Warning {
                     link: Some(k + 1),
-                    message: format!(
-                        "the centre of mass lies {distance:.3} from the link (its joints are {:.3} apart, the arm reaches {reach:.3}): check units and frames",
-                        length(segment)
-                    ),
+                    message: FileMsg::FarCentre { distance, apart: length(segment), reach }.both(),
                 });
             }
         }
         if robot.gravity.norm() == 0.0 {
-            warnings.push(Warning {
-                link: None,
-                message: "gravity is zero: v̇₀ = 0, exactly as the notes leave it out".into(),
-            });
+            warnings.push(Warning { link: None, message: FileMsg::NoGravity.both() });
         }
         warnings
     }

@@ -53,8 +53,8 @@ pub type Vector = Spanned<Vec<SpannedValue>>;
 #[derive(Deserialize, Debug)]
 #[serde(deny_unknown_fields)]
 pub struct RawRobot {
-    pub name: Spanned<String>,
-    pub summary: Option<String>,
+    pub name: Spanned<crate::i18n::Texts>,
+    pub summary: Option<crate::i18n::Texts>,
     pub source: Option<String>,
     pub convention: Spanned<String>,
     pub gravity: Option<Vector>,
@@ -84,7 +84,7 @@ pub struct RawTip {
 #[derive(Deserialize, Debug)]
 #[serde(deny_unknown_fields)]
 pub struct RawLink {
-    pub name: Option<String>,
+    pub name: Option<crate::i18n::Texts>,
     pub joint: Spanned<String>,
     pub theta: SpannedValue,
     pub d: SpannedValue,

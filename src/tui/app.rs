@@ -961,7 +961,9 @@ impl App {
         if let Some(model) = model {
             let entry = self.entry_of(robot);
             self.install(entry, model, Some(state));
-            self.notice = Some(self.text(&Msg::StepOnRobot { name: &self.model().name, robot: &self.model().id }));
+            self.notice = Some(
+                self.text(&Msg::StepOnRobot { name: &self.model().name.text(self.lang), robot: &self.model().id }),
+            );
         } else {
             self.set_state(state);
         }

@@ -6,6 +6,14 @@ impl crate::i18n::En for FileMsg<'_> {
     #[expect(clippy::too_many_lines, reason = "one exhaustive match: a message missing here does not compile")]
     fn en(&self) -> String {
         match *self {
+            FileMsg::Triangle { moments: [a, b, c] } => format!(
+                "principal moments {a:.4}, {b:.4}, {c:.4} break the triangle inequality ({c:.4} > {a:.4} + {b:.4}): no rigid body has them"
+            ),
+            FileMsg::FarCentre { distance, apart, reach } => format!(
+                "the centre of mass lies {distance:.3} from the link (its joints are {apart:.3} apart, the arm reaches {reach:.3}): check units and frames"
+            ),
+            FileMsg::NoGravity => "gravity is zero: v̇₀ = 0, exactly as the notes leave it out".to_string(),
+            FileMsg::OnLink { link, message } => format!("link {link}: {message}"),
             FileMsg::CannotRead { name, why } => format!("cannot read {name}: {why}"),
             FileMsg::NotRegular { name } => format!("{name} is not a regular file (a folder, a device or a pipe): give a .toml file"),
             FileMsg::TooLarge { name, kib } => format!("{name} is larger than {kib} KiB: not a robot file or a sheet"),

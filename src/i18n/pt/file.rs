@@ -6,6 +6,14 @@ impl crate::i18n::Pt for FileMsg<'_> {
     #[expect(clippy::too_many_lines, reason = "one exhaustive match: a message missing here does not compile")]
     fn pt(&self) -> String {
         match *self {
+            FileMsg::Triangle { moments: [a, b, c] } => format!(
+                "os momentos principais {a:.4}, {b:.4}, {c:.4} violam a desigualdade triangular ({c:.4} > {a:.4} + {b:.4}): nenhum corpo rígido os tem"
+            ),
+            FileMsg::FarCentre { distance, apart, reach } => format!(
+                "o centro de massa fica a {distance:.3} do elo (as juntas estão a {apart:.3} uma da outra, o braço alcança {reach:.3}): confira unidades e sistemas de coordenadas"
+            ),
+            FileMsg::NoGravity => "a gravidade é nula: v̇₀ = 0, exatamente como as notas a deixam de fora".to_string(),
+            FileMsg::OnLink { link, message } => format!("elo {link}: {message}"),
             FileMsg::CannotRead { name, why } => format!("não consigo ler {name}: {why}"),
             FileMsg::NotRegular { name } => format!("{name} não é um arquivo comum (é uma pasta, um dispositivo ou um pipe): dê um arquivo .toml"),
             FileMsg::TooLarge { name, kib } => format!("{name} tem mais de {kib} KiB: não é um arquivo de robô nem uma folha de respostas"),

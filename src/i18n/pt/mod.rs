@@ -1,5 +1,7 @@
 //! The Portuguese catalogue: one file per area, each an `impl Pt` with one
 //! exhaustive `match` over that area's messages.
 
+mod cli;
 mod file;
+mod report;
 mod stepper;
