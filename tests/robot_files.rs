@@ -181,7 +181,7 @@ fn every_valid_fixture_loads() {
 fn comments_expressions_products_of_inertia_and_a_prismatic_first_joint() {
     let model = valid("comments_everywhere.toml");
     assert_eq!((model.dof(), model.joints().as_str()), (2, "PR"));
-    assert_eq!(model.summary, "indented keys are fine in TOML");
+    assert_eq!(model.summary, nelab::i18n::Texts::same("indented keys are fine in TOML"));
     let names: Vec<&str> = model.parameters.iter().map(|p| p.name.as_str()).collect();
     assert_eq!(names, ["g", "L", "m", "h"], "the file's order");
     assert_eq!(model.parameter("L"), Some(1.5));
@@ -256,8 +256,8 @@ fn loads_or_errors_within(source: &str) -> Result<(), TestCaseError> {
         }
         Err(error) => {
             let shown = error.to_string();
-            prop_assert!(shown.contains(error.message(Lang::En)));
-            prop_assert!(error.text(Lang::Pt).contains(error.message(Lang::Pt)));
+            prop_assert!(shown.contains(&error.message(Lang::En)));
+            prop_assert!(error.text(Lang::Pt).contains(&error.message(Lang::Pt)));
             if let Some(place) = &error.place {
                 let lines = source.matches('\n').count() + 1;
                 prop_assert!((1..=lines).contains(&place.line), "line {} of {lines}: {shown}", place.line);

@@ -169,6 +169,38 @@ fn screens(lang: Lang) -> Vec<(String, String)> {
     out
 }
 
+/// The pseudo-locale (every catalogue text as `⟦English⟧`) on every screen: a word outside the
+/// brackets is one no catalogue wrote. A lesson's own text (lessons/) and the robots' data
+/// (ids, parameters, citations) are not the catalogue's.
+#[test]
+fn every_screen_in_the_pseudo_locale_shows_only_catalogue_text() {
+    let allowed = common::data_words();
+    // A lesson's own words (its text, steps and exercises: lessons/), and the lesson pane's
+    // frame, which the stepper writes in the lesson's language (a lesson missing in the
+    // pseudo-locale is shown in another).
+    let mut lessons: Vec<String> = nelab::teach::lesson::lessons()
+        .expect("the lessons load")
+        .iter()
+        .flat_map(|l| common::words(&format!("{l:?}")))
+        .collect();
+    for m in [Msg::LessonTitle { section: "", title: "" }, Msg::LessonStep, Msg::LessonMoved, Msg::LessonNoStepsPane] {
+        lessons.extend(common::words(&m.text(Lang::En)));
+    }
+    let all = screens(Lang::Xx);
+    assert!(all.len() > 150, "{} screens", all.len());
+    let mut failures = Vec::new();
+    for (name, text) in &all {
+        let mut stray = common::stray_words(text, &allowed);
+        if name.starts_with("lesson") {
+            stray.retain(|w| !lessons.contains(&w.to_lowercase()));
+        }
+        if !stray.is_empty() {
+            failures.push(format!("screen `{name}`: {stray:?}\n{text}"));
+        }
+    }
+    assert!(failures.is_empty(), "{} screens:\n{}", failures.len(), failures.join("\n\n"));
+}
+
 #[test]
 fn every_screen_is_in_one_language() {
     for lang in Lang::ALL {
@@ -208,12 +240,12 @@ fn every_message_has_two_different_texts_where_it_has_words() {
         Msg::BaseGravity,
     ]);
     for m in msgs {
-        let [pt, en] = m.both();
+        let [pt, en] = Lang::ALL.map(|lang| m.text(lang));
         assert_ne!(pt, en, "{m:?}");
         assert!(foreign(&pt, Lang::Pt).is_empty(), "{m:?}: English in `{pt}`: {:?}", foreign(&pt, Lang::Pt));
         assert!(foreign(&en, Lang::En).is_empty(), "{m:?}: Portuguese in `{en}`");
     }
-    let [pt, _] = Msg::HelpNumbers.both();
+    let pt = Msg::HelpNumbers.text(Lang::Pt);
     assert!(pt.contains("ponto decimal") && pt.contains("0.5"), "the help says numbers keep the point: {pt}");
 }
 

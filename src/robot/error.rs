@@ -114,9 +114,10 @@ impl RobotError {
     }
 }
 
+/// The error in the language the command line chose ([`Lang::detect`]).
 impl fmt::Display for RobotError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.text(Lang::En))
+        f.write_str(&self.text(Lang::detect(None)))
     }
 }
 

@@ -455,3 +455,123 @@ pub fn scratch(name: &str, contents: &str) -> std::path::PathBuf {
     std::fs::write(&path, contents).expect("write");
     path
 }
+
+// ---- the pseudo-locale ------------------------------------------------------------------------
+
+/// What is left of `text` outside `⟦…⟧` that reads as a word: runs of three or more letters
+/// that are not a flag (`--tip-force`), an identifier, a joint list (`RRP`) or a name from the
+/// data (`allowed`: robot ids, parameters, citations, as whole words or whole phrases).
+pub fn stray_words(text: &str, allowed: &[String]) -> Vec<String> {
+    let mut outside = String::new();
+    let mut depth = 0usize;
+    let mut chars = text.chars().peekable();
+    let mut previous = ' ';
+    while let Some(c) = chars.next() {
+        match c {
+            '⟦' => depth += 1,
+            '⟧' => depth = depth.saturating_sub(1),
+            // A flag: `-o`, `--tip-force`.
+            '-' if depth == 0
+                && !previous.is_alphanumeric()
+                && chars.peek().is_some_and(|n| n.is_ascii_alphabetic() || *n == '-') =>
+            {
+                while chars.peek().is_some_and(|n| n.is_ascii_alphanumeric() || *n == '-' || *n == '_') {
+                    chars.next();
+                }
+                outside.push(' ');
+            }
+            _ if depth == 0 => outside.push(c),
+            _ => {}
+        }
+        previous = c;
+    }
+    for phrase in allowed.iter().filter(|a| a.contains([' ', '-'])) {
+        outside = outside.replace(phrase.as_str(), " ");
+    }
+    let mut words: Vec<String> = outside
+        .split(|c: char| !c.is_alphanumeric() && c != '_')
+        // Letters of words (not the sub- and superscripts of a symbol such as fₜᵢₚ).
+        .filter(|w| w.chars().count() >= 3 && w.chars().all(|c| c.is_ascii_alphabetic() || ('À'..='ÿ').contains(&c)))
+        .filter(|w| !IDENTIFIERS.contains(w) && !allowed.iter().any(|a| a == w))
+        .filter(|w| !w.chars().all(|c| c == 'R' || c == 'P'))
+        .map(str::to_string)
+        .collect();
+    words.sort();
+    words.dedup();
+    words
+}
+
+/// Names that are no word of any language: the program, commands and flags, units, formats,
+/// the fields of machine-readable output, file kinds, keys, the expression syntax's names.
+pub const IDENTIFIERS: &[&str] = &[
+    "nelab",
+    "error",
+    "rad",
+    "sqrt",
+    "sin",
+    "cos",
+    "tan",
+    "pi",
+    "qdd",
+    "csv",
+    "json",
+    "toml",
+    "svg",
+    "png",
+    "tau",
+    "lang",
+    "bash",
+    "zsh",
+    "fish",
+    "elvish",
+    "powershell",
+    "deg",
+    "qlim",
+    "qd",
+    "PgUp",
+    "PgDn",
+    "Esc",
+    "Ctrl",
+    "Shift",
+    "Tab",
+    "Enter",
+    "Home",
+    "End",
+    "TTY",
+    "SPEC",
+    "NO_COLOR",
+    "LC_ALL",
+    "LC_MESSAGES",
+    "LANG",
+    "NaN",
+    "ciI",
+    "Craig",
+    "robots",
+    "show",
+    "trace",
+    "derive",
+    "check",
+    "lesson",
+    "exercise",
+    "trajectory",
+    "batch",
+    "verify",
+    "plot",
+    "completions",
+    "man",
+    "help",
+];
+
+/// The words of the data a command shows as given: the bundled robots' ids, parameters and
+/// citations, and the lessons (lessons/<lang>/, content of their own).
+pub fn data_words() -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for (id, _) in nelab::robot::BUNDLED {
+        let model = nelab::robot::resolve(id).expect("bundled robots load");
+        out.push(model.source.clone());
+        out.push(id.to_string());
+        out.extend(model.parameters.iter().map(|p| p.name.clone()));
+    }
+    out.sort_by_key(|s| std::cmp::Reverse(s.len()));
+    out
+}
