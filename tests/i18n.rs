@@ -180,7 +180,7 @@ fn every_command_in_the_pseudo_locale_shows_only_catalogue_text() {
         nelab::cli::catalogue_ids().into_iter().filter(|(_, arg, _)| arg.is_none()).map(|(c, _, _)| c).collect();
     let helps: Vec<Vec<String>> = commands
         .iter()
-        .map(|c| [c.as_str(), "--help"].iter().filter(|w| !w.is_empty()).map(|w| w.to_string()).collect())
+        .map(|c| [c.as_str(), "--help"].into_iter().filter(|w| !w.is_empty()).map(String::from).collect())
         .collect();
     for h in &helps {
         runs.push(h.iter().map(String::as_str).collect());

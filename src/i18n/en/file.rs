@@ -3,7 +3,6 @@
 use crate::i18n::FileMsg;
 
 impl crate::i18n::En for FileMsg<'_> {
-    #[expect(clippy::too_many_lines, reason = "one exhaustive match: a message missing here does not compile")]
     fn en(&self) -> String {
         match *self {
             FileMsg::Triangle { moments: [a, b, c] } => format!(

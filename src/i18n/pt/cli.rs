@@ -79,7 +79,6 @@ pub(crate) fn about(command: &str) -> Option<&'static str> {
 }
 
 /// An argument's help, by command and id; an id that means the same everywhere is written once.
-#[expect(clippy::too_many_lines, reason = "one table: every argument of every command")]
 pub(crate) fn help(command: &str, arg: &str) -> Option<&'static str> {
     Some(match (command, arg) {
         ("", "robots") => {
