@@ -12,10 +12,10 @@
 
 use crate::dynamics::kinematics::{self, Pose};
 use crate::dynamics::{JointKind, JointState, Robot, Trace, trace};
+use crate::i18n::{InputMsg, Lang};
 use crate::report::display::top_level_commas;
 use crate::robot::RobotModel;
 use crate::symbolic::{EvalError, Expr, ParseContext, ParseError, Rational, Symbol, parse};
-use crate::words::count;
 use nalgebra::Vector3;
 
 /// The state flags as typed: each list a comma-separated text of numbers or expressions.
@@ -122,9 +122,10 @@ fn number_in(whole: &str, start: usize, text: &str, flag: &str, model: &RobotMod
             e.input = whole.to_string();
             e.at += whole[..start].chars().count() + (text.chars().count() - text.trim_start().chars().count());
             let hint = e.hint.take().unwrap_or_else(|| {
+                let lang = Lang::detect(None);
                 let names = parameter_names(model);
-                let names = if names.is_empty() { "none".into() } else { names.join(", ") };
-                format!("each value is a number or an expression over pi and the parameters ({names}), such as pi/4")
+                let names = if names.is_empty() { InputMsg::NoNames.text(lang) } else { names.join(", ") };
+                InputMsg::ValueRule { names: &names }.text(lang)
             });
             InputError::new(format!("{flag}: {e}")).hint(hint)
         }
@@ -143,16 +144,10 @@ pub fn flag_number(text: &str, flag: &str, model: &RobotModel) -> Result<f64, In
 fn list(text: &str, flag: &str, expected: usize, model: &RobotModel) -> Result<Vec<f64>, InputError> {
     let (parts, _) = top_level_commas(text);
     if parts.len() != expected {
-        let what = if expected == 3 {
-            "3 components (x,y,z)".to_string()
-        } else {
-            format!("{}, one per joint", count(expected, "value", "values"))
-        };
-        return Err(InputError::new(format!(
-            "{flag} has {}, but it needs {what}",
-            count(parts.len(), "value", "values")
-        ))
-        .hint(format!("for example {flag} {}", vec!["0"; expected].join(","))));
+        let lang = Lang::detect(None);
+        let values = vec!["0"; expected].join(",");
+        return Err(InputError::new(InputMsg::Count { flag, found: parts.len(), expected }.text(lang))
+            .hint(InputMsg::ForExample { flag, values: &values }.text(lang)));
     }
     parts.iter().map(|&(start, part)| number_in(text, start, part, flag, model)).collect()
 }
@@ -178,9 +173,10 @@ pub fn joint_values(text: &str, flag: &str, model: &RobotModel, deg: bool) -> Re
 /// # Errors
 /// A malformed pair, an unknown name, or a value that makes the robot unphysical.
 pub fn apply_overrides(model: &mut RobotModel, set: &[String]) -> Result<(), InputError> {
+    let lang = Lang::detect(None);
     for pair in set {
         let Some((name, written)) = pair.split_once('=') else {
-            return Err(InputError::new(format!("--set {pair}: expected NAME=VALUE")).hint("for example --set m2=1.5"));
+            return Err(InputError::new(InputMsg::NotAPair { pair }.text(lang)).hint(InputMsg::PairExample.text(lang)));
         };
         let name = name.trim();
         if model.parameter(name).is_none() {
@@ -189,12 +185,12 @@ pub fn apply_overrides(model: &mut RobotModel, set: &[String]) -> Result<(), Inp
         let value = flag_number(written, &format!("--set {name}"), model)?;
         model.set_parameter_as_written(name, value, written).map_err(|e| InputError::new(format!("--set: {e}")))?;
     }
-    let given = || format!("check the values given with --set ({})", set.join(", "));
-    model
-        .check_physics()
-        .map_err(|(link, message)| InputError::new(format!("with --set, link {link}: {}", message[1])).hint(given()))?;
+    let given = || InputMsg::CheckSet { given: &set.join(", ") }.text(lang);
+    model.check_physics().map_err(|(link, message)| {
+        InputError::new(InputMsg::PhysicsWithSet { link, why: &lang.pick(&message) }.text(lang)).hint(given())
+    })?;
     match not_finite(model) {
-        Some(key) => Err(InputError::new(format!("with --set, {key} is not a finite number")).hint(given())),
+        Some(key) => Err(InputError::new(InputMsg::NotFiniteWithSet { key: &key }.text(lang)).hint(given())),
         None => Ok(()),
     }
 }
@@ -202,10 +198,11 @@ pub fn apply_overrides(model: &mut RobotModel, set: &[String]) -> Result<(), Inp
 /// `--set NAME=…` for a name the robot does not have: the near one, and all of them.
 fn unknown_parameter(model: &RobotModel, name: &str) -> InputError {
     let names: Vec<&str> = model.parameters.iter().map(|p| p.name.as_str()).collect();
-    let near = crate::suggest::nearest(name, names.iter().copied()).map(|n| format!("did you mean `{n}`? "));
-    let all = if names.is_empty() { "none".to_string() } else { names.join(", ") };
-    InputError::new(format!("--set: `{}` has no parameter `{name}`", model.id))
-        .hint(format!("{}its parameters: {all}", near.unwrap_or_default()))
+    let lang = Lang::detect(None);
+    let near = crate::suggest::nearest(name, names.iter().copied());
+    let all = if names.is_empty() { InputMsg::NoNames.text(lang) } else { names.join(", ") };
+    InputError::new(InputMsg::NoParameter { robot: &model.id, name }.text(lang))
+        .hint(InputMsg::Parameters { near, all: &all }.text(lang))
 }
 
 /// The first constant of the robot that is not a finite number with the current

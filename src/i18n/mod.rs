@@ -27,6 +27,7 @@ use std::sync::OnceLock;
 pub mod cli;
 mod en;
 pub mod file;
+pub mod input;
 mod pt;
 pub mod report;
 pub mod stepper;
@@ -34,6 +35,7 @@ pub mod texts;
 
 pub use cli::CliMsg;
 pub use file::FileMsg;
+pub use input::InputMsg;
 pub use report::ReportMsg;
 pub use stepper::{HelpKey, LoadKind, Msg};
 pub use texts::Texts;

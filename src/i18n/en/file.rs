@@ -96,7 +96,8 @@ impl crate::i18n::En for FileMsg<'_> {
 /// What goes in a robot file's `field`, in words (empty for a key with no help).
 fn field_help(field: &str) -> &'static str {
     match field {
-        "name" | "summary" | "source" => "text in double quotes",
+        "name" | "summary" => "text in double quotes, or one per language: { pt = \"…\", en = \"…\" }",
+        "source" => "text in double quotes",
         "convention" => "\"standard\" (the notes' DH) or \"modified\" (Craig's)",
         "joint" => "\"revolute\" or \"prismatic\"",
         "theta" | "d" | "a" | "alpha" => {

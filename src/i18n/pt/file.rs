@@ -129,7 +129,8 @@ fn found_pt(found: &str) -> String {
 /// What goes in a robot file's `field`, in words (empty for a key with no help).
 fn field_help(field: &str) -> &'static str {
     match field {
-        "name" | "summary" | "source" => "texto entre aspas duplas",
+        "name" | "summary" => "texto entre aspas duplas, ou um por idioma: { pt = \"…\", en = \"…\" }",
+        "source" => "texto entre aspas duplas",
         "convention" => "\"standard\" (a DH das notas) ou \"modified\" (a de Craig)",
         "joint" => "\"revolute\" (rotacional) ou \"prismatic\" (prismática)",
         "theta" | "d" | "a" | "alpha" => {

@@ -3,5 +3,6 @@
 
 mod cli;
 mod file;
+mod input;
 mod report;
 mod stepper;
