@@ -86,13 +86,13 @@ impl RobotError {
     }
 
     /// The message alone, in `lang`.
-    pub fn message(&self, lang: Lang) -> &str {
+    pub fn message(&self, lang: Lang) -> String {
         lang.pick(&self.message)
     }
 
     /// `robots/x.toml:12:5: links[2].mass: message`, the line with a caret, then the hint, in `lang`.
     pub fn text(&self, lang: Lang) -> String {
-        let pick = |pair: &[String; 2]| lang.pick(pair).to_string();
+        let pick = |pair: &[String; 2]| lang.pick(pair);
         let key = if self.key.is_empty() { String::new() } else { format!("{}: ", self.key) };
         let mut out = match &self.place {
             Some(p) => {
@@ -107,16 +107,17 @@ impl RobotError {
             None => format!("{key}{}", pick(&self.message)),
         };
         if let Some(hint) = &self.hint {
-            let word = if lang == Lang::Pt { "dica" } else { "hint" };
+            let word = crate::i18n::CliMsg::Hint.text(lang);
             out.push_str(&format!("\n  {word}: {}", pick(hint)));
         }
         out
     }
 }
 
+/// The error in the language the command line chose ([`Lang::detect`]).
 impl fmt::Display for RobotError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.text(Lang::En))
+        f.write_str(&self.text(Lang::detect(None)))
     }
 }
 
@@ -130,15 +131,23 @@ pub fn joined(a: &[String; 2], sep: &str, b: &[String; 2]) -> [String; 2] {
 pub struct Warning {
     /// The link it is about (1-based), if any.
     pub link: Option<usize>,
-    /// What looks wrong, and why it may still be meant.
-    pub message: String,
+    /// What looks wrong, and why it may still be meant, `[pt, en]` (from [`crate::i18n::FileMsg`]).
+    pub message: [String; 2],
+}
+
+impl Warning {
+    /// `link 2: message`, in `lang`.
+    pub fn text(&self, lang: Lang) -> String {
+        let message = lang.pick(&self.message);
+        match self.link {
+            Some(link) => crate::i18n::FileMsg::OnLink { link, message: &message }.text(lang),
+            None => message,
+        }
+    }
 }
 
 impl fmt::Display for Warning {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.link {
-            Some(i) => write!(f, "link {i}: {}", self.message),
-            None => write!(f, "{}", self.message),
-        }
+        f.write_str(&self.text(Lang::En))
     }
 }

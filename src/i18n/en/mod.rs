@@ -6,3 +6,8 @@ mod lessons;
 mod check;
 mod verify;
 mod tui;
+mod cli;
+mod file;
+mod input;
+mod report;
+mod stepper;
