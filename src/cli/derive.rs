@@ -1,6 +1,6 @@
 //! `nelab derive ROBOT`: closed forms — τ, M/V/G, or every step — symbolically.
 
-use super::{CliError, Failure, bounded};
+use super::{CliError, Failure, bounded, document_lang};
 use crate::derive::emit::{record_expressions, record_tau};
 use crate::derive::{
     Mvg, christoffel, coriolis, evaluate_constants, skew_defects, split, tau_lagrange, tau_newton_euler, textbook,
@@ -84,6 +84,9 @@ pub struct DeriveArgs {
     /// Override a parameter: NAME=VALUE (repeatable).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
+    /// The documents' language: pt or en (default: LC_ALL, LC_MESSAGES, LANG, else en).
+    #[arg(long, value_parser = ["pt", "en"])]
+    pub lang: Option<String>,
 }
 
 /// How closed forms are laid out for one output: the textbook form, with its numbers
@@ -610,7 +613,7 @@ fn latex(
         let _ = writeln!(body, "\\[ {check} \\]");
     }
     // The heading after the body is laid out: it says whether the numbers were rounded.
-    crate::report::latex::document(&escape(&heading(model, args, layout)), &body)
+    crate::report::latex::document(document_lang(args.lang.as_deref()), &escape(&heading(model, args, layout)), &body)
 }
 
 fn json(model: &RobotModel, args: &DeriveArgs, tau: &[Expr], items: &[Item], layout: &Layout) -> String {

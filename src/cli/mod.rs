@@ -76,6 +76,9 @@ pub enum Command {
         /// Output format.
         #[arg(long, value_enum, default_value_t = TraceFormat::Table)]
         format: TraceFormat,
+        /// The documents' language: pt or en (default: LC_ALL, LC_MESSAGES, LANG, else en).
+        #[arg(long, value_parser = ["pt", "en"])]
+        lang: Option<String>,
     },
     /// Closed-form quantities, symbolically: τ, M/V/G, or every step.
     Derive(DeriveArgs),
@@ -133,6 +136,11 @@ pub fn mistyped_subcommand(word: &str) -> Option<CliError> {
         CliError::new(format!("no subcommand, bundled robot or file `{word}`"))
             .hint(format!("did you mean `nelab {near}`? (commands: {}; robots: `nelab robots`)", names.join(", "))),
     )
+}
+
+/// The language of a command's documents: `--lang`, else the locale ([`crate::i18n::Lang::detect`]).
+pub(crate) fn document_lang(flag: Option<&str>) -> crate::i18n::Lang {
+    crate::i18n::Lang::detect(flag)
 }
 
 /// How a command ended.
@@ -206,7 +214,9 @@ pub fn run(command: &Command, out: &mut dyn std::io::Write) -> Result<Status, Cl
     let result = match command {
         Command::Robots => done(robots::run(out)),
         Command::Show { robot, set } => done(show::run(robot, set, out)),
-        Command::Trace { robot, state, format } => done(trace::run(robot, state, *format, out)),
+        Command::Trace { robot, state, format, lang } => {
+            done(trace::run(robot, state, *format, document_lang(lang.as_deref()), out))
+        }
         Command::Derive(args) => done(derive::run(args, out)),
         Command::Check(args) => check::run(args, out),
         Command::Lesson { id, lang } => done(lesson::run(id.as_deref(), lang.as_deref(), out)),

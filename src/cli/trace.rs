@@ -5,10 +5,15 @@ use crate::report::{Run, json, latex, markdown, table};
 use crate::robot::resolve;
 use std::io::Write;
 
-pub(crate) fn run(name: &str, args: &StateArgs, format: TraceFormat, out: &mut dyn Write) -> Result<(), Failure> {
+pub(crate) fn run(
+    name: &str,
+    args: &StateArgs,
+    format: TraceFormat,
+    lang: crate::i18n::Lang,
+    out: &mut dyn Write,
+) -> Result<(), Failure> {
     let bench = args.workbench(resolve(name)?)?;
     // Outside a joint's range is allowed (the recursion does not care) but flagged.
-    let lang = crate::i18n::Lang::detect(None);
     for (k, q, (lo, hi)) in bench.model().outside_limits(&bench.state().q) {
         let [value, lo, hi] = [q, lo, hi].map(|x| x.to_string());
         let msg = crate::i18n::Msg::JointOutside { joint: k + 1, value: &value, lo: &lo, hi: &hi };
@@ -18,8 +23,8 @@ pub(crate) fn run(name: &str, args: &StateArgs, format: TraceFormat, out: &mut d
     let text = match format {
         TraceFormat::Table => table(&run),
         TraceFormat::Json => json(&run) + "\n",
-        TraceFormat::Markdown => markdown(&run),
-        TraceFormat::Latex => latex(&run),
+        TraceFormat::Markdown => markdown(&run, lang),
+        TraceFormat::Latex => latex(&run, lang),
     };
     out.write_all(text.as_bytes())?;
     Ok(())

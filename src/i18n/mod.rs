@@ -19,6 +19,7 @@
 use crate::dynamics::{Convention, JointKind, Law, Phase};
 use std::fmt;
 
+pub mod document;
 mod en;
 mod pt;
 

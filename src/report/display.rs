@@ -167,6 +167,8 @@ impl Measure<'_> {
     /// `\begin{bmatrix} a & b \\ c & d \end{bmatrix}`: the widest cell of each column, the
     /// column gaps and the brackets (the `\begin{…}` is read).
     fn matrix(&mut self, env: &str, scale: f64) -> f64 {
+        // A `smallmatrix` is set in script size, without brackets of its own.
+        let scale = if env == "smallmatrix" { scale * 0.75 } else { scale };
         let mut columns: Vec<f64> = Vec::new();
         let mut column = 0;
         let mut cell = 0.0;
@@ -201,7 +203,7 @@ impl Measure<'_> {
         }
         set_max(&mut columns, column, cell);
         let gaps = columns.len().saturating_sub(1) as f64 * 10.0;
-        let brackets = if env.ends_with("matrix") && env != "matrix" { 12.0 } else { 0.0 };
+        let brackets = if env.ends_with("matrix") && env != "matrix" && env != "smallmatrix" { 12.0 } else { 0.0 };
         (columns.iter().sum::<f64>() + gaps) * scale + brackets * scale
     }
 }

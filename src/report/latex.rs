@@ -1,8 +1,11 @@
 //! `trace --format latex`: a complete LaTeX document (amsmath) with every step.
 
 use super::display::{Row, align, fits, latex_width, room};
-use super::{Run, compact, convention_words, state_units, tau_units, unit, vector_values};
-use crate::dynamics::{Phase, Scalar};
+use super::handout::{Item, arm, block, block_title, groups, number, parameters, pi_multiple, word};
+use super::{Run, state_units, tau_units, unit, vector_values};
+use crate::dynamics::{JointKind, Scalar};
+use crate::i18n::Lang;
+use crate::i18n::document::DocMsg;
 use crate::worked::{Amount, Operand, Spelling, Worked, latex_name, print};
 use nalgebra::Matrix3;
 use std::fmt::Write;
@@ -68,6 +71,14 @@ pub fn column(values: &[String]) -> String {
     }
 }
 
+/// `a`, or a small column (a result in a handout's row).
+pub fn result_column(values: &[String]) -> String {
+    match values {
+        [x] => x.clone(),
+        xs => small_column(xs),
+    }
+}
+
 /// `x` without one pair of `\left(`…`\right)` around all of it.
 fn unwrapped(x: &str) -> &str {
     let Some(inner) = x.strip_prefix(r"\left(").and_then(|r| r.strip_suffix(r"\right)")) else { return x };
@@ -130,6 +141,7 @@ pub fn put_in<T: Scalar>(
         return (String::new(), Vec::new());
     }
     let mut where_: Vec<(String, Named)> = Vec::new();
+    let vector = |v: &[String; 3]| if spelling.columns { small_column(v) } else { transposed_row(v) };
     let rhs = print(&w.formula.rhs, spelling, &mut |op| {
         let name = latex_name(op);
         let keep = |entry: (String, Named), where_: &mut Vec<(String, Named)>| {
@@ -138,21 +150,20 @@ pub fn put_in<T: Scalar>(
             }
         };
         match (op, w.value(op)) {
-            (Operand::Axis(_), _) => r"\left[0, 0, 1\right]".into(),
+            (Operand::Axis(_), _) => vector(&["0".into(), "0".into(), "1".into()]),
             (_, Some(Amount::Matrix(m))) => {
                 keep((name.clone(), Named::Matrix(rows(m, show))), &mut where_);
                 name
             }
-            (Operand::JointRate { .. }, Some(Amount::Scalar(x))) => format!(r"\left({}\right)", show(x)),
-            (_, Some(Amount::Scalar(x))) => show(x),
-            (Operand::Gravity, Some(Amount::Vector(v))) => row(&[show(&v[0]), show(&v[1]), show(&v[2])]),
+            (_, Some(Amount::Scalar(x))) => factor(&show(x)),
+            (Operand::Gravity, Some(Amount::Vector(v))) => vector(&[show(&v[0]), show(&v[1]), show(&v[2])]),
             (_, Some(Amount::Vector(v))) => {
                 let components = [show(&v[0]), show(&v[1]), show(&v[2])];
                 if named {
                     keep((name.clone(), Named::Vector(components)), &mut where_);
                     name
                 } else {
-                    row(&components)
+                    vector(&components)
                 }
             }
             (_, None) => name,
@@ -161,9 +172,20 @@ pub fn put_in<T: Scalar>(
     (rhs, where_)
 }
 
-/// `\left[x, y, z\right]`.
-fn row(v: &[String; 3]) -> String {
-    format!(r"\left[{}, {}, {}\right]", v[0], v[1], v[2])
+/// A value standing as a factor of a product: in parentheses only when precedence needs them
+/// (a sum of terms, or a leading minus sign), `\dot{\theta}_{1}` and `0.5` bare.
+pub fn factor(x: &str) -> String {
+    if x.starts_with('-') || super::display::terms(x).len() > 1 { format!(r"\left({x}\right)") } else { x.to_string() }
+}
+
+/// A vector put into a formula: a small column.
+pub fn small_column(v: &[String]) -> String {
+    format!(r"\left[\begin{{smallmatrix}} {} \end{{smallmatrix}}\right]", v.join(r" \\ "))
+}
+
+/// `\left[x, y, z\right]^{T}`: a column on one line.
+fn transposed_row(v: &[String; 3]) -> String {
+    format!(r"\left[{}, {}, {}\right]^{{T}}", v[0], v[1], v[2])
 }
 
 /// A matrix's entries as text.
@@ -230,14 +252,33 @@ pub fn tag(label: &str, out: &mut String) -> String {
     }
 }
 
-/// The one LaTeX document nelab writes: article, 11 pt (the width `display` lays out for),
-/// amsmath, displays that may break across pages; `heading` is LaTeX already escaped.
-pub fn document(heading: &str, body: &str) -> String {
+/// The one LaTeX document nelab writes: article, 11 pt, a 16 × 24 cm text block that fits
+/// A4 and letter alike (the width `display` lays out for), babel in `lang` (Portuguese
+/// hyphenation), amsmath and TikZ, displays that may break across pages; `heading` is LaTeX
+/// already escaped.
+pub fn document(lang: Lang, heading: &str, body: &str) -> String {
+    let babel = match lang {
+        Lang::Pt => "brazil",
+        Lang::En => "english",
+    };
     let mut out = String::new();
-    let _ = writeln!(out, r"\documentclass[11pt]{{article}}");
+    let _ = writeln!(out, r"\documentclass[11pt,a4paper]{{article}}");
     let _ = writeln!(out, r"\usepackage[utf8]{{inputenc}}");
+    let _ = writeln!(out, r"\usepackage[{babel}]{{babel}}");
+    let _ = writeln!(out, r"\usepackage[textwidth=16cm,textheight=24cm,centering]{{geometry}}");
     let _ = writeln!(out, r"\usepackage{{amsmath}}");
+    let _ = writeln!(out, r"\usepackage{{tikz}}");
     let _ = writeln!(out, r"\allowdisplaybreaks");
+    let _ = writeln!(out, r"\setlength{{\parindent}}{{0pt}}");
+    // Compact headings and displays: a handout, not a book.
+    let _ = writeln!(
+        out,
+        r"\makeatletter\renewcommand\subsection{{\@startsection{{subsection}}{{2}}{{0pt}}{{-2ex plus -0.5ex}}{{0.8ex}}{{\normalfont\large\bfseries}}}}\makeatother"
+    );
+    let _ = writeln!(
+        out,
+        r"\AtBeginDocument{{\setlength{{\abovedisplayskip}}{{5pt plus 2pt}}\setlength{{\belowdisplayskip}}{{5pt plus 2pt}}\setlength{{\jot}}{{2pt}}}}"
+    );
     let _ = writeln!(out, r"\begin{{document}}");
     let _ = writeln!(out, r"\section*{{\raggedright {heading}}}");
     out.push_str(body);
@@ -245,50 +286,61 @@ pub fn document(heading: &str, body: &str) -> String {
     out
 }
 
-/// The trace as a LaTeX document.
-pub fn latex(run: &Run) -> String {
-    let Run { model, robot, state, trace } = run;
-    let mut out = String::new();
-    let _ = writeln!(out, r"{{\raggedright Convention: {}.\\", escape(convention_words(robot.convention)));
-    let vector = |v: &[f64]| format!("({})", v.iter().map(|x| compact(*x)).collect::<Vec<_>>().join(r",\allowbreak "));
-    let with_units = |v: &[f64], order: usize| {
-        let parts: Vec<String> = v
-            .iter()
-            .zip(state_units(robot, order))
-            .map(|(x, u)| format!(r"{}\,\mathrm{{{}}}", compact(*x), u.replace('²', "^2")))
-            .collect();
-        format!("({})", parts.join(r",\allowbreak "))
+/// A joint state's vector as a column: π multiples as fractions of π at revolute joints, the
+/// unit after the column when the joints share it, else after each entry.
+fn state_column(values: &[f64], units: &[&str], joints: &[JointKind]) -> String {
+    let entry = |k: usize, x: f64| {
+        let revolute = joints.get(k) == Some(&JointKind::Revolute);
+        if revolute && units[k] == "rad" { pi_multiple(x).unwrap_or_else(|| number(x)) } else { number(x) }
     };
+    let latex_unit = |u: &str| format!(r"\mathrm{{{}}}", u.replace('²', "^2"));
+    let shared = units.iter().all(|u| *u == units[0]);
+    let entries: Vec<String> = values
+        .iter()
+        .enumerate()
+        .map(|(k, x)| if shared { entry(k, *x) } else { format!(r"{}\,{}", entry(k, *x), latex_unit(units[k])) })
+        .collect();
+    let unit = if shared && !units.is_empty() { format!(r"\;{}", latex_unit(units[0])) } else { String::new() };
+    format!("{}{unit}", column(&entries))
+}
+
+/// The trace as a LaTeX handout (see [`handout`](super::handout)).
+pub fn latex(run: &Run, lang: Lang) -> String {
+    let Run { model, robot, state, trace } = run;
+    let joints = model.joint_kinds();
+    let mut out = String::new();
+    let _ = writeln!(out, "{}\\par\\smallskip", word(lang, &DocMsg::Convention(robot.convention)));
+    out.push_str(&arm(model, robot, &state.q, lang, &DocMsg::Drawing { links: robot.dof() }));
+    let units = |order| state_units(robot, order);
+    let tau: Vec<String> =
+        trace.tau.iter().zip(tau_units(robot)).map(|(x, u)| format!(r"{}\,{}", number(*x), u.latex)).collect();
+    let g: Vec<String> = robot.gravity.iter().map(|x| number(*x)).collect();
     let _ = writeln!(
         out,
-        r"$q = {}$, $\dot q = {}$, $\ddot q = {}$, $g = {}\,\mathrm{{m/s^2}}$.",
-        with_units(&state.q, 0),
-        with_units(&state.qd, 1),
-        with_units(&state.qdd, 2),
-        vector(robot.gravity.as_slice())
+        "{}: \\[ q = {},\\quad \\dot q = {},\\quad \\ddot q = {},\\quad {{}}^{{0}}g = {}\\;\\mathrm{{m/s^2}} \\]",
+        word(lang, &DocMsg::State),
+        state_column(&state.q, &units(0), &joints),
+        state_column(&state.qd, &units(1), &joints),
+        state_column(&state.qdd, &units(2), &joints),
+        column(&g)
     );
-    let _ = writeln!(out, r"\par}}");
-    let show = |x: &f64| compact(*x);
-    let mut section = None;
-    for step in &trace.steps {
-        let this = (step.phase, if step.phase == Phase::Init { 0 } else { step.link });
-        if section != Some(this) {
-            let title = match step.phase {
-                Phase::Init => "Initialization".to_string(),
-                Phase::Forward => format!("Forward iteration, $i = {}$", step.link),
-                Phase::Backward => format!("Backward iteration, $i = {}$", step.link),
-            };
-            let _ = writeln!(out, r"\subsection*{{{title}}}");
-            section = Some(this);
-        }
-        let values: Vec<String> = vector_values(&step.value).into_iter().map(compact).collect();
-        let tag = tag(&step.equation.label(), &mut out);
-        let w = crate::worked::worked(robot, state, trace, step);
-        out.push_str(&worked(&w, &show, &tag, &values, unit(*robot, step).latex));
+    let _ = writeln!(out, "{}\\par", parameters(model, lang));
+    let show = |x: &f64| number(*x);
+    let mut said = Vec::new();
+    for (phase, link, range) in groups(&trace.steps) {
+        let _ = writeln!(out, r"\subsection*{{{}}}", word(lang, &block_title(phase, link)));
+        let items: Vec<Item<f64>> = trace.steps[range]
+            .iter()
+            .map(|step| Item {
+                worked: crate::worked::worked(*robot, *state, *trace, step),
+                label: step.equation.label(),
+                values: vector_values(&step.value).into_iter().map(number).collect(),
+                unit: unit(*robot, step).latex,
+            })
+            .collect();
+        out.push_str(&block(&items, &show, &mut said, lang));
     }
-    let tau: Vec<String> =
-        trace.tau.iter().zip(tau_units(robot)).map(|(x, u)| format!(r"{}\,{}", compact(*x), u.latex)).collect();
-    let _ = writeln!(out, r"\subsection*{{Result}}");
-    let _ = writeln!(out, r"{{\raggedright $\tau = ({})$\par}}", tau.join(r",\allowbreak "));
-    document(&format!("Newton--Euler: {} --- {}", escape(&model.id), escape(&model.name)), &out)
+    let _ = writeln!(out, r"\subsection*{{{}}}", word(lang, &DocMsg::Result));
+    let _ = writeln!(out, r"\[ \tau = {} \]", column(&tau));
+    document(lang, &word(lang, &DocMsg::Heading { id: &model.id, name: &model.name }), &out)
 }

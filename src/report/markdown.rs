@@ -2,22 +2,13 @@
 //! formulas and the values put in are math (`$…$`, as GitHub and Markdown previews render
 //! it); the results are Unicode, readable anywhere.
 
+use super::handout::block_title;
 use super::latex::{Named, put_in};
-use super::{
-    Run, compact, compact_list, convention_words, html_safe, state_units, tau_with_units, unit, vector_values,
-    with_units,
-};
-use crate::dynamics::Phase;
+use super::{Run, compact, compact_list, html_safe, state_units, tau_with_units, unit, vector_values, with_units};
+use crate::i18n::Message;
+use crate::i18n::document::DocMsg;
 use crate::worked::{Spelling, latex_name, print};
 use std::fmt::Write;
-
-fn heading(phase: Phase, link: usize) -> String {
-    match phase {
-        Phase::Init => "Initialization".into(),
-        Phase::Forward => format!("Forward iteration, i = {link}"),
-        Phase::Backward => format!("Backward iteration, i = {link}"),
-    }
-}
 
 /// A named value on one line, in math: `\left[\left[a, b, c\right], …\right]` (no `\\`, which
 /// Markdown would read as an escape).
@@ -30,32 +21,35 @@ fn inline(value: &Named) -> String {
 }
 
 /// The trace as Markdown.
-pub fn markdown(run: &Run) -> String {
+pub fn markdown(run: &Run, lang: crate::i18n::Lang) -> String {
     let Run { model, robot, state, trace } = run;
     let mut out = String::new();
-    let _ = writeln!(out, "# Newton–Euler: {} — {}\n", html_safe(&model.id), html_safe(&model.name));
-    let _ = writeln!(out, "- convention: {}", convention_words(robot.convention));
+    let words = |m: DocMsg| html_safe(&m.text(lang));
+    let _ = writeln!(out, "# {}\n", words(DocMsg::Heading { id: &model.id, name: &model.name }));
+    let _ = writeln!(out, "- {}", words(DocMsg::Convention(robot.convention)));
     if !model.source.is_empty() {
-        let _ = writeln!(out, "- source: {}", html_safe(&model.source));
+        let _ = writeln!(out, "- {}: {}", words(DocMsg::Source), html_safe(&model.source));
     }
     let parameters: Vec<String> =
         model.parameters.iter().map(|p| format!("{} = {}", html_safe(&p.name), p.value)).collect();
-    let _ =
-        writeln!(out, "- parameters: {}", if parameters.is_empty() { "none".into() } else { parameters.join(", ") });
+    let list = if parameters.is_empty() { words(DocMsg::NoParameters) } else { parameters.join(", ") };
+    let _ = writeln!(out, "- {}: {list}", words(DocMsg::Parameters));
     let _ = writeln!(
         out,
-        "- q = {}, q̇ = {}, q̈ = {}",
+        "- {}: q = {}, q̇ = {}, q̈ = {}",
+        words(DocMsg::State),
         with_units(&state.q, state_units(robot, 0), compact),
         with_units(&state.qd, state_units(robot, 1), compact),
         with_units(&state.qdd, state_units(robot, 2), compact)
     );
-    let _ = writeln!(out, "- gravity g = {} m/s² in {{0}}, so v̇₀ = −g", compact_list(robot.gravity.as_slice()));
+    let _ = writeln!(out, "- {} ⁰g = {} m/s²", words(DocMsg::Gravity), compact_list(robot.gravity.as_slice()));
     let show = |x: &f64| compact(*x);
     let mut current = String::new();
     for step in &trace.steps {
-        let this = heading(step.phase, step.link);
+        let this = words(block_title(step.phase, step.link));
         if this != current {
-            let _ = writeln!(out, "\n## {this}\n\n| eq. | formula | with the values | result |\n|---|---|---|---|");
+            let columns = DocMsg::Columns.text(lang).replace('|', " | ");
+            let _ = writeln!(out, "\n## {this}\n\n| {columns} |\n|---|---|---|---|");
             current = this;
         }
         let values = vector_values(&step.value);
@@ -76,6 +70,6 @@ pub fn markdown(run: &Run) -> String {
             unit(*robot, step).unicode
         );
     }
-    let _ = writeln!(out, "\n## Result\n\nτ = {}", tau_with_units(robot, &trace.tau, compact));
+    let _ = writeln!(out, "\n## {}\n\nτ = {}", words(DocMsg::Result), tau_with_units(robot, &trace.tau, compact));
     out
 }

@@ -2,7 +2,9 @@
 //! solutions. Every renderer reads a [`Trace`]; none recomputes dynamics.
 
 pub mod display;
+pub mod drawing;
 mod escape;
+pub mod handout;
 mod json;
 pub mod latex;
 mod markdown;

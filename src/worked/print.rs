@@ -14,17 +14,20 @@ pub struct Spelling {
     pub latex: bool,
     /// What stands between two factors side by side.
     pub juxtapose: &'static str,
+    /// Vectors put in as columns (a document's displays), else as rows `[x, y, z]ᵀ` (Markdown's
+    /// one-line math, where `\\` would be read as an escape).
+    pub columns: bool,
 }
 
 impl Spelling {
     /// LaTeX as in the notes: `{}^{2}R_{1}\,{}^{1}P_{2}`.
-    pub const LATEX: Spelling = Spelling { latex: true, juxtapose: r"\," };
+    pub const LATEX: Spelling = Spelling { latex: true, juxtapose: r"\,", columns: true };
     /// LaTeX for Markdown's `$…$`: no `\,` (a Markdown escape where math is not protected).
-    pub const MARKDOWN: Spelling = Spelling { latex: true, juxtapose: " " };
+    pub const MARKDOWN: Spelling = Spelling { latex: true, juxtapose: " ", columns: false };
     /// Unicode formulas: `²R₁ ¹P₂`.
-    pub const UNICODE: Spelling = Spelling { latex: false, juxtapose: " " };
+    pub const UNICODE: Spelling = Spelling { latex: false, juxtapose: " ", columns: false };
     /// Unicode with values: `²R₁·[0.5, 0, 0]`.
-    pub const UNICODE_VALUES: Spelling = Spelling { latex: false, juxtapose: "·" };
+    pub const UNICODE_VALUES: Spelling = Spelling { latex: false, juxtapose: "·", columns: false };
 }
 
 /// `term`, its leaves written by `leaf`.

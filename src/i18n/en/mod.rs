@@ -1,2 +1,3 @@
 //! The English catalogue: one file per area, each an `impl En` with one
 //! exhaustive `match` over that area's messages.
+mod document;
