@@ -7,8 +7,9 @@ use crate::derive::{
     with_parameter_values,
 };
 use crate::dynamics::{JointKind, Step, Value, trace};
+use crate::i18n::document::DocMsg;
 use crate::report::display::{self, Row, TERMINAL_COLUMNS, latex_width};
-use crate::report::latex::{escape, tag};
+use crate::report::latex::escape;
 use crate::report::latex::{named_latex, put_in};
 use crate::robot::{RobotModel, resolve};
 use crate::symbolic::{Expr, Form, Language, Numbers, budget};
@@ -263,12 +264,8 @@ fn trace_items(model: &RobotModel, args: &DeriveArgs, layout: &Layout) -> Vec<It
     let result = trace(&robot, &state);
     let joints = model.joint_kinds();
     let latex = args.format == DeriveFormat::Latex;
-    let show = |e: &Expr| {
-        let f = layout.form(&values(model, args, e));
-        let sum = matches!(f, Form::Sum(_));
-        let text = latex_fitted(f, &joints);
-        if sum { format!(r"\left({text}\right)") } else { text }
-    };
+    // Parentheses come from precedence where a value is put in (`report::latex::factor`).
+    let show = |e: &Expr| latex_fitted(layout.form(&values(model, args, e)), &joints);
     result
         .steps
         .iter()
@@ -280,12 +277,8 @@ fn trace_items(model: &RobotModel, args: &DeriveArgs, layout: &Layout) -> Vec<It
             let label = step.equation.label();
             let w = crate::worked::worked(&robot, &state, &result, step);
             let put = Some(put_in(&w, &show, false, crate::worked::Spelling::LATEX)).filter(|(rhs, _)| !rhs.is_empty());
-            let substituted = latex.then(|| {
-                let mut text = String::new();
-                let tag = tag(&label, &mut text);
-                let shown: Vec<String> = values.iter().map(&show).collect();
-                text + &crate::report::latex::worked(&w, &show, &tag, &shown, "")
-            });
+            // The LaTeX document lays the steps out in blocks (`trace_blocks`).
+            let substituted = latex.then(String::new);
             Item {
                 plain: format!("{}_{}_{}", step.quantity.name(), step.frame, step.link),
                 unicode: format!("{label:<8} {}", step.notation()),
@@ -307,6 +300,36 @@ fn trace_items(model: &RobotModel, args: &DeriveArgs, layout: &Layout) -> Vec<It
             }
         })
         .collect()
+}
+
+/// Every step of the symbolic recursion laid out as the numeric handout is: one block per
+/// iteration and link, rotations and inertias said once, the values put in.
+fn trace_blocks(model: &RobotModel, args: &DeriveArgs, layout: &Layout, lang: crate::i18n::Lang) -> String {
+    use crate::report::handout::{Item, block, block_title, groups, word};
+    let robot = model.symbolic();
+    let state = model.symbolic_state();
+    let result = trace(&robot, &state);
+    let joints = model.joint_kinds();
+    let show = |e: &Expr| latex_fitted(layout.form(&values(model, args, e)), &joints);
+    let mut out = String::new();
+    let mut said = Vec::new();
+    for (phase, link, range) in groups(&result.steps) {
+        let _ = writeln!(out, r"\subsection*{{{}}}", word(lang, &block_title(phase, link)));
+        let items: Vec<Item<Expr>> = result.steps[range]
+            .iter()
+            .map(|step| Item {
+                worked: crate::worked::worked(&robot, &state, &result, step),
+                label: step.equation.label(),
+                values: match &step.value {
+                    Value::Vector(v) => v.iter().map(&show).collect(),
+                    Value::Scalar(x) => vec![show(x)],
+                },
+                unit: "",
+            })
+            .collect();
+        out.push_str(&block(&items, &show, &mut said, lang));
+    }
+    out
 }
 
 fn latex_notation(step: &Step<Expr>) -> String {
@@ -589,13 +612,18 @@ fn latex(
     joints: &[JointKind],
     layout: &Layout,
 ) -> String {
+    let lang = document_lang(args.lang.as_deref());
     let mut body = String::new();
+    let robot = model.numeric();
+    let q = model.default_state().q;
+    let caption = DocMsg::DrawingSymbolic { links: model.dof() };
+    body.push_str(&crate::report::handout::arm(model, &robot, &q, lang, &caption));
     for (_, definition) in definitions(args) {
         let _ = writeln!(body, "\\[ {definition} \\]");
     }
     let rows: Vec<Row> = items
         .iter()
-        .filter(|i| i.substituted.is_none())
+        .filter(|i| i.substituted.is_none() && args.form != DeriveForm::Trace)
         .map(|i| {
             let parts: Vec<String> = i.values.iter().map(|v| latex_fitted(layout.form(v), joints)).collect();
             Row::new(i.latex.clone(), format!("= {}", join(parts, r"\begin{bmatrix}", r" \\ ", r"\end{bmatrix}")))
@@ -604,10 +632,8 @@ fn latex(
     if !rows.is_empty() {
         let _ = write!(body, "\\begin{{align*}}\n{}\\end{{align*}}\n", display::align(&rows));
     }
-    for i in items {
-        if let Some(worked) = &i.substituted {
-            body.push_str(worked);
-        }
+    if args.form == DeriveForm::Trace {
+        body.push_str(&trace_blocks(model, args, layout, lang));
     }
     if let Some((_, check)) = skew_check(args, tau) {
         let _ = writeln!(body, "\\[ {check} \\]");

@@ -1,7 +1,8 @@
 //! `nelab exercise [--seed N] [--joints RRP]`: a new arm and state with its answer key.
 
-use super::{CliError, Failure};
+use super::{CliError, Failure, document_lang};
 use crate::dynamics::{Convention, JointKind};
+use crate::report::exercise::Exercise;
 use crate::robot::load;
 use crate::teach::exercise::{answer_key, generate};
 use std::io::Write;
@@ -21,6 +22,23 @@ pub struct ExerciseArgs {
     /// Leave out the answer key (the sheet for the students).
     #[arg(long)]
     pub no_key: bool,
+    /// The robot file (toml), or a problem sheet to print (latex) or read (markdown).
+    #[arg(long, value_enum, default_value_t = ExerciseFormat::Toml)]
+    pub format: ExerciseFormat,
+    /// The sheet's language: pt or en (default: LC_ALL, LC_MESSAGES, LANG, else en).
+    #[arg(long, value_parser = ["pt", "en"])]
+    pub lang: Option<String>,
+}
+
+#[expect(missing_docs, reason = "clap reads doc comments as help text: the variants' docs are the help")]
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExerciseFormat {
+    /// The robot file, with the key in comments.
+    Toml,
+    /// A problem sheet as a LaTeX document, the key after a page break.
+    Latex,
+    /// The problem sheet in Markdown.
+    Markdown,
 }
 
 pub(crate) fn run(args: &ExerciseArgs, out: &mut dyn Write) -> Result<(), Failure> {
@@ -45,6 +63,12 @@ pub(crate) fn run(args: &ExerciseArgs, out: &mut dyn Write) -> Result<(), Failur
     let convention = if args.convention == "modified" { Convention::Modified } else { Convention::Standard };
     let text = generate(seed, &joints, convention);
     let model = load(&format!("exercise-{seed}"), "exercise.toml", &text)?;
+    let sheet = Exercise { model: &model, seed, key: !args.no_key, lang: document_lang(args.lang.as_deref()) };
+    match args.format {
+        ExerciseFormat::Latex => return Ok(out.write_all(crate::report::exercise::latex(&sheet).as_bytes())?),
+        ExerciseFormat::Markdown => return Ok(out.write_all(crate::report::exercise::markdown(&sheet).as_bytes())?),
+        ExerciseFormat::Toml => {}
+    }
     writeln!(
         out,
         "# nelab exercise --seed {seed} --joints {}; save as exercise.toml, then `nelab exercise.toml`",

@@ -8,6 +8,7 @@ mod exercise;
 mod lesson;
 mod plot;
 mod robots;
+mod sheet;
 mod show;
 mod state;
 pub mod terminal_markdown;
@@ -18,7 +19,7 @@ mod verify;
 pub use batch::{ArmArgs, BatchArgs};
 pub use check::CheckArgs;
 pub use derive::{DeriveArgs, DeriveForm, DeriveFormat, Method};
-pub use exercise::ExerciseArgs;
+pub use exercise::{ExerciseArgs, ExerciseFormat};
 pub use plot::PlotArgs;
 pub use state::StateArgs;
 pub use trajectory::{MoveArgs, RowFormat, TrajectoryArgs};
@@ -94,6 +95,14 @@ pub enum Command {
     },
     /// A new arm and state with its answer key, for homework that cannot be copied.
     Exercise(ExerciseArgs),
+    /// A homework sheet to fill in: every key `check - --answers` accepts, in recursion order.
+    Sheet {
+        /// A bundled robot id or a path to a .toml file.
+        robot: String,
+        /// The sheet's language: pt or en (default: LC_ALL, LC_MESSAGES, LANG, else en).
+        #[arg(long, value_parser = ["pt", "en"])]
+        lang: Option<String>,
+    },
     /// A quintic rest-to-rest trajectory: rows t, q, q̇, q̈ (CSV or JSON lines).
     Trajectory(TrajectoryArgs),
     /// τ for every row of a trajectory file (CSV or JSON lines), streaming and in parallel.
@@ -221,6 +230,7 @@ pub fn run(command: &Command, out: &mut dyn std::io::Write) -> Result<Status, Cl
         Command::Check(args) => check::run(args, out),
         Command::Lesson { id, lang } => done(lesson::run(id.as_deref(), lang.as_deref(), out)),
         Command::Exercise(args) => done(exercise::run(args, out)),
+        Command::Sheet { robot, lang } => done(sheet::run(robot, document_lang(lang.as_deref()), out)),
         Command::Trajectory(args) => done(trajectory::run(args, out)),
         Command::Batch(args) => done(batch::run(args, out)),
         Command::Verify(args) => verify::run(args, out),

@@ -138,6 +138,4 @@ pub enum DocMsg<'a> {
         /// The link.
         link: usize,
     },
-    /// The homework template's comment before the τ keys.
-    SheetTau,
 }

@@ -179,6 +179,16 @@ fn short_tag(label: &str) -> Option<String> {
     (latex_width(&text) <= 40.0).then_some(text)
 }
 
+/// A vector too wide for a column, component by component: `(name)_x = …` (each broken
+/// between its terms, continued after `hang`).
+fn components(name: &str, values: &[String], suffix: &str, hang: &'static str) -> Vec<Row> {
+    ["x", "y", "z"]
+        .iter()
+        .zip(values)
+        .map(|(axis, v)| Row { hang, ..Row::new("", format!(r"\qquad\left({name}\right)_{{{axis}}} = {v}{suffix}")) })
+        .collect()
+}
+
 /// One block: the matrices it uses that were not said before (`said` keeps their names), then
 /// every step as one `align*` row, continued only where it does not fit.
 pub fn block<T: Scalar>(items: &[Item<T>], show: &dyn Fn(&T) -> String, said: &mut Vec<String>, lang: Lang) -> String {
@@ -213,11 +223,18 @@ pub fn block<T: Scalar>(items: &[Item<T>], show: &dyn Fn(&T) -> String, said: &m
                         given.push((name, value));
                     }
                 }
-                Named::Vector(v) => vectors.push(format!("{name} = {}", small_column(&v))),
+                // A result of an earlier step was said where it was computed.
+                Named::Vector(_) if said.contains(&name) => {}
+                Named::Vector(v) => vectors.push((name, v)),
             }
         }
+        let lhs = w.lhs_latex();
         let suffix = if item.unit.is_empty() { String::new() } else { format!(r"\;{}", item.unit) };
-        pieces.push(format!("= {}{suffix}", result_column(&item.values)));
+        let result = format!("= {}{suffix}", result_column(&item.values));
+        let whole = item.values.len() == 1 || latex_width(&result) <= room;
+        if whole {
+            pieces.push(result);
+        }
         let mut line = String::new();
         let mut first = true;
         for piece in pieces {
@@ -231,21 +248,42 @@ pub fn block<T: Scalar>(items: &[Item<T>], show: &dyn Fn(&T) -> String, said: &m
             }
         }
         rows.push(Row::new(if first { lhs_of(item) } else { String::new() }, line));
-        // The values kept by name, as many to a row as fit.
+        if !whole {
+            rows.extend(components(&lhs, &item.values, &suffix, r"\qquad"));
+        }
+        // The values kept by name, as many to a row as fit; one too wide, component by component.
         let lead = format!(r"\qquad\text{{{} }}", word(lang, &DocMsg::Where));
         let mut line = String::new();
-        for v in vectors {
-            let joined = if line.is_empty() { format!("{lead}{v}") } else { format!(r"{line},\quad {v}") };
+        for (name, v) in vectors {
+            let entry = format!("{name} = {}", small_column(&v));
+            let start = if line.is_empty() && rows.last().is_none_or(|r| !r.rhs.starts_with(&lead)) {
+                lead.clone()
+            } else {
+                r"\qquad ".to_string()
+            };
+            if latex_width(&format!("{start}{entry}")) > room {
+                if !line.is_empty() {
+                    rows.push(Row { hang: r"\qquad\qquad", ..Row::new("", std::mem::take(&mut line)) });
+                }
+                let mut parts = components(&name, &v, "", r"\qquad\qquad");
+                if let Some(first) = parts.first_mut() {
+                    first.rhs = format!("{start}{}", first.rhs);
+                }
+                rows.extend(parts);
+                continue;
+            }
+            let joined = if line.is_empty() { format!("{start}{entry}") } else { format!(r"{line},\quad {entry}") };
             if line.is_empty() || latex_width(&joined) <= room {
                 line = joined;
             } else {
                 rows.push(Row { hang: r"\qquad\qquad", ..Row::new("", std::mem::take(&mut line)) });
-                line = format!(r"\qquad {v}");
+                line = format!(r"\qquad {entry}");
             }
         }
         if !line.is_empty() {
             rows.push(Row { hang: r"\qquad\qquad", ..Row::new("", line) });
         }
+        said.push(lhs);
     }
     let mut out = String::new();
     if !given.is_empty() {

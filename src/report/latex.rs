@@ -288,7 +288,7 @@ pub fn document(lang: Lang, heading: &str, body: &str) -> String {
 
 /// A joint state's vector as a column: π multiples as fractions of π at revolute joints, the
 /// unit after the column when the joints share it, else after each entry.
-fn state_column(values: &[f64], units: &[&str], joints: &[JointKind]) -> String {
+pub fn state_column(values: &[f64], units: &[&str], joints: &[JointKind]) -> String {
     let entry = |k: usize, x: f64| {
         let revolute = joints.get(k) == Some(&JointKind::Revolute);
         if revolute && units[k] == "rad" { pi_multiple(x).unwrap_or_else(|| number(x)) } else { number(x) }

@@ -4,6 +4,7 @@
 pub mod display;
 pub mod drawing;
 mod escape;
+pub mod exercise;
 pub mod handout;
 mod json;
 pub mod latex;

@@ -109,3 +109,45 @@ pub fn answer_key(model: &RobotModel) -> String {
     }
     out
 }
+
+/// The keys a homework sheet accepts, in the order of the recursion, each with its phase and
+/// link: `w1`, `wd1`, `vd1`, `vcd1`, …, `F2`, `N2`, `f1`, `n1`, `tau2`, … (SPEC §2: the JSON
+/// field name and the frame, τᵢ by its joint). The initial values are given, not asked.
+pub fn sheet_keys<T>(trace: &crate::dynamics::Trace<T>) -> Vec<(crate::dynamics::Phase, usize, String)> {
+    use crate::dynamics::{Phase, Quantity};
+    trace
+        .steps
+        .iter()
+        .filter(|s| s.phase != Phase::Init)
+        .map(|s| {
+            let key = match s.quantity {
+                Quantity::Tau => format!("tau{}", s.link),
+                q => format!("{}{}", q.json_key(), s.frame),
+            };
+            (s.phase, s.link, key)
+        })
+        .collect()
+}
+
+/// The homework template of `model` (named `robot` on the command line): `robot = "…"` and
+/// an `[answers]` table with every accepted key commented out, grouped by iteration.
+pub fn sheet(model: &RobotModel, robot: &str, lang: crate::i18n::Lang) -> String {
+    use crate::i18n::Message;
+    use crate::i18n::document::DocMsg;
+    let numeric = model.numeric();
+    let result = trace(&numeric, &model.default_state());
+    let mut out = String::new();
+    let _ = writeln!(out, "# {}", DocMsg::SheetIntro { robot }.text(lang));
+    let _ = writeln!(out, "# {}", DocMsg::SheetHow { robot }.text(lang));
+    let _ = writeln!(out, "robot = {}\n\n[answers]", serde_json::Value::String(robot.to_string()));
+    let mut current = None;
+    for (phase, link, key) in sheet_keys(&result) {
+        if current != Some((phase, link)) {
+            let forward = phase == crate::dynamics::Phase::Forward;
+            let _ = writeln!(out, "\n# {}", DocMsg::SheetPhase { forward, link }.text(lang));
+            current = Some((phase, link));
+        }
+        let _ = writeln!(out, "# {key} = \"\"");
+    }
+    out
+}

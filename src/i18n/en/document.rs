@@ -63,7 +63,6 @@ impl crate::i18n::En for DocMsg<'_> {
             ),
             DocMsg::SheetPhase { forward: true, link } => format!("Forward iteration, i = {link}"),
             DocMsg::SheetPhase { forward: false, link } => format!("Backward iteration, i = {link}"),
-            DocMsg::SheetTau => "Joint torques and forces".into(),
         }
     }
 }

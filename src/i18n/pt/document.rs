@@ -70,7 +70,6 @@ impl crate::i18n::Pt for DocMsg<'_> {
             ),
             DocMsg::SheetPhase { forward: true, link } => format!("Iteração direta, i = {link}"),
             DocMsg::SheetPhase { forward: false, link } => format!("Iteração reversa, i = {link}"),
-            DocMsg::SheetTau => "Torques e forças nas juntas".into(),
         }
     }
 }
