@@ -60,9 +60,9 @@ fn worked_solutions_carry_units() {
     for unit in [r"\mathrm{rad/s}", r"\mathrm{rad/s^2}", r"\mathrm{m/s^2}", r"\mathrm{N}", r"\mathrm{N\,m}"] {
         assert!(latex.contains(unit), "LaTeX lacks {unit}");
     }
-    let tau_line = latex.lines().find(|l| l.contains(r"$\tau = (")).expect("the result");
+    let tau_line = latex.lines().find(|l| l.contains(r"\tau = \begin{bmatrix}")).expect("the result, a column");
     assert_eq!(tau_line.matches(r"\mathrm{N\,m}").count(), 2, "{tau_line}");
-    assert!(tau_line.contains(r"\,\mathrm{N})"), "{tau_line}");
+    assert!(tau_line.contains(r"\,\mathrm{N} \end{bmatrix}"), "{tau_line}");
 }
 
 #[test]
@@ -111,4 +111,97 @@ fn a_micro_robots_torques_keep_their_significant_digits() {
         assert!(expected.abs() < 1e-3, "the case is a small torque");
         assert!(((p - expected) / expected).abs() < 1e-5, "{line}: {p} vs {expected}");
     }
+}
+
+mod common;
+
+#[test]
+fn the_planar2r_handout_and_its_homework_sheet_read_as_printed() {
+    common::snapshot("handout_trace_planar2r", &ok(&["trace", "planar2r", "--format", "latex", "--lang", "en"]));
+    common::snapshot(
+        "handout_exercise_rr_42",
+        &ok(&["exercise", "--seed", "42", "--joints", "RR", "--format", "latex", "--lang", "en"]),
+    );
+    common::snapshot("handout_sheet_planar2r_pt", &ok(&["sheet", "planar2r", "--lang", "pt"]));
+}
+
+#[test]
+fn the_state_is_written_as_given_and_vectors_as_columns() {
+    let tex = ok(&["trace", "planar2r", "--format", "latex", "--lang", "en"]);
+    // planar2r's [state] is q = [pi/6, pi/4].
+    assert!(tex.contains(r"q = \begin{bmatrix} \pi/6 \\ \pi/4 \end{bmatrix}\;\mathrm{rad}"), "{tex}");
+    // ⁰g = [0, −9.81, 0] put into (§4.4) as a column, not a row.
+    assert!(tex.contains(r"-\left[\begin{smallmatrix} 0 \\ -9.81 \\ 0 \end{smallmatrix}\right]"), "{tex}");
+    assert!(!tex.contains(r"\left[0, -9.81, 0\right]"), "a row vector is left");
+    // Each rotation is said once: ¹R₀ heads link 1's forward block and is not written again.
+    assert_eq!(tex.matches(r"{}^{1}R_{0} = \begin{bmatrix}").count(), 1, "{tex}");
+    // θ̇₁ = 0.5 is put in bare; a negative rate gets parentheses: precedence, not wrapping.
+    assert!(!tex.contains(r"\left(0.5\right)") && tex.contains(r"\left(-0.3\right)"), "{tex}");
+}
+
+#[test]
+fn portuguese_documents_speak_portuguese() {
+    let tex = ok(&["trace", "planar2r", "--format", "latex", "--lang", "pt"]);
+    for word in [
+        r"\usepackage[brazil]{babel}",
+        "Inicialização",
+        "Iteração direta, i = 1",
+        "Iteração reversa, i = 2",
+        "Parâmetros de Denavit",
+        "rotacional",
+        "Resultado",
+    ] {
+        assert!(tex.contains(word), "no `{word}` in the Portuguese handout");
+    }
+    for word in ["Initialization", "Forward iteration", "Backward iteration", "revolute", "where"] {
+        assert!(!tex.contains(word), "`{word}` left in the Portuguese handout");
+    }
+    let sheet = ok(&["exercise", "--seed", "42", "--joints", "RRP", "--format", "latex", "--lang", "pt"]);
+    for word in ["Exercício 42", "O que calcular", "Gabarito do exercício 42", "prismática"] {
+        assert!(sheet.contains(word), "no `{word}` in the Portuguese exercise sheet");
+    }
+    let md = ok(&["derive", "planar2r", "--format", "markdown", "--lang", "pt"]);
+    assert!(md.contains('$'), "{md}");
+}
+
+#[test]
+fn the_key_is_left_out_with_no_key() {
+    let with = ok(&["exercise", "--seed", "7", "--joints", "RRP", "--format", "latex", "--lang", "en"]);
+    let without = ok(&["exercise", "--seed", "7", "--joints", "RRP", "--format", "latex", "--lang", "en", "--no-key"]);
+    assert!(with.contains("Answer key of exercise 7") && with.contains(r"\newpage"));
+    assert!(!without.contains("Answer key") && !without.contains(r"\tau_{1} &="), "{without}");
+    assert_eq!(
+        with,
+        ok(&["exercise", "--seed", "7", "--joints", "RRP", "--format", "latex", "--lang", "en"]),
+        "the seed reproduces the sheet"
+    );
+    let md = ok(&["exercise", "--seed", "7", "--joints", "RRP", "--format", "markdown", "--lang", "en"]);
+    assert!(md.contains("| $i$ | $\\theta_i$") && md.contains("Answer key of exercise 7"), "{md}");
+}
+
+#[test]
+fn the_homework_template_is_graded_key_by_key() {
+    let template = ok(&["sheet", "planar2r", "--lang", "en"]);
+    // Every key the recursion has, in its order: 2 links × (4 forward + 5 backward).
+    let keys: Vec<&str> = template.lines().filter_map(|l| l.strip_prefix("# ")?.strip_suffix(" = \"\"")).collect();
+    assert_eq!(
+        keys,
+        [
+            "w1", "wd1", "vd1", "vcd1", "w2", "wd2", "vd2", "vcd2", "F2", "N2", "f1", "n1", "tau2", "F1", "N1", "f0",
+            "n0", "tau1"
+        ]
+    );
+    // Filled in with the closed forms the notes give for planar2r at link 1 (¹ω₁ = [0, 0, θ̇₁])
+    // and a wrong τ₁: `check` reads every key, grades the right one right and the wrong one wrong.
+    let filled = template.replace("# w1 = \"\"", "w1 = \"[0, 0, qd1]\"").replace("# tau1 = \"\"", "tau1 = \"0\"");
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("homework_planar2r.toml");
+    std::fs::write(&path, filled).expect("a scratch file");
+    let out = nelab(&["check", "-", "--answers", path.to_str().expect("a UTF-8 path"), "--format", "json"]);
+    let text = String::from_utf8_lossy(&out.stdout).into_owned();
+    assert_eq!(out.status.code(), Some(1), "one wrong entry: {text}{}", String::from_utf8_lossy(&out.stderr));
+    let json: Value = serde_json::from_str(&text).expect("JSON");
+    let entries = json["entries"].as_array().expect("entries");
+    let verdict = |key: &str| entries.iter().find(|e| e["key"] == key).map(|e| e["verdict"]["verdict"].clone());
+    assert_eq!(verdict("w1"), Some(Value::from("equal")), "{text}");
+    assert_eq!(verdict("tau1"), Some(Value::from("different")), "{text}");
 }

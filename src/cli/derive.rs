@@ -43,6 +43,7 @@ pub enum Method {
 pub enum DeriveFormat {
     Unicode,
     Latex,
+    Markdown,
     Plain,
     Json,
     Rust,
@@ -356,7 +357,9 @@ pub(crate) fn run(args: &DeriveArgs, out: &mut dyn Write) -> Result<(), Failure>
                 .into());
         }
     }
-    if args.digits.is_some() && !matches!(args.format, DeriveFormat::Unicode | DeriveFormat::Latex) {
+    if args.digits.is_some()
+        && !matches!(args.format, DeriveFormat::Unicode | DeriveFormat::Latex | DeriveFormat::Markdown)
+    {
         return Err(CliError::new("--digits rounds the numbers people read (--format unicode or latex)")
             .hint("plain, json and code stay exact so that they read back: drop --digits")
             .into());
@@ -413,7 +416,8 @@ fn derive_text(model: &RobotModel, args: &DeriveArgs, language: Option<Language>
         .into());
     }
     let tau: Vec<Expr> = tau.iter().map(|t| values(model, args, t)).collect();
-    let layout = Layout::new(args, matches!(args.format, DeriveFormat::Unicode | DeriveFormat::Latex));
+    let layout =
+        Layout::new(args, matches!(args.format, DeriveFormat::Unicode | DeriveFormat::Latex | DeriveFormat::Markdown));
     let items = match args.form {
         DeriveForm::Tau => tau_items(&tau),
         DeriveForm::Mvg => mvg_items(&split(&tau), args.christoffel, args.coriolis),
@@ -441,6 +445,7 @@ fn derive_text(model: &RobotModel, args: &DeriveArgs, language: Option<Language>
         }
         (DeriveFormat::Unicode, _) => unicode(model, args, &tau, &items, &joints, &layout),
         (DeriveFormat::Latex, _) => latex(model, args, &tau, &items, &joints, &layout),
+        (DeriveFormat::Markdown, _) => markdown(model, args, &items, &joints, &layout),
         (DeriveFormat::Json, _) => json(model, args, &tau, &items, &layout),
         _ => items
             .iter()
@@ -640,6 +645,68 @@ fn latex(
     }
     // The heading after the body is laid out: it says whether the numbers were rounded.
     crate::report::latex::document(document_lang(args.lang.as_deref()), &escape(&heading(model, args, layout)), &body)
+}
+
+/// The closed forms in Markdown, as `trace --format markdown` writes a trace: a heading, the
+/// parameters, then a table per iteration (`--form trace`: equation, formula, closed form) or
+/// one table of the closed forms, math in `$…$`.
+fn markdown(model: &RobotModel, args: &DeriveArgs, items: &[Item], joints: &[JointKind], layout: &Layout) -> String {
+    use crate::i18n::Message;
+    use crate::report::html_safe;
+    let lang = document_lang(args.lang.as_deref());
+    let words = |m: DocMsg| html_safe(&m.text(lang));
+    let mut out = format!("# {}\n\n", html_safe(&heading(model, args, layout)));
+    let parameters: Vec<String> =
+        model.parameters.iter().map(|p| format!("{} = {}", html_safe(&p.name), p.value)).collect();
+    let list = if parameters.is_empty() { words(DocMsg::NoParameters) } else { parameters.join(", ") };
+    let _ = writeln!(out, "- {}\n- {}: {list}", words(DocMsg::Convention(model.convention)), words(DocMsg::Parameters));
+    for (_, definition) in definitions(args) {
+        let _ = writeln!(out, "\n${definition}$");
+    }
+    let value = |i: &Item| {
+        let parts: Vec<String> = i.values.iter().map(|v| layout.form(v).latex(joints)).collect();
+        if parts.len() == 1 { parts[0].clone() } else { format!(r"\left[{}\right]^{{T}}", parts.join(", ")) }
+    };
+    let mut current = None;
+    for i in items {
+        match &i.step {
+            Some(step) => {
+                let phase = match step.phase.as_str() {
+                    "init" | "initialization" => crate::dynamics::Phase::Init,
+                    "forward" => crate::dynamics::Phase::Forward,
+                    _ => crate::dynamics::Phase::Backward,
+                };
+                let link = if phase == crate::dynamics::Phase::Init { 0 } else { step.link };
+                if current != Some((phase, link)) {
+                    let title = words(crate::report::handout::block_title(phase, link));
+                    let columns = DocMsg::Columns.text(lang).replace('|', " | ");
+                    let _ = writeln!(out, "\n## {title}\n\n| {columns} |\n|---|---|---|---|");
+                    current = Some((phase, link));
+                }
+                let _ = writeln!(
+                    out,
+                    "| {} | ${}$ | | ${} = {}$ |",
+                    step.equation,
+                    step.formula_latex,
+                    latex_notation_of(i),
+                    value(i)
+                );
+            }
+            None => {
+                if current.is_none() {
+                    let _ = writeln!(out);
+                    current = Some((crate::dynamics::Phase::Init, usize::MAX));
+                }
+                let _ = writeln!(out, "- ${} = {}$", i.latex, value(i));
+            }
+        }
+    }
+    out
+}
+
+/// An item's name in LaTeX without its citation.
+fn latex_notation_of(i: &Item) -> &str {
+    i.latex.rsplit_once(r"\quad ").map_or(i.latex.as_str(), |(_, name)| name)
 }
 
 fn json(model: &RobotModel, args: &DeriveArgs, tau: &[Expr], items: &[Item], layout: &Layout) -> String {

@@ -371,11 +371,12 @@ pub fn fit_rhs(rhs: &str, room: f64, hang: &str) -> Vec<String> {
     }
     let (lead, body) = split_lead(rhs);
     let lead_w = latex_width(lead);
-    pack(&terms(body), room - lead_w, room - latex_width(hang), 0.0, &latex_width)
-        .into_iter()
-        .enumerate()
-        .map(|(k, l)| if k == 0 { format!("{lead}{l}") } else { l })
-        .collect()
+    let mut lines = pack(&terms(body), room - lead_w, room - latex_width(hang), 0.0, &latex_width);
+    // Never a lead (`=`) alone on its line: a first term too wide for beside it stays there.
+    if lines.len() > 1 && lines[0].trim().is_empty() {
+        lines.remove(0);
+    }
+    lines.into_iter().enumerate().map(|(k, l)| if k == 0 { format!("{lead}{l}") } else { l }).collect()
 }
 
 /// Whether every line of `rhs`, broken by [`fit_rhs`] (continued after `\quad`), fits in `room`.

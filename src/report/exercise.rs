@@ -86,11 +86,13 @@ pub fn latex(e: &Exercise) -> String {
             let i = k + 1;
             let p_c: Vec<String> = l.p_c.iter().map(constant).collect();
             let diagonal: Vec<String> = (0..3).map(|r| constant(&l.inertia[r][r])).collect();
+            // The mass is said only when it is not the parameter `m_i` of the list above.
+            let mass = constant(&l.mass);
+            let head = if mass == format!("m_{{{i}}}") { String::new() } else { format!(r"m_{{{i}}} = {mass},\quad ") };
             Row::new(
-                format!("m_{{{i}}}"),
+                format!("{{}}^{{{i}}}P_{{c{i}}}"),
                 format!(
-                    r"= {},\quad {{}}^{{{i}}}P_{{c{i}}} = {},\quad {{}}^{{c{i}}}I_{{{i}}} = \operatorname{{diag}}\left({}\right)",
-                    constant(&l.mass),
+                    r"= {},\quad {head}{{}}^{{c{i}}}I_{{{i}}} = \operatorname{{diag}}\left({}\right)",
                     small_column(&p_c),
                     diagonal.join(", ")
                 ),
