@@ -84,7 +84,8 @@ fn lonely_equals_are_found() {
 
 #[test]
 fn every_document_fits_the_page() {
-    if !common::tool("pdflatex") || !common::tool("pdfinfo") {
+    // pdfinfo (poppler-utils, as pdftoppm) has no `--version`: a missing one fails in `pages`.
+    if !common::tool("pdflatex") {
         return;
     }
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("latex_pages");
