@@ -1,14 +1,15 @@
 //! `nelab derive ROBOT`: closed forms — τ, M/V/G, or every step — symbolically.
 
-use super::{CliError, Failure, bounded};
+use super::{CliError, Failure, bounded, document_lang};
 use crate::derive::emit::{record_expressions, record_tau};
 use crate::derive::{
     Mvg, christoffel, coriolis, evaluate_constants, skew_defects, split, tau_lagrange, tau_newton_euler, textbook,
     with_parameter_values,
 };
 use crate::dynamics::{JointKind, Step, Value, trace};
+use crate::i18n::document::DocMsg;
 use crate::report::display::{self, Row, TERMINAL_COLUMNS, latex_width};
-use crate::report::latex::{escape, tag};
+use crate::report::latex::escape;
 use crate::report::latex::{named_latex, put_in};
 use crate::robot::{Floats, RobotModel, resolve_with};
 use crate::symbolic::{Expr, Form, Language, Numbers, budget};
@@ -42,6 +43,7 @@ pub enum Method {
 pub enum DeriveFormat {
     Unicode,
     Latex,
+    Markdown,
     Plain,
     Json,
     Rust,
@@ -265,12 +267,8 @@ fn trace_items(model: &RobotModel, args: &DeriveArgs, layout: &Layout) -> Vec<It
     let result = trace(&robot, &state);
     let joints = model.joint_kinds();
     let latex = args.format == DeriveFormat::Latex;
-    let show = |e: &Expr| {
-        let f = layout.form(&values(model, args, e));
-        let sum = matches!(f, Form::Sum(_));
-        let text = latex_fitted(f, &joints);
-        if sum { format!(r"\left({text}\right)") } else { text }
-    };
+    // Parentheses come from precedence where a value is put in (`report::latex::factor`).
+    let show = |e: &Expr| latex_fitted(layout.form(&values(model, args, e)), &joints);
     result
         .steps
         .iter()
@@ -282,12 +280,8 @@ fn trace_items(model: &RobotModel, args: &DeriveArgs, layout: &Layout) -> Vec<It
             let label = step.equation.label();
             let w = crate::worked::worked(&robot, &state, &result, step);
             let put = Some(put_in(&w, &show, false, crate::worked::Spelling::LATEX)).filter(|(rhs, _)| !rhs.is_empty());
-            let substituted = latex.then(|| {
-                let mut text = String::new();
-                let tag = tag(&label, &mut text);
-                let shown: Vec<String> = values.iter().map(&show).collect();
-                text + &crate::report::latex::worked(&w, &show, &tag, &shown, "")
-            });
+            // The LaTeX document lays the steps out in blocks (`trace_blocks`).
+            let substituted = latex.then(String::new);
             Item {
                 plain: format!("{}_{}_{}", step.quantity.name(), step.frame, step.link),
                 unicode: format!("{label:<8} {}", step.notation()),
@@ -309,6 +303,36 @@ fn trace_items(model: &RobotModel, args: &DeriveArgs, layout: &Layout) -> Vec<It
             }
         })
         .collect()
+}
+
+/// Every step of the symbolic recursion laid out as the numeric handout is: one block per
+/// iteration and link, rotations and inertias said once, the values put in.
+fn trace_blocks(model: &RobotModel, args: &DeriveArgs, layout: &Layout, lang: crate::i18n::Lang) -> String {
+    use crate::report::handout::{Item, block, block_title, groups, word};
+    let robot = model.symbolic();
+    let state = model.symbolic_state();
+    let result = trace(&robot, &state);
+    let joints = model.joint_kinds();
+    let show = |e: &Expr| latex_fitted(layout.form(&values(model, args, e)), &joints);
+    let mut out = String::new();
+    let mut said = Vec::new();
+    for (phase, link, range) in groups(&result.steps) {
+        let _ = writeln!(out, r"\subsection*{{{}}}", word(lang, &block_title(phase, link)));
+        let items: Vec<Item<Expr>> = result.steps[range]
+            .iter()
+            .map(|step| Item {
+                worked: crate::worked::worked(&robot, &state, &result, step),
+                label: step.equation.label(),
+                values: match &step.value {
+                    Value::Vector(v) => v.iter().map(&show).collect(),
+                    Value::Scalar(x) => vec![show(x)],
+                },
+                unit: "",
+            })
+            .collect();
+        out.push_str(&block(&items, &show, &mut said, lang));
+    }
+    out
 }
 
 fn latex_notation(step: &Step<Expr>) -> String {
@@ -337,7 +361,9 @@ pub(crate) fn run(args: &DeriveArgs, out: &mut dyn Write) -> Result<(), Failure>
                 .into());
         }
     }
-    if args.digits.is_some() && !matches!(args.format, DeriveFormat::Unicode | DeriveFormat::Latex) {
+    if args.digits.is_some()
+        && !matches!(args.format, DeriveFormat::Unicode | DeriveFormat::Latex | DeriveFormat::Markdown)
+    {
         return Err(CliError::new("--digits rounds the numbers people read (--format unicode or latex)")
             .hint("plain, json and code stay exact so that they read back: drop --digits")
             .into());
@@ -394,7 +420,8 @@ fn derive_text(model: &RobotModel, args: &DeriveArgs, language: Option<Language>
         .into());
     }
     let tau: Vec<Expr> = tau.iter().map(|t| values(model, args, t)).collect();
-    let layout = Layout::new(args, matches!(args.format, DeriveFormat::Unicode | DeriveFormat::Latex));
+    let layout =
+        Layout::new(args, matches!(args.format, DeriveFormat::Unicode | DeriveFormat::Latex | DeriveFormat::Markdown));
     let items = match args.form {
         DeriveForm::Tau => tau_items(&tau),
         DeriveForm::Mvg => mvg_items(&split(&tau), args.christoffel, args.coriolis),
@@ -422,6 +449,7 @@ fn derive_text(model: &RobotModel, args: &DeriveArgs, language: Option<Language>
         }
         (DeriveFormat::Unicode, _) => unicode(model, args, &tau, &items, &joints, &layout),
         (DeriveFormat::Latex, _) => latex(model, args, &tau, &items, &joints, &layout),
+        (DeriveFormat::Markdown, _) => markdown(model, args, &items, &joints, &layout),
         (DeriveFormat::Json, _) => json(model, args, &tau, &items, &layout),
         _ => items
             .iter()
@@ -593,13 +621,18 @@ fn latex(
     joints: &[JointKind],
     layout: &Layout,
 ) -> String {
+    let lang = document_lang();
     let mut body = String::new();
+    let robot = model.numeric();
+    let q = model.default_state().q;
+    let caption = DocMsg::DrawingSymbolic { links: model.dof() };
+    body.push_str(&crate::report::handout::arm(model, &robot, &q, lang, &caption));
     for (_, definition) in definitions(args) {
         let _ = writeln!(body, "\\[ {definition} \\]");
     }
     let rows: Vec<Row> = items
         .iter()
-        .filter(|i| i.substituted.is_none())
+        .filter(|i| i.substituted.is_none() && args.form != DeriveForm::Trace)
         .map(|i| {
             let parts: Vec<String> = i.values.iter().map(|v| latex_fitted(layout.form(v), joints)).collect();
             Row::new(i.latex.clone(), format!("= {}", join(parts, r"\begin{bmatrix}", r" \\ ", r"\end{bmatrix}")))
@@ -608,16 +641,76 @@ fn latex(
     if !rows.is_empty() {
         let _ = write!(body, "\\begin{{align*}}\n{}\\end{{align*}}\n", display::align(&rows));
     }
-    for i in items {
-        if let Some(worked) = &i.substituted {
-            body.push_str(worked);
-        }
+    if args.form == DeriveForm::Trace {
+        body.push_str(&trace_blocks(model, args, layout, lang));
     }
     if let Some((_, check)) = skew_check(args, tau) {
         let _ = writeln!(body, "\\[ {check} \\]");
     }
     // The heading after the body is laid out: it says whether the numbers were rounded.
-    crate::report::latex::document(&crate::report::latex_text(&heading(model, args, layout)), &body)
+    crate::report::latex::document(document_lang(), &crate::report::latex_text(&heading(model, args, layout)), &body)
+}
+
+/// The closed forms in Markdown, as `trace --format markdown` writes a trace: a heading, the
+/// parameters, then a table per iteration (`--form trace`: equation, formula, closed form) or
+/// one table of the closed forms, math in `$…$`.
+fn markdown(model: &RobotModel, args: &DeriveArgs, items: &[Item], joints: &[JointKind], layout: &Layout) -> String {
+    use crate::i18n::Message;
+    use crate::report::html_safe;
+    let lang = document_lang();
+    let words = |m: DocMsg| html_safe(&m.text(lang));
+    let mut out = format!("# {}\n\n", html_safe(&heading(model, args, layout)));
+    let parameters: Vec<String> =
+        model.parameters.iter().map(|p| format!("{} = {}", html_safe(&p.name), p.value)).collect();
+    let list = if parameters.is_empty() { words(DocMsg::NoParameters) } else { parameters.join(", ") };
+    let _ = writeln!(out, "- {}\n- {}: {list}", words(DocMsg::Convention(model.convention)), words(DocMsg::Parameters));
+    for (_, definition) in definitions(args) {
+        let _ = writeln!(out, "\n${definition}$");
+    }
+    let value = |i: &Item| {
+        let parts: Vec<String> = i.values.iter().map(|v| layout.form(v).latex(joints)).collect();
+        if parts.len() == 1 { parts[0].clone() } else { format!(r"\left[{}\right]^{{T}}", parts.join(", ")) }
+    };
+    let mut current = None;
+    for i in items {
+        match &i.step {
+            Some(step) => {
+                let phase = match step.phase.as_str() {
+                    "init" | "initialization" => crate::dynamics::Phase::Init,
+                    "forward" => crate::dynamics::Phase::Forward,
+                    _ => crate::dynamics::Phase::Backward,
+                };
+                let link = if phase == crate::dynamics::Phase::Init { 0 } else { step.link };
+                if current != Some((phase, link)) {
+                    let title = words(crate::report::handout::block_title(phase, link));
+                    let columns = DocMsg::Columns.text(lang).replace('|', " | ");
+                    let _ = writeln!(out, "\n## {title}\n\n| {columns} |\n|---|---|---|---|");
+                    current = Some((phase, link));
+                }
+                let _ = writeln!(
+                    out,
+                    "| {} | ${}$ | | ${} = {}$ |",
+                    step.equation,
+                    step.formula_latex,
+                    latex_notation_of(i),
+                    value(i)
+                );
+            }
+            None => {
+                if current.is_none() {
+                    let _ = writeln!(out);
+                    current = Some((crate::dynamics::Phase::Init, usize::MAX));
+                }
+                let _ = writeln!(out, "- ${} = {}$", i.latex, value(i));
+            }
+        }
+    }
+    out
+}
+
+/// An item's name in LaTeX without its citation.
+fn latex_notation_of(i: &Item) -> &str {
+    i.latex.rsplit_once(r"\quad ").map_or(i.latex.as_str(), |(_, name)| name)
 }
 
 fn json(model: &RobotModel, args: &DeriveArgs, tau: &[Expr], items: &[Item], layout: &Layout) -> String {

@@ -8,6 +8,7 @@ mod exercise;
 mod lesson;
 mod plot;
 mod robots;
+mod sheet;
 mod show;
 mod state;
 pub mod terminal_markdown;
@@ -19,7 +20,7 @@ mod words;
 pub use batch::{ArmArgs, BatchArgs};
 pub use check::CheckArgs;
 pub use derive::{DeriveArgs, DeriveForm, DeriveFormat, Method};
-pub use exercise::ExerciseArgs;
+pub use exercise::{ExerciseArgs, ExerciseFormat};
 pub use plot::PlotArgs;
 pub use state::StateArgs;
 pub use trajectory::{MoveArgs, RowFormat, TrajectoryArgs};
@@ -91,6 +92,11 @@ pub enum Command {
     },
     /// A new arm and state with its answer key, for homework that cannot be copied.
     Exercise(ExerciseArgs),
+    /// A homework sheet to fill in: every key `check - --answers` accepts, in recursion order.
+    Sheet {
+        /// A bundled robot id or a path to a .toml file.
+        robot: String,
+    },
     /// A quintic rest-to-rest trajectory: rows t, q, q̇, q̈ (CSV or JSON lines).
     Trajectory(TrajectoryArgs),
     /// τ for every row of a trajectory file (CSV or JSON lines), streaming and in parallel.
@@ -140,6 +146,11 @@ pub fn mistyped_subcommand(word: &str) -> Option<CliError> {
         CliError::new(CliMsg::NoCommand { word }.text(lang))
             .hint(CliMsg::MistypedCommand { near, names: &names.join(", ") }.text(lang)),
     )
+}
+
+/// The language of a command's documents: the global `--lang`, else the locale ([`crate::i18n::Lang::detect`]).
+pub(crate) fn document_lang() -> crate::i18n::Lang {
+    crate::i18n::Lang::detect(None)
 }
 
 /// How a command ended.
@@ -213,11 +224,14 @@ pub fn run(command: &Command, out: &mut dyn std::io::Write) -> Result<Status, Cl
     let result = match command {
         Command::Robots => done(robots::run(out)),
         Command::Show { robot, set } => done(show::run(robot, set, out)),
-        Command::Trace { robot, state, format } => done(trace::run(robot, state, *format, out)),
+        Command::Trace { robot, state, format } => {
+            done(trace::run(robot, state, *format, document_lang(), out))
+        }
         Command::Derive(args) => done(derive::run(args, out)),
         Command::Check(args) => check::run(args, out),
         Command::Lesson { id } => done(lesson::run(id.as_deref(), None, out)),
         Command::Exercise(args) => done(exercise::run(args, out)),
+        Command::Sheet { robot } => done(sheet::run(robot, document_lang(), out)),
         Command::Trajectory(args) => done(trajectory::run(args, out)),
         Command::Batch(args) => done(batch::run(args, out)),
         Command::Verify(args) => verify::run(args, out),

@@ -25,6 +25,7 @@ use std::fmt;
 use std::sync::OnceLock;
 
 pub mod check;
+pub mod document;
 mod en;
 pub mod limits;
 pub mod lessons;

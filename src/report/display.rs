@@ -167,6 +167,8 @@ impl Measure<'_> {
     /// `\begin{bmatrix} a & b \\ c & d \end{bmatrix}`: the widest cell of each column, the
     /// column gaps and the brackets (the `\begin{…}` is read).
     fn matrix(&mut self, env: &str, scale: f64) -> f64 {
+        // A `smallmatrix` is set in script size, without brackets of its own.
+        let scale = if env == "smallmatrix" { scale * 0.75 } else { scale };
         let mut columns: Vec<f64> = Vec::new();
         let mut column = 0;
         let mut cell = 0.0;
@@ -201,7 +203,7 @@ impl Measure<'_> {
         }
         set_max(&mut columns, column, cell);
         let gaps = columns.len().saturating_sub(1) as f64 * 10.0;
-        let brackets = if env.ends_with("matrix") && env != "matrix" { 12.0 } else { 0.0 };
+        let brackets = if env.ends_with("matrix") && env != "matrix" && env != "smallmatrix" { 12.0 } else { 0.0 };
         (columns.iter().sum::<f64>() + gaps) * scale + brackets * scale
     }
 }
@@ -369,11 +371,12 @@ pub fn fit_rhs(rhs: &str, room: f64, hang: &str) -> Vec<String> {
     }
     let (lead, body) = split_lead(rhs);
     let lead_w = latex_width(lead);
-    pack(&terms(body), room - lead_w, room - latex_width(hang), 0.0, &latex_width)
-        .into_iter()
-        .enumerate()
-        .map(|(k, l)| if k == 0 { format!("{lead}{l}") } else { l })
-        .collect()
+    let mut lines = pack(&terms(body), room - lead_w, room - latex_width(hang), 0.0, &latex_width);
+    // Never a lead (`=`) alone on its line: a first term too wide for beside it stays there.
+    if lines.len() > 1 && lines[0].trim().is_empty() {
+        lines.remove(0);
+    }
+    lines.into_iter().enumerate().map(|(k, l)| if k == 0 { format!("{lead}{l}") } else { l }).collect()
 }
 
 /// Whether every line of `rhs`, broken by [`fit_rhs`] (continued after `\quad`), fits in `room`.

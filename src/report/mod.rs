@@ -2,7 +2,10 @@
 //! solutions. Every renderer reads a [`Trace`]; none recomputes dynamics.
 
 pub mod display;
+pub mod drawing;
 mod escape;
+pub mod exercise;
+pub mod handout;
 mod json;
 pub mod latex;
 mod markdown;

@@ -11,3 +11,4 @@ mod file;
 mod input;
 mod report;
 mod stepper;
+mod document;
