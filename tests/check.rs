@@ -216,21 +216,28 @@ fn worked_solutions_are_well_formed_latex_and_compile() {
 fn worked_solutions_show_each_step_with_its_values_put_in() {
     let markdown = text(&nelab(&["trace", "planar2r", "--format", "markdown"])).0;
     // Equation, substitution (the previous step's value, the joint rate, the axis), result.
-    // Math in `$…$` (GitHub, Markdown previews); the result in Unicode.
+    // Math in `$…$` (GitHub, Markdown previews), vectors as columns (`[…]^T`); the result in Unicode.
     let row = markdown.lines().find(|l| l.starts_with(r"| (11) | ${}^{2}\omega_{2} = ")).expect("eq. (11) for link 2");
     assert!(
-        row.contains(r"| $= {}^{2}R_{1}\left(\left[0, 0, 0.5\right] + \left(-0.3\right) \left[0, 0, 1\right]\right)$")
+        row.contains(r"| $= {}^{2}R_{1}\left(\left[0, 0, 0.5\right]^{T} + \left(-0.3\right) \left[0, 0, 1\right]^{T}\right)$")
             && row.ends_with("| ²ω₂ = [0, 0, 0.2] rad/s |"),
         "{row}"
     );
     let row = markdown.lines().find(|l| l.starts_with(r"| (21) | ${}^{1}n_{1} = ")).expect("eq. (21) for link 2");
     assert!(
-        row.contains(r"- \left[-0.8, 0, 0\right]\right) \times {}^{2}R_{1} \left[6.694, 13.114181, 0\right]"),
+        row.contains(r"- \left[-0.8, 0, 0\right]^{T}\right) \times {}^{2}R_{1} \left[6.694, 13.114181, 0\right]^{T}"),
         "{row}"
     );
     // The symbolic worked solution puts the previous closed forms in.
     let latex = text(&nelab(&["derive", "planar2r", "--form", "trace", "--format", "latex"])).0;
-    assert!(latex.contains(r"\left[0, 0, \dot{\theta}_{1}\right]"), "the substitution of ¹ω₁ into eq. (11) for link 2");
+    // Vectors are columns: ¹ω₁ = [0, 0, θ̇₁]ᵀ put into (11) for link 2, and ²ω₂ = [0, 0, θ̇₁ + θ̇₂]ᵀ out.
+    let column = |entries: &str| format!(r"\left[\begin{{smallmatrix}} {entries} \end{{smallmatrix}}\right]");
+    let row = latex.lines().find(|l| l.contains(r"{}^{2}\omega_{2} &=")).expect("eq. (11) for link 2");
+    assert!(
+        row.contains(&format!(r"{{}}^{{2}}R_{{1}}\left({} + \dot{{\theta}}_{{2}}", column(r"0 \\ 0 \\ \dot{\theta}_{1}")))
+            && row.contains(&column(r"0 \\ 0 \\ \dot{\theta}_{1} + \dot{\theta}_{2}")),
+        "the substitution of ¹ω₁ into eq. (11) for link 2: {row}"
+    );
 }
 
 fn sheet_path(name: &str, body: &str) -> String {
