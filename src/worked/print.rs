@@ -72,8 +72,15 @@ fn write(term: &Tree, s: Spelling, leaf: &mut dyn FnMut(&Operand) -> String, out
             write(b, s, leaf, out);
         }
         Tree::Transpose(t) => {
+            // A value already written as a transposed row (`[x, y, z]ᵀ`, a column) transposed
+            // again is the row itself: `[x, y, z]`, not `[x, y, z]ᵀᵀ`.
+            let start = out.len();
             write(t, s, leaf, out);
-            out.push_str(transpose);
+            if out[start..].ends_with(transpose) {
+                out.truncate(out.len() - transpose.len());
+            } else {
+                out.push_str(transpose);
+            }
         }
         Tree::Paren(t) => {
             out.push_str(open_paren);
