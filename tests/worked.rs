@@ -169,9 +169,128 @@ fn markdown_rows(md: &str) -> Vec<String> {
     md.lines().filter(|l| l.starts_with("| ") && !l.starts_with("| eq.")).map(str::to_string).collect()
 }
 
-/// The LaTeX displays of the steps, in order (with a long citation's line before it).
-fn latex_displays(tex: &str) -> Vec<String> {
-    tex.split("\\begin{align*}").skip(1).map(|d| d.split("\\end{align*}").next().unwrap_or("").to_string()).collect()
+/// A step of the LaTeX handout: the block (one `align*` per initialization, or iteration
+/// and link) it stands in, its row's left-hand side (citation and name) and all its rows.
+struct TexStep {
+    block: usize,
+    lhs: String,
+    text: String,
+}
+
+/// The LaTeX handout read back: its steps in order, and each block's "with:" line (the
+/// matrices said there for the first time in the document).
+struct TexDoc {
+    steps: Vec<TexStep>,
+    given: Vec<String>,
+}
+
+/// The handout's blocks and, in them, its steps: a step begins at a row with a left-hand
+/// side, or at the row of its long citation (Craig's names) before one.
+fn latex_steps(tex: &str) -> TexDoc {
+    let mut doc = TexDoc { steps: Vec::new(), given: Vec::new() };
+    for chunk in tex.split("\\subsection*{").skip(1) {
+        let Some((head, rest)) = chunk.split_once("\\begin{align*}\n") else { continue };
+        let body = rest.split("\\end{align*}").next().unwrap_or("");
+        let block = doc.given.len();
+        doc.given.push(head.split_once("}\n").map_or(head, |(_, h)| h).trim().to_string());
+        let mut label_row = false;
+        for row in body.lines() {
+            let lhs = row.split_once('&').map_or(row, |(l, _)| l).trim();
+            let citation = row.trim_start().starts_with(r"&\text{\small ");
+            let starts = citation || (!lhs.is_empty() && !label_row);
+            if starts {
+                doc.steps.push(TexStep { block, lhs: String::new(), text: String::new() });
+            }
+            let step = doc.steps.last_mut().expect("a block begins with a step");
+            if !lhs.is_empty() {
+                step.lhs = lhs.to_string();
+            }
+            step.text += row;
+            step.text.push('\n');
+            label_row = citation;
+        }
+    }
+    doc
+}
+
+/// A vector as the handout writes it in a row: a small column.
+fn small_column(v: &[String]) -> String {
+    format!(r"\left[\begin{{smallmatrix}} {} \end{{smallmatrix}}\right]", v.join(r" \\ "))
+}
+
+/// Whether `text` shows the vector `name = v`: a small column, or component by component.
+fn shows_vector(text: &str, name: &str, v: &[String]) -> bool {
+    text.contains(&small_column(v))
+        || ["x", "y", "z"]
+            .iter()
+            .zip(v)
+            .all(|(axis, c)| text.contains(&format!(r"\left({name}\right)_{{{axis}}} = {c}")))
+}
+
+/// The LaTeX numbers of a vector.
+fn tex_vector(v: &Vector3<f64>) -> [String; 3] {
+    [0, 1, 2].map(|k| nelab::report::handout::number(v[k]))
+}
+
+/// Step `k`'s operand `op` in the LaTeX handout: a matrix said by name, with its rows, in
+/// the "with:" line of its block or of one before (said once in the document); a vector in
+/// place or below by name ("where …"), or — a result of an earlier step — by name here and
+/// with this value as that step's result; a scalar by its value.
+fn expect_latex(w: &Worked<f64>, op: &Operand, doc: &TexDoc, k: usize, what: &str) {
+    let step = &doc.steps[k];
+    let name = nelab::worked::latex_name(op);
+    match w.value(op).expect("every operand has a value") {
+        Amount::Vector(v) => {
+            let v = if matches!(op, Operand::Axis(_)) { ["0", "0", "1"].map(String::from) } else { tex_vector(v) };
+            let here = shows_vector(&step.text, &name, &v);
+            // A result of an earlier step is said where it was computed: here by name only.
+            let earlier = step.text.contains(&name)
+                && doc.steps[..k].iter().rev().find(|s| s.lhs.ends_with(&name)).is_some_and(|s| {
+                    s.text.contains(&format!("= {}", small_column(&v))) || shows_vector(&s.text, &name, &v)
+                });
+            assert!(here || earlier, "{what}: LaTeX lacks {op:?} = {v:?}\n{}", step.text);
+        }
+        Amount::Matrix(m) => {
+            assert!(step.text.contains(&name), "{what}: LaTeX's formula lacks {name}\n{}", step.text);
+            let rows: Vec<String> = (0..3)
+                .map(|r| (0..3).map(|c| nelab::report::handout::number(m[(r, c)])).collect::<Vec<_>>().join(" & "))
+                .collect();
+            let said = format!(r"${name} = \begin{{bmatrix}} {} \end{{bmatrix}}$", rows.join(r" \\ "));
+            assert!(
+                doc.given[..=step.block].iter().any(|g| g.contains(&said)),
+                "{what}: no block up to this one says {said}\n{:#?}",
+                &doc.given[..=step.block]
+            );
+        }
+        Amount::Scalar(x) => {
+            let c = nelab::report::handout::number(*x);
+            assert!(step.text.contains(&c), "{what}: LaTeX lacks {op:?} = {c}\n{}", step.text);
+        }
+    }
+}
+
+/// Step `k`'s own result in the LaTeX handout, and its left-hand side.
+fn expect_latex_result(w: &Worked<f64>, value: &Value<f64>, label: &str, doc: &TexDoc, k: usize, what: &str) {
+    let step = &doc.steps[k];
+    let lhs = w.lhs_latex();
+    assert!(step.lhs.ends_with(&lhs), "{what}: the row reads {} for {lhs}", step.lhs);
+    if label.starts_with('(') {
+        assert_eq!(step.lhs, format!(r"\text{{{label}}}\quad {lhs}"), "{what}: the citation beside the formula");
+    }
+    match value {
+        Value::Scalar(x) => {
+            let c = nelab::report::handout::number(*x);
+            assert!(step.text.contains(&format!("= {c}")), "{what}: LaTeX lacks the result {c}\n{}", step.text);
+        }
+        Value::Vector(v) => {
+            let v = tex_vector(v);
+            assert!(
+                step.text.contains(&format!("= {}", small_column(&v))) || shows_vector(&step.text, &lhs, &v),
+                "{what}: LaTeX lacks the result {v:?}\n{}",
+                step.text
+            );
+        }
+    }
 }
 
 /// The stepper's pane for step `k`, 200 columns wide (nothing wrapped).
@@ -188,21 +307,15 @@ fn compact_vector(v: &Vector3<f64>) -> [String; 3] {
     [0, 1, 2].map(|k| nelab::report::compact(v[k]))
 }
 
-/// The operand's value as Markdown and LaTeX write it (compact numbers), and as the stepper
-/// does (four significant digits).
-fn expect_shown(w: &Worked<f64>, op: &Operand, dof: usize, md: &str, tex: &str, stepper: &str, what: &str) {
+/// The operand's value as Markdown writes it (compact numbers), and as the stepper does (four
+/// significant digits); LaTeX is [`expect_latex`]'s.
+fn expect_shown(w: &Worked<f64>, op: &Operand, dof: usize, md: &str, stepper: &str, what: &str) {
     let plain = format::Notation::default();
     match w.value(op).expect("every operand has a value") {
         Amount::Vector(v) => {
             let [x, y, z] = compact_vector(v);
             let row = format!(r"\left[{x}, {y}, {z}\right]");
             assert!(md.contains(&row), "{what}: Markdown lacks {op:?} = {row}\n{md}");
-            let column = format!(r"\begin{{bmatrix}} {x} \\ {y} \\ {z} \end{{bmatrix}}");
-            let by_rows = [x, y, z].iter().all(|c| tex.contains(&format!("= {c}")));
-            assert!(
-                tex.contains(&row) || tex.contains(&column) || by_rows,
-                "{what}: LaTeX lacks {op:?} = {row}\n{tex}"
-            );
             if !matches!(op, Operand::Axis(_)) {
                 let shown = format::vector(v, &plain);
                 assert!(stepper.contains(&shown), "{what}: the stepper lacks {op:?} = {shown}\n{stepper}");
@@ -215,7 +328,6 @@ fn expect_shown(w: &Worked<f64>, op: &Operand, dof: usize, md: &str, tex: &str, 
                     md.contains(&format!(r"\left[{}\right]", cells.join(", "))),
                     "{what}: Markdown lacks row {r} of {op:?}\n{md}"
                 );
-                assert!(tex.contains(&cells.join(" & ")), "{what}: LaTeX lacks row {r} of {op:?}\n{tex}");
                 let cells: Vec<String> = (0..3).map(|c| format::number(m[(r, c)])).collect();
                 let line = stepper.lines().find(|l| {
                     let mut rest = *l;
@@ -240,7 +352,7 @@ fn expect_shown(w: &Worked<f64>, op: &Operand, dof: usize, md: &str, tex: &str, 
         }
         Amount::Scalar(x) => {
             let c = nelab::report::compact(*x);
-            assert!(md.contains(&c) && tex.contains(&c), "{what}: Markdown or LaTeX lacks {op:?} = {c}");
+            assert!(md.contains(&c), "{what}: Markdown lacks {op:?} = {c}");
             assert!(stepper.contains(&format::number(*x)), "{what}: the stepper lacks {op:?} = {x}\n{stepper}");
         }
     }
@@ -252,7 +364,7 @@ fn every_format_shows_the_same_operands_with_the_same_values() {
         let mut args = vec!["trace", robot];
         args.extend(TIP);
         let md = markdown_rows(&nelab(&[args.as_slice(), &["--format", "markdown"]].concat()));
-        let tex = latex_displays(&nelab(&[args.as_slice(), &["--format", "latex"]].concat()));
+        let tex = latex_steps(&nelab(&[args.as_slice(), &["--format", "latex"]].concat()));
         let state_args =
             StateArgs { tip_force: Some("0,-10,0".into()), tip_moment: Some("0,0,1.5".into()), ..StateArgs::default() };
         let mut app = App::new(&[robot.to_string()], &state_args.inputs()).expect("bundled");
@@ -262,21 +374,34 @@ fn every_format_shows_the_same_operands_with_the_same_values() {
         numeric.tip.moment = Vector3::new(0.0, 0.0, 1.5);
         let state = model.default_state();
         let t = trace(&numeric, &state);
-        assert_eq!((md.len(), tex.len()), (t.steps.len(), t.steps.len()), "{robot}: one row and one display per step");
+        assert_eq!(
+            (md.len(), tex.steps.len()),
+            (t.steps.len(), t.steps.len()),
+            "{robot}: one row and one step per step"
+        );
+        let blocks = nelab::report::handout::groups(&t.steps);
+        assert_eq!(tex.given.len(), blocks.len(), "{robot}: one display per initialization, or iteration and link");
         for (k, step) in t.steps.iter().enumerate() {
             let w = worked(&numeric, &state, &t, step);
             let stepper = pane(&mut app, k);
             let what = format!("{robot} step {} ({})", k + 1, w.unicode());
+            let block = blocks.iter().position(|(_, _, range)| range.contains(&k)).expect("every step in a block");
+            assert_eq!(tex.steps[k].block, block, "{what}: in its block");
+            expect_latex_result(&w, &step.value, &step.equation.label(), &tex, k, &what);
             for (op, _) in &w.operands {
-                expect_shown(&w, op, numeric.dof(), &md[k], &tex[k], &stepper, &what);
+                expect_shown(&w, op, numeric.dof(), &md[k], &stepper, &what);
+                expect_latex(&w, op, &tex, k, &what);
             }
         }
         // The tip load itself, in every format.
         let tip = t.steps.iter().position(|s| s.equation.label() == "§4.4" && s.quantity.name() == "f").expect("tip");
-        assert!(md[tip].contains(r"$= \left[0, -10, 0\right]$"), "{}", md[tip]);
-        assert!(tex[tip].contains(r"&= \left[0, -10, 0\right]"), "{}", tex[tip]);
+        assert!(md[tip].contains(r"$= \left[0, -10, 0\right]^{T}$"), "{}", md[tip]);
+        let tip_force = format!("f_{{tip}} = {}", small_column(&["0", "-10", "0"].map(String::from)));
+        assert!(tex.steps[tip].text.contains(&tip_force), "{}", tex.steps[tip].text);
         assert!(pane(&mut app, tip).contains("= [0, -10, 0]"));
-        assert!(md[tip + 1].contains(r"\left[0, 0, 1.5\right]") && tex[tip + 1].contains(r"\left[0, 0, 1.5\right]"));
+        let tip_moment = small_column(&["0", "0", "1.5"].map(String::from));
+        assert!(tex.steps[tip + 1].text.contains(&format!("= {tip_moment}")), "{}", tex.steps[tip + 1].text);
+        assert!(md[tip + 1].contains(r"\left[0, 0, 1.5\right]"), "{}", md[tip + 1]);
     }
 }
 
@@ -317,8 +442,14 @@ fn worked_steps_snapshot(robot: &str) -> String {
     let mut args = vec!["trace", robot];
     args.extend(TIP);
     let md = markdown_rows(&nelab(&[args.as_slice(), &["--format", "markdown"]].concat()));
-    let tex = latex_displays(&nelab(&[args.as_slice(), &["--format", "latex"]].concat()));
-    let derive_tex = latex_displays(&nelab(&["derive", robot, "--form", "trace", "--format", "latex"]));
+    let tex = latex_steps(&nelab(&[args.as_slice(), &["--format", "latex"]].concat()));
+    let derive_tex = latex_steps(&nelab(&["derive", robot, "--form", "trace", "--format", "latex"]));
+    // A step's rows, after its block's "with:" line (the matrices said there).
+    let shown = |doc: &TexDoc, k: usize| {
+        let step = &doc.steps[k];
+        let given = &doc.given[step.block];
+        if given.is_empty() { step.text.trim().to_string() } else { format!("{given}\n{}", step.text.trim()) }
+    };
     let plain = nelab(&["derive", robot, "--form", "trace", "--format", "plain"]);
     let plain: Vec<&str> = plain.lines().collect();
     let json: serde_json::Value =
@@ -345,8 +476,8 @@ fn worked_steps_snapshot(robot: &str) -> String {
             pane(&mut app, k),
             pane(&mut symbolic, k),
             md[k],
-            tex[k].trim(),
-            derive_tex[k].trim(),
+            shown(&tex, k),
+            shown(&derive_tex, k),
             plain[k],
             serde_json::to_string_pretty(&step).expect("JSON"),
         );
