@@ -219,8 +219,9 @@ fn worked_solutions_show_each_step_with_its_values_put_in() {
     // Math in `$…$` (GitHub, Markdown previews), vectors as columns (`[…]^T`); the result in Unicode.
     let row = markdown.lines().find(|l| l.starts_with(r"| (11) | ${}^{2}\omega_{2} = ")).expect("eq. (11) for link 2");
     assert!(
-        row.contains(r"| $= {}^{2}R_{1}\left(\left[0, 0, 0.5\right]^{T} + \left(-0.3\right) \left[0, 0, 1\right]^{T}\right)$")
-            && row.ends_with("| ²ω₂ = [0, 0, 0.2] rad/s |"),
+        row.contains(
+            r"| $= {}^{2}R_{1}\left(\left[0, 0, 0.5\right]^{T} + \left(-0.3\right) \left[0, 0, 1\right]^{T}\right)$"
+        ) && row.ends_with("| ²ω₂ = [0, 0, 0.2] rad/s |"),
         "{row}"
     );
     let row = markdown.lines().find(|l| l.starts_with(r"| (21) | ${}^{1}n_{1} = ")).expect("eq. (21) for link 2");
@@ -234,8 +235,10 @@ fn worked_solutions_show_each_step_with_its_values_put_in() {
     let column = |entries: &str| format!(r"\left[\begin{{smallmatrix}} {entries} \end{{smallmatrix}}\right]");
     let row = latex.lines().find(|l| l.contains(r"{}^{2}\omega_{2} &=")).expect("eq. (11) for link 2");
     assert!(
-        row.contains(&format!(r"{{}}^{{2}}R_{{1}}\left({} + \dot{{\theta}}_{{2}}", column(r"0 \\ 0 \\ \dot{\theta}_{1}")))
-            && row.contains(&column(r"0 \\ 0 \\ \dot{\theta}_{1} + \dot{\theta}_{2}")),
+        row.contains(&format!(
+            r"{{}}^{{2}}R_{{1}}\left({} + \dot{{\theta}}_{{2}}",
+            column(r"0 \\ 0 \\ \dot{\theta}_{1}")
+        )) && row.contains(&column(r"0 \\ 0 \\ \dot{\theta}_{1} + \dot{\theta}_{2}")),
         "the substitution of ¹ω₁ into eq. (11) for link 2: {row}"
     );
 }
