@@ -5,6 +5,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use nelab::dynamics::trace;
+use nelab::i18n::Lang;
 use nelab::report::{Run, latex, markdown};
 use nelab::robot::resolve;
 use std::hint::black_box;
@@ -16,8 +17,8 @@ fn bench(c: &mut Criterion) {
     let trace = trace(&robot, &state);
     assert_eq!(trace.steps.len(), 59);
     let run = Run { model: &model, robot: &robot, state: &state, trace: &trace };
-    c.bench_function("worked/latex/puma560", |b| b.iter(|| latex(black_box(&run)).len()));
-    c.bench_function("worked/markdown/puma560", |b| b.iter(|| markdown(black_box(&run)).len()));
+    c.bench_function("worked/latex/puma560", |b| b.iter(|| latex(black_box(&run), Lang::En).len()));
+    c.bench_function("worked/markdown/puma560", |b| b.iter(|| markdown(black_box(&run), Lang::En).len()));
 }
 
 criterion_group!(benches, bench);

@@ -673,36 +673,33 @@ fn markdown(model: &RobotModel, args: &DeriveArgs, items: &[Item], joints: &[Joi
     };
     let mut current = None;
     for i in items {
-        match &i.step {
-            Some(step) => {
-                let phase = match step.phase.as_str() {
-                    "init" | "initialization" => crate::dynamics::Phase::Init,
-                    "forward" => crate::dynamics::Phase::Forward,
-                    _ => crate::dynamics::Phase::Backward,
-                };
-                let link = if phase == crate::dynamics::Phase::Init { 0 } else { step.link };
-                if current != Some((phase, link)) {
-                    let title = words(crate::report::handout::block_title(phase, link));
-                    let columns = DocMsg::Columns.text(lang).replace('|', " | ");
-                    let _ = writeln!(out, "\n## {title}\n\n| {columns} |\n|---|---|---|---|");
-                    current = Some((phase, link));
-                }
-                let _ = writeln!(
-                    out,
-                    "| {} | ${}$ | | ${} = {}$ |",
-                    step.equation,
-                    step.formula_latex,
-                    latex_notation_of(i),
-                    value(i)
-                );
+        if let Some(step) = &i.step {
+            let phase = match step.phase.as_str() {
+                "init" | "initialization" => crate::dynamics::Phase::Init,
+                "forward" => crate::dynamics::Phase::Forward,
+                _ => crate::dynamics::Phase::Backward,
+            };
+            let link = if phase == crate::dynamics::Phase::Init { 0 } else { step.link };
+            if current != Some((phase, link)) {
+                let title = words(crate::report::handout::block_title(phase, link));
+                let columns = DocMsg::Columns.text(lang).replace('|', " | ");
+                let _ = writeln!(out, "\n## {title}\n\n| {columns} |\n|---|---|---|---|");
+                current = Some((phase, link));
             }
-            None => {
-                if current.is_none() {
-                    let _ = writeln!(out);
-                    current = Some((crate::dynamics::Phase::Init, usize::MAX));
-                }
-                let _ = writeln!(out, "- ${} = {}$", i.latex, value(i));
+            let _ = writeln!(
+                out,
+                "| {} | ${}$ | | ${} = {}$ |",
+                step.equation,
+                step.formula_latex,
+                latex_notation_of(i),
+                value(i)
+            );
+        } else {
+            if current.is_none() {
+                let _ = writeln!(out);
+                current = Some((crate::dynamics::Phase::Init, usize::MAX));
             }
+            let _ = writeln!(out, "- ${} = {}$", i.latex, value(i));
         }
     }
     out

@@ -51,7 +51,7 @@ pub fn tikz(robot: &Robot<f64>, q: &[f64]) -> String {
     let camera = view(&poses);
     let reach = poses.iter().map(|p| p.origin.norm()).fold(0.0, f64::max).max(0.1);
     let axis = 0.22 * reach;
-    let tip = |p: &Pose<f64>, k: usize| &p.origin + p.rotation.column(k) * axis;
+    let tip = |p: &Pose<f64>, k: usize| p.origin + p.rotation.column(k) * axis;
     let mut seen: Vec<(f64, f64)> = Vec::new();
     for p in &poses {
         for v in [p.origin, tip(p, 0), tip(p, 2)] {

@@ -33,12 +33,12 @@ pub(super) fn render_help(app: &App, frame: &mut Frame, area: Rect) {
     // The descriptions wrap under themselves, right of the keys' column.
     let room = usize::from(box_width.saturating_sub(2)).saturating_sub(KEY_COLUMN);
     let mut lines: Vec<Line> = Vec::new();
-    let keys = HelpKey::ALL.into_iter().map(|h| (h.keys(app.lang).to_string(), app.text(&Msg::HelpKey(h))));
+    let keys = HelpKey::ALL.into_iter().map(|h| (h.keys(app.lang), app.text(&Msg::HelpKey(h))));
     let table = ("<  >".to_string(), TuiMsg::HelpTableScroll.text(app.lang()));
     for (k, what) in keys.chain([table]) {
         let k = k.as_str();
         for (j, chunk) in super::step::wrap(&what, room, 0).into_iter().enumerate() {
-            let lead = if j == 0 { format!(" {}", pad(&k, KEY_COLUMN - 1)) } else { " ".repeat(KEY_COLUMN) };
+            let lead = if j == 0 { format!(" {}", pad(k, KEY_COLUMN - 1)) } else { " ".repeat(KEY_COLUMN) };
             lines.push(Line::from(vec![Span::styled(lead, key), Span::raw(chunk)]));
         }
     }
