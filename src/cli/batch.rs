@@ -3,6 +3,7 @@
 use super::trajectory::RowFormat;
 use super::{CliError, Failure, StateArgs};
 use crate::batch::{BatchError, BatchOptions, Columns, batch};
+use crate::i18n::{FileMsg, Lang};
 use crate::robot::resolve;
 use std::io::{BufRead, BufReader, IsTerminal, Write};
 use std::time::{Duration, Instant};
@@ -74,15 +75,16 @@ pub(crate) fn open_input(file: Option<&str>) -> Result<Box<dyn BufRead + Send>, 
         None | Some("-") => return Ok(Box::new(BufReader::with_capacity(1 << 16, std::io::stdin()))),
         Some(path) => path,
     };
-    let cannot = |e: std::io::Error| CliError::new(format!("cannot read {path}: {e}"));
+    let lang = Lang::detect(None);
+    let cannot = |e: std::io::Error| CliError::new(FileMsg::CannotRead { name: path, why: &e.to_string() }.text(lang));
     let meta = std::fs::metadata(path).map_err(cannot)?;
     #[cfg(unix)]
     let pipe = std::os::unix::fs::FileTypeExt::is_fifo(&meta.file_type());
     #[cfg(not(unix))]
     let pipe = false;
     if !(meta.is_file() || pipe) {
-        return Err(CliError::new(format!("{path} is not a regular file"))
-            .hint("give a file of rows, or `-` to read standard input"));
+        return Err(CliError::new(FileMsg::RowsNotRegular { name: path }.text(lang))
+            .hint(FileMsg::RowsNotRegularHint.text(lang)));
     }
     let file = std::fs::File::open(path).map_err(cannot)?;
     Ok(Box::new(BufReader::with_capacity(1 << 16, file)))

@@ -489,23 +489,35 @@ fn form_word(form: DeriveForm) -> &'static str {
     }
 }
 
-fn heading(model: &RobotModel, args: &DeriveArgs, layout: &Layout) -> String {
+fn heading(model: &RobotModel, args: &DeriveArgs, layout: &Layout, lang: crate::i18n::Lang) -> String {
+    use crate::i18n::Message;
+    use crate::i18n::document::DocMsg;
     let what = match args.form {
-        DeriveForm::Tau => "closed-form joint torques",
-        DeriveForm::Mvg => "τ = M(q) q̈ + V(q, q̇) + G(q)",
-        DeriveForm::Trace => "every step of the recursion, symbolically",
+        DeriveForm::Tau => DocMsg::DeriveTau.text(lang),
+        DeriveForm::Mvg => "τ = M(q) q̈ + V(q, q̇) + G(q)".to_string(),
+        DeriveForm::Trace => DocMsg::DeriveTraceSymbolic.text(lang),
     };
     let method = method_word(args.method);
     let parameters = if args.numeric {
-        "parameters substituted".to_string()
+        DocMsg::DeriveSubstituted.text(lang)
     } else {
-        format!("parameters: {}", model.parameters.iter().map(|p| p.name.as_str()).collect::<Vec<_>>().join(", "))
+        let names = model.parameters.iter().map(|p| p.name.as_str()).collect::<Vec<_>>().join(", ");
+        DocMsg::DeriveParameters { names: &names }.text(lang)
     };
     let numbers = match layout.rounded_to() {
-        Some(digits) => format!("; numbers rounded to {digits} significant digits"),
+        Some(digits) => DocMsg::DeriveRounded { digits }.text(lang),
         None => String::new(),
     };
-    format!("{} — {}: {what} ({method}, textbook form; {parameters}{numbers})", model.id, model.name)
+    let name = model.name.to_string();
+    DocMsg::DeriveHeading {
+        id: &model.id,
+        name: &name,
+        what: &what,
+        method,
+        parameters: &parameters,
+        numbers: &numbers,
+    }
+    .text(lang)
 }
 
 fn unicode(
@@ -537,10 +549,11 @@ fn unicode(
         let _ = writeln!(out, "\n{check}");
     }
     if args.form != DeriveForm::Trace {
-        let _ = writeln!(out, "\noperations: {total} in textbook form ({expanded} expanded)");
+        let operations = crate::i18n::document::DocMsg::DeriveOperations { total, expanded };
+        let _ = writeln!(out, "\n{}", crate::i18n::Message::text(&operations, document_lang()));
     }
     // The heading last: it says whether the numbers above were rounded.
-    crate::report::terminal_safe(&heading(model, args, layout)) + "\n\n" + &out
+    crate::report::terminal_safe(&heading(model, args, layout, document_lang())) + "\n\n" + &out
 }
 
 /// `name = value` in at most [`TERMINAL_COLUMNS`] columns, broken between terms; a vector
@@ -648,7 +661,11 @@ fn latex(
         let _ = writeln!(body, "\\[ {check} \\]");
     }
     // The heading after the body is laid out: it says whether the numbers were rounded.
-    crate::report::latex::document(document_lang(), &crate::report::latex_text(&heading(model, args, layout)), &body)
+    crate::report::latex::document(
+        document_lang(),
+        &crate::report::latex_text(&heading(model, args, layout, document_lang())),
+        &body,
+    )
 }
 
 /// The closed forms in Markdown, as `trace --format markdown` writes a trace: a heading, the
@@ -659,7 +676,7 @@ fn markdown(model: &RobotModel, args: &DeriveArgs, items: &[Item], joints: &[Joi
     use crate::report::html_safe;
     let lang = document_lang();
     let words = |m: DocMsg| html_safe(&m.text(lang));
-    let mut out = format!("# {}\n\n", html_safe(&heading(model, args, layout)));
+    let mut out = format!("# {}\n\n", html_safe(&heading(model, args, layout, document_lang())));
     let parameters: Vec<String> =
         model.parameters.iter().map(|p| format!("{} = {}", html_safe(&p.name), p.value)).collect();
     let list = if parameters.is_empty() { words(DocMsg::NoParameters) } else { parameters.join(", ") };

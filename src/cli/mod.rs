@@ -224,9 +224,7 @@ pub fn run(command: &Command, out: &mut dyn std::io::Write) -> Result<Status, Cl
     let result = match command {
         Command::Robots => done(robots::run(out)),
         Command::Show { robot, set } => done(show::run(robot, set, out)),
-        Command::Trace { robot, state, format } => {
-            done(trace::run(robot, state, *format, document_lang(), out))
-        }
+        Command::Trace { robot, state, format } => done(trace::run(robot, state, *format, document_lang(), out)),
         Command::Derive(args) => done(derive::run(args, out)),
         Command::Check(args) => check::run(args, out),
         Command::Lesson { id } => done(lesson::run(id.as_deref(), None, out)),

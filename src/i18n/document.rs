@@ -138,4 +138,43 @@ pub enum DocMsg<'a> {
         /// The link.
         link: usize,
     },
+    // ---- derive's closed forms (Unicode) ----------------------------------------------------
+    /// What `derive --form tau` shows.
+    DeriveTau,
+    /// What `derive --form trace` shows.
+    DeriveTraceSymbolic,
+    /// The parameters were replaced by their values (`--numeric`).
+    DeriveSubstituted,
+    /// The parameters kept as symbols.
+    DeriveParameters {
+        /// Their names, comma-separated.
+        names: &'a str,
+    },
+    /// `--digits`: the numbers were rounded.
+    DeriveRounded {
+        /// Significant digits.
+        digits: u32,
+    },
+    /// The head line of `derive`'s Unicode output.
+    DeriveHeading {
+        /// Robot id.
+        id: &'a str,
+        /// Robot name.
+        name: &'a str,
+        /// [`DocMsg::DeriveTau`], [`DocMsg::DeriveTraceSymbolic`] or the M, V, G formula.
+        what: &'a str,
+        /// Newton–Euler or Euler–Lagrange.
+        method: &'a str,
+        /// [`DocMsg::DeriveParameters`] or [`DocMsg::DeriveSubstituted`].
+        parameters: &'a str,
+        /// [`DocMsg::DeriveRounded`] or empty.
+        numbers: &'a str,
+    },
+    /// How many operations the closed forms take.
+    DeriveOperations {
+        /// In textbook form.
+        total: usize,
+        /// Expanded.
+        expanded: usize,
+    },
 }

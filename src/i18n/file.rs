@@ -16,6 +16,12 @@ pub enum FileMsg<'a> {
         name: &'a str,
         why: &'a str,
     },
+    /// A file of rows (`batch`, `verify`) that is a folder or a device.
+    RowsNotRegular {
+        name: &'a str,
+    },
+    /// The hint under [`FileMsg::RowsNotRegular`].
+    RowsNotRegularHint,
     NotRegular {
         name: &'a str,
     },

@@ -25,19 +25,19 @@ use std::fmt;
 use std::sync::OnceLock;
 
 pub mod check;
+pub mod cli;
 pub mod document;
 mod en;
-pub mod limits;
-pub mod lessons;
-mod pt;
-pub mod verify;
-pub mod tui;
-pub mod cli;
 pub mod file;
 pub mod input;
+pub mod lessons;
+pub mod limits;
+mod pt;
 pub mod report;
 pub mod stepper;
 pub mod texts;
+pub mod tui;
+pub mod verify;
 
 pub use cli::CliMsg;
 pub use file::FileMsg;

@@ -556,6 +556,7 @@ pub const IDENTIFIERS: &[&str] = &[
     "trajectory",
     "batch",
     "verify",
+    "sheet",
     "plot",
     "completions",
     "man",

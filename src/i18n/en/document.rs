@@ -63,6 +63,17 @@ impl crate::i18n::En for DocMsg<'_> {
             ),
             DocMsg::SheetPhase { forward: true, link } => format!("Forward iteration, i = {link}"),
             DocMsg::SheetPhase { forward: false, link } => format!("Backward iteration, i = {link}"),
+            DocMsg::DeriveTau => "closed-form joint torques".into(),
+            DocMsg::DeriveTraceSymbolic => "every step of the recursion, symbolically".into(),
+            DocMsg::DeriveSubstituted => "parameters substituted".into(),
+            DocMsg::DeriveParameters { names } => format!("parameters: {names}"),
+            DocMsg::DeriveRounded { digits } => format!("; numbers rounded to {digits} significant digits"),
+            DocMsg::DeriveHeading { id, name, what, method, parameters, numbers } => {
+                format!("{id} — {name}: {what} ({method}, textbook form; {parameters}{numbers})")
+            }
+            DocMsg::DeriveOperations { total, expanded } => {
+                format!("operations: {total} in textbook form ({expanded} expanded)")
+            }
         }
     }
 }

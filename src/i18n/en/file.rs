@@ -14,6 +14,8 @@ impl crate::i18n::En for FileMsg<'_> {
             FileMsg::NoGravity => "gravity is zero: v̇₀ = 0, exactly as the notes leave it out".to_string(),
             FileMsg::OnLink { link, message } => format!("link {link}: {message}"),
             FileMsg::CannotRead { name, why } => format!("cannot read {name}: {why}"),
+            FileMsg::RowsNotRegular { name } => format!("{name} is not a regular file"),
+            FileMsg::RowsNotRegularHint => "give a file of rows, or `-` to read standard input".to_string(),
             FileMsg::NotRegular { name } => format!("{name} is not a regular file (a folder, a device or a pipe): give a .toml file"),
             FileMsg::TooLarge { name, kib } => format!("{name} is larger than {kib} KiB: not a robot file or a sheet"),
             FileMsg::NotUtf8 { name, at } => format!("{name} is not UTF-8 text (byte {at} is not): not a robot file or a sheet"),

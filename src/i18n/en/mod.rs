@@ -1,14 +1,14 @@
 //! The English catalogue: one file per area, each an `impl En` with one
 //! exhaustive `match` over that area's messages.
 
-mod limits;
-mod lessons;
 mod check;
-mod verify;
-mod tui;
 mod cli;
+mod document;
 mod file;
 mod input;
+mod lessons;
+mod limits;
 mod report;
 mod stepper;
-mod document;
+mod tui;
+mod verify;

@@ -60,6 +60,9 @@ pub(crate) fn about(command: &str) -> Option<&'static str> {
         "check" => {
             "a expressão do aluno é igual à deduzida? (saída 0 igual, 1 diferente, 2 entrada inválida, 3 indecidido)"
         }
+        "sheet" => {
+            "uma folha de respostas para preencher: cada chave que `check - --answers` aceita, na ordem da recursão"
+        }
         "lesson" => "uma lição do curso, como texto (sem ID: a lista)",
         "exercise" => "um braço e um estado novos com o gabarito, para listas de exercícios que não se copiam",
         "trajectory" => "uma trajetória quíntica de repouso a repouso: linhas t, q, q̇, q̈ (CSV ou JSON lines)",
@@ -140,6 +143,14 @@ pub(crate) fn help(command: &str, arg: &str) -> Option<&'static str> {
         ("exercise", "seed") => "o número do exercício: a mesma semente dá o mesmo exercício (padrão: do relógio)",
         ("exercise", "joints") => "as juntas, da base à garra: R (rotacional) e P (prismática), de 1 a 6",
         ("exercise", "convention") => "sistemas de coordenadas: standard (as notas) ou modified (Craig)",
+        ("exercise", "format") => {
+            "o arquivo do robô (toml), ou uma lista de exercícios para imprimir (latex) ou ler (markdown)"
+        }
+        ("check", "first") => "com --answers: explica só o primeiro passo errado (a raiz dos seguintes)",
+        ("verify", "digits") => "algarismos significativos dos valores mostrados",
+        ("derive", "literal") => {
+            "mantém cada número do arquivo do robô como escrito: sem isto, um float que é o double mais próximo de kπ/m ou de um decimal curto (1.5707963267948966, 0.43180000000000002) é lido como esse valor exato (π/2, 0.4318), com um aviso"
+        }
         ("exercise", "no_key") => "sem o gabarito (a folha para os alunos)",
         (_, "from") => "pose inicial q(0): n números ou expressões separados por vírgulas (`0,pi/4`)",
         (_, "to") => "pose final q(T)",

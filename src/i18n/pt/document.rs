@@ -70,6 +70,19 @@ impl crate::i18n::Pt for DocMsg<'_> {
             ),
             DocMsg::SheetPhase { forward: true, link } => format!("Iteração direta, i = {link}"),
             DocMsg::SheetPhase { forward: false, link } => format!("Iteração reversa, i = {link}"),
+            DocMsg::DeriveTau => "torques nas juntas em forma fechada".into(),
+            DocMsg::DeriveTraceSymbolic => "cada passo da recursão, simbolicamente".into(),
+            DocMsg::DeriveSubstituted => "parâmetros substituídos pelos seus valores".into(),
+            DocMsg::DeriveParameters { names } => format!("parâmetros: {names}"),
+            DocMsg::DeriveRounded { digits } => {
+                format!("; números arredondados para {digits} algarismos significativos")
+            }
+            DocMsg::DeriveHeading { id, name, what, method, parameters, numbers } => {
+                format!("{id} — {name}: {what} ({method}, forma de livro-texto; {parameters}{numbers})")
+            }
+            DocMsg::DeriveOperations { total, expanded } => {
+                format!("operações: {total} na forma de livro-texto ({expanded} na forma expandida)")
+            }
         }
     }
 }

@@ -14,6 +14,8 @@ impl crate::i18n::Pt for FileMsg<'_> {
             FileMsg::NoGravity => "a gravidade é nula: v̇₀ = 0, exatamente como as notas a deixam de fora".to_string(),
             FileMsg::OnLink { link, message } => format!("elo {link}: {message}"),
             FileMsg::CannotRead { name, why } => format!("não consigo ler {name}: {why}"),
+            FileMsg::RowsNotRegular { name } => format!("{name} não é um arquivo comum"),
+            FileMsg::RowsNotRegularHint => "dê um arquivo de linhas, ou `-` para ler a entrada padrão".to_string(),
             FileMsg::NotRegular { name } => format!("{name} não é um arquivo comum (é uma pasta, um dispositivo ou um pipe): dê um arquivo .toml"),
             FileMsg::TooLarge { name, kib } => format!("{name} tem mais de {kib} KiB: não é um arquivo de robô nem uma folha de respostas"),
             FileMsg::NotUtf8 { name, at } => format!(
