@@ -71,7 +71,7 @@ fn move_error(e: &TrajectoryError) -> CliError {
 
 impl MoveArgs {
     /// The model with the parameters of `set` (`--set NAME=VALUE`) and the quintic move, of
-    /// at most `max_steps` samples ([`MAX_TRAJECTORY_STEPS`], [`MAX_PLOT_STEPS`]: `what`).
+    /// at most `max_steps` samples (`MAX_TRAJECTORY_STEPS`, `MAX_PLOT_STEPS`: `what`).
     ///
     /// # Errors
     /// The robot does not load, a flag is malformed, or `--steps` is out of its bounds.

@@ -5,9 +5,8 @@
 use crate::i18n::{Lang, Message};
 
 /// What a robot file (or a file named for one) can have wrong, and how to put it right: the
-/// words of [`crate::robot::RobotError`] and of the reads before it, `[pt, en]` as
-/// [`Msg::both`] gives them. The command line prints the English; the stepper shows its
-/// language.
+/// words of [`crate::robot::RobotError`] and of the reads before it, written by each
+/// catalogue (`pt/file.rs`, `en/file.rs`) in the reader's language.
 #[expect(missing_docs, reason = "a message's documentation is its texts, in `pt/file.rs` and `en/file.rs`")]
 #[derive(Clone, Debug, PartialEq)]
 pub enum FileMsg<'a> {
