@@ -23,6 +23,7 @@ const SUBCOMMANDS: &[&str] = &[
     "trajectory",
     "batch",
     "verify",
+    "sheet",
     "plot",
     "completions",
     "man",
