@@ -6,7 +6,7 @@
 
 use super::display::{Row, align, latex_width};
 use super::handout::{arm, constant, latex_text, number, parameters, word};
-use super::latex::{column, document, small_column, state_column};
+use super::latex::{column, document, small_column, state_line};
 use super::{compact, compact_list, html_safe, state_units, tau_units};
 use crate::dynamics::{JointKind, Quantity, Value, trace};
 use crate::i18n::document::DocMsg;
@@ -64,7 +64,6 @@ pub fn latex(e: &Exercise) -> String {
     let Exercise { model, seed, key, lang } = *e;
     let robot = model.numeric();
     let state = model.default_state();
-    let joints = model.joint_kinds();
     let kinds = model.joints();
     let n = model.dof();
     let mut out = String::new();
@@ -100,17 +99,7 @@ pub fn latex(e: &Exercise) -> String {
         })
         .collect();
     let _ = write!(out, "\\begin{{align*}}\n{}\\end{{align*}}\n", align(&rows));
-    let g: Vec<String> = robot.gravity.iter().map(|x| number(*x)).collect();
-    let units = |order| state_units(&robot, order);
-    let _ = writeln!(
-        out,
-        "{}: \\[ q = {},\\quad \\dot q = {},\\quad \\ddot q = {},\\quad {{}}^{{0}}g = {}\\;\\mathrm{{m/s^2}} \\]",
-        word(lang, &DocMsg::State),
-        state_column(&state.q, &units(0), &joints),
-        state_column(&state.qd, &units(1), &joints),
-        state_column(&state.qdd, &units(2), &joints),
-        column(&g)
-    );
+    out.push_str(&state_line(&robot, &state, lang));
     let _ = writeln!(out, r"\subsection*{{{}}}", word(lang, &DocMsg::Tasks));
     let forward = r"{}^{i}\omega_{i},\ {}^{i}\dot{\omega}_{i},\ {}^{i}\dot{v}_{i},\ {}^{i}\dot{v}_{ci}";
     let backward = r"{}^{i}F_{i},\ {}^{i}N_{i},\ f,\ n,\ \tau_{i}";

@@ -3,7 +3,7 @@
 use super::display::{Row, align, fits, latex_width, room};
 use super::handout::{Item, arm, block, block_title, groups, number, parameters, pi_multiple, word};
 use super::{Run, state_units, tau_units, unit, vector_values};
-use crate::dynamics::{JointKind, Scalar};
+use crate::dynamics::{JointKind, JointState, Robot, Scalar};
 use crate::i18n::Lang;
 use crate::i18n::document::DocMsg;
 use crate::worked::{Amount, Operand, Spelling, Worked, latex_name, print};
@@ -304,26 +304,31 @@ pub fn state_column(values: &[f64], units: &[&str], joints: &[JointKind]) -> Str
     format!("{}{unit}", column(&entries))
 }
 
-/// The trace as a LaTeX handout (see [`handout`](super::handout)).
-pub fn latex(run: &Run, lang: Lang) -> String {
-    let Run { model, robot, state, trace } = run;
-    let joints = model.joint_kinds();
-    let mut out = String::new();
-    let _ = writeln!(out, "{}\\par\\smallskip", word(lang, &DocMsg::Convention(robot.convention)));
-    out.push_str(&arm(model, robot, &state.q, lang, &DocMsg::Drawing { links: robot.dof() }));
+/// The state and gravity of a document, said once: `State: q = […], q̇ = […], q̈ = […], ⁰g = […]`,
+/// each a column with its units (π multiples as written at revolute joints).
+pub fn state_line(robot: &Robot<f64>, state: &JointState<f64>, lang: Lang) -> String {
+    let joints = robot.joint_kinds();
     let units = |order| state_units(robot, order);
-    let tau: Vec<String> =
-        trace.tau.iter().zip(tau_units(robot)).map(|(x, u)| format!(r"{}\,{}", number(*x), u.latex)).collect();
     let g: Vec<String> = robot.gravity.iter().map(|x| number(*x)).collect();
-    let _ = writeln!(
-        out,
-        "{}: \\[ q = {},\\quad \\dot q = {},\\quad \\ddot q = {},\\quad {{}}^{{0}}g = {}\\;\\mathrm{{m/s^2}} \\]",
+    format!(
+        "{}: \\[ q = {},\\quad \\dot q = {},\\quad \\ddot q = {},\\quad {{}}^{{0}}g = {}\\;\\mathrm{{m/s^2}} \\]\n",
         word(lang, &DocMsg::State),
         state_column(&state.q, &units(0), &joints),
         state_column(&state.qd, &units(1), &joints),
         state_column(&state.qdd, &units(2), &joints),
         column(&g)
-    );
+    )
+}
+
+/// The trace as a LaTeX handout (see [`handout`](super::handout)).
+pub fn latex(run: &Run, lang: Lang) -> String {
+    let Run { model, robot, state, trace } = run;
+    let mut out = String::new();
+    let _ = writeln!(out, "{}\\par\\smallskip", word(lang, &DocMsg::Convention(robot.convention)));
+    out.push_str(&arm(model, robot, &state.q, lang, &DocMsg::Drawing { links: robot.dof() }));
+    let tau: Vec<String> =
+        trace.tau.iter().zip(tau_units(robot)).map(|(x, u)| format!(r"{}\,{}", number(*x), u.latex)).collect();
+    out.push_str(&state_line(robot, state, lang));
     let _ = writeln!(out, "{}\\par", parameters(model, lang));
     let show = |x: &f64| number(*x);
     let mut said = Vec::new();
