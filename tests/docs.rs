@@ -11,25 +11,6 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// The subcommands of `nelab`; a `nelab` line whose first word is none of them opens the stepper.
-const SUBCOMMANDS: &[&str] = &[
-    "robots",
-    "show",
-    "trace",
-    "derive",
-    "check",
-    "lesson",
-    "exercise",
-    "trajectory",
-    "batch",
-    "verify",
-    "sheet",
-    "plot",
-    "completions",
-    "man",
-    "help",
-];
-
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
@@ -95,7 +76,7 @@ fn expected_status(line: &str) -> i32 {
 
 fn opens_the_stepper(line: &str) -> bool {
     let first = line.split_whitespace().nth(1).unwrap_or("");
-    !SUBCOMMANDS.contains(&first) && !first.starts_with("--help") && !first.starts_with("--version")
+    !common::SUBCOMMANDS.contains(&first) && !first.starts_with("--help") && !first.starts_with("--version")
 }
 
 /// The document's `sh` blocks as one script that stops at the first command whose status

@@ -492,7 +492,7 @@ pub fn stray_words(text: &str, allowed: &[String]) -> Vec<String> {
         .split(|c: char| !c.is_alphanumeric() && c != '_')
         // Letters of words (not the sub- and superscripts of a symbol such as fₜᵢₚ).
         .filter(|w| w.chars().count() >= 3 && w.chars().all(|c| c.is_ascii_alphabetic() || ('À'..='ÿ').contains(&c)))
-        .filter(|w| !IDENTIFIERS.contains(w) && !allowed.iter().any(|a| a == w))
+        .filter(|w| !IDENTIFIERS.contains(w) && !SUBCOMMANDS.contains(w) && !allowed.iter().any(|a| a == w))
         .filter(|w| !w.chars().all(|c| c == 'R' || c == 'P'))
         .map(str::to_string)
         .collect();
@@ -546,6 +546,11 @@ pub const IDENTIFIERS: &[&str] = &[
     "NaN",
     "ciI",
     "Craig",
+];
+
+/// The subcommands of `nelab`: identifiers on every screen, and (in tests/docs.rs) the first
+/// word that tells a command line from the stepper.
+pub const SUBCOMMANDS: &[&str] = &[
     "robots",
     "show",
     "trace",
